@@ -1,0 +1,389 @@
+// AcresSoilModel.cpp: the soil library table and SoilStateAt. See AcresSoilModel.h for the references.
+#include "AcresSoilModel.h"
+
+#include "AcresSimModel.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+namespace Acres
+{
+namespace
+{
+constexpr double KPa = 1e3;
+constexpr double MgM3 = 1e3;          // Mg/m^3 -> kg/m^3
+constexpr double Cm = 1e-2;
+constexpr double MmH = 1e-3 / 3600.0; // mm/h -> m/s
+constexpr double Kilo = 1e3;          // kN/m^(n+1) -> N/m^(n+1)
+
+// The spec's three tables, column by column, converted to SI here and nowhere else.
+// Sources per group: see the spec's "References" (Carsel and Parrish 1988, Wong 2008 Table 2.3, ...).
+constexpr std::array<FSoilClass, 7> Library = {{
+    // Id, Name, sand, clay, th_r, th_s, alpha, n, rho_l, rho_f, rho_m, LL, PL, K_s,
+    // c'_l, c'_f, phi'_l, phi'_f, n, k_c, k_phi, rho_ref, Se_ref, K_l, K_f, beta, S_t,
+    // mu_dry, mu_wet, c_a, metal dry, metal wet, metal adhesion, CI_ref, C2, C3, exponent, q
+    {"sand", "Sand", 92, 3, 0.045, 0.43, 14.5, 2.68, 1.45 * MgM3, 1.60 * MgM3, 1.80 * MgM3, 0, 0, 117.8 * MmH,
+     0.2 * KPa, 0.5 * KPa, 30, 36, 0.95, 10 * Kilo, 2850 * Kilo, 1.50 * MgM3, 0.02, 2.5 * Cm, 1.2 * Cm, 1.0, 1,
+     0.75, 0.65, 0 * KPa, 25, 22, 0.3 * KPa, 0.425e6, 0.010, 0.06, 3, 1},
+    {"loamy_sand", "Loamy Sand", 82, 6, 0.057, 0.41, 12.4, 2.28, 1.40 * MgM3, 1.58 * MgM3, 1.80 * MgM3, 0, 0,
+     29.9 * MmH, 0.4 * KPa, 1.0 * KPa, 30, 35, 0.85, 8 * Kilo, 1600 * Kilo, 1.45 * MgM3, 0.20, 2.5 * Cm, 1.2 * Cm,
+     0.8, 1, 0.78, 0.62, 0 * KPa, 24, 21, 0.5 * KPa, 0.50e6, 0.010, 0.07, 3, 1},
+    {"sandy_loam", "Sandy Loam", 65, 10, 0.065, 0.41, 7.5, 1.89, 1.30 * MgM3, 1.52 * MgM3, 1.80 * MgM3, 0.20, 0.16,
+     10.9 * MmH, 1.5 * KPa, 3.0 * KPa, 29, 34, 0.66, 6.9 * Kilo, 752 * Kilo, 1.30 * MgM3, 0.50, 2.2 * Cm, 1.2 * Cm,
+     0.5, 3, 0.85, 0.60, 0.5 * KPa, 24, 20, 2 * KPa, 1.00e6, 0.008, 0.03, 3, 1},
+    {"loam", "Loam", 40, 20, 0.078, 0.43, 3.6, 1.56, 1.25 * MgM3, 1.45 * MgM3, 1.75 * MgM3, 0.30, 0.19, 3.4 * MmH,
+     3.0 * KPa, 5.0 * KPa, 30, 34, 1.01, 0.06 * Kilo, 5880 * Kilo, 1.45 * MgM3, 0.60, 2.0 * Cm, 1.0 * Cm, 0.2, 3,
+     0.90, 0.55, 1.0 * KPa, 23, 18, 4 * KPa, 1.20e6, 0.004, 0, 3, 1.5},
+    {"silt_loam", "Silt Loam", 20, 18, 0.067, 0.45, 2.0, 1.41, 1.15 * MgM3, 1.45 * MgM3, 1.75 * MgM3, 0.31, 0.22,
+     6.5 * MmH, 2.5 * KPa, 6.0 * KPa, 29, 33, 0.87, 20 * Kilo, 4000 * Kilo, 1.45 * MgM3, 0.60, 2.0 * Cm, 1.0 * Cm,
+     0.15, 3, 0.90, 0.50, 1.5 * KPa, 22, 17, 5 * KPa, 1.20e6, 0.004, 0, 3, 1.5},
+    {"silty_clay_loam", "Silty Clay Loam", 10, 34, 0.089, 0.43, 1.0, 1.23, 1.10 * MgM3, 1.40 * MgM3, 1.65 * MgM3,
+     0.41, 0.22, 1.0 * MmH, 4.0 * KPa, 10.0 * KPa, 25, 29, 0.73, 41.6 * Kilo, 2471 * Kilo, 1.40 * MgM3, 0.85,
+     1.8 * Cm, 0.8 * Cm, 0.1, 3, 0.90, 0.45, 2.0 * KPa, 21, 15, 8 * KPa, 1.30e6, 0.004, 0, 3, 1.5},
+    {"clay", "Clay", 20, 55, 0.068, 0.38, 0.8, 1.09, 1.00 * MgM3, 1.25 * MgM3, 1.47 * MgM3, 0.45, 0.22, 0.3 * MmH,
+     6.0 * KPa, 15.0 * KPa, 20, 24, 0.50, 13.19 * Kilo, 692.15 * Kilo, 1.25 * MgM3, 0.95, 1.5 * Cm, 0.6 * Cm, 0.1,
+     3, 0.85, 0.35, 3.0 * KPa, 20, 12, 10 * KPa, 1.50e6, 0.004, 0, 3, 1.5},
+}};
+
+double ClampDensity(const FSoilClass& Class, double DensityKgM3)
+{
+    if (!std::isfinite(DensityKgM3) || DensityKgM3 <= 0.0)
+        DensityKgM3 = Class.FirmDensityKgM3;
+    return std::clamp(DensityKgM3, 0.7 * Class.LooseDensityKgM3, Class.MaxDensityKgM3);
+}
+
+double Plasticity(const FSoilClass& Class) { return Class.LiquidLimit - Class.PlasticLimit; }
+
+// f_u = smoothstep((S_e - 0.8)/0.2) (LL - PL)/(LL - PL + 0.05) 10/(10 + K_s), K_s in mm/h (spec).
+double UndrainedShareOf(const FSoilClass& Class, double Se)
+{
+    const double Ip = Plasticity(Class);
+    if (Ip <= 0.0)
+        return 0.0;
+    const double KsMmH = Class.ConductivityMS / MmH;
+    return Smoothstep((Se - 0.8) / 0.2) * (Ip / (Ip + 0.05)) * (10.0 / (10.0 + KsMmH));
+}
+
+// The part of the state that the reference state shares: everything up to Q_state.
+struct FStrengthCore
+{
+    double DensityKgM3, P, Lambda, PhiDeg, CPrimePa, JanosiKM, ThetaS, Se, W, Gamma, GammaBuoyant;
+    double Psi, SigmaS, Cd, LI, Cu, Fu, QState;
+};
+
+FStrengthCore StrengthCore(const FSoilClass& Class, double Theta, double DensityKgM3, double RootCohesionPa)
+{
+    FStrengthCore S{};
+    const double Rho = ClampDensity(Class, DensityKgM3);
+    S.DensityKgM3 = Rho;
+    const double Rl = Class.LooseDensityKgM3, Rf = Class.FirmDensityKgM3, Rm = Class.MaxDensityKgM3;
+    S.P = std::clamp((Rho - Rl) / (Rf - Rl), -0.5, (Rm - Rl) / (Rf - Rl));
+    S.Lambda = std::clamp(1.0 - S.P, 0.0, 1.0);
+    const double Pl = Class.LooseFrictionDeg, Pf = Class.FirmFrictionDeg;
+    S.PhiDeg = std::clamp(Pl + (Pf - Pl) * S.P, Pl - 3.0, Pf + 4.0);
+    S.CPrimePa = std::max(0.0, Class.LooseCohesionPa + (Class.FirmCohesionPa - Class.LooseCohesionPa) * S.P);
+    const double Kl = Class.LooseJanosiM, Kf = Class.FirmJanosiM;
+    S.JanosiKM = std::clamp(Kl + (Kf - Kl) * S.P, 0.5 * Kf, 1.5 * Kl);
+
+    S.ThetaS = SaturatedThetaAtDensity(Class, Rho);
+    S.Se = std::clamp((Theta - Class.ThetaResidual) / (S.ThetaS - Class.ThetaResidual), 0.001, 1.0);
+    S.W = Theta * WaterDensityKgM3 / Rho;
+    S.Gamma = Rho * GravityMS2 * (1.0 + S.W);
+    S.GammaBuoyant = S.Gamma - Smoothstep((S.Se - 0.9) / 0.1) * WaterUnitWeightNM3;
+
+    const double PhiRad = DegToRad(S.PhiDeg);
+    S.Psi = std::min(SuctionLimitPa, VanGenuchtenSuctionPa(S.Se, Class.VgAlphaPerM, Class.VgN));
+    S.SigmaS = LuLikosSuctionStressPa(S.Se, S.Psi);
+    S.Cd = S.CPrimePa + S.SigmaS * std::tan(PhiRad) + RootCohesionPa;
+
+    const double Ip = Plasticity(Class);
+    S.LI = Ip > 0.0 ? (S.W - Class.PlasticLimit) / Ip : 0.0; // 0/0 for non-plastic soils: 0 (convention)
+    S.Cu = WrothWoodUndrainedStrengthPa(S.LI, Class.StructureFactor, RootCohesionPa);
+    S.Fu = UndrainedShareOf(Class, S.Se);
+
+    // Q_state = (1 - f_u) Q(c_d, phi', gamma') + f_u min(Q(c_d, phi', gamma'), Q(c_u, 4 deg, gamma')).
+    const double QDrained = BearingCapacityPa(S.Cd, PhiRad, S.GammaBuoyant);
+    const double QUndrained = S.Fu > 0.0 ? BearingCapacityPa(S.Cu, DegToRad(UndrainedFrictionDeg), S.GammaBuoyant)
+                                         : QDrained;
+    S.QState = (1.0 - S.Fu) * QDrained + S.Fu * std::min(QDrained, QUndrained);
+    return S;
+}
+
+// Q_ref: the full Q_state at the reference density and saturation, no root cohesion (clarification 3).
+std::array<double, Library.size()> ComputeReferenceBearing()
+{
+    std::array<double, Library.size()> Q{};
+    for (size_t I = 0; I < Library.size(); ++I)
+    {
+        const FSoilClass& C = Library[I];
+        const double Rho = ClampDensity(C, C.ReferenceDensityKgM3);
+        const double Theta = ThetaAtSaturation(C, C.ReferenceSaturation, Rho);
+        Q[I] = StrengthCore(C, Theta, Rho, 0.0).QState;
+    }
+    return Q;
+}
+
+double ReferenceBearingPa(const FSoilClass& Class)
+{
+    static const std::array<double, Library.size()> Q = ComputeReferenceBearing();
+    const auto Index = static_cast<size_t>(&Class - Library.data());
+    if (Index < Library.size())
+        return Q[Index];
+    // A class outside the table (a test fixture): compute on the spot.
+    const double Rho = ClampDensity(Class, Class.ReferenceDensityKgM3);
+    return StrengthCore(Class, ThetaAtSaturation(Class, Class.ReferenceSaturation, Rho), Rho, 0.0).QState;
+}
+} // namespace
+
+std::span<const FSoilClass> SoilLibrary() { return Library; }
+
+const FSoilClass& SoilClassAt(int Index)
+{
+    return Library[static_cast<size_t>(std::clamp(Index, 0, static_cast<int>(Library.size()) - 1))];
+}
+
+const FSoilClass* FindSoilClass(std::string_view Id)
+{
+    for (const FSoilClass& C : Library)
+        if (Id == C.Id)
+            return &C;
+    return nullptr;
+}
+
+std::string SoilClassIdList()
+{
+    std::string List;
+    for (const FSoilClass& C : Library)
+    {
+        if (!List.empty())
+            List += ", ";
+        List += C.Id;
+    }
+    return List;
+}
+
+const FSoilClass& SoilClassFromTexture(ESoilTexture Texture)
+{
+    switch (Texture)
+    {
+    case ESoilTexture::Fine: return *FindSoilClass("silty_clay_loam");
+    case ESoilTexture::Coarse: return *FindSoilClass("sandy_loam");
+    case ESoilTexture::Medium: break;
+    }
+    return *FindSoilClass("silt_loam");
+}
+
+ESoilTexture SoilTextureFromWiltingPoint(double WiltingThetaValue)
+{
+    if (WiltingThetaValue >= 0.19)
+        return ESoilTexture::Fine;
+    if (WiltingThetaValue <= 0.10)
+        return ESoilTexture::Coarse;
+    return ESoilTexture::Medium;
+}
+
+std::optional<ESoilTexture> ParseSoilTexture(std::string_view Name)
+{
+    if (Name == "fine")
+        return ESoilTexture::Fine;
+    if (Name == "medium")
+        return ESoilTexture::Medium;
+    if (Name == "coarse")
+        return ESoilTexture::Coarse;
+    return std::nullopt;
+}
+
+const char* SoilTextureName(ESoilTexture Texture)
+{
+    switch (Texture)
+    {
+    case ESoilTexture::Fine: return "fine";
+    case ESoilTexture::Coarse: return "coarse";
+    case ESoilTexture::Medium: break;
+    }
+    return "medium";
+}
+
+// ---- Published laws ---------------------------------------------------------------------------------------
+
+double VanGenuchtenSuctionPa(double Se, double AlphaPerM, double N)
+{
+    const double M = 1.0 - 1.0 / N;
+    return WaterUnitWeightNM3 / AlphaPerM * std::pow(std::pow(Se, -1.0 / M) - 1.0, 1.0 / N);
+}
+
+double VanGenuchtenSaturation(double SuctionPa, double AlphaPerM, double N)
+{
+    const double M = 1.0 - 1.0 / N;
+    return std::pow(1.0 + std::pow(AlphaPerM * std::max(0.0, SuctionPa) / WaterUnitWeightNM3, N), -M);
+}
+
+double LuLikosSuctionStressPa(double Se, double SuctionPa) { return std::min(SuctionStressLimitPa, Se * SuctionPa); }
+
+double WrothWoodUndrainedStrengthPa(double LiquidityIndex, double StructureFactor, double RootCohesionPa)
+{
+    return StructureFactor * 170e3 * std::pow(100.0, -std::max(0.0, LiquidityIndex)) + RootCohesionPa;
+}
+
+FBearingFactors BearingFactors(double PhiRad)
+{
+    const double T = std::tan(PhiRad);
+    const double Tq = std::tan(Pi / 4.0 + PhiRad / 2.0);
+    FBearingFactors F{};
+    F.Nq = std::exp(Pi * T) * Tq * Tq;
+    F.Nc = T < 1e-4 ? Pi + 2.0 : (F.Nq - 1.0) / T;
+    F.Ngamma = 2.0 * (F.Nq + 1.0) * T;
+    return F;
+}
+
+double BearingCapacityPa(double CohesionPa, double PhiRad, double UnitWeightNM3)
+{
+    const FBearingFactors F = BearingFactors(PhiRad);
+    return CohesionPa * F.Nc + 0.5 * UnitWeightNM3 * BearingFootingWidthM * F.Ngamma;
+}
+
+double AyersPerumpralConeIndexPa(const FSoilClass& Class, double DensityKgM3, double GravimetricWater)
+{
+    const double Rf = Class.FirmDensityKgM3;
+    const double WRef = ThetaAtSaturation(Class, 0.6, Rf) * WaterDensityKgM3 / Rf;
+    const double DRef = WRef - Class.ConePeak, D = GravimetricWater - Class.ConePeak;
+    const double Moisture = (Class.ConeWidth + DRef * DRef) / (Class.ConeWidth + D * D);
+    return Class.ConeIndexPa * std::pow(DensityKgM3 / Rf, Class.ConeDensityExponent) *
+           std::pow(Moisture, Class.ConeShapeExponent);
+}
+
+// ---- Soil state -------------------------------------------------------------------------------------------
+
+double SaturatedThetaAtDensity(const FSoilClass& Class, double DensityKgM3)
+{
+    return std::max(Class.ThetaResidual + 0.02,
+                    std::min(Class.ThetaSaturated, 0.95 * (1.0 - DensityKgM3 / ParticleDensityKgM3)));
+}
+
+double ThetaAtSaturation(const FSoilClass& Class, double Se, double DensityKgM3)
+{
+    const double Rho = ClampDensity(Class, DensityKgM3);
+    return Class.ThetaResidual + Se * (SaturatedThetaAtDensity(Class, Rho) - Class.ThetaResidual);
+}
+
+double SoilThetaAtSuction(const FSoilClass& Class, double SuctionPa, double DensityKgM3)
+{
+    return ThetaAtSaturation(Class, VanGenuchtenSaturation(SuctionPa, Class.VgAlphaPerM, Class.VgN), DensityKgM3);
+}
+
+double FieldCapacityTheta(const FSoilClass& Class)
+{
+    return SoilThetaAtSuction(Class, FieldCapacitySuctionPa, Class.FirmDensityKgM3);
+}
+
+double WiltingTheta(const FSoilClass& Class)
+{
+    return SoilThetaAtSuction(Class, WiltingSuctionPa, Class.FirmDensityKgM3);
+}
+
+FSoilState SoilStateAt(const FSoilClass& Class, double Theta, double DensityKgM3, double Wetness,
+                       double RootCohesionPa)
+{
+    if (!std::isfinite(Theta))
+        Theta = Class.ThetaResidual;
+    Wetness = std::isfinite(Wetness) ? std::clamp(Wetness, 0.0, 1.0) : 0.0;
+    RootCohesionPa = std::isfinite(RootCohesionPa) ? std::clamp(RootCohesionPa, 0.0, MaxRootCohesionPa) : 0.0;
+
+    const FStrengthCore S = StrengthCore(Class, Theta, DensityKgM3, RootCohesionPa);
+    FSoilState St;
+    St.Class = &Class;
+    St.Theta = Theta;
+    St.DensityKgM3 = S.DensityKgM3;
+    St.Wetness = Wetness;
+    St.RootCohesionPa = RootCohesionPa;
+    St.DensityPosition = S.P;
+    St.Looseness = S.Lambda;
+    St.DrainedFrictionDeg = S.PhiDeg;
+    St.DrainedCohesionPa = S.CPrimePa;
+    St.JanosiKM = S.JanosiKM;
+    St.ThetaSaturated = S.ThetaS;
+    St.EffectiveSaturation = S.Se;
+    St.GravimetricWater = S.W;
+    St.UnitWeightNM3 = S.Gamma;
+    St.BuoyantUnitWeightNM3 = S.GammaBuoyant;
+    St.SuctionPa = S.Psi;
+    St.SuctionStressPa = S.SigmaS;
+    St.CohesionWithSuctionPa = S.Cd;
+    St.LiquidityIndex = S.LI;
+    St.UndrainedStrengthPa = S.Cu;
+    St.UndrainedShare = S.Fu;
+
+    // Representative pair for 100 kPa: c = (1-f_u) c_d + f_u min(c_u, c_d + 100 kPa (tan phi' - tan 4 deg)).
+    const double TanPhi = std::tan(DegToRad(S.PhiDeg));
+    const double Tan4 = std::tan(DegToRad(UndrainedFrictionDeg));
+    St.CohesionPa = (1.0 - S.Fu) * S.Cd + S.Fu * std::min(S.Cu, S.Cd + RepresentativeStressPa * (TanPhi - Tan4));
+    St.FrictionDeg = RadToDeg(std::atan((1.0 - S.Fu) * TanPhi + S.Fu * Tan4));
+
+    // Bekker moduli scaled with the bearing capacity (Reece 1965).
+    St.BearingCapacityPa = S.QState;
+    St.BearingRatio = std::clamp(S.QState / ReferenceBearingPa(Class), 0.02, 50.0);
+    St.BekkerKc = St.BearingRatio * Class.BekkerKc;
+    St.BekkerKphi = St.BearingRatio * Class.BekkerKphi;
+    St.BekkerN = Class.BekkerN;
+
+    // Cone index: Ayers and Perumpral, limited by 15 c_u where the soil is undrained.
+    const double CiDrained = AyersPerumpralConeIndexPa(Class, S.DensityKgM3, S.W);
+    St.ConeIndexPa = std::clamp((1.0 - S.Fu) * CiDrained + S.Fu * std::min(CiDrained, ConeFactor * S.Cu),
+                                ConeIndexMinPa, ConeIndexMaxPa);
+
+    // Interfaces: rubber (Wong 2008 trends), metal (McKyes 1985, Fountaine 1954).
+    const double WetShare = std::max(Wetness, Smoothstep((S.Se - 0.7) / 0.3));
+    St.RubberFriction = Class.RubberFrictionDry - (Class.RubberFrictionDry - Class.RubberFrictionWet) * WetShare;
+    St.RubberAdhesionPa = Class.RubberAdhesionPa;
+    St.MetalFrictionDeg = Class.MetalFrictionDryDeg - (Class.MetalFrictionDryDeg - Class.MetalFrictionWetDeg) * S.Se;
+    const double WPeak = Plasticity(Class) > 0.0
+                             ? Class.PlasticLimit
+                             : SoilThetaAtSuction(Class, FieldCapacitySuctionPa, S.DensityKgM3) * WaterDensityKgM3 /
+                                   S.DensityKgM3; // clarification 11
+    const double DW = (S.W - WPeak) / 0.06;
+    St.MetalAdhesionPa = Class.MetalAdhesionPa * std::exp(-DW * DW);
+    St.BulldozingShare = Class.BulldozingShare * S.Lambda;
+    return St;
+}
+
+double SoilShearStrengthPa(const FSoilState& State, double NormalStressPa)
+{
+    // tau = (1 - f_u) tau_d + f_u min(tau_d, c_u + sigma tan 4 deg); tau_d = c_d + sigma tan phi'.
+    const double TauD = State.CohesionWithSuctionPa + NormalStressPa * std::tan(DegToRad(State.DrainedFrictionDeg));
+    if (State.UndrainedShare <= 0.0)
+        return TauD;
+    const double TauU = State.UndrainedStrengthPa + NormalStressPa * std::tan(DegToRad(UndrainedFrictionDeg));
+    return (1.0 - State.UndrainedShare) * TauD + State.UndrainedShare * std::min(TauD, TauU);
+}
+
+double DensityFromCompaction(const FSoilClass& Class, double TrafficCompaction)
+{
+    return Class.FirmDensityKgM3 + TrafficCompaction * (Class.MaxDensityKgM3 - Class.FirmDensityKgM3);
+}
+
+double CompactedDensity(const FSoilClass& Class, double UndisturbedDensityKgM3, double RutDepthM,
+                        double CompactionLayerM)
+{
+    const double Rut = std::clamp(RutDepthM, 0.0, 0.8 * CompactionLayerM);
+    const double Rho0 = UndisturbedDensityKgM3;
+    return std::min(Class.MaxDensityKgM3,
+                    std::max(Rho0, Rho0 * CompactionLayerM / (CompactionLayerM - 0.5 * Rut)));
+}
+
+std::optional<std::string> CheckSoilInputs(double Theta, double DensityKgM3, double Wetness, double RootCohesionPa)
+{
+    auto Bad = [](const char* What, double V, const char* Range) {
+        return std::string(What) + " = " + std::to_string(V) + ": must be " + Range;
+    };
+    if (!std::isfinite(Theta) || Theta < 0.0 || Theta > 1.0)
+        return Bad("theta", Theta, "a finite water content in 0 .. 1 m^3/m^3");
+    if (!std::isfinite(DensityKgM3) || DensityKgM3 <= 0.0 || DensityKgM3 > ParticleDensityKgM3)
+        return Bad("density", DensityKgM3 / 1000.0, "a finite dry density in (0, 2.65] Mg/m^3");
+    if (!std::isfinite(Wetness) || Wetness < 0.0 || Wetness > 1.0)
+        return Bad("wetness", Wetness, "a finite surface wetness in 0 .. 1");
+    if (!std::isfinite(RootCohesionPa) || RootCohesionPa < 0.0 || RootCohesionPa > MaxRootCohesionPa)
+        return Bad("root_cohesion_pa", RootCohesionPa, "a finite root cohesion in 0 .. 50000 Pa");
+    return std::nullopt;
+}
+} // namespace Acres

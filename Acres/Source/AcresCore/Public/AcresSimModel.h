@@ -1,0 +1,41 @@
+// AcresSimModel.h: constants and small math shared by every engine-free model of Acres.
+//
+// Core frame: x forward, y left, z up, SI units (m, s, kg, N, Pa, rad) unless a name says otherwise.
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+
+namespace Acres
+{
+inline constexpr double Pi = 3.14159265358979323846;
+inline constexpr double GravityMS2 = 9.80665;            ///< [m/s^2] standard gravity
+inline constexpr double WaterDensityKgM3 = 1000.0;       ///< [kg/m^3] rho_w
+inline constexpr double WaterUnitWeightNM3 = 9806.65;    ///< [N/m^3] rho_w g, as the spec prints it
+inline constexpr double SlipSpeedFloorMS = 0.2;          ///< [m/s] floor of Slip, the slip angle and the shear relaxation
+inline constexpr double DefaultStepS = 1.0 / 120.0;      ///< [s] the physics step of the game
+
+inline constexpr double DegToRad(double Deg) { return Deg * (Pi / 180.0); }
+inline constexpr double RadToDeg(double Rad) { return Rad * (180.0 / Pi); }
+
+/// Hermite smoothstep t^2 (3 - 2t) of t clamped to 0..1 (spec, "Undrained Strength of Wet Fines").
+inline double Smoothstep(double T)
+{
+    const double U = std::clamp(T, 0.0, 1.0);
+    return U * U * (3.0 - 2.0 * U);
+}
+
+/// True when every argument is a finite number (no NaN, no Inf).
+template <typename... T>
+inline bool AllFinite(T... Values)
+{
+    return (std::isfinite(static_cast<double>(Values)) && ...);
+}
+
+/// Longitudinal slip s = (w r - v_x) / max(0.2, |w r|, |v_x|) (spec, "Longitudinal Force").
+/// TreadSpeedMS is w r. Positive when driving, negative when braking; the floor keeps it finite at standstill.
+double Slip(double TreadSpeedMS, double VxMS);
+
+/// Slip angle alpha = atan2(v_y, max(0.2, |v_x|)) [rad] (spec, "Lateral Force and Combined Slip").
+double SlipAngle(double VyMS, double VxMS);
+} // namespace Acres

@@ -1,0 +1,195 @@
+// AcresSoilModel.h: the soil library, the soil state and the tyre on the ground.
+//
+// Reference: the Acres page "Tyre and Soil" (the spec). Published laws, one function each:
+//   van Genuchten (1980) retention, Lu and Likos (2006) suction stress, Wroth and Wood (1978) undrained
+//   strength, Prandtl/Reissner/Vesic (1973) bearing factors, Reece (1965) scaling of the Bekker moduli,
+//   Ayers and Perumpral (1982) cone index, Bekker (1960, 1969) sinkage and compaction work,
+//   Wong (2008) flexible tyre and rigid wheel, Lyasko (2010) slip sinkage, Janosi and Hanamoto (1961),
+//   Brixius (1987) / ASABE D497.7 as the test reference.
+// Units: SI everywhere (m, N, Pa, kg/m^3, m/s); angles in radians unless the name ends in Deg.
+// Bekker moduli: k_c in N/m^(n+1), k_phi in N/m^(n+2) (the spec's kN values times 1000).
+// Validated against: every value of the spec's Example States and Worked Example (physics_tests).
+#pragma once
+
+#include <optional>
+#include <span>
+#include <string>
+#include <string_view>
+
+namespace Acres
+{
+/// One texture class of the soil library (spec, "Soil Library"). SI units; angles in degrees as named.
+struct FSoilClass
+{
+    const char* Id;                 ///< identifier, e.g. "silt_loam"
+    const char* Name;               ///< display name, e.g. "Silt Loam"
+    double SandPct;                 ///< [%] representative sand content (information only)
+    double ClayPct;                 ///< [%] representative clay content (information only)
+    double ThetaResidual;           ///< [m^3/m^3] theta_r
+    double ThetaSaturated;          ///< [m^3/m^3] theta_s of the class (before the density limit)
+    double VgAlphaPerM;             ///< [1/m] alpha_vg
+    double VgN;                     ///< [-] n_vg
+    double LooseDensityKgM3;        ///< [kg/m^3] rho_l, tilled soil
+    double FirmDensityKgM3;         ///< [kg/m^3] rho_f, settled soil
+    double MaxDensityKgM3;          ///< [kg/m^3] rho_m, compaction limit
+    double LiquidLimit;             ///< [kg/kg] LL (0 for a soil without plasticity)
+    double PlasticLimit;            ///< [kg/kg] PL
+    double ConductivityMS;          ///< [m/s] saturated conductivity K_s
+    double LooseCohesionPa;         ///< [Pa] c' at rho_l
+    double FirmCohesionPa;          ///< [Pa] c' at rho_f
+    double LooseFrictionDeg;        ///< [deg] phi' at rho_l
+    double FirmFrictionDeg;         ///< [deg] phi' at rho_f
+    double BekkerN;                 ///< [-] sinkage exponent n
+    double BekkerKc;                ///< [N/m^(n+1)] k_c at the reference state
+    double BekkerKphi;              ///< [N/m^(n+2)] k_phi at the reference state
+    double ReferenceDensityKgM3;    ///< [kg/m^3] density of the reference state
+    double ReferenceSaturation;     ///< [-] S_e of the reference state
+    double LooseJanosiM;            ///< [m] shear deformation modulus K at rho_l
+    double FirmJanosiM;             ///< [m] K at rho_f
+    double BulldozingShare;         ///< [-] beta_class, bulldozing share of loose soil
+    double StructureFactor;         ///< [-] S_t, intact over remoulded strength
+    double RubberFrictionDry;       ///< [-] mu_r dry
+    double RubberFrictionWet;       ///< [-] mu_r wet
+    double RubberAdhesionPa;        ///< [Pa] c_a
+    double MetalFrictionDryDeg;     ///< [deg] soil-metal friction angle, dry
+    double MetalFrictionWetDeg;     ///< [deg] soil-metal friction angle, wet
+    double MetalAdhesionPa;         ///< [Pa] peak soil-metal adhesion
+    double ConeIndexPa;             ///< [Pa] CI_ref at rho_f and S_e 0.6
+    double ConeWidth;               ///< [(kg/kg)^2] C_2
+    double ConePeak;                ///< [kg/kg] C_3
+    double ConeDensityExponent;     ///< [-] 3 for all classes
+    double ConeShapeExponent;       ///< [-] q (source table only, not in soil_library.json)
+};
+
+/// The seven classes in the order of the spec's tables (sand ... clay).
+std::span<const FSoilClass> SoilLibrary();
+/// Class by index 0..6 of the library; the index is clamped to the table.
+const FSoilClass& SoilClassAt(int Index);
+/// Class by identifier, or nullptr when unknown.
+const FSoilClass* FindSoilClass(std::string_view Id);
+/// The valid identifiers, comma separated, for error messages.
+std::string SoilClassIdList();
+
+/// Texture groups of the soil units of a survey (spec, "Surface under a Wheel").
+enum class ESoilTexture { Fine, Medium, Coarse };
+/// fine -> silty_clay_loam, medium -> silt_loam, coarse -> sandy_loam.
+const FSoilClass& SoilClassFromTexture(ESoilTexture Texture);
+/// The texture group of a wilting point [m^3/m^3]: >= 0.19 fine, <= 0.10 coarse, otherwise medium.
+ESoilTexture SoilTextureFromWiltingPoint(double WiltingTheta);
+/// "fine", "medium", "coarse" -> group; anything else -> nullopt.
+std::optional<ESoilTexture> ParseSoilTexture(std::string_view Name);
+const char* SoilTextureName(ESoilTexture Texture);
+
+// ---- Published laws, one pure function each --------------------------------------------------------------
+
+/// van Genuchten (1980): matric suction [Pa] at the effective saturation, psi = rho_w g / alpha ((S_e^(-1/m) - 1)^(1/n)),
+/// m = 1 - 1/n, without the spec's 1.5 MPa cap (the caller applies it).
+double VanGenuchtenSuctionPa(double Se, double AlphaPerM, double N);
+/// Inverse of van Genuchten (1980): effective saturation at a suction [Pa].
+double VanGenuchtenSaturation(double SuctionPa, double AlphaPerM, double N);
+/// Lu and Likos (2006): suction stress S_e psi [Pa], capped at 150 kPa (spec).
+double LuLikosSuctionStressPa(double Se, double SuctionPa);
+/// Wroth and Wood (1978): undrained strength S_t 170 kPa 100^(-max(0, LI)) + c_R [Pa].
+double WrothWoodUndrainedStrengthPa(double LiquidityIndex, double StructureFactor, double RootCohesionPa);
+
+/// Bearing capacity factors for a friction angle phi [rad]: Prandtl N_c, Reissner N_q, Vesic (1973) N_gamma.
+struct FBearingFactors
+{
+    double Nc;      ///< [-] (N_q - 1)/tan phi; pi + 2 for tan phi < 1e-4
+    double Nq;      ///< [-] e^(pi tan phi) tan^2(pi/4 + phi/2)
+    double Ngamma;  ///< [-] 2 (N_q + 1) tan phi
+};
+FBearingFactors BearingFactors(double PhiRad);
+/// Bearing capacity Q = c N_c + 1/2 gamma B N_gamma of a strip of width B = 0.5 m [Pa] (spec, "Bekker Moduli").
+double BearingCapacityPa(double CohesionPa, double PhiRad, double UnitWeightNM3);
+
+/// Ayers and Perumpral (1982) cone index with the spec's shape exponent, before the undrained limit [Pa].
+double AyersPerumpralConeIndexPa(const FSoilClass& Class, double DensityKgM3, double GravimetricWater);
+
+// ---- Soil state ------------------------------------------------------------------------------------------
+
+/// Spec constants of SoilStateAt.
+inline constexpr double ParticleDensityKgM3 = 2650.0;     ///< [kg/m^3]
+inline constexpr double SuctionLimitPa = 1.5e6;           ///< [Pa] cap of the van Genuchten suction
+inline constexpr double SuctionStressLimitPa = 150e3;     ///< [Pa] cap of the suction stress
+inline constexpr double UndrainedFrictionDeg = 4.0;       ///< [deg]
+inline constexpr double BearingFootingWidthM = 0.5;       ///< [m] B of the bearing measure
+inline constexpr double ConeFactor = 15.0;                ///< [-] CI <= 15 c_u for undrained soil
+inline constexpr double ConeIndexMinPa = 20e3;            ///< [Pa]
+inline constexpr double ConeIndexMaxPa = 6e6;             ///< [Pa]
+inline constexpr double RepresentativeStressPa = 100e3;   ///< [Pa] normal stress of CohesionPa / FrictionDeg
+inline constexpr double MaxRootCohesionPa = 50e3;         ///< [Pa] range of c_R is 0 .. 50 kPa
+inline constexpr double FieldCapacitySuctionPa = 33e3;    ///< [Pa]
+inline constexpr double WiltingSuctionPa = 1500e3;        ///< [Pa]
+
+/// The soil of one class at one water content, density, surface wetness and root cohesion (spec, "Soil State").
+struct FSoilState
+{
+    const FSoilClass* Class = nullptr;
+    double Theta = 0;                   ///< [m^3/m^3] water content as given
+    double DensityKgM3 = 0;             ///< [kg/m^3] dry density after the clamp 0.7 rho_l .. rho_m
+    double Wetness = 0;                 ///< [-] surface wetness xi, 0..1
+    double RootCohesionPa = 0;          ///< [Pa] c_R, 0..50 kPa
+    double DensityPosition = 0;         ///< [-] P: 0 loose, 1 firm
+    double Looseness = 0;               ///< [-] Lambda = clamp(1 - P, 0, 1)
+    double DrainedFrictionDeg = 0;      ///< [deg] phi'
+    double DrainedCohesionPa = 0;       ///< [Pa] c'
+    double JanosiKM = 0;                ///< [m] K_soil, shear deformation modulus of the soil
+    double ThetaSaturated = 0;          ///< [m^3/m^3] theta_s(rho)
+    double EffectiveSaturation = 0;     ///< [-] S_e, 0.001 .. 1
+    double GravimetricWater = 0;        ///< [kg/kg] w = theta rho_w / rho
+    double UnitWeightNM3 = 0;           ///< [N/m^3] gamma, moist unit weight
+    double BuoyantUnitWeightNM3 = 0;    ///< [N/m^3] gamma', of the bearing capacity
+    double SuctionPa = 0;               ///< [Pa] psi
+    double SuctionStressPa = 0;         ///< [Pa] sigma_s
+    double CohesionWithSuctionPa = 0;   ///< [Pa] c_d = c' + sigma_s tan phi' + c_R
+    double LiquidityIndex = 0;          ///< [-] LI (0 for a soil without plasticity)
+    double UndrainedStrengthPa = 0;     ///< [Pa] c_u
+    double UndrainedShare = 0;          ///< [-] f_u
+    double CohesionPa = 0;              ///< [Pa] c, representative for 100 kPa
+    double FrictionDeg = 0;             ///< [deg] phi, representative for 100 kPa
+    double BearingCapacityPa = 0;       ///< [Pa] Q_state
+    double BearingRatio = 0;            ///< [-] beta_Q = Q_state / Q_ref, 0.02 .. 50
+    double BekkerKc = 0;                ///< [N/m^(n+1)] k_c
+    double BekkerKphi = 0;              ///< [N/m^(n+2)] k_phi
+    double BekkerN = 0;                 ///< [-] n
+    double ConeIndexPa = 0;             ///< [Pa] CI, 20 kPa .. 6 MPa
+    double RubberFriction = 0;          ///< [-] mu_r
+    double RubberAdhesionPa = 0;        ///< [Pa] c_a
+    double MetalFrictionDeg = 0;        ///< [deg] delta_m
+    double MetalAdhesionPa = 0;         ///< [Pa] a_m
+    double BulldozingShare = 0;         ///< [-] beta = beta_class Lambda
+};
+
+/// Evaluates a class at a water content, a dry density, a surface wetness and a root cohesion.
+/// Documented behaviour for input outside the model's domain (the simulation never sees NaN):
+///   - density is clamped to 0.7 rho_l .. rho_m (spec); a non-finite or non-positive density uses rho_f;
+///   - theta enters through S_e, clamped to 0.001 .. 1 (spec); a non-finite theta uses theta_r (dry);
+///   - wetness is clamped to 0..1 and root cohesion to 0..50 kPa; non-finite values use 0.
+/// Callers that take user input check it first with CheckSoilInputs, which names the bad value.
+FSoilState SoilStateAt(const FSoilClass& Class, double Theta, double DensityKgM3, double Wetness = 0.0,
+                       double RootCohesionPa = 0.0);
+
+/// Shear strength tau(sigma) [Pa] at a normal stress [Pa], the drained and undrained blend of the spec.
+double SoilShearStrengthPa(const FSoilState& State, double NormalStressPa);
+
+/// Water content [m^3/m^3] of a class at a suction [Pa] and a density (inverse van Genuchten, theta_s(rho)).
+double SoilThetaAtSuction(const FSoilClass& Class, double SuctionPa, double DensityKgM3);
+/// theta_s(rho) = max(theta_r + 0.02, min(theta_s, 0.95 (1 - rho / 2650))).
+double SaturatedThetaAtDensity(const FSoilClass& Class, double DensityKgM3);
+/// theta at an effective saturation and a density (the inverse of the S_e of the spec).
+double ThetaAtSaturation(const FSoilClass& Class, double Se, double DensityKgM3);
+/// Field capacity (33 kPa) and wilting point (1500 kPa) at the firm density.
+double FieldCapacityTheta(const FSoilClass& Class);
+double WiltingTheta(const FSoilClass& Class);
+
+/// Density of undisturbed ground from the traffic compaction t_c: rho_f + t_c (rho_m - rho_f).
+double DensityFromCompaction(const FSoilClass& Class, double TrafficCompaction);
+/// Density below a rut by mass conservation in the layer H_c (half of the rut volume is compaction):
+/// min(rho_m, max(rho_0, rho_0 H_c / (H_c - 0.5 z_rut))), z_rut limited to 0 .. 0.8 H_c.
+double CompactedDensity(const FSoilClass& Class, double UndisturbedDensityKgM3, double RutDepthM,
+                        double CompactionLayerM);
+
+/// Checks user input for SoilStateAt. Returns a message naming the bad value and the allowed range, or nullopt.
+std::optional<std::string> CheckSoilInputs(double Theta, double DensityKgM3, double Wetness, double RootCohesionPa);
+} // namespace Acres

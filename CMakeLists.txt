@@ -1,0 +1,32 @@
+# Acres terramechanics: the engine-free core (AcresCore) and the tools that test and drive it.
+cmake_minimum_required(VERSION 3.20)
+project(Acres LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+
+option(ACRES_WERROR "Treat warnings as errors in project code" ON)
+option(ACRES_BUILD_TESTS "Build physics_tests" ON)
+option(ACRES_BUILD_TOOLS "Build the terramechanics command-line tool" ON)
+option(ACRES_BUILD_BENCH "Build terramechanics_bench (needs Google Benchmark)" ON)
+option(ACRES_BUILD_FUZZERS "Build the libFuzzer targets (needs clang)" OFF)
+option(ACRES_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+find_package(nlohmann_json 3.9 REQUIRED)
+find_package(fmt REQUIRED)
+
+# Warnings for project code only: an interface target that every project target links.
+add_library(acres_warnings INTERFACE)
+target_compile_options(acres_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion
+  $<$<BOOL:${ACRES_WERROR}>:-Werror>)
+if(ACRES_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+add_subdirectory(Acres/Source/AcresCore)
+add_subdirectory(Tools/Terramechanics)

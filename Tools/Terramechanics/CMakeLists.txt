@@ -1,0 +1,35 @@
+# Tools/Terramechanics: the test suite, the command-line tool, the benchmarks and the fuzzers.
+# Every binary links the same AcresCore as the game.
+find_package(CLI11 REQUIRED)
+
+# Shared by the tools and the tests: JSON writers of the model outputs, the soil library copy.
+add_library(TerramechanicsTooling STATIC
+  SoilLibraryFile.cpp
+)
+target_include_directories(TerramechanicsTooling PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(TerramechanicsTooling PUBLIC AcresCore nlohmann_json::nlohmann_json PRIVATE acres_warnings)
+target_compile_definitions(TerramechanicsTooling PUBLIC ACRES_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+if(ACRES_BUILD_TESTS)
+  find_package(GTest REQUIRED)
+  add_executable(physics_tests
+    physics_tests.cpp
+    Tests/CliTests.cpp
+    Tests/SoilModelTests.cpp
+  )
+  target_link_libraries(physics_tests PRIVATE TerramechanicsTooling GTest::gtest fmt::fmt acres_warnings)
+endif()
+
+if(ACRES_BUILD_TOOLS)
+  add_executable(terramechanics
+    terramechanics.cpp
+    Commands/SoilCommands.cpp
+  )
+  target_link_libraries(terramechanics PRIVATE TerramechanicsTooling CLI11::CLI11 fmt::fmt acres_warnings)
+endif()
+
+if(ACRES_BUILD_TESTS AND ACRES_BUILD_TOOLS)
+  # The command-line tests run the tool that this build made.
+  add_dependencies(physics_tests terramechanics)
+  target_compile_definitions(physics_tests PRIVATE TERRAMECHANICS_BIN="$<TARGET_FILE:terramechanics>")
+endif()

@@ -1,0 +1,143 @@
+// soil-state and soil-table: a soil class at one state, and across water contents.
+#include "AcresSoilModel.h"
+#include "Commands.h"
+#include "SoilLibraryFile.h"
+
+#include <cmath>
+#include <fmt/core.h>
+#include <optional>
+
+namespace Acres::Cli
+{
+namespace
+{
+const FSoilClass& RequireClass(const std::string& Id)
+{
+    const FSoilClass* C = FindSoilClass(Id);
+    if (!C)
+        throw FUsageError(fmt::format("unknown soil class '{}'; valid classes: {}", Id, SoilClassIdList()));
+    return *C;
+}
+
+struct FSoilArgs
+{
+    std::string ClassId;
+    std::optional<double> Theta, Se, DensityMgM3;
+    double Wetness = 0.0;
+    double RootCohesionPa = 0.0;
+    bool bJson = false;
+};
+
+void AddSoilOptions(CLI::App* Sub, FSoilArgs& A, bool bWithWater)
+{
+    Sub->add_option("--class", A.ClassId, "soil class id (sand ... clay)")->required();
+    if (bWithWater)
+    {
+        auto* Theta = Sub->add_option("--theta", A.Theta, "volumetric water content [m^3/m^3]");
+        auto* Se = Sub->add_option("--se", A.Se, "effective saturation instead of --theta [-]");
+        Theta->excludes(Se);
+        Se->excludes(Theta);
+        Sub->add_option("--wetness", A.Wetness, "surface wetness xi [0..1]");
+        Sub->add_option("--root-cohesion-pa", A.RootCohesionPa, "root cohesion c_R [Pa], 0 .. 50000");
+        Sub->add_flag("--json", A.bJson, "one JSON object in SI");
+    }
+    Sub->add_option("--density", A.DensityMgM3, "dry density [Mg/m^3]; default the firm density of the class");
+}
+
+int RunSoilState(const FSoilArgs& A)
+{
+    const FSoilClass& C = RequireClass(A.ClassId);
+    if (!A.Theta && !A.Se)
+        throw FUsageError("soil-state needs --theta X or --se X");
+    const double Rho = A.DensityMgM3 ? *A.DensityMgM3 * 1000.0 : C.FirmDensityKgM3;
+    if (A.Se && !(std::isfinite(*A.Se) && *A.Se >= 0.0 && *A.Se <= 1.0))
+        throw FUsageError(fmt::format("--se = {}: must be a finite effective saturation in 0 .. 1", *A.Se));
+    const double Theta = A.Theta ? *A.Theta : ThetaAtSaturation(C, *A.Se, Rho);
+    if (auto Error = CheckSoilInputs(Theta, Rho, A.Wetness, A.RootCohesionPa))
+        throw FUsageError(*Error);
+    const FSoilState S = SoilStateAt(C, Theta, Rho, A.Wetness, A.RootCohesionPa);
+    if (A.bJson)
+    {
+        fmt::print("{}\n", Tools::SoilStateJson(S).dump(2));
+        return 0;
+    }
+    fmt::print("Soil state: {} ({})\n", C.Name, C.Id);
+    auto Row = [](const char* Name, double V, const char* Unit, int Dec) {
+        fmt::print("  {:<36} {:>12.{}f} {}\n", Name, V, Dec, Unit);
+    };
+    Row("water content theta", S.Theta, "m^3/m^3", 4);
+    Row("effective saturation S_e", S.EffectiveSaturation, "-", 3);
+    Row("dry density rho", S.DensityKgM3 / 1000.0, "Mg/m^3", 3);
+    Row("density position P", S.DensityPosition, "-", 3);
+    Row("looseness Lambda", S.Looseness, "-", 3);
+    Row("saturated water content theta_s(rho)", S.ThetaSaturated, "m^3/m^3", 4);
+    Row("gravimetric water w", S.GravimetricWater, "kg/kg", 4);
+    Row("moist unit weight gamma", S.UnitWeightNM3 / 1000.0, "kN/m^3", 2);
+    Row("matric suction psi", S.SuctionPa / 1000.0, "kPa", 1);
+    Row("suction stress sigma_s", S.SuctionStressPa / 1000.0, "kPa", 1);
+    Row("drained cohesion c'", S.DrainedCohesionPa / 1000.0, "kPa", 2);
+    Row("drained friction phi'", S.DrainedFrictionDeg, "deg", 1);
+    Row("cohesion with suction c_d", S.CohesionWithSuctionPa / 1000.0, "kPa", 1);
+    Row("liquidity index LI", S.LiquidityIndex, "-", 3);
+    Row("undrained strength c_u", S.UndrainedStrengthPa / 1000.0, "kPa", 1);
+    Row("undrained share f_u", S.UndrainedShare, "-", 3);
+    Row("cohesion c (at 100 kPa)", S.CohesionPa / 1000.0, "kPa", 1);
+    Row("friction angle phi (at 100 kPa)", S.FrictionDeg, "deg", 1);
+    Row("bearing capacity Q", S.BearingCapacityPa / 1000.0, "kPa", 1);
+    Row("bearing ratio beta_Q", S.BearingRatio, "-", 2);
+    Row("Bekker k_c", S.BekkerKc / 1000.0, "kN/m^(n+1)", 1);
+    Row("Bekker k_phi", S.BekkerKphi / 1000.0, "kN/m^(n+2)", 0);
+    Row("Bekker n", S.BekkerN, "-", 2);
+    Row("shear deformation modulus K_soil", S.JanosiKM * 100.0, "cm", 2);
+    Row("cone index CI", S.ConeIndexPa / 1e6, "MPa", 2);
+    Row("rubber friction mu_r", S.RubberFriction, "-", 2);
+    Row("rubber adhesion c_a", S.RubberAdhesionPa / 1000.0, "kPa", 1);
+    Row("metal friction delta_m", S.MetalFrictionDeg, "deg", 1);
+    Row("metal adhesion a_m", S.MetalAdhesionPa / 1000.0, "kPa", 2);
+    Row("bulldozing share beta", S.BulldozingShare, "-", 3);
+    Row("field capacity (33 kPa, firm)", FieldCapacityTheta(C), "m^3/m^3", 4);
+    Row("wilting point (1500 kPa, firm)", WiltingTheta(C), "m^3/m^3", 4);
+    return 0;
+}
+
+int RunSoilTable(const FSoilArgs& A, int Steps)
+{
+    const FSoilClass& C = RequireClass(A.ClassId);
+    const double Rho = A.DensityMgM3 ? *A.DensityMgM3 * 1000.0 : C.FirmDensityKgM3;
+    if (auto Error = CheckSoilInputs(0.2, Rho, 0.0, 0.0))
+        throw FUsageError(*Error);
+    if (Steps < 1 || Steps > 1000)
+        throw FUsageError(fmt::format("--steps = {}: must be 1 .. 1000", Steps));
+    const double ThetaWp = SoilThetaAtSuction(C, WiltingSuctionPa, Rho);
+    const double ThetaSat = SaturatedThetaAtDensity(C, std::clamp(Rho, 0.7 * C.LooseDensityKgM3, C.MaxDensityKgM3));
+    fmt::print("{} ({}) at {:.3f} Mg/m^3, from the wilting point to saturation\n", C.Name, C.Id, Rho / 1000.0);
+    fmt::print("{:>7} {:>6} {:>8} {:>6} {:>10} {:>10} {:>7} {:>5}\n", "theta", "S_e", "c", "phi", "k_c", "k_phi", "CI",
+               "mu_r");
+    fmt::print("{:>7} {:>6} {:>8} {:>6} {:>10} {:>10} {:>7} {:>5}\n", "m3/m3", "-", "kPa", "deg", "kN/m^n+1",
+               "kN/m^n+2", "MPa", "-");
+    for (int I = 0; I <= Steps; ++I)
+    {
+        const double Theta = ThetaWp + (ThetaSat - ThetaWp) * I / Steps;
+        const FSoilState S = SoilStateAt(C, Theta, Rho);
+        fmt::print("{:7.4f} {:6.3f} {:8.1f} {:6.1f} {:10.1f} {:10.0f} {:7.2f} {:5.2f}\n", Theta, S.EffectiveSaturation,
+                   S.CohesionPa / 1000.0, S.FrictionDeg, S.BekkerKc / 1000.0, S.BekkerKphi / 1000.0,
+                   S.ConeIndexPa / 1e6, S.RubberFriction);
+    }
+    return 0;
+}
+} // namespace
+
+void AddSoilCommands(CLI::App& App, std::vector<FCommand>& Commands)
+{
+    static FSoilArgs StateArgs, TableArgs;
+    static int Steps = 12;
+    CLI::App* State = App.add_subcommand("soil-state", "a soil class at one water content, density and wetness");
+    AddSoilOptions(State, StateArgs, true);
+    Commands.push_back({State, [] { return RunSoilState(StateArgs); }});
+
+    CLI::App* Table = App.add_subcommand("soil-table", "a soil class across water contents, wilting point to saturation");
+    AddSoilOptions(Table, TableArgs, false);
+    Table->add_option("--steps", Steps, "rows after the first (default 12)");
+    Commands.push_back({Table, [] { return RunSoilTable(TableArgs, Steps); }});
+}
+} // namespace Acres::Cli

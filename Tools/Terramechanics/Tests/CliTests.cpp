@@ -1,0 +1,98 @@
+// Tests of the terramechanics command line: the answers and the exit status of bad input.
+#include "TestSupport.h"
+
+#include <array>
+#include <cstdio>
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <sys/wait.h>
+
+namespace
+{
+struct FRun
+{
+    int Status;
+    std::string Out;
+};
+
+// Runs terramechanics with ARGS; stdout and stderr together.
+FRun RunTool(const std::string& Args)
+{
+    const std::string Command = std::string(TERRAMECHANICS_BIN) + " " + Args + " 2>&1";
+    FILE* Pipe = ::popen(Command.c_str(), "r");
+    FRun R{-1, {}};
+    if (!Pipe)
+        return R;
+    std::array<char, 4096> Buffer{};
+    size_t N = 0;
+    while ((N = std::fread(Buffer.data(), 1, Buffer.size(), Pipe)) > 0)
+        R.Out.append(Buffer.data(), N);
+    const int Raw = ::pclose(Pipe);
+    R.Status = WIFEXITED(Raw) ? WEXITSTATUS(Raw) : -1;
+    return R;
+}
+
+nlohmann::json Json(const FRun& R)
+{
+    EXPECT_EQ(R.Status, 0) << R.Out;
+    return nlohmann::json::parse(R.Out);
+}
+} // namespace
+
+TEST(Cli, SoilStateJsonOfTheWorkedExample)
+{
+    const nlohmann::json J = Json(RunTool("soil-state --class silt_loam --theta 0.2242 --json"));
+    for (const char* Key :
+         {"theta", "se", "density", "suction_pa", "suction_stress_pa", "cohesion_pa", "friction_deg", "c_d_pa", "c_u_pa",
+          "f_u", "bearing_ratio", "kc", "kphi", "bekker_n", "cone_index_pa", "rubber_friction", "rubber_adhesion_pa",
+          "metal_friction_deg", "metal_adhesion_pa", "bulldozing_share", "k_soil_m", "looseness", "density_position",
+          "field_capacity_theta", "wilting_theta"})
+        EXPECT_TRUE(J.contains(Key)) << Key;
+    EXPECT_NEAR(J["se"].get<double>(), 0.433, 0.0005);
+    EXPECT_NEAR(J["kc"].get<double>(), 25.4e3, 50.0);     // N/m^(n+1)
+    EXPECT_NEAR(J["kphi"].get<double>(), 5086e3, 500.0);  // N/m^(n+2)
+    EXPECT_NEAR(J["density"].get<double>(), 1450.0, 1e-9); // kg/m^3 (SI)
+    EXPECT_NEAR(J["cone_index_pa"].get<double>(), 2.26e6, 0.005e6);
+}
+
+TEST(Cli, SoilStateBySaturationAndDensity)
+{
+    const nlohmann::json J = Json(RunTool("soil-state --class silt_loam --se 0.5 --density 1.45 --json"));
+    EXPECT_NEAR(J["theta"].get<double>(), 0.249, 0.0005);
+    EXPECT_NEAR(J["cohesion_pa"].get<double>(), 14.1e3, 50.0);
+    const FRun Table = RunTool("soil-state --class loam --theta 0.2");
+    EXPECT_EQ(Table.Status, 0);
+    EXPECT_NE(Table.Out.find("cone index CI"), std::string::npos);
+    EXPECT_NE(Table.Out.find("MPa"), std::string::npos);
+}
+
+TEST(Cli, SoilTableRunsFromWiltingToSaturation)
+{
+    const FRun R = RunTool("soil-table --class silt_loam");
+    ASSERT_EQ(R.Status, 0) << R.Out;
+    EXPECT_NE(R.Out.find("0.1018"), std::string::npos) << R.Out; // first row: the wilting point
+    EXPECT_NE(R.Out.find("0.4302"), std::string::npos) << R.Out; // last row: theta_s at 1.45 Mg/m^3
+}
+
+TEST(Cli, BadSoilInputExitsWithStatus2)
+{
+    const FRun Unknown = RunTool("soil-state --class peat --theta 0.2");
+    EXPECT_EQ(Unknown.Status, 2);
+    EXPECT_NE(Unknown.Out.find("sand, loamy_sand, sandy_loam, loam, silt_loam, silty_clay_loam, clay"), std::string::npos)
+        << Unknown.Out;
+    const FRun Nan = RunTool("soil-state --class loam --theta nan");
+    EXPECT_EQ(Nan.Status, 2);
+    EXPECT_NE(Nan.Out.find("theta"), std::string::npos);
+    const FRun Negative = RunTool("soil-state --class loam --theta -0.1");
+    EXPECT_EQ(Negative.Status, 2) << Negative.Out;
+    const FRun Density = RunTool("soil-state --class loam --theta 0.2 --density -1.2");
+    EXPECT_EQ(Density.Status, 2) << Density.Out;
+    EXPECT_NE(Density.Out.find("density"), std::string::npos);
+    const FRun NoWater = RunTool("soil-state --class loam");
+    EXPECT_EQ(NoWater.Status, 2);
+    const FRun NotANumber = RunTool("soil-state --class loam --theta abc");
+    EXPECT_EQ(NotANumber.Status, 2);
+    const FRun Both = RunTool("soil-state --class loam --theta 0.2 --se 0.5");
+    EXPECT_EQ(Both.Status, 2);
+}

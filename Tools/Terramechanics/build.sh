@@ -1,0 +1,45 @@
+#!/bin/sh
+# Configures and builds Acres terramechanics from a clean checkout, then leaves the binaries
+#   Tools/Terramechanics/physics_tests, terramechanics and terramechanics_bench
+# Usage: sh Tools/Terramechanics/build.sh [extra cmake -D options]
+# Missing Debian packages are installed when this runs as root with apt; otherwise they are named.
+set -eu
+here=$(cd "$(dirname "$0")" && pwd)
+root=$(cd "$here/../.." && pwd)
+build=${ACRES_BUILD_DIR:-$root/build}
+
+packages="cmake g++ make nlohmann-json3-dev libfmt-dev libgtest-dev libcli11-dev libbenchmark-dev gnuplot-nox"
+missing=""
+for p in $packages; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing="$missing $p"
+done
+if [ -n "$missing" ]; then
+  if [ "$(id -u)" = 0 ] && command -v apt-get >/dev/null 2>&1; then
+    echo "build.sh: installing$missing"
+    export DEBIAN_FRONTEND=noninteractive
+    apt-get install -y -qq --no-install-recommends $missing >/dev/null 2>&1 \
+      || { apt-get update -qq >/dev/null 2>&1 && apt-get install -y -qq --no-install-recommends $missing >/dev/null; } \
+      || { echo "build.sh: apt-get could not install:$missing" >&2; exit 1; }
+  else
+    echo "build.sh: missing Debian packages:$missing" >&2
+    echo "build.sh: install them with: sudo apt-get install$missing" >&2
+    exit 1
+  fi
+fi
+
+jobs=$(nproc 2>/dev/null || echo 2)
+generator=""
+command -v ninja >/dev/null 2>&1 && generator="-G Ninja"
+if [ ! -f "$build/CMakeCache.txt" ]; then
+  # shellcheck disable=SC2086
+  cmake -S "$root" -B "$build" $generator -DCMAKE_BUILD_TYPE=RelWithDebInfo "$@"
+elif [ $# -gt 0 ]; then
+  cmake -S "$root" -B "$build" "$@"
+fi
+cmake --build "$build" --parallel "$jobs"
+for b in physics_tests terramechanics terramechanics_bench; do
+  if [ -x "$build/Tools/Terramechanics/$b" ]; then
+    ln -sf "$build/Tools/Terramechanics/$b" "$here/$b"
+  fi
+done
+echo "build.sh: built into $build; binaries in Tools/Terramechanics"

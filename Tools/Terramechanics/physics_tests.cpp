@@ -1,0 +1,40 @@
+// physics_tests: every test of the project (GoogleTest underneath; --gtest_filter works).
+// The last line is exactly "N passed, M failed"; the exit status is non-zero when M > 0.
+//   physics_tests --export-soils PATH   writes the soil library copy and exits.
+#include "AcresFileIO.h"
+#include "SoilLibraryFile.h"
+
+#include <cstdio>
+#include <cstring>
+#include <gtest/gtest.h>
+#include <string>
+
+int main(int Argc, char** Argv)
+{
+    for (int I = 1; I < Argc; ++I)
+    {
+        if (std::strcmp(Argv[I], "--export-soils") == 0)
+        {
+            if (I + 1 >= Argc)
+            {
+                std::fprintf(stderr, "physics_tests: --export-soils needs a PATH\n");
+                return 2;
+            }
+            std::string Error;
+            if (!Acres::WriteFileAtomic(Argv[I + 1], Acres::Tools::SoilLibraryText(), Error))
+            {
+                std::fprintf(stderr, "physics_tests: %s\n", Error.c_str());
+                return 1;
+            }
+            std::printf("wrote %s\n", Argv[I + 1]);
+            return 0;
+        }
+    }
+    testing::InitGoogleTest(&Argc, Argv);
+    const int Result = RUN_ALL_TESTS();
+    const testing::UnitTest& Unit = *testing::UnitTest::GetInstance();
+    const int Failed = Unit.failed_test_count();
+    std::fflush(stdout);
+    std::printf("%d passed, %d failed\n", Unit.successful_test_count(), Failed);
+    return (Failed > 0 || Result != 0) ? 1 : 0;
+}

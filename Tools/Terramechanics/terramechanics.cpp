@@ -1,0 +1,72 @@
+// terramechanics: the command-line face of the engine-free model (soil states, tyres, the drawbar test stand,
+// the headless game host). Every subcommand prints a readable table by default; --json where offered.
+// Exit status: 0 success, 1 failure while running, 2 bad input (with a message that names it).
+#include "Commands/Commands.h"
+
+#include <cstdio>
+#include <string>
+#include <vector>
+
+namespace
+{
+// "-VehicleConfig=PATH" (Unreal's spelling, as the spec prints it) -> "--VehicleConfig=PATH" for CLI11.
+std::vector<std::string> NormaliseArguments(int Argc, char** Argv)
+{
+    std::vector<std::string> Args;
+    for (int I = 1; I < Argc; ++I)
+    {
+        std::string A = Argv[I];
+        if (A.rfind("-Vehicle", 0) == 0)
+            A = "-" + A;
+        Args.push_back(A);
+    }
+    return Args;
+}
+} // namespace
+
+int main(int Argc, char** Argv)
+{
+    using namespace Acres::Cli;
+    CLI::App App{"Acres terramechanics: the tyre and soil model of the Acres vehicles, engine-free"};
+    App.require_subcommand(1);
+    App.fallthrough();
+    std::vector<FCommand> Commands;
+    AddSoilCommands(App, Commands);
+
+    std::vector<std::string> Args = NormaliseArguments(Argc, Argv);
+    std::reverse(Args.begin(), Args.end()); // CLI11 takes the vector in reverse order
+    try
+    {
+        App.parse(Args);
+    }
+    catch (const CLI::CallForHelp& E)
+    {
+        return App.exit(E);
+    }
+    catch (const CLI::CallForAllHelp& E)
+    {
+        return App.exit(E);
+    }
+    catch (const CLI::ParseError& E)
+    {
+        App.exit(E);
+        return 2;
+    }
+    try
+    {
+        for (const FCommand& C : Commands)
+            if (C.App->parsed())
+                return C.Run();
+    }
+    catch (const FUsageError& E)
+    {
+        std::fprintf(stderr, "terramechanics: %s\n", E.what());
+        return 2;
+    }
+    catch (const std::exception& E)
+    {
+        std::fprintf(stderr, "terramechanics: %s\n", E.what());
+        return 1;
+    }
+    return 2;
+}

@@ -5,6 +5,7 @@ find_package(CLI11 REQUIRED)
 # Shared by the tools and the tests: JSON writers of the model outputs, the soil library copy.
 add_library(TerramechanicsTooling STATIC
   SoilLibraryFile.cpp
+  ToolConfig.cpp
 )
 target_include_directories(TerramechanicsTooling PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(TerramechanicsTooling PUBLIC AcresCore nlohmann_json::nlohmann_json PRIVATE acres_warnings)
@@ -15,7 +16,9 @@ if(ACRES_BUILD_TESTS)
   add_executable(physics_tests
     physics_tests.cpp
     Tests/CliTests.cpp
+    Tests/ConfigTests.cpp
     Tests/SoilModelTests.cpp
+    Tests/TyreModelTests.cpp
   )
   target_link_libraries(physics_tests PRIVATE TerramechanicsTooling GTest::gtest fmt::fmt acres_warnings)
 endif()
@@ -24,6 +27,7 @@ if(ACRES_BUILD_TOOLS)
   add_executable(terramechanics
     terramechanics.cpp
     Commands/SoilCommands.cpp
+    Commands/TyreCommands.cpp
   )
   target_link_libraries(terramechanics PRIVATE TerramechanicsTooling CLI11::CLI11 fmt::fmt acres_warnings)
 endif()

@@ -1,6 +1,7 @@
 // physics_tests: every test of the project (GoogleTest underneath; --gtest_filter works).
 // The last line is exactly "N passed, M failed"; the exit status is non-zero when M > 0.
 //   physics_tests --export-soils PATH   writes the soil library copy and exits.
+#include "AcresConfig.h"
 #include "AcresFileIO.h"
 #include "SoilLibraryFile.h"
 
@@ -13,6 +14,22 @@ int main(int Argc, char** Argv)
 {
     for (int I = 1; I < Argc; ++I)
     {
+        if (std::strcmp(Argv[I], "--export-configs") == 0 && I + 1 < Argc)
+        {
+            // Writes DIR/tractor.json and DIR/polaris.json from the built-in defaults.
+            const std::string Dir = Argv[I + 1];
+            Acres::FVehicleConfig Polaris = Acres::DefaultMaxxumConfig();
+            Polaris.Vehicle = Acres::DefaultPolarisParameters();
+            std::string Error;
+            if (!Acres::WriteFileAtomic(Dir + "/tractor.json", Acres::VehicleConfigJson(Acres::DefaultMaxxumConfig(), false), Error) ||
+                !Acres::WriteFileAtomic(Dir + "/polaris.json", Acres::VehicleConfigJson(Polaris, true), Error))
+            {
+                std::fprintf(stderr, "physics_tests: %s\n", Error.c_str());
+                return 1;
+            }
+            std::printf("wrote %s/tractor.json and %s/polaris.json\n", Dir.c_str(), Dir.c_str());
+            return 0;
+        }
         if (std::strcmp(Argv[I], "--export-soils") == 0)
         {
             if (I + 1 >= Argc)

@@ -2,7 +2,9 @@
 // the headless game host). Every subcommand prints a readable table by default; --json where offered.
 // Exit status: 0 success, 1 failure while running, 2 bad input (with a message that names it).
 #include "Commands/Commands.h"
+#include "ToolConfig.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <string>
 #include <vector>
@@ -30,8 +32,14 @@ int main(int Argc, char** Argv)
     CLI::App App{"Acres terramechanics: the tyre and soil model of the Acres vehicles, engine-free"};
     App.require_subcommand(1);
     App.fallthrough();
+    static FEngineOptions Engine;
+    App.add_option("--VehicleConfig", Engine.VehicleConfig, "vehicle configuration (-VehicleConfig=PATH)");
+    App.add_option("--VehicleSoilClass", Engine.VehicleSoilClass, "soil class id or auto (-VehicleSoilClass=)");
+    App.add_option("--VehicleSurface", Engine.VehicleSurface, "surface template or mapped (-VehicleSurface=)");
+    App.add_option("--VehicleSoilTexture", Engine.VehicleSoilTexture, "fine, medium or coarse (-VehicleSoilTexture=)");
     std::vector<FCommand> Commands;
     AddSoilCommands(App, Commands);
+    AddTyreCommands(App, Commands, Engine);
 
     std::vector<std::string> Args = NormaliseArguments(Argc, Argv);
     std::reverse(Args.begin(), Args.end()); // CLI11 takes the vector in reverse order
@@ -57,6 +65,11 @@ int main(int Argc, char** Argv)
         for (const FCommand& C : Commands)
             if (C.App->parsed())
                 return C.Run();
+    }
+    catch (const Acres::Tools::FConfigError& E)
+    {
+        std::fprintf(stderr, "terramechanics: configuration error:\n%s", E.what());
+        return 2;
     }
     catch (const FUsageError& E)
     {

@@ -1,9 +1,11 @@
 # AcresCore: the engine-free model. Standard C++ and nlohmann-json only; no engine header, ever
 # (the test EngineFree.NoEngineHeader greps these folders).
 add_library(AcresCore STATIC
+  Private/AcresConfig.cpp
   Private/AcresFileIO.cpp
   Private/AcresSimModel.cpp
   Private/AcresSoilModel.cpp
+  Private/AcresVehicleModel.cpp
 )
 target_include_directories(AcresCore PUBLIC Public)
 target_link_libraries(AcresCore PRIVATE acres_warnings nlohmann_json::nlohmann_json)

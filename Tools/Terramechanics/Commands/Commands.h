@@ -32,4 +32,5 @@ struct FCommand
 };
 
 void AddSoilCommands(CLI::App& App, std::vector<FCommand>& Commands);
+void AddTyreCommands(CLI::App& App, std::vector<FCommand>& Commands, const FEngineOptions& Engine);
 } // namespace Acres::Cli

@@ -96,3 +96,61 @@ TEST(Cli, BadSoilInputExitsWithStatus2)
     const FRun Both = RunTool("soil-state --class loam --theta 0.2 --se 0.5");
     EXPECT_EQ(Both.Status, 2);
 }
+
+TEST(Cli, TyreJsonOfTheWorkedExample)
+{
+    const nlohmann::json J =
+        Json(RunTool("tyre --class silt_loam --theta 0.2242 --load-n 17120 --vehicle maxxum --axle rear --json"));
+    for (const char* Key :
+         {"mode", "rigid_sinkage_m", "rigid_pressure_pa", "sinkage_m", "slip_sinkage_m", "wheel_depth_m", "flat_length_m",
+          "deflection_m", "contact_length_m", "contact_area_m2", "pressure_pa", "compaction_resistance_n",
+          "bulldozing_resistance_n", "lug_embedding", "shear_capacity_n", "grip_ratio", "rolling_coefficient",
+          "vertical_rate_n_m", "hard_deflection_m", "density", "cone_index_pa", "traction_slips", "traction_ratios",
+          "brixius_mobility_number", "brixius_net_traction_ratios"})
+        EXPECT_TRUE(J.contains(Key)) << Key;
+    EXPECT_EQ(J["mode"], 1);
+    EXPECT_NEAR(J["rigid_pressure_pa"].get<double>(), 186e3, 500.0);
+    EXPECT_NEAR(J["traction_ratios"][1].get<double>(), 0.505, 0.001);
+    EXPECT_NEAR(J["brixius_net_traction_ratios"][2].get<double>(), 0.579, 0.0005);
+    EXPECT_NEAR(J["vertical_rate_n_m"].get<double>(), 341e3, 500.0);
+    // The same tyre given by its dimensions.
+    const nlohmann::json D = Json(RunTool(
+        "tyre --class silt_loam --theta 0.2242 --load-n 17120 --radius-m 0.9051 --width-m 0.65 --inflation-kpa 80 --json"));
+    EXPECT_DOUBLE_EQ(D["shear_capacity_n"].get<double>(), J["shear_capacity_n"].get<double>());
+}
+
+TEST(Cli, TyreSecondPassWithRutOption)
+{
+    // --rut-m: the soil is at the compacted density (clarifications: 1.306 Mg/m^3, 189 N).
+    const nlohmann::json J = Json(RunTool("tyre --class silt_loam --theta 0.3757 --density 1.25 --load-n 17120 "
+                                          "--vehicle maxxum --axle rear --slip-lag 0.1 --rut-m 0.025714 --json"));
+    EXPECT_NEAR(J["density"].get<double>(), 1306.0, 0.5);
+    EXPECT_NEAR(J["compaction_resistance_n"].get<double>() + J["bulldozing_resistance_n"].get<double>(), 189.0, 0.5);
+}
+
+TEST(Cli, HardSurfaceCurve)
+{
+    const nlohmann::json J = Json(RunTool("hard --surface asphalt --wetness 1 --load-n 10000 --json"));
+    EXPECT_NEAR(J["friction"].get<double>(), 0.635, 0.0005);
+    EXPECT_NEAR(J["curve"][8]["force_n"].get<double>() / (0.635294 * 10000.0), std::tanh(1.8), 1e-5); // slip 0.2
+    EXPECT_EQ(RunTool("hard --surface ice --load-n 1000").Status, 2);
+}
+
+TEST(Cli, BadTyreInputExitsWithStatus2)
+{
+    const std::string Base = "tyre --class silt_loam --theta 0.2 ";
+    const FRun Neg = RunTool(Base + "--load-n -10 --vehicle maxxum --axle rear");
+    EXPECT_EQ(Neg.Status, 2);
+    EXPECT_NE(Neg.Out.find(">= 0 N"), std::string::npos) << Neg.Out;
+    const FRun Radius = RunTool(Base + "--load-n 1000 --radius-m 0 --width-m 0.5 --inflation-kpa 80");
+    EXPECT_EQ(Radius.Status, 2);
+    EXPECT_NE(Radius.Out.find("radius_m"), std::string::npos) << Radius.Out;
+    const FRun Width = RunTool(Base + "--load-n 1000 --radius-m 0.8 --width-m 0 --inflation-kpa 80");
+    EXPECT_EQ(Width.Status, 2);
+    EXPECT_NE(Width.Out.find("width_m"), std::string::npos) << Width.Out;
+    const FRun Inflation = RunTool(Base + "--load-n 1000 --radius-m 0.8 --width-m 0.5 --inflation-kpa -20");
+    EXPECT_EQ(Inflation.Status, 2);
+    EXPECT_NE(Inflation.Out.find("inflation_kpa"), std::string::npos) << Inflation.Out;
+    EXPECT_EQ(RunTool(Base + "--load-n 1000 --vehicle tractor9").Status, 2);
+    EXPECT_EQ(RunTool("-VehicleConfig=/nonexistent.json " + Base + "--load-n 1000 --vehicle maxxum").Status, 2);
+}

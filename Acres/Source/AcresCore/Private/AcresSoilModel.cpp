@@ -386,4 +386,240 @@ std::optional<std::string> CheckSoilInputs(double Theta, double DensityKgM3, dou
         return Bad("root_cohesion_pa", RootCohesionPa, "a finite root cohesion in 0 .. 50000 Pa");
     return std::nullopt;
 }
+
+// ---- Tyre on hard ground ----------------------------------------------------------------------------------
+
+FTyreParams FTyreParams::MaxxumFront()
+{
+    FTyreParams T;
+    T.RadiusM = 0.7066; // 540/65R28
+    T.WidthM = 0.54;
+    T.FixedRateNM = 250e3;
+    return T;
+}
+
+FTyreParams FTyreParams::MaxxumRear()
+{
+    FTyreParams T;
+    T.RadiusM = 0.9051; // 650/65R38
+    T.WidthM = 0.65;
+    T.FixedRateNM = 400e3;
+    return T;
+}
+
+std::optional<std::string> CheckTyre(const FTyreParams& T)
+{
+    auto Bad = [](const char* Key, double V, const char* Range) {
+        return std::string(Key) + " = " + std::to_string(V) + ": must be " + Range;
+    };
+    if (!std::isfinite(T.RadiusM) || T.RadiusM <= 0.0 || T.RadiusM > 5.0)
+        return Bad("radius_m", T.RadiusM, "in (0, 5] m");
+    if (!std::isfinite(T.WidthM) || T.WidthM <= 0.0 || T.WidthM > 3.0)
+        return Bad("width_m", T.WidthM, "in (0, 3] m");
+    if (!std::isfinite(T.InflationPa) || T.InflationPa < 0.0 || T.InflationPa > 1e6)
+        return Bad("inflation_kpa", T.InflationPa / 1000.0, "in 0 .. 1000 kPa");
+    if (!std::isfinite(T.CarcassPa) || T.CarcassPa < 0.0 || T.CarcassPa > 1e6)
+        return Bad("tyre_carcass_kpa", T.CarcassPa / 1000.0, "in 0 .. 1000 kPa");
+    if (T.InflationPa > 0.0 && T.GroundPressurePa() <= 0.0)
+        return Bad("tyre_carcass_kpa", T.CarcassPa / 1000.0, "such that p_i + p_c > 0");
+    if (!std::isfinite(T.AspectRatio) || T.AspectRatio <= 0.0 || T.AspectRatio > 2.0)
+        return Bad("aspect_ratio", T.AspectRatio, "in (0, 2]");
+    if (!std::isfinite(T.Hysteresis) || T.Hysteresis < 0.0 || T.Hysteresis > 2.0)
+        return Bad("tyre_hysteresis", T.Hysteresis, "in 0 .. 2");
+    if (!std::isfinite(T.LugHeightM) || T.LugHeightM < 0.0 || T.LugHeightM > 0.2)
+        return Bad("tyre_lug_height_m", T.LugHeightM, "in 0 .. 0.2 m");
+    if (!std::isfinite(T.LugAreaRatio) || T.LugAreaRatio <= 0.0 || T.LugAreaRatio > 1.0)
+        return Bad("tyre_lug_area_ratio", T.LugAreaRatio, "in (0, 1]");
+    if (!std::isfinite(T.TreadKM) || T.TreadKM < 0.0 || T.TreadKM > 0.5)
+        return Bad("tyre_tread_k_m", T.TreadKM, "in 0 .. 0.5 m");
+    if (!std::isfinite(T.FixedRateNM) || T.FixedRateNM <= 0.0 || T.FixedRateNM > 1e9)
+        return Bad("tire_stiffness_n_m", T.FixedRateNM, "in (0, 1e9] N/m");
+    return std::nullopt;
+}
+
+std::optional<std::string> CheckLoad(double LoadN)
+{
+    if (!std::isfinite(LoadN) || LoadN < 0.0)
+        return "load = " + std::to_string(LoadN) + ": must be a finite wheel load >= 0 N";
+    return std::nullopt;
+}
+
+FTyreDeflection TyreDeflection(const FTyreParams& Tyre, double LoadN)
+{
+    const double N = std::isfinite(LoadN) ? std::max(0.0, LoadN) : 0.0;
+    const double R = Tyre.RadiusM, B = Tyre.WidthM;
+    FTyreDeflection D;
+    if (Tyre.InflationPa > 0.0)
+    {
+        // The ground plane cuts the torus in an ellipse of area 2 pi delta sqrt(r b / 2) at the pressure p_g.
+        const double Pg = Tyre.GroundPressurePa();
+        D.VerticalRateNM = 2.0 * Pi * Pg * std::sqrt(R * B / 2.0);
+        D.DeflectionM = std::min(0.45 * R, N / D.VerticalRateNM);
+        D.ContactAreaM2 = N / Pg;
+        D.RollingCoefficient = Tyre.Hysteresis * D.DeflectionM / std::max(0.05, B * Tyre.AspectRatio);
+    }
+    else
+    {
+        // Fixed footprint (clarification 12): the configured rate, a circle on the plane, f = 0.01.
+        D.VerticalRateNM = Tyre.FixedRateNM;
+        D.DeflectionM = std::min(0.45 * R, N / D.VerticalRateNM);
+        D.RollingCoefficient = 0.01;
+    }
+    D.ContactLengthM = 2.0 * std::sqrt(2.0 * R * D.DeflectionM);
+    if (Tyre.InflationPa <= 0.0)
+        D.ContactAreaM2 = B * D.ContactLengthM;
+    return D;
+}
+
+double RollingResistanceTorqueNm(double RollingCoefficient, double LoadN, double RadiusM)
+{
+    return std::min(RollingCoefficient, MaxRollingCoefficient) * std::max(0.0, LoadN) * RadiusM;
+}
+
+// ---- Tyre on soil -----------------------------------------------------------------------------------------
+
+double BekkerRigidSinkageM(double LoadN, double Kc, double Kphi, double N, double WidthM, double RadiusM)
+{
+    const double Base = 3.0 * LoadN / ((3.0 - N) * (Kc + WidthM * Kphi) * std::sqrt(2.0 * RadiusM));
+    return std::pow(std::max(0.0, Base), 2.0 / (2.0 * N + 1.0));
+}
+
+double LyaskoSlipSinkageM(double SinkageM, double SlipLag)
+{
+    const double S = std::clamp(SlipLag, 0.0, 0.9);
+    return SinkageM * (1.0 + S) / (1.0 - 0.5 * S);
+}
+
+double BekkerCompactionWorkN(double WidthM, double BekkerKPaM, double N, double SinkageM, double RutDepthM)
+{
+    const double Zr = std::clamp(RutDepthM, 0.0, SinkageM);
+    return WidthM * BekkerKPaM * (std::pow(SinkageM, N + 1.0) - std::pow(Zr, N + 1.0)) / (N + 1.0);
+}
+
+FTyreContact TyreOnSoil(const FSoilState& Soil, const FTyreParams& Tyre, double LoadN, double SlipLag,
+                        double RutDepthM, double MaxSinkageM)
+{
+    FTyreContact C;
+    const double R = Tyre.RadiusM, B = Tyre.WidthM;
+    const double Rut = std::isfinite(RutDepthM) ? std::max(0.0, RutDepthM) : 0.0;
+    const double ZMax = std::isfinite(MaxSinkageM) ? std::max(0.0, MaxSinkageM) : 0.0;
+    C.RutDepthM = Rut;
+    C.ShearModulusM = Soil.JanosiKM + Tyre.TreadKM;
+    C.WheelDepthM = Rut;
+    if (!(LoadN > 0.0) || !std::isfinite(LoadN))
+    {
+        C.RelaxationLengthM = 0.05;
+        return C; // off the ground: no contact, no force
+    }
+    const double N = LoadN;
+    const double Kc = Soil.BekkerKc, Kphi = Soil.BekkerKphi, Nb = Soil.BekkerN;
+    const double K = Kc / B + Kphi;
+    C.LoadN = N;
+    C.BekkerKPaM = K;
+
+    // Rigid wheel first (Bekker); clarification 2: (k_c + b k_phi).
+    C.RigidSinkageM = BekkerRigidSinkageM(N, Kc, Kphi, Nb, B, R);
+    C.RigidPressurePa = K * std::pow(C.RigidSinkageM, Nb);
+    const double Pg = Tyre.GroundPressurePa();
+    if (Tyre.InflationPa > 0.0 && Pg < C.RigidPressurePa)
+    {
+        // Flexible (Wong 2008): the flat bottom carries p_g.
+        C.Mode = ETyreMode::Flexible;
+        C.SinkageM = std::pow(Pg / K, 1.0 / Nb);
+        C.FlatLengthM = std::min(N / (B * Pg), 1.6 * R);
+        C.DeflectionM = R - std::sqrt(R * R - C.FlatLengthM * C.FlatLengthM / 4.0);
+    }
+    else
+    {
+        C.Mode = ETyreMode::Rigid;
+        C.SinkageM = C.RigidSinkageM;
+    }
+    C.SinkageNoSlipM = std::min(C.SinkageM, ZMax);
+    C.SlipSinkageM = std::min(LyaskoSlipSinkageM(C.SinkageM, SlipLag), ZMax);
+    C.WheelDepthM = std::max(Rut, C.SlipSinkageM);
+
+    // Contact: rear half of the flat part plus the front arc up to the soil surface.
+    const double H = R - C.DeflectionM - C.SlipSinkageM;
+    const double Arc = H > 0.0 ? std::sqrt(R * R - H * H) : R;
+    C.ContactLengthM = std::max(0.05, C.FlatLengthM / 2.0 + Arc);
+    C.ContactAreaM2 = B * C.ContactLengthM;
+    C.PressurePa = N / C.ContactAreaM2;
+    C.RelaxationLengthM = std::max(0.05, C.ContactLengthM / 2.0);
+
+    // Compaction resistance (Bekker), the slip sinkage only in the entry-angle factor sqrt(z_j / z_s).
+    const double Zs = C.SinkageNoSlipM;
+    C.CompactionResistanceN = Zs > 0.0 ? BekkerCompactionWorkN(B, K, Nb, Zs, Rut) * std::sqrt(C.SlipSinkageM / Zs) : 0.0;
+
+    // Bulldozing on the new sinkage, with Terzaghi's local shear 2/3 c and tan phi* = 2/3 tan phi (clarification 10).
+    const double Zf = std::max(0.0, C.SlipSinkageM - Rut);
+    if (Soil.BulldozingShare > 0.0 && Zf > 0.0)
+    {
+        const double PhiStar = std::atan(2.0 / 3.0 * std::tan(DegToRad(Soil.FrictionDeg)));
+        const FBearingFactors F = BearingFactors(PhiStar);
+        const double Cos2 = std::cos(PhiStar) * std::cos(PhiStar);
+        const double Kpc = (F.Nc - std::tan(PhiStar)) * Cos2;
+        const double Kpg = (4.0 * (F.Nq + 1.0) + 1.0) * Cos2;
+        C.BulldozingResistanceN = Soil.BulldozingShare * B *
+                                  (0.67 * (2.0 / 3.0) * Soil.CohesionPa * Zf * Kpc +
+                                   0.5 * Zf * Zf * Soil.UnitWeightNM3 * Kpg);
+    }
+
+    // Lugs sink in at the pressure p / a_l.
+    if (Tyre.LugHeightM > 0.0)
+    {
+        C.LugEmbedding =
+            std::clamp(std::pow(C.PressurePa / (Tyre.LugAreaRatio * K), 1.0 / Nb) / Tyre.LugHeightM, 0.0, 1.0);
+        C.LugRatio = C.LugEmbedding * Tyre.LugHeightM / B;
+    }
+    // Soil: cohesive and frictional parts with Bekker's grouser factors.
+    const double Lam = C.LugRatio;
+    const double Tau0 = SoilShearStrengthPa(Soil, 0.0);
+    const double TauP = SoilShearStrengthPa(Soil, C.PressurePa);
+    C.SoilCapacityN = C.ContactAreaM2 * (Tau0 * (1.0 + 2.0 * Lam) +
+                                         (TauP - Tau0) * (1.0 + 0.64 * Lam * (Pi / 2.0 - std::atan(Lam))));
+    // Interface: rubber on soil; wet plastic soil fills the space between the lugs.
+    C.InterfaceCapacityN = Soil.RubberAdhesionPa * C.ContactAreaM2 + Soil.RubberFriction * N;
+    C.InterfaceShare = 1.0 - (1.0 - Tyre.LugAreaRatio) * C.LugEmbedding * (1.0 - Soil.UndrainedShare);
+    C.ShearCapacityN = C.SoilCapacityN - C.InterfaceShare * std::max(0.0, C.SoilCapacityN - C.InterfaceCapacityN);
+    C.GripRatio = C.ShearCapacityN / N;
+    return C;
+}
+
+// ---- Hard surfaces ----------------------------------------------------------------------------------------
+
+double HardSurfaceFriction(double DryFriction, double WetToDryRatio, double Wetness)
+{
+    return DryFriction * (1.0 - std::clamp(Wetness, 0.0, 1.0) * (1.0 - WetToDryRatio));
+}
+
+double LegacyHardWetFactor(double Wetness) { return 1.0 - 0.35 * std::clamp(Wetness, 0.0, 1.0); }
+
+double HardSurfaceForce(double Friction, double LoadN, double SlipT, double SlipStiffness)
+{
+    return Friction * std::max(0.0, LoadN) * std::tanh(SlipStiffness * SlipT);
+}
+
+// ---- Brixius ----------------------------------------------------------------------------------------------
+
+FBrixiusResult BrixiusTraction(double ConeIndexPa, double WidthM, double DiameterM, double SectionHeightM,
+                               double DeflectionM, double LoadN, double Slip)
+{
+    FBrixiusResult R;
+    if (!(LoadN > 0.0))
+        return R;
+    const double B = WidthM, D = DiameterM;
+    R.MobilityNumber = (ConeIndexPa * B * D / LoadN) * (1.0 + 5.0 * DeflectionM / SectionHeightM) / (1.0 + 3.0 * B / D);
+    const double Bn = R.MobilityNumber;
+    R.GrossTractionRatio = 0.88 * (1.0 - std::exp(-0.1 * Bn)) * (1.0 - std::exp(-7.5 * Slip)) + 0.04;
+    R.MotionResistanceRatio = 1.0 / Bn + 0.04 + 0.5 * Slip / std::sqrt(Bn);
+    R.NetTractionRatio = R.GrossTractionRatio - R.MotionResistanceRatio;
+    R.TractiveEfficiency = (1.0 - Slip) * R.NetTractionRatio / R.GrossTractionRatio;
+    return R;
+}
+
+FBrixiusResult BrixiusTraction(double ConeIndexPa, const FTyreParams& Tyre, double LoadN, double Slip)
+{
+    return BrixiusTraction(ConeIndexPa, Tyre.WidthM, 2.0 * Tyre.RadiusM, Tyre.SectionHeightM(),
+                           TyreDeflection(Tyre, LoadN).DeflectionM, LoadN, Slip);
+}
 } // namespace Acres

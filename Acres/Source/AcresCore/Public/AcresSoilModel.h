@@ -190,6 +190,132 @@ double DensityFromCompaction(const FSoilClass& Class, double TrafficCompaction);
 double CompactedDensity(const FSoilClass& Class, double UndisturbedDensityKgM3, double RutDepthM,
                         double CompactionLayerM);
 
+// ---- Tyre on hard ground (spec, "Tyre on Hard Ground") -----------------------------------------------------
+
+/// One tyre: the keys of the block vehicle of tractor.json for one axle, in SI.
+struct FTyreParams
+{
+    double RadiusM = 0.9051;            ///< [m] r, unloaded radius
+    double WidthM = 0.65;               ///< [m] b, section width
+    double InflationPa = 80e3;          ///< [Pa] p_i; 0 selects a tyre with a fixed footprint (rigid on soil)
+    double CarcassPa = 20e3;            ///< [Pa] p_c, carcass stiffness as a pressure
+    double AspectRatio = 0.65;          ///< [-] a_r, section height over width
+    double Hysteresis = 0.25;           ///< [-] k_h, rolling resistance per unit relative deflection
+    double LugHeightM = 0.04;           ///< [m] h_l; 0 is a smooth tyre
+    double LugAreaRatio = 0.25;         ///< [-] a_l, share of the contact under the lug faces
+    double TreadKM = 0.01;              ///< [m] K_tread, shear compliance of tread and carcass
+    double FixedRateNM = 400e3;         ///< [N/m] vertical rate used only when InflationPa is 0
+
+    double GroundPressurePa() const { return InflationPa + CarcassPa; } ///< p_g = p_i + p_c
+    double SectionHeightM() const { return AspectRatio * WidthM; }      ///< h = a_r b
+    static FTyreParams MaxxumFront();   ///< 540/65R28 at 80 kPa
+    static FTyreParams MaxxumRear();    ///< 650/65R38 at 80 kPa
+};
+
+/// Checks a tyre for the model: a message naming the bad value and its range, or nullopt.
+std::optional<std::string> CheckTyre(const FTyreParams& Tyre);
+
+/// The inflated torus membrane on hard ground (function TyreDeflection of the spec).
+struct FTyreDeflection
+{
+    double DeflectionM = 0;         ///< [m] delta = min(0.45 r, N / k_t)
+    double VerticalRateNM = 0;      ///< [N/m] k_t = 2 pi p_g sqrt(r b / 2), or the fixed rate at p_i = 0
+    double ContactAreaM2 = 0;       ///< [m^2] A = N / p_g (b l at p_i = 0)
+    double ContactLengthM = 0;      ///< [m] l = 2 sqrt(2 r delta)
+    double RollingCoefficient = 0;  ///< [-] f on soil: k_h delta / max(0.05, b a_r), or 0.01 at p_i = 0
+};
+/// LoadN below zero is taken as zero (a wheel off the ground); CheckTyre and CheckLoad report bad input.
+FTyreDeflection TyreDeflection(const FTyreParams& Tyre, double LoadN);
+
+/// The rolling-resistance torque T_h = min(f, 0.45) N r [N m] (spec, "Motion Resistance").
+inline constexpr double MaxRollingCoefficient = 0.45;
+double RollingResistanceTorqueNm(double RollingCoefficient, double LoadN, double RadiusM);
+
+/// Checks a wheel load: finite and not negative.
+std::optional<std::string> CheckLoad(double LoadN);
+
+// ---- Tyre on soil (spec, "Pressure and Sinkage", "Motion Resistance", "Shear Capacity") ---------------------
+
+enum class ETyreMode : int
+{
+    None = 0,      ///< no load: the wheel does not touch the ground
+    Flexible = 1,  ///< p_i > 0 and p_g < p_gcr: flat bottom at p_g
+    Rigid = 2,     ///< all other conditions: a rigid wheel at z_0
+};
+
+/// One contact of a tyre on a soil state, with every intermediate a HUD or a test needs.
+struct FTyreContact
+{
+    ETyreMode Mode = ETyreMode::None;
+    double LoadN = 0;                   ///< [N] N
+    double BekkerKPaM = 0;              ///< [Pa/m^n] k = k_c / b + k_phi
+    double RigidSinkageM = 0;           ///< [m] z_0 (Bekker)
+    double RigidPressurePa = 0;         ///< [Pa] p_gcr = k z_0^n
+    double SinkageM = 0;                ///< [m] z of the mode, before the limit
+    double SinkageNoSlipM = 0;          ///< [m] z_s = min(z, z_max)
+    double SlipSinkageM = 0;            ///< [m] z_j (Lyasko), at the slip lag
+    double WheelDepthM = 0;             ///< [m] z_w = max(z_rut, z_j)
+    double RutDepthM = 0;               ///< [m] z_rut before the pass
+    double FlatLengthM = 0;             ///< [m] l_f
+    double DeflectionM = 0;             ///< [m] delta on soil
+    double ContactLengthM = 0;          ///< [m] l
+    double ContactAreaM2 = 0;           ///< [m^2] A = b l
+    double PressurePa = 0;              ///< [Pa] p = N / A
+    double CompactionResistanceN = 0;   ///< [N] R_c
+    double BulldozingResistanceN = 0;   ///< [N] R_b
+    double LugEmbedding = 0;            ///< [-] e
+    double LugRatio = 0;                ///< [-] lambda = e h_l / b
+    double SoilCapacityN = 0;           ///< [N] H_soil
+    double InterfaceCapacityN = 0;      ///< [N] H_int
+    double InterfaceShare = 0;          ///< [-] eta_i
+    double ShearCapacityN = 0;          ///< [N] H
+    double GripRatio = 0;               ///< [-] mu = H / N
+    double ShearModulusM = 0;           ///< [m] K = K_soil + K_tread
+    double RelaxationLengthM = 0;       ///< [m] h_r = max(0.05, l / 2)
+
+    double ResistanceN() const { return CompactionResistanceN + BulldozingResistanceN; } ///< R = R_c + R_b
+};
+
+/// Puts a tyre on a soil state (function TyreOnSoil of the spec). SlipLag is s~, clamped to 0 .. 0.9;
+/// RutDepthM is the rut before the pass (the caller gives the state at the compacted density);
+/// MaxSinkageM is z_max (soil.max_sinkage_m). A load of zero or less gives Mode None and no force.
+FTyreContact TyreOnSoil(const FSoilState& Soil, const FTyreParams& Tyre, double LoadN, double SlipLag = 0.0,
+                        double RutDepthM = 0.0, double MaxSinkageM = 0.35);
+
+/// Bekker (1960): sinkage z_0 of a rigid wheel, [3 N / ((3 - n)(k_c + b k_phi) sqrt(2 r))]^(2 / (2 n + 1)).
+double BekkerRigidSinkageM(double LoadN, double Kc, double Kphi, double N, double WidthM, double RadiusM);
+/// Lyasko (2010): slip sinkage z (1 + s~) / (1 - 0.5 s~), s~ in 0 .. 0.9.
+double LyaskoSlipSinkageM(double SinkageM, double SlipLag);
+/// Bekker compaction work per metre: b k (z_s^(n+1) - z_r^(n+1)) / (n + 1) [N], before the entry-angle factor.
+double BekkerCompactionWorkN(double WidthM, double BekkerKPaM, double N, double SinkageM, double RutDepthM);
+
+// ---- Hard surfaces (spec, "Hard Surfaces") ----------------------------------------------------------------
+
+inline constexpr double DefaultHardSlipStiffness = 9.0; ///< [-] k_s of the Maxxum (FVehicleParameters::HardSlipStiffness)
+/// mu = mu_0 (1 - clamp(xi, 0, 1) (1 - q_w)).
+double HardSurfaceFriction(double DryFriction, double WetToDryRatio, double Wetness);
+/// The legacy model's wet factor 1 - 0.35 xi, for all hard surfaces.
+double LegacyHardWetFactor(double Wetness);
+/// F_s = mu N tanh(k_s s_t): the smooth friction curve of a hard surface [N].
+double HardSurfaceForce(double Friction, double LoadN, double SlipT, double SlipStiffness = DefaultHardSlipStiffness);
+
+// ---- Brixius (1987), ASABE D497.7: the reference of the tests --------------------------------------------
+
+struct FBrixiusResult
+{
+    double MobilityNumber = 0;          ///< [-] B_n
+    double GrossTractionRatio = 0;      ///< [-] GT / W
+    double MotionResistanceRatio = 0;   ///< [-] MR / W
+    double NetTractionRatio = 0;        ///< [-] NT / W
+    double TractiveEfficiency = 0;      ///< [-] (1 - s) NT / GT
+};
+/// B_n = (CI b d / W) (1 + 5 delta/h) / (1 + 3 b/d); GT/W = 0.88 (1 - e^(-0.1 B_n))(1 - e^(-7.5 s)) + 0.04;
+/// MR/W = 1/B_n + 0.04 + 0.5 s / sqrt(B_n) (bias-ply equations, ASABE D497.7).
+FBrixiusResult BrixiusTraction(double ConeIndexPa, double WidthM, double DiameterM, double SectionHeightM,
+                               double DeflectionM, double LoadN, double Slip);
+/// The same for a tyre of the model, with its hard-ground deflection at the load.
+FBrixiusResult BrixiusTraction(double ConeIndexPa, const FTyreParams& Tyre, double LoadN, double Slip);
+
 /// Checks user input for SoilStateAt. Returns a message naming the bad value and the allowed range, or nullopt.
 std::optional<std::string> CheckSoilInputs(double Theta, double DensityKgM3, double Wetness, double RootCohesionPa);
 } // namespace Acres

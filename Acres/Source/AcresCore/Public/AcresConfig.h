@@ -1,0 +1,159 @@
+// AcresConfig.h: the vehicle configuration (Content/Simulation/tractor.json, polaris.json) in SI, and its loader.
+//
+// tractor.json has the blocks vehicle, driveline, soil and surfaces. polaris.json has vehicle and driveline; the
+// Polaris shares the soil block and the surface templates of tractor.json (spec, "Shared Use by the Polaris").
+// JSON keys carry the spec's units (kPa, deg, Mg/m^3); the structs are SI. Every key is checked for its type and
+// range, and an unknown key is an error, reported as "FILE: block.key = VALUE: must be RANGE".
+// The vehicle, driveline and brake keys beyond the spec's tyre keys are this project's design (Docs/Vehicles.md).
+#pragma once
+
+#include "AcresSimModel.h"
+#include "AcresSoilModel.h"
+#include "AcresVehicleModel.h"
+
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace Acres
+{
+/// One entry of the block surfaces (spec, "Block surfaces in tractor.json").
+struct FSurfaceTemplate
+{
+    std::string Name;
+    int Index = -1;                     ///< value of the surface column of the session log (6 is "mapped")
+    bool bDeformable = true;            ///< true: a soil model; false: the hard-surface model
+    double Friction = 0.7;              ///< [-] mu_0, dry friction of a hard surface
+    double Rolling = 0.05;              ///< [-] rolling coefficient of a hard surface
+    double WetToDryRatio = 0.85;        ///< [-] q_w of a hard surface (key wet_to_dry_ratio; shipped values by name)
+    double Theta = 0.2;                 ///< [m^3/m^3] water content when the farm gives none
+    double Wetness = 0.0;               ///< [-] xi when the farm gives none
+    double WaterDepthM = 0.0;           ///< [m] standing water when the farm gives none
+    double TrafficCompaction = 0.0;     ///< [-] t_c, density between firm (0) and maximum (1)
+    double RootCohesionPa = 0.0;        ///< [Pa] c_R, 0 .. 50000
+};
+
+/// The index of the selection "mapped" in the session log.
+inline constexpr int MappedSurfaceIndex = 6;
+
+/// The block soil (spec, "Block soil in tractor.json").
+struct FSoilConfig
+{
+    bool bHasClass = true;              ///< false when soil.class is absent: the legacy model
+    std::string ClassId = "auto";       ///< a class id or "auto"
+    double DensityKgM3 = 0.0;           ///< [kg/m^3] undisturbed density; 0 selects the firm density of the class
+    double CompactionLayerM = 0.3;      ///< [m] H_c
+    double MaxSinkageM = 0.35;          ///< [m] z_max
+    FLegacySoilParams Legacy;           ///< the legacy keys
+};
+
+/// Drivelines of this project's design (the pages Maxxum 150 Dynamics and Polaris Ranger Dynamics are not available).
+enum class EDrivelineKind
+{
+    Powershift, ///< Maxxum: engine torque curve, gear ratios, launch clutch, front-wheel-drive lead, differentials
+    Cvt,        ///< Polaris: constant-power CVT-style drive, hydraulic brakes
+};
+
+struct FEngineCurvePoint
+{
+    double SpeedRadS;   ///< [rad/s]
+    double TorqueNm;    ///< [N m] full-load torque
+};
+
+struct FDrivelineParameters
+{
+    EDrivelineKind Kind = EDrivelineKind::Powershift;
+    // Powershift (Maxxum)
+    double IdleSpeedRadS = 89.0;            ///< [rad/s] engine idle (850 rpm)
+    double RatedSpeedRadS = 230.4;          ///< [rad/s] rated speed (2200 rpm)
+    double HighIdleSpeedRadS = 246.1;       ///< [rad/s] governor cut-off (2350 rpm)
+    std::vector<FEngineCurvePoint> TorqueCurve; ///< full-load torque against speed, ascending speed
+    double EngineInertiaKgM2 = 1.8;         ///< [kg m^2]
+    std::vector<double> GearRatios;         ///< [-] overall engine to rear axle, one per forward gear
+    int Gear = 4;                           ///< index into GearRatios
+    double Efficiency = 0.88;               ///< [-] engine to wheels
+    double FrontDriveLead = 0.02;           ///< [-] front tread speed over rear tread speed, minus 1
+    bool bFrontDriveEngaged = true;         ///< MFWD / AWD engaged
+    bool bRearDiffLocked = false;
+    bool bFrontDiffLocked = false;
+    // Cvt (Polaris)
+    double EnginePowerW = 61e3;             ///< [W] at the crankshaft
+    double MaxAxleTorqueNm = 1800.0;        ///< [N m] at the rear axle carrier, lowest ratio
+    double TopSpeedMS = 26.8;               ///< [m/s] tread speed where the drive torque has faded to zero
+    double BrakeMaxPressurePa = 7e6;        ///< [Pa] line pressure at full pedal
+    double FrontBrakeGainNmPerPa = 1.1e-4;  ///< [N m / Pa] per front wheel
+    double RearBrakeGainNmPerPa = 0.9e-4;   ///< [N m / Pa] per rear wheel
+};
+
+/// One axle: the tyre and the wheel's vertical and rotational parameters.
+struct FAxleParameters
+{
+    FTyreParams Tyre;
+    double SuspensionRateNM = 0.0;      ///< [N/m] per wheel, in series with the tyre; 0: no suspension (tyre only)
+    double DampingRatio = 0.25;         ///< [-] of the wheel's vertical mode on the sprung mass share
+    double WheelInertiaKgM2 = 100.0;    ///< [kg m^2] wheel and tyre about the axle
+    double TrackM = 1.83;               ///< [m]
+};
+
+struct FVehicleParameters
+{
+    std::string Name = "maxxum";
+    double MassKg = 5820.0;                 ///< [kg]
+    double WheelbaseM = 2.642;              ///< [m]
+    double CgBehindFrontAxleM = 1.5852;     ///< [m]
+    double CgHeightM = 1.05;                ///< [m] above the ground at static load
+    double PitchInertiaKgM2 = 7700.0;       ///< [kg m^2]
+    double HitchHeightM = 0.5;              ///< [m] drawbar pin above the ground
+    double HitchBehindRearAxleM = 0.9;      ///< [m]
+    FAxleParameters Front, Rear;
+    double CorneringStiffnessPerLoad = 5.0; ///< [1/rad] C_alpha
+    double LateralRelaxationM = 0.6;        ///< [m] L_r
+    double WaterDragCd = 1.1;               ///< [-]
+    double HardSlipStiffness = DefaultHardSlipStiffness; ///< [-] k_s
+    double MaxSinkageM = 0.0;               ///< [m] the vehicle's own sinkage limit; 0 uses soil.max_sinkage_m
+    FDrivelineParameters Driveline;
+
+    double WeightN() const { return MassKg * GravityMS2; }
+    /// Static load of one wheel of an axle on level ground [N].
+    double StaticWheelLoadN(bool bFront) const;
+};
+
+struct FVehicleConfig
+{
+    std::string SourcePath;
+    FVehicleParameters Vehicle;
+    FSoilConfig Soil;
+    std::vector<FSurfaceTemplate> Surfaces;
+
+    const FSurfaceTemplate* FindSurface(std::string_view Name) const;
+    const FSurfaceTemplate* SurfaceByIndex(int Index) const;
+    /// The sinkage limit of this vehicle: its own, or soil.max_sinkage_m.
+    double MaxSinkageM() const { return Vehicle.MaxSinkageM > 0.0 ? Vehicle.MaxSinkageM : Soil.MaxSinkageM; }
+};
+
+/// The result of a load: a config, or the list of every error found.
+struct FConfigResult
+{
+    std::optional<FVehicleConfig> Config;
+    std::vector<std::string> Errors;
+    std::string ErrorText() const; ///< the errors, one per line
+};
+
+/// Parses a configuration text. FileName prefixes every message. With Shared (polaris.json), the blocks soil and
+/// surfaces are taken from Shared and must not be in the text; without it they are required.
+FConfigResult ParseVehicleConfig(std::string_view Text, const std::string& FileName,
+                                 const FVehicleConfig* Shared = nullptr);
+/// Reads and parses a file. A missing file is an error that names it.
+FConfigResult LoadVehicleConfig(const std::string& Path, const FVehicleConfig* Shared = nullptr);
+
+/// The built-in defaults (the shipped tractor.json and polaris.json are written from the same values).
+FVehicleConfig DefaultMaxxumConfig();
+FVehicleParameters DefaultPolarisParameters();
+std::vector<FSurfaceTemplate> DefaultSurfaceTemplates();
+/// The shipped wet-to-dry ratio of a hard template by name (asphalt 0.6/0.85, concrete 0.8/0.85, gravel 0.85).
+double ShippedWetToDryRatio(std::string_view Name);
+
+/// Text of a configuration in the file format (the shipped files are written with it).
+std::string VehicleConfigJson(const FVehicleConfig& Config, bool bVehicleOnly);
+} // namespace Acres

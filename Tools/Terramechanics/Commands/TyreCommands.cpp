@@ -1,0 +1,249 @@
+// tyre and hard: one tyre on a soil state, and the friction curve of a hard surface.
+#include "AcresSimModel.h"
+#include "AcresSoilModel.h"
+#include "AcresVehicleModel.h"
+#include "Commands.h"
+#include "ToolConfig.h"
+
+#include <cmath>
+#include <fmt/core.h>
+#include <nlohmann/json.hpp>
+#include <optional>
+
+namespace Acres::Cli
+{
+namespace
+{
+struct FTyreArgs
+{
+    std::string ClassId, Vehicle, Axle = "rear";
+    std::optional<double> Theta, DensityMgM3, LoadN, RadiusM, WidthM, InflationKpa, CarcassKpa, AspectRatio, LugHeightM,
+        LugAreaRatio, TreadKM, Hysteresis, MaxSinkageM;
+    double RutM = 0.0, SlipLag = 0.0, Wetness = 0.0, RootCohesionPa = 0.0;
+    bool bJson = false;
+};
+
+struct FHardArgs
+{
+    std::string Surface;
+    double Wetness = 0.0;
+    double LoadN = 10000.0;
+    bool bJson = false;
+};
+
+double RequireFinite(const char* Name, double V, double Min, double Max, const char* Unit)
+{
+    if (!std::isfinite(V) || V < Min || V > Max)
+        throw FUsageError(fmt::format("{} = {}: must be in {} .. {} {}", Name, V, Min, Max, Unit));
+    return V;
+}
+
+int RunTyre(const FTyreArgs& A, const FEngineOptions& Engine)
+{
+    const FSoilClass* C = FindSoilClass(A.ClassId);
+    if (!C)
+        throw FUsageError(fmt::format("unknown soil class '{}'; valid classes: {}", A.ClassId, SoilClassIdList()));
+    if (!A.Theta)
+        throw FUsageError("tyre needs --theta X");
+    if (!A.LoadN)
+        throw FUsageError("tyre needs --load-n N");
+    if (auto E = CheckLoad(*A.LoadN))
+        throw FUsageError("--load-n: " + *E);
+
+    // The tyre: from a vehicle configuration, or from the options alone.
+    FTyreParams T;
+    double MaxSinkage = 0.35, CompactionLayer = 0.3;
+    if (!A.Vehicle.empty())
+    {
+        if (A.Axle != "front" && A.Axle != "rear")
+            throw FUsageError(fmt::format("--axle = {}: must be front or rear", A.Axle));
+        const FVehicleConfig Config = Tools::LoadToolVehicle(A.Vehicle, Engine.VehicleConfig);
+        T = A.Axle == "front" ? Config.Vehicle.Front.Tyre : Config.Vehicle.Rear.Tyre;
+        MaxSinkage = Config.MaxSinkageM();
+        CompactionLayer = Config.Soil.CompactionLayerM;
+    }
+    else if (!A.RadiusM || !A.WidthM || !A.InflationKpa)
+        throw FUsageError("tyre needs --radius-m, --width-m and --inflation-kpa, or --vehicle maxxum|polaris --axle front|rear");
+    if (A.RadiusM) T.RadiusM = *A.RadiusM;
+    if (A.WidthM) T.WidthM = *A.WidthM;
+    if (A.InflationKpa) T.InflationPa = *A.InflationKpa * 1e3;
+    if (A.CarcassKpa) T.CarcassPa = *A.CarcassKpa * 1e3;
+    if (A.AspectRatio) T.AspectRatio = *A.AspectRatio;
+    if (A.LugHeightM) T.LugHeightM = *A.LugHeightM;
+    if (A.LugAreaRatio) T.LugAreaRatio = *A.LugAreaRatio;
+    if (A.TreadKM) T.TreadKM = *A.TreadKM;
+    if (A.Hysteresis) T.Hysteresis = *A.Hysteresis;
+    if (A.MaxSinkageM) MaxSinkage = *A.MaxSinkageM;
+    if (auto E = CheckTyre(T))
+        throw FUsageError(*E);
+    RequireFinite("--max-sinkage-m", MaxSinkage, 0.0, 2.0, "m");
+    RequireFinite("--rut-m", A.RutM, 0.0, 0.35, "m");
+    RequireFinite("--slip-lag", A.SlipLag, 0.0, 0.9, "");
+
+    const double Rho0 = A.DensityMgM3 ? *A.DensityMgM3 * 1000.0 : C->FirmDensityKgM3;
+    if (auto E = CheckSoilInputs(*A.Theta, Rho0, A.Wetness, A.RootCohesionPa))
+        throw FUsageError(*E);
+    // The rut before the pass compacted the soil below it (spec, "Ruts and Compaction").
+    const double Rho = CompactedDensity(*C, Rho0, A.RutM, CompactionLayer);
+    const FSoilState S = SoilStateAt(*C, *A.Theta, Rho, A.Wetness, A.RootCohesionPa);
+    const double N = *A.LoadN;
+    const FTyreContact Ct = TyreOnSoil(S, T, N, A.SlipLag, A.RutM, MaxSinkage);
+    const FTyreDeflection Hard = TyreDeflection(T, N);
+
+    const double Slips[] = {0.05, 0.10, 0.15, 0.20};
+    nlohmann::json Ratios = nlohmann::json::array(), Brixius = nlohmann::json::array();
+    for (double Sl : Slips)
+    {
+        // Steady state: j = s h_r, so s_t = s (spec, "Longitudinal Force").
+        const double Fs = N > 0.0 ? JanosiForce(Ct.ShearCapacityN, Sl, Ct.ContactLengthM, Ct.ShearModulusM) / N : 0.0;
+        Ratios.push_back(Fs);
+        Brixius.push_back(BrixiusTraction(S.ConeIndexPa, T, N, Sl).NetTractionRatio);
+    }
+    const double Bn = BrixiusTraction(S.ConeIndexPa, T, N, 0.1).MobilityNumber;
+    if (A.bJson)
+    {
+        nlohmann::json J;
+        J["mode"] = static_cast<int>(Ct.Mode);
+        J["load_n"] = N;
+        J["rigid_sinkage_m"] = Ct.RigidSinkageM;
+        J["rigid_pressure_pa"] = Ct.RigidPressurePa;
+        J["sinkage_m"] = Ct.SinkageNoSlipM;
+        J["slip_sinkage_m"] = Ct.SlipSinkageM;
+        J["wheel_depth_m"] = Ct.WheelDepthM;
+        J["flat_length_m"] = Ct.FlatLengthM;
+        J["deflection_m"] = Ct.DeflectionM;
+        J["contact_length_m"] = Ct.ContactLengthM;
+        J["contact_area_m2"] = Ct.ContactAreaM2;
+        J["pressure_pa"] = Ct.PressurePa;
+        J["compaction_resistance_n"] = Ct.CompactionResistanceN;
+        J["bulldozing_resistance_n"] = Ct.BulldozingResistanceN;
+        J["lug_embedding"] = Ct.LugEmbedding;
+        J["soil_capacity_n"] = Ct.SoilCapacityN;
+        J["interface_capacity_n"] = Ct.InterfaceCapacityN;
+        J["shear_capacity_n"] = Ct.ShearCapacityN;
+        J["grip_ratio"] = Ct.GripRatio;
+        J["shear_modulus_m"] = Ct.ShearModulusM;
+        J["rolling_coefficient"] = Hard.RollingCoefficient;
+        J["vertical_rate_n_m"] = Hard.VerticalRateNM;
+        J["hard_deflection_m"] = Hard.DeflectionM;
+        J["density"] = S.DensityKgM3;
+        J["density_mg_m3"] = S.DensityKgM3 / 1000.0;
+        J["se"] = S.EffectiveSaturation;
+        J["cone_index_pa"] = S.ConeIndexPa;
+        J["traction_slips"] = Slips;
+        J["traction_ratios"] = Ratios;
+        J["brixius_mobility_number"] = Bn;
+        J["brixius_net_traction_ratios"] = Brixius;
+        fmt::print("{}\n", J.dump(2));
+        return 0;
+    }
+    fmt::print("Tyre r {:.4f} m, b {:.3f} m, p_i {:.0f} kPa on {} at theta {:.4f} (S_e {:.3f}), {:.3f} Mg/m^3\n",
+               T.RadiusM, T.WidthM, T.InflationPa / 1e3, C->Id, S.Theta, S.EffectiveSaturation,
+               S.DensityKgM3 / 1000.0);
+    auto Row = [](const char* Name, double V, const char* Unit, int Dec) {
+        fmt::print("  {:<34} {:>10.{}f} {}\n", Name, V, Dec, Unit);
+    };
+    Row("load N", N / 1e3, "kN", 2);
+    fmt::print("  {:<34} {:>10}\n", "mode", Ct.Mode == ETyreMode::Flexible ? "flexible (1)"
+                                              : Ct.Mode == ETyreMode::Rigid ? "rigid (2)" : "none (0)");
+    Row("rigid-wheel sinkage z_0", Ct.RigidSinkageM * 100, "cm", 2);
+    Row("rigid-wheel pressure p_gcr", Ct.RigidPressurePa / 1e3, "kPa", 0);
+    Row("sinkage z_s", Ct.SinkageNoSlipM * 100, "cm", 2);
+    Row("slip sinkage z_j", Ct.SlipSinkageM * 100, "cm", 2);
+    Row("wheel depth z_w", Ct.WheelDepthM * 100, "cm", 2);
+    Row("flat length l_f", Ct.FlatLengthM, "m", 3);
+    Row("deflection on soil", Ct.DeflectionM * 100, "cm", 2);
+    Row("contact length l", Ct.ContactLengthM, "m", 3);
+    Row("contact area A", Ct.ContactAreaM2, "m^2", 3);
+    Row("mean pressure p", Ct.PressurePa / 1e3, "kPa", 1);
+    Row("compaction resistance R_c", Ct.CompactionResistanceN, "N", 0);
+    Row("bulldozing resistance R_b", Ct.BulldozingResistanceN, "N", 0);
+    Row("lug embedding e", Ct.LugEmbedding, "-", 3);
+    Row("shear capacity H", Ct.ShearCapacityN / 1e3, "kN", 2);
+    Row("grip ratio mu = H/N", Ct.GripRatio, "-", 3);
+    Row("rolling coefficient f", Hard.RollingCoefficient, "-", 4);
+    Row("vertical rate k_t", Hard.VerticalRateNM / 1e3, "kN/m", 0);
+    Row("hard-ground deflection", Hard.DeflectionM * 100, "cm", 2);
+    Row("cone index CI", S.ConeIndexPa / 1e6, "MPa", 2);
+    Row("Brixius mobility number B_n", Bn, "-", 1);
+    fmt::print("  {:>6} {:>10} {:>14}\n", "slip", "F_s/N", "Brixius NT/W");
+    for (size_t I = 0; I < 4; ++I)
+        fmt::print("  {:>6.2f} {:>10.3f} {:>14.3f}\n", Slips[I], Ratios[I].get<double>(), Brixius[I].get<double>());
+    return 0;
+}
+
+int RunHard(const FHardArgs& A, const FEngineOptions& Engine)
+{
+    if (A.Surface != "asphalt" && A.Surface != "concrete" && A.Surface != "gravel")
+        throw FUsageError(fmt::format("--surface = {}: must be asphalt, concrete or gravel", A.Surface));
+    RequireFinite("--wetness", A.Wetness, 0.0, 1.0, "");
+    if (auto E = CheckLoad(A.LoadN))
+        throw FUsageError("--load-n: " + *E);
+    const FVehicleConfig Config = Tools::LoadToolVehicle("maxxum", Engine.VehicleConfig);
+    const FSurfaceTemplate* T = Config.FindSurface(A.Surface);
+    if (!T || T->bDeformable)
+        throw FUsageError(fmt::format("the configuration has no hard template '{}'", A.Surface));
+    const double Mu = HardSurfaceFriction(T->Friction, T->WetToDryRatio, A.Wetness);
+    const double Ks = Config.Vehicle.HardSlipStiffness;
+    nlohmann::json Curve = nlohmann::json::array();
+    if (!A.bJson)
+    {
+        fmt::print("{}: dry friction {:.3f}, wet-to-dry {:.3f}, wetness {:.2f}: mu = {:.3f}, rolling {:.3f}\n",
+                   T->Name, T->Friction, T->WetToDryRatio, A.Wetness, Mu, T->Rolling);
+        fmt::print("  {:>6} {:>10} {:>8}\n", "slip", "F_s [N]", "F_s/muN");
+    }
+    for (int I = 0; I <= 20; ++I)
+    {
+        const double S = I * 0.025;
+        const double F = HardSurfaceForce(Mu, A.LoadN, S, Ks);
+        Curve.push_back({{"slip", S}, {"force_n", F}});
+        if (!A.bJson)
+            fmt::print("  {:>6.3f} {:>10.1f} {:>8.3f}\n", S, F, Mu * A.LoadN > 0 ? F / (Mu * A.LoadN) : 0.0);
+    }
+    if (A.bJson)
+    {
+        nlohmann::json J{{"surface", T->Name}, {"friction", Mu},       {"dry_friction", T->Friction},
+                         {"wet_to_dry_ratio", T->WetToDryRatio}, {"rolling", T->Rolling}, {"load_n", A.LoadN},
+                         {"slip_stiffness", Ks}, {"curve", Curve}};
+        fmt::print("{}\n", J.dump(2));
+    }
+    return 0;
+}
+} // namespace
+
+void AddTyreCommands(CLI::App& App, std::vector<FCommand>& Commands, const FEngineOptions& Engine)
+{
+    static FTyreArgs TA;
+    CLI::App* Tyre = App.add_subcommand("tyre", "one tyre on a soil state: sinkage, resistance, capacity, traction");
+    Tyre->add_option("--class", TA.ClassId, "soil class id")->required();
+    Tyre->add_option("--theta", TA.Theta, "water content [m^3/m^3]");
+    Tyre->add_option("--density", TA.DensityMgM3, "undisturbed dry density [Mg/m^3]; default firm");
+    Tyre->add_option("--load-n", TA.LoadN, "wheel load [N]");
+    Tyre->add_option("--radius-m", TA.RadiusM, "unloaded radius [m]");
+    Tyre->add_option("--width-m", TA.WidthM, "section width [m]");
+    Tyre->add_option("--inflation-kpa", TA.InflationKpa, "inflation pressure [kPa]");
+    Tyre->add_option("--vehicle", TA.Vehicle, "take the tyre from a vehicle: maxxum or polaris");
+    Tyre->add_option("--axle", TA.Axle, "front or rear (with --vehicle)");
+    Tyre->add_option("--carcass-kpa", TA.CarcassKpa, "carcass stiffness p_c [kPa] (20)");
+    Tyre->add_option("--aspect-ratio", TA.AspectRatio, "section height / width (0.65)");
+    Tyre->add_option("--lug-height-m", TA.LugHeightM, "lug height [m] (0.04)");
+    Tyre->add_option("--lug-area-ratio", TA.LugAreaRatio, "lug face share of the contact (0.25)");
+    Tyre->add_option("--tread-k-m", TA.TreadKM, "tread shear compliance K_tread [m] (0.01)");
+    Tyre->add_option("--hysteresis", TA.Hysteresis, "k_h (0.25)");
+    Tyre->add_option("--max-sinkage-m", TA.MaxSinkageM, "z_max [m] (0.35)");
+    Tyre->add_option("--rut-m", TA.RutM, "rut depth before the pass [m]; the soil is then at the compacted density");
+    Tyre->add_option("--slip-lag", TA.SlipLag, "lagged slip s~ [0 .. 0.9]");
+    Tyre->add_option("--wetness", TA.Wetness, "surface wetness [0 .. 1]");
+    Tyre->add_option("--root-cohesion-pa", TA.RootCohesionPa, "root cohesion [Pa]");
+    Tyre->add_flag("--json", TA.bJson, "one JSON object in SI");
+    Commands.push_back({Tyre, [&Engine] { return RunTyre(TA, Engine); }});
+
+    static FHardArgs HA;
+    CLI::App* Hard = App.add_subcommand("hard", "the friction and force curve of a hard surface");
+    Hard->add_option("--surface", HA.Surface, "asphalt, concrete or gravel")->required();
+    Hard->add_option("--wetness", HA.Wetness, "surface wetness [0 .. 1]");
+    Hard->add_option("--load-n", HA.LoadN, "wheel load [N] (10000)");
+    Hard->add_flag("--json", HA.bJson, "one JSON object");
+    Commands.push_back({Hard, [&Engine] { return RunHard(HA, Engine); }});
+}
+} // namespace Acres::Cli

@@ -4,11 +4,13 @@ find_package(CLI11 REQUIRED)
 
 # Shared by the tools and the tests: JSON writers of the model outputs, the soil library copy.
 add_library(TerramechanicsTooling STATIC
+  Plot.cpp
   SoilLibraryFile.cpp
   ToolConfig.cpp
+  VehicleBench.cpp
 )
 target_include_directories(TerramechanicsTooling PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(TerramechanicsTooling PUBLIC AcresCore nlohmann_json::nlohmann_json PRIVATE acres_warnings)
+target_link_libraries(TerramechanicsTooling PUBLIC AcresCore nlohmann_json::nlohmann_json fmt::fmt PRIVATE acres_warnings)
 target_compile_definitions(TerramechanicsTooling PUBLIC ACRES_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 if(ACRES_BUILD_TESTS)
@@ -16,9 +18,11 @@ if(ACRES_BUILD_TESTS)
   add_executable(physics_tests
     physics_tests.cpp
     Tests/CliTests.cpp
+    Tests/LayoutTests.cpp
     Tests/ConfigTests.cpp
     Tests/SoilModelTests.cpp
     Tests/TyreModelTests.cpp
+    Tests/VehicleBenchTests.cpp
   )
   target_link_libraries(physics_tests PRIVATE TerramechanicsTooling GTest::gtest fmt::fmt acres_warnings)
 endif()
@@ -26,6 +30,7 @@ endif()
 if(ACRES_BUILD_TOOLS)
   add_executable(terramechanics
     terramechanics.cpp
+    Commands/DrawbarCommand.cpp
     Commands/SoilCommands.cpp
     Commands/TyreCommands.cpp
   )

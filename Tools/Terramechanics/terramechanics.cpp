@@ -40,6 +40,7 @@ int main(int Argc, char** Argv)
     std::vector<FCommand> Commands;
     AddSoilCommands(App, Commands);
     AddTyreCommands(App, Commands, Engine);
+    AddDrawbarCommand(App, Commands, Engine);
 
     std::vector<std::string> Args = NormaliseArguments(Argc, Argv);
     std::reverse(Args.begin(), Args.end()); // CLI11 takes the vector in reverse order

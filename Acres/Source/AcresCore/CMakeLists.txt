@@ -3,9 +3,11 @@
 add_library(AcresCore STATIC
   Private/AcresConfig.cpp
   Private/AcresFileIO.cpp
+  Private/AcresRutMap.cpp
   Private/AcresSimModel.cpp
   Private/AcresSoilModel.cpp
   Private/AcresVehicleModel.cpp
+  Private/AcresVehicleStep.cpp
 )
 target_include_directories(AcresCore PUBLIC Public)
 target_link_libraries(AcresCore PRIVATE acres_warnings nlohmann_json::nlohmann_json)

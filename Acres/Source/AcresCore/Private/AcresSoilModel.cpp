@@ -496,13 +496,44 @@ double BekkerCompactionWorkN(double WidthM, double BekkerKPaM, double N, double 
     return WidthM * BekkerKPaM * (std::pow(SinkageM, N + 1.0) - std::pow(Zr, N + 1.0)) / (N + 1.0);
 }
 
+FTyreSinkage TyreSinkage(const FSoilState& Soil, const FTyreParams& Tyre, double LoadN, double SlipLag,
+                         double MaxSinkageM)
+{
+    FTyreSinkage Z;
+    if (!(LoadN > 0.0) || !std::isfinite(LoadN))
+        return Z;
+    const double R = Tyre.RadiusM, B = Tyre.WidthM, N = LoadN;
+    const double ZMax = std::isfinite(MaxSinkageM) ? std::max(0.0, MaxSinkageM) : 0.0;
+    const double Kc = Soil.BekkerKc, Kphi = Soil.BekkerKphi, Nb = Soil.BekkerN;
+    const double K = Kc / B + Kphi;
+    // Rigid wheel first (Bekker); clarification 2: (k_c + b k_phi).
+    Z.RigidSinkageM = BekkerRigidSinkageM(N, Kc, Kphi, Nb, B, R);
+    Z.RigidPressurePa = K * std::pow(Z.RigidSinkageM, Nb);
+    const double Pg = Tyre.GroundPressurePa();
+    if (Tyre.InflationPa > 0.0 && Pg < Z.RigidPressurePa)
+    {
+        // Flexible (Wong 2008): the flat bottom carries p_g.
+        Z.Mode = ETyreMode::Flexible;
+        Z.SinkageM = std::pow(Pg / K, 1.0 / Nb);
+        Z.FlatLengthM = std::min(N / (B * Pg), 1.6 * R);
+        Z.DeflectionM = R - std::sqrt(R * R - Z.FlatLengthM * Z.FlatLengthM / 4.0);
+    }
+    else
+    {
+        Z.Mode = ETyreMode::Rigid;
+        Z.SinkageM = Z.RigidSinkageM;
+    }
+    Z.SinkageNoSlipM = std::min(Z.SinkageM, ZMax);
+    Z.SlipSinkageM = std::min(LyaskoSlipSinkageM(Z.SinkageM, SlipLag), ZMax);
+    return Z;
+}
+
 FTyreContact TyreOnSoil(const FSoilState& Soil, const FTyreParams& Tyre, double LoadN, double SlipLag,
                         double RutDepthM, double MaxSinkageM)
 {
     FTyreContact C;
     const double R = Tyre.RadiusM, B = Tyre.WidthM;
     const double Rut = std::isfinite(RutDepthM) ? std::max(0.0, RutDepthM) : 0.0;
-    const double ZMax = std::isfinite(MaxSinkageM) ? std::max(0.0, MaxSinkageM) : 0.0;
     C.RutDepthM = Rut;
     C.ShearModulusM = Soil.JanosiKM + Tyre.TreadKM;
     C.WheelDepthM = Rut;
@@ -512,30 +543,19 @@ FTyreContact TyreOnSoil(const FSoilState& Soil, const FTyreParams& Tyre, double 
         return C; // off the ground: no contact, no force
     }
     const double N = LoadN;
-    const double Kc = Soil.BekkerKc, Kphi = Soil.BekkerKphi, Nb = Soil.BekkerN;
-    const double K = Kc / B + Kphi;
+    const double Nb = Soil.BekkerN;
+    const double K = Soil.BekkerKc / B + Soil.BekkerKphi;
     C.LoadN = N;
     C.BekkerKPaM = K;
-
-    // Rigid wheel first (Bekker); clarification 2: (k_c + b k_phi).
-    C.RigidSinkageM = BekkerRigidSinkageM(N, Kc, Kphi, Nb, B, R);
-    C.RigidPressurePa = K * std::pow(C.RigidSinkageM, Nb);
-    const double Pg = Tyre.GroundPressurePa();
-    if (Tyre.InflationPa > 0.0 && Pg < C.RigidPressurePa)
-    {
-        // Flexible (Wong 2008): the flat bottom carries p_g.
-        C.Mode = ETyreMode::Flexible;
-        C.SinkageM = std::pow(Pg / K, 1.0 / Nb);
-        C.FlatLengthM = std::min(N / (B * Pg), 1.6 * R);
-        C.DeflectionM = R - std::sqrt(R * R - C.FlatLengthM * C.FlatLengthM / 4.0);
-    }
-    else
-    {
-        C.Mode = ETyreMode::Rigid;
-        C.SinkageM = C.RigidSinkageM;
-    }
-    C.SinkageNoSlipM = std::min(C.SinkageM, ZMax);
-    C.SlipSinkageM = std::min(LyaskoSlipSinkageM(C.SinkageM, SlipLag), ZMax);
+    const FTyreSinkage Z = TyreSinkage(Soil, Tyre, N, SlipLag, MaxSinkageM);
+    C.Mode = Z.Mode;
+    C.RigidSinkageM = Z.RigidSinkageM;
+    C.RigidPressurePa = Z.RigidPressurePa;
+    C.SinkageM = Z.SinkageM;
+    C.FlatLengthM = Z.FlatLengthM;
+    C.DeflectionM = Z.DeflectionM;
+    C.SinkageNoSlipM = Z.SinkageNoSlipM;
+    C.SlipSinkageM = Z.SlipSinkageM;
     C.WheelDepthM = std::max(Rut, C.SlipSinkageM);
 
     // Contact: rear half of the flat part plus the front arc up to the soil surface.

@@ -48,44 +48,6 @@ struct FSoilConfig
     FLegacySoilParams Legacy;           ///< the legacy keys
 };
 
-/// Drivelines of this project's design (the pages Maxxum 150 Dynamics and Polaris Ranger Dynamics are not available).
-enum class EDrivelineKind
-{
-    Powershift, ///< Maxxum: engine torque curve, gear ratios, launch clutch, front-wheel-drive lead, differentials
-    Cvt,        ///< Polaris: constant-power CVT-style drive, hydraulic brakes
-};
-
-struct FEngineCurvePoint
-{
-    double SpeedRadS;   ///< [rad/s]
-    double TorqueNm;    ///< [N m] full-load torque
-};
-
-struct FDrivelineParameters
-{
-    EDrivelineKind Kind = EDrivelineKind::Powershift;
-    // Powershift (Maxxum)
-    double IdleSpeedRadS = 89.0;            ///< [rad/s] engine idle (850 rpm)
-    double RatedSpeedRadS = 230.4;          ///< [rad/s] rated speed (2200 rpm)
-    double HighIdleSpeedRadS = 246.1;       ///< [rad/s] governor cut-off (2350 rpm)
-    std::vector<FEngineCurvePoint> TorqueCurve; ///< full-load torque against speed, ascending speed
-    double EngineInertiaKgM2 = 1.8;         ///< [kg m^2]
-    std::vector<double> GearRatios;         ///< [-] overall engine to rear axle, one per forward gear
-    int Gear = 4;                           ///< index into GearRatios
-    double Efficiency = 0.88;               ///< [-] engine to wheels
-    double FrontDriveLead = 0.02;           ///< [-] front tread speed over rear tread speed, minus 1
-    bool bFrontDriveEngaged = true;         ///< MFWD / AWD engaged
-    bool bRearDiffLocked = false;
-    bool bFrontDiffLocked = false;
-    // Cvt (Polaris)
-    double EnginePowerW = 61e3;             ///< [W] at the crankshaft
-    double MaxAxleTorqueNm = 1800.0;        ///< [N m] at the rear axle carrier, lowest ratio
-    double TopSpeedMS = 26.8;               ///< [m/s] tread speed where the drive torque has faded to zero
-    double BrakeMaxPressurePa = 7e6;        ///< [Pa] line pressure at full pedal
-    double FrontBrakeGainNmPerPa = 1.1e-4;  ///< [N m / Pa] per front wheel
-    double RearBrakeGainNmPerPa = 0.9e-4;   ///< [N m / Pa] per rear wheel
-};
-
 /// One axle: the tyre and the wheel's vertical and rotational parameters.
 struct FAxleParameters
 {

@@ -276,6 +276,21 @@ struct FTyreContact
     double ResistanceN() const { return CompactionResistanceN + BulldozingResistanceN; } ///< R = R_c + R_b
 };
 
+/// The sinkage part of TyreOnSoil: the mode, z_0, p_gcr, z, z_s and z_j. PrepareWheel's bisection calls it.
+struct FTyreSinkage
+{
+    ETyreMode Mode = ETyreMode::None;
+    double RigidSinkageM = 0;   ///< [m] z_0
+    double RigidPressurePa = 0; ///< [Pa] p_gcr
+    double SinkageM = 0;        ///< [m] z
+    double SinkageNoSlipM = 0;  ///< [m] z_s
+    double SlipSinkageM = 0;    ///< [m] z_j
+    double FlatLengthM = 0;     ///< [m] l_f
+    double DeflectionM = 0;     ///< [m] delta on soil
+};
+FTyreSinkage TyreSinkage(const FSoilState& Soil, const FTyreParams& Tyre, double LoadN, double SlipLag,
+                         double MaxSinkageM);
+
 /// Puts a tyre on a soil state (function TyreOnSoil of the spec). SlipLag is s~, clamped to 0 .. 0.9;
 /// RutDepthM is the rut before the pass (the caller gives the state at the compacted density);
 /// MaxSinkageM is z_max (soil.max_sinkage_m). A load of zero or less gives Mode None and no force.

@@ -1,0 +1,72 @@
+// AcresRutMap.h: the rut map of 0.25 m cells (spec, "Ruts and Compaction"), sparse: memory grows with the area
+// driven, not with the map. Used by the farm runtime and, without a farm, by each vehicle.
+#pragma once
+
+#include <algorithm>
+#include <cstdint>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+namespace Acres
+{
+inline constexpr double RutCellM = 0.25;        ///< [m] FAcresFarmRuntime::Wheel
+inline constexpr double RutShare = 0.65;        ///< [-] share of the wheel depth the rut keeps
+inline constexpr double MaxRutDepthM = 0.35;    ///< [m]
+inline constexpr double FootprintStepM = 0.125; ///< [m] step of the footprint walk
+/// [m] how far ahead of the leading edge of the contact a wheel reads the rut: more than a cell diagonal, so a
+/// wheel never reads the rut it is making (this project's reading; Docs/Ruts.md).
+inline constexpr double RutLookAheadM = 0.375;
+
+/// The rut rule of the spec: z_rut <- max(z_rut, min(0.35, 0.65 z_w)).
+inline double RutAfterPass(double RutDepthM, double WheelDepthM)
+{
+    const double New = std::min(MaxRutDepthM, RutShare * WheelDepthM);
+    return RutDepthM > New ? RutDepthM : New;
+}
+
+/// Sparse map of rut depths and tillage marks in 0.25 m cells, in chunks of 16 x 16 cells (4 m x 4 m).
+class FRutMap
+{
+public:
+    static constexpr int ChunkCells = 16;
+
+    /// Rut depth [m] of the cell that contains (x, y); 0 where nothing was driven.
+    double DepthAt(double XM, double YM) const;
+    /// Applies the rut rule to the cell that contains (x, y).
+    void Press(double XM, double YM, double WheelDepthM);
+    /// Sets the depth of a cell directly (loading, tests).
+    void SetDepth(int64_t CellX, int64_t CellY, float DepthM);
+    /// Tillage: removes the rut of the cell that contains (x, y) and marks it tilled.
+    void Till(double XM, double YM);
+    bool IsTilled(double XM, double YM) const;
+    void Clear() { Chunks.clear(); }
+
+    /// Walks the footprint of a tyre: along the heading from BackM behind the point to AheadM ahead of it, and
+    /// across the width, in steps of 0.125 m, pressing every cell it touches with the wheel depth.
+    void PressFootprint(double XM, double YM, double HeadingRad, double BackM, double AheadM, double WidthM,
+                        double WheelDepthM);
+
+    size_t ChunkCount() const { return Chunks.size(); }
+    size_t CellCountDriven() const;
+    /// Bytes held: chunks and the hash table's nodes and buckets.
+    size_t MemoryBytes() const;
+
+    struct FChunk
+    {
+        float DepthM[ChunkCells * ChunkCells] = {};
+        uint8_t bTilled[ChunkCells * ChunkCells] = {};
+    };
+    /// The chunks by key, for saving; the key packs the chunk coordinates (ChunkKey).
+    const std::unordered_map<uint64_t, FChunk>& AllChunks() const { return Chunks; }
+    std::unordered_map<uint64_t, FChunk>& AllChunks() { return Chunks; }
+    static uint64_t ChunkKey(int64_t ChunkX, int64_t ChunkY);
+    static void ChunkCoords(uint64_t Key, int64_t& ChunkX, int64_t& ChunkY);
+    static int64_t CellOf(double M);
+
+private:
+    const FChunk* Find(int64_t CellX, int64_t CellY, int& Index) const;
+    FChunk& Get(int64_t CellX, int64_t CellY, int& Index);
+    std::unordered_map<uint64_t, FChunk> Chunks;
+};
+} // namespace Acres

@@ -1,0 +1,47 @@
+// AcresVehicleStep.h: one physics step of the four wheels of a vehicle, in the order the pawn runs it:
+// PrepareWheel (load, sinkage, contact, lateral force) for each wheel, the driveline solve, SettleWheels.
+// The game pawn, the headless host (terramechanics drive) and the test stand (VehicleBench.h) all call StepWheels.
+#pragma once
+
+#include "AcresConfig.h"
+#include "AcresVehicleModel.h"
+
+#include <array>
+
+namespace Acres
+{
+/// The four wheels of one vehicle: parameters from FVehicleParameters, and their state.
+struct FVehicleWheels
+{
+    std::array<FWheelParams, WheelCount> Params;
+    std::array<FWheelState, WheelCount> States;
+    FDrivelineState Driveline;
+};
+
+/// The wheel parameters of a vehicle: tyres, static loads, the series rate of suspension and tyre with its damping
+/// (d = 2 zeta sqrt(k m), m = N_0 / g) and a bump stop at three times the static compression.
+FVehicleWheels MakeVehicleWheels(const FVehicleParameters& Vehicle);
+/// Static compression of a wheel's spring on hard ground [m] (N_0 / k).
+double StaticCompressionM(const FWheelParams& Wheel);
+
+struct FWheelStepInput
+{
+    std::array<FGroundSample, WheelCount> Ground;
+    std::array<FWheelKinematics, WheelCount> Motion;
+    FDriveControls Controls;
+    double DtS = DefaultStepS;
+    /// Kinematic wheel speeds (the test stand's set-slip mode): the driveline solve is skipped.
+    bool bPrescribedSpeeds = false;
+    std::array<double, WheelCount> PrescribedSpeedRadS{};
+};
+
+struct FWheelStepOutput
+{
+    std::array<FPreparedWheel, WheelCount> Prepared;
+    std::array<FWheelForces, WheelCount> Forces;
+};
+
+/// One step of the four wheels: prepare, solve the driveline (Maxxum or Polaris by the driveline kind), settle.
+void StepWheels(const FVehicleParameters& Vehicle, FVehicleWheels& Wheels, const FWheelStepInput& In,
+                FWheelStepOutput& Out);
+} // namespace Acres

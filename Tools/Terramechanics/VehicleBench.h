@@ -1,0 +1,144 @@
+// VehicleBench.h: the planar test stand. The Maxxum (or the Polaris) on a flat plane or a slope, with the same
+// model sources as the game: StepWheels (PrepareWheel, the driveline, SettleWheels), the rut map with the game's
+// rule, the standstill hold. The chassis moves in the pitch plane (x along the plane, z normal to it, pitch);
+// the wheel loads come from the suspension; a drawbar force acts at the hitch. Fixed step, 1/120 s by default.
+//
+// Modes: a drawbar-pull sweep at set slips (the wheel speeds are set, the travel speed is held by the drawbar),
+// a set pull (the driveline drives against a given drawbar force), a parked vehicle, a coast-down.
+#pragma once
+
+#include "AcresConfig.h"
+#include "AcresRutMap.h"
+#include "AcresVehicleStep.h"
+
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace Acres::Bench
+{
+/// A uniform soil condition of the stand (or a hard surface).
+struct FSoilCondition
+{
+    std::string Name = "firm";
+    EGroundModel Model = EGroundModel::SoilLibrary;
+    const FSoilClass* Class = nullptr;
+    double Theta = 0.2;                 ///< [m^3/m^3]
+    double DensityKgM3 = 0.0;           ///< [kg/m^3] undisturbed
+    double Wetness = 0.0;               ///< [-]
+    double RootCohesionPa = 0.0;        ///< [Pa]
+    FSurfaceTemplate Hard;              ///< Model == Hard
+    FLegacySoilParams Legacy;           ///< Model == LegacySoil
+    FSoilState Undisturbed() const;     ///< the state without ruts (SoilLibrary)
+};
+
+/// The named conditions of a class (Docs/TestStand.md): firm (rho_f, S_e 0.6: the cone index is CI_ref, the ASABE
+/// D497 reference value), tilled (rho_l, S_e 0.8), wet (rho_f, S_e 0.85), saturated (rho_f, S_e 1), fc (rho_f, field
+/// capacity), dry (rho_f, wilting point), loose (rho_l, S_e 0.02), compacted (traffic compaction 0.7, S_e 0.6) and
+/// reference (the class's reference density and saturation, where beta_Q = 1).
+/// Theta, when given (>= 0), replaces the condition's water content. Unknown names return nullopt.
+std::optional<FSoilCondition> NamedCondition(const FSoilClass& Class, const std::string& Name, double Theta = -1.0);
+std::vector<std::string> ConditionNames();
+
+struct FBenchOptions
+{
+    double DtS = DefaultStepS;          ///< [s]
+    double SlopeRad = 0.0;              ///< [rad] uphill along +x
+    double SpeedMS = 2.0;               ///< [m/s] travel speed of the set-slip mode
+    /// The vehicle's own rut map (the rears run in the front ruts). Off for the drawbar test against Brixius,
+    /// whose equations predict each tyre on undisturbed soil of the field's cone index.
+    bool bRuts = false;
+    double CompactionLayerM = 0.3;      ///< [m] H_c
+};
+
+/// One planar vehicle on the stand.
+class FVehicleBench
+{
+public:
+    FVehicleBench(const FVehicleConfig& Config, const FSoilCondition& Soil, const FBenchOptions& Options);
+
+    /// One step. DrawbarN pulls back at the hitch. With SetSlip >= 0 the rear wheels turn at v / (r (1 - s)), the
+    /// fronts with the drive lead, and the travel speed is held (the drawbar takes the pull).
+    void Step(const FDriveControls& Controls, double DrawbarN, double SetSlip = -1.0);
+
+    // Chassis state, in the plane's frame.
+    double X = 0, Z = 0, Pitch = 0;     ///< [m], [m], [rad] nose up
+    double U = 0, W = 0, Q = 0;         ///< [m/s], [m/s], [rad/s]
+    double TimeS = 0;
+    double LastPullN = 0;               ///< [N] drawbar force of the last step (set-slip mode: the pull)
+    bool bLastHeld = false;
+    FVehicleWheels Wheels;
+    FWheelStepInput LastInput;
+    FWheelStepOutput Last;
+    FRutMap Ruts;
+
+    const FVehicleParameters& Vehicle() const { return Config.Vehicle; }
+    double WheelX(int I) const;         ///< [m] longitudinal offset of a wheel from the CG, + forward
+    double WheelY(int I) const;         ///< [m] lateral offset, + left
+    double LoadSumN() const;
+    /// A hash of the whole state (FNV-1a over the bytes of every double), for determinism tests.
+    uint64_t StateHash() const;
+
+private:
+    FGroundSample SampleGround(int I, double ContactX) const;
+    FVehicleConfig Config;
+    FSoilCondition Soil;
+    FBenchOptions Options;
+    double StaticCompression[WheelCount] = {};
+};
+
+/// One point of the drawbar test at a set slip, averaged over the last second of the run.
+struct FDrawbarPoint
+{
+    double Slip = 0;                    ///< [-] set slip of the rear wheels
+    double FrontSlip = 0;               ///< [-]
+    double PullN = 0;                   ///< [N]
+    double NetTractionRatio = 0;        ///< [-] pull / weight
+    double TractiveEfficiency = 0;      ///< [-] pull v / axle power
+    double FrontLoadN = 0, RearLoadN = 0;        ///< [N] per axle
+    double FrontSinkageM = 0, RearSinkageM = 0;  ///< [m] wheel depth z_w
+    double FrontRutM = 0, RearRutM = 0;          ///< [m] rut before the wheel
+    double RollingResistanceN = 0;      ///< [N] R_eff + T_h / r, all wheels
+    double BrixiusNetTractionRatio = 0; ///< [-] for the same loads, slips and cone index
+    double Distance = 0;                ///< [-] |model - Brixius|
+    double ConeIndexPa = 0;             ///< [Pa] of the undisturbed soil
+    double DistanceM = 0;               ///< [m] travelled
+    double SpeedMS = 0;                 ///< [m/s]
+};
+
+/// Runs the stand at one set slip for DurationS and averages the last second.
+FDrawbarPoint RunSetSlip(const FVehicleConfig& Config, const FSoilCondition& Soil, double Slip,
+                         const FBenchOptions& Options, double DurationS = 8.0);
+/// The sweep over slips; Progress(i, n) is called after each point.
+std::vector<FDrawbarPoint> DrawbarSweep(const FVehicleConfig& Config, const FSoilCondition& Soil,
+                                        const std::vector<double>& Slips, const FBenchOptions& Options,
+                                        const std::function<void(size_t, size_t)>& Progress = {});
+
+/// The set pull: the driveline at full throttle in a gear pulls DrawbarN until the speed is steady.
+struct FSetPullResult
+{
+    double SpeedMS = 0, RearSlip = 0, FrontSlip = 0, RearSinkageM = 0, FrontSinkageM = 0;
+    double RollingResistanceN = 0, EngineSpeedRadS = 0, NetTractionRatio = 0;
+    double FrontLoadN = 0, RearLoadN = 0;
+    bool bSteady = false;
+};
+FSetPullResult RunSetPull(const FVehicleConfig& Config, const FSoilCondition& Soil, double DrawbarN, int Gear,
+                          const FBenchOptions& Options, double DurationS = 20.0);
+
+/// A parked vehicle (brake on, neutral) for DurationS: how far and how fast it moved after the first second.
+struct FParkedResult
+{
+    double MaxSpeedMS = 0, DriftM = 0, MaxPitchRateRadS = 0, LoadSumN = 0, WeightNormalN = 0;
+    bool bHeld = false;
+};
+FParkedResult RunParked(const FVehicleConfig& Config, const FSoilCondition& Soil, const FBenchOptions& Options,
+                        double DurationS = 10.0);
+
+/// A coast-down from a speed in neutral: the time and distance to stop.
+struct FCoastResult
+{
+    double TimeS = 0, DistanceM = 0, MeanDecelerationMS2 = 0;
+};
+FCoastResult RunCoastDown(const FVehicleConfig& Config, const FSoilCondition& Soil, double SpeedMS,
+                          const FBenchOptions& Options, double MaxTimeS = 120.0);
+} // namespace Acres::Bench

@@ -3,6 +3,8 @@
 
 #include <array>
 #include <cstdio>
+#include <filesystem>
+#include <fstream>
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -153,4 +155,50 @@ TEST(Cli, BadTyreInputExitsWithStatus2)
     EXPECT_NE(Inflation.Out.find("inflation_kpa"), std::string::npos) << Inflation.Out;
     EXPECT_EQ(RunTool(Base + "--load-n 1000 --vehicle tractor9").Status, 2);
     EXPECT_EQ(RunTool("-VehicleConfig=/nonexistent.json " + Base + "--load-n 1000 --vehicle maxxum").Status, 2);
+}
+
+TEST(Cli, DrawbarMainJobWritesTableCsvAndPlot)
+{
+    const std::string Dir = std::string(ACRES_SOURCE_DIR) + "/build/test-out";
+    const FRun R = RunTool("drawbar --slips 0.1,0.2 --csv " + Dir + "/d.csv --plot " + Dir + "/d.png");
+    ASSERT_EQ(R.Status, 0) << R.Out;
+    EXPECT_NE(R.Out.find("[2/2]"), std::string::npos) << R.Out; // progress
+    EXPECT_NE(R.Out.find("maximum distance to Brixius"), std::string::npos);
+    std::ifstream Csv(Dir + "/d.csv");
+    std::string Header;
+    std::getline(Csv, Header);
+    EXPECT_EQ(Header.rfind("slip,pull_n,net_traction_ratio,tractive_efficiency,brixius_net_traction_ratio,front_load_n,"
+                           "rear_load_n,front_sinkage_m,rear_sinkage_m",
+                           0),
+              0u)
+        << Header;
+    int Rows = 0;
+    for (std::string Line; std::getline(Csv, Line);)
+        ++Rows;
+    EXPECT_EQ(Rows, 2);
+    EXPECT_TRUE(std::filesystem::exists(Dir + "/d.png"));
+    EXPECT_GT(std::filesystem::file_size(Dir + "/d.png"), 5000u);
+}
+
+TEST(Cli, DrawbarPolarisAndBadInput)
+{
+    EXPECT_EQ(RunTool("drawbar --vehicle polaris --slips 0.2 --no-plot --csv /dev/null").Status, 0);
+    EXPECT_EQ(RunTool("drawbar --condition boggy --no-plot").Status, 2);
+    EXPECT_EQ(RunTool("drawbar --slips 0.3:0.1 --no-plot").Status, 2);
+    EXPECT_EQ(RunTool("-VehicleSoilClass=peat drawbar --no-plot").Status, 2);
+    // A malformed configuration stops with the file, the key and the range.
+    const std::string Dir = std::string(ACRES_SOURCE_DIR) + "/build/test-out";
+    std::filesystem::create_directories(Dir);
+    std::ifstream In(std::string(ACRES_SOURCE_DIR) + "/Content/Simulation/tractor.json");
+    nlohmann::json J = nlohmann::json::parse(In);
+    J["vehicle"]["rear_inflation_kpa"] = 2000;
+    std::ofstream(Dir + "/bad.json") << J.dump();
+    const FRun Bad = RunTool("-VehicleConfig=" + Dir + "/bad.json drawbar --no-plot");
+    EXPECT_EQ(Bad.Status, 2);
+    EXPECT_NE(Bad.Out.find("bad.json: vehicle.rear_inflation_kpa = 2000: must be in 0 .. 1000 kPa"), std::string::npos)
+        << Bad.Out;
+    std::ofstream(Dir + "/broken.json") << "{ \"vehicle\": ";
+    const FRun Broken = RunTool("-VehicleConfig=" + Dir + "/broken.json drawbar --no-plot");
+    EXPECT_EQ(Broken.Status, 2);
+    EXPECT_NE(Broken.Out.find("broken.json: not valid JSON"), std::string::npos) << Broken.Out;
 }

@@ -29,4 +29,5 @@ if(ACRES_SANITIZE)
 endif()
 
 add_subdirectory(Acres/Source/AcresCore)
+add_subdirectory(Tools/AcreMap)
 add_subdirectory(Tools/Terramechanics)

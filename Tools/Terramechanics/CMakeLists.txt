@@ -4,13 +4,14 @@ find_package(CLI11 REQUIRED)
 
 # Shared by the tools and the tests: JSON writers of the model outputs, the soil library copy.
 add_library(TerramechanicsTooling STATIC
+  DriveHost.cpp
   Plot.cpp
   SoilLibraryFile.cpp
   ToolConfig.cpp
   VehicleBench.cpp
 )
 target_include_directories(TerramechanicsTooling PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(TerramechanicsTooling PUBLIC AcresCore nlohmann_json::nlohmann_json fmt::fmt PRIVATE acres_warnings)
+target_link_libraries(TerramechanicsTooling PUBLIC AcresCore AcreMap nlohmann_json::nlohmann_json fmt::fmt PRIVATE acres_warnings)
 target_compile_definitions(TerramechanicsTooling PUBLIC ACRES_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 if(ACRES_BUILD_TESTS)
@@ -31,6 +32,7 @@ if(ACRES_BUILD_TOOLS)
   add_executable(terramechanics
     terramechanics.cpp
     Commands/DrawbarCommand.cpp
+    Commands/DriveCommand.cpp
     Commands/SoilCommands.cpp
     Commands/TyreCommands.cpp
   )

@@ -30,7 +30,12 @@ bool RenderPlot(const FPlot& Plot, const std::string& PngPath, std::string& Erro
         for (size_t I = 0; I < Plot.Series.size(); ++I)
         {
             const FPlotSeries& P = Plot.Series[I];
-            S << (I ? ", " : "") << "'" << Plot.DataPath << "' using " << P.XColumn << ":" << P.YColumn << " with "
+            S << (I ? ", " : "") << "'" << Plot.DataPath << "' using ";
+            if (P.Using.empty())
+                S << P.XColumn << ":" << P.YColumn;
+            else
+                S << P.Using;
+            S << " with "
               << P.Style << " axes " << P.Axis << " title '" << P.Title << "'";
         }
         S << "\n";

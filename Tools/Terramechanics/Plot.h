@@ -12,6 +12,7 @@ struct FPlotSeries
     int XColumn = 1, YColumn = 2;   ///< 1-based columns of the data file
     std::string Style = "linespoints";
     std::string Axis = "x1y1";
+    std::string Using;              ///< a using clause instead of X:Y (e.g. "1:2:3" for an image)
 };
 
 struct FPlot

@@ -1,6 +1,7 @@
 #include "VehicleBench.h"
 
 #include "AcresSimModel.h"
+#include "AcresWheelGround.h"
 
 #include <cmath>
 #include <cstring>
@@ -98,9 +99,8 @@ FGroundSample FVehicleBench::SampleGround(int I, double ContactX) const
     }
     G.SurfaceIndex = 3; // a deformable template
     // The rut ahead of the contact, where the tyre meets the ground it has not yet pressed.
-    const FPreparedWheel& P = Last.Prepared[I];
-    const double Ahead = std::max(0.0, P.ContactLengthM - 0.5 * P.Contact.FlatLengthM) + RutLookAheadM;
-    G.RutDepthM = Options.bRuts ? Ruts.DepthAt(ContactX + Ahead, WheelY(I)) : 0.0;
+    const FFootprint F = WheelFootprint(Last.Prepared[I], 0.0);
+    G.RutDepthM = Options.bRuts ? Ruts.DepthAt(ContactX + F.RutReadM, WheelY(I)) : 0.0;
     if (Soil.Model == EGroundModel::LegacySoil)
     {
         G.Legacy = &Soil.Legacy;
@@ -201,9 +201,9 @@ void FVehicleBench::Step(const FDriveControls& Controls, double DrawbarN, double
             const FPreparedWheel& P = Last.Prepared[I];
             if (!P.bContact)
                 continue;
-            const double HalfFlat = 0.5 * P.Contact.FlatLengthM;
-            Ruts.PressFootprint(X + WheelX(I), WheelY(I), 0.0, HalfFlat + std::abs(Travel),
-                                std::max(0.0, P.ContactLengthM - HalfFlat), Wheels.Params[I].Tyre.WidthM, P.WheelDepthM);
+            const FFootprint F = WheelFootprint(P, Travel);
+            Ruts.PressFootprint(X + WheelX(I), WheelY(I), 0.0, F.BackM, F.AheadM, Wheels.Params[I].Tyre.WidthM,
+                                P.WheelDepthM);
         }
 }
 

@@ -41,6 +41,7 @@ int main(int Argc, char** Argv)
     AddSoilCommands(App, Commands);
     AddTyreCommands(App, Commands, Engine);
     AddDrawbarCommand(App, Commands, Engine);
+    AddDriveCommand(App, Commands, Engine);
 
     std::vector<std::string> Args = NormaliseArguments(Argc, Argv);
     std::reverse(Args.begin(), Args.end()); // CLI11 takes the vector in reverse order

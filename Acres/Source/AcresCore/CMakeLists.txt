@@ -2,12 +2,16 @@
 # (the test EngineFree.NoEngineHeader greps these folders).
 add_library(AcresCore STATIC
   Private/AcresConfig.cpp
+  Private/AcresFarmRuntime.cpp
   Private/AcresFileIO.cpp
+  Private/AcresMapConfig.cpp
   Private/AcresRutMap.cpp
   Private/AcresSimModel.cpp
   Private/AcresSoilModel.cpp
+  Private/AcresSurfaceMap.cpp
   Private/AcresVehicleModel.cpp
   Private/AcresVehicleStep.cpp
+  Private/AcresWheelGround.cpp
 )
 target_include_directories(AcresCore PUBLIC Public)
 target_link_libraries(AcresCore PRIVATE acres_warnings nlohmann_json::nlohmann_json)

@@ -151,9 +151,9 @@ int RunDrawbar(const FDrawbarArgs& A, const FEngineOptions& Engine)
     Plot.YLabel = "net traction ratio  pull / weight";
     Plot.Y2Label = "tractive efficiency";
     Plot.DataPath = Data;
-    Plot.Series = {{"model (VehicleBench)", 1, 2, "linespoints lw 2 pt 7", "x1y1"},
-                   {"Brixius, ASABE D497.7", 1, 3, "linespoints lw 2 pt 5 dt 2", "x1y1"},
-                   {"tractive efficiency (model)", 1, 4, "linespoints lw 2 pt 6 dt 3", "x1y2"}};
+    Plot.Series = {{"model (VehicleBench)", 1, 2, "linespoints lw 2 pt 7", "x1y1", ""},
+                   {"Brixius, ASABE D497.7", 1, 3, "linespoints lw 2 pt 5 dt 2", "x1y1", ""},
+                   {"tractive efficiency (model)", 1, 4, "linespoints lw 2 pt 6 dt 3", "x1y2", ""}};
     Plot.Extra = "set yrange [0:1]\nset y2range [0:1]";
     std::string Error;
     if (!Tools::RenderPlot(Plot, Png, Error))

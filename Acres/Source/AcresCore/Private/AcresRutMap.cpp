@@ -40,41 +40,67 @@ FRutMap::FChunk& FRutMap::Get(int64_t CellX, int64_t CellY, int& Index)
     return Chunks[ChunkKey(Cx, Cy)];
 }
 
+namespace
+{
+constexpr double CellAreaM2 = RutCellM * RutCellM;
+uint16_t Quantize(double DepthM)
+{
+    return static_cast<uint16_t>(std::lround(std::clamp(DepthM, 0.0, MaxRutDepthM) / FRutMap::DepthUnitM));
+}
+void SetChunkDepth(FRutMap::FChunk& C, int Index, uint16_t Depth)
+{
+    C.VolumeM3 += static_cast<float>((static_cast<double>(Depth) - C.Depth[Index]) * FRutMap::DepthUnitM * CellAreaM2);
+    C.Depth[Index] = Depth;
+}
+} // namespace
+
 double FRutMap::DepthAt(double XM, double YM) const
 {
     int Index = 0;
     const FChunk* C = Find(CellOf(XM), CellOf(YM), Index);
-    return C ? C->DepthM[Index] : 0.0;
+    return C ? C->Depth[Index] * DepthUnitM : 0.0;
+}
+
+double FRutMap::ChunkVolumeM3(double XM, double YM) const
+{
+    int Index = 0;
+    const FChunk* C = Find(CellOf(XM), CellOf(YM), Index);
+    return C ? C->VolumeM3 : 0.0;
 }
 
 void FRutMap::Press(double XM, double YM, double WheelDepthM)
 {
-    if (!(WheelDepthM > 0.0))
+    if (!(WheelDepthM > 0.0) || !std::isfinite(XM) || !std::isfinite(YM))
         return;
     int Index = 0;
+    const FChunk* Existing = Find(CellOf(XM), CellOf(YM), Index);
+    const double Current = Existing ? Existing->Depth[Index] * DepthUnitM : 0.0;
+    const uint16_t New = Quantize(RutAfterPass(Current, WheelDepthM));
+    if (New == (Existing ? Existing->Depth[Index] : 0))
+        return; // the rut is already as deep: no change, and no chunk is made for nothing
     FChunk& C = Get(CellOf(XM), CellOf(YM), Index);
-    C.DepthM[Index] = static_cast<float>(RutAfterPass(C.DepthM[Index], WheelDepthM));
+    SetChunkDepth(C, Index, New);
 }
 
-void FRutMap::SetDepth(int64_t CellX, int64_t CellY, float DepthM)
+void FRutMap::SetDepth(int64_t CellX, int64_t CellY, double DepthM)
 {
     int Index = 0;
-    Get(CellX, CellY, Index).DepthM[Index] = DepthM;
+    SetChunkDepth(Get(CellX, CellY, Index), Index, Quantize(DepthM));
 }
 
 void FRutMap::Till(double XM, double YM)
 {
     int Index = 0;
     FChunk& C = Get(CellOf(XM), CellOf(YM), Index);
-    C.DepthM[Index] = 0.0f;
-    C.bTilled[Index] = 1;
+    SetChunkDepth(C, Index, 0);
+    C.Tilled[Index >> 3] = static_cast<uint8_t>(C.Tilled[Index >> 3] | (1u << (Index & 7)));
 }
 
 bool FRutMap::IsTilled(double XM, double YM) const
 {
     int Index = 0;
     const FChunk* C = Find(CellOf(XM), CellOf(YM), Index);
-    return C && C->bTilled[Index];
+    return C && C->IsTilled(Index);
 }
 
 void FRutMap::PressFootprint(double XM, double YM, double HeadingRad, double BackM, double AheadM, double WidthM,
@@ -101,7 +127,7 @@ size_t FRutMap::CellCountDriven() const
     size_t N = 0;
     for (const auto& [Key, C] : Chunks)
         for (int I = 0; I < ChunkCells * ChunkCells; ++I)
-            N += (C.DepthM[I] > 0.0f || C.bTilled[I]) ? 1 : 0;
+            N += (C.Depth[I] > 0 || C.IsTilled(I)) ? 1 : 0;
     return N;
 }
 

@@ -219,6 +219,14 @@ double VanGenuchtenSaturation(double SuctionPa, double AlphaPerM, double N)
     return std::pow(1.0 + std::pow(AlphaPerM * std::max(0.0, SuctionPa) / WaterUnitWeightNM3, N), -M);
 }
 
+double MualemConductivityMS(double Se, double SaturatedConductivityMS, double VgN)
+{
+    const double S = std::clamp(Se, 0.0, 1.0);
+    const double M = 1.0 - 1.0 / VgN;
+    const double Inner = 1.0 - std::pow(1.0 - std::pow(S, 1.0 / M), M);
+    return SaturatedConductivityMS * std::sqrt(S) * Inner * Inner;
+}
+
 double LuLikosSuctionStressPa(double Se, double SuctionPa) { return std::min(SuctionStressLimitPa, Se * SuctionPa); }
 
 double WrothWoodUndrainedStrengthPa(double LiquidityIndex, double StructureFactor, double RootCohesionPa)

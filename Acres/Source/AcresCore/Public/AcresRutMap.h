@@ -35,8 +35,10 @@ public:
     double DepthAt(double XM, double YM) const;
     /// Applies the rut rule to the cell that contains (x, y).
     void Press(double XM, double YM, double WheelDepthM);
-    /// Sets the depth of a cell directly (loading, tests).
-    void SetDepth(int64_t CellX, int64_t CellY, float DepthM);
+    /// Sets the depth of a cell directly (tests).
+    void SetDepth(int64_t CellX, int64_t CellY, double DepthM);
+    /// Rut volume [m^3] of the chunk that contains (x, y): the ruts of one 4 m water cell.
+    double ChunkVolumeM3(double XM, double YM) const;
     /// Tillage: removes the rut of the cell that contains (x, y) and marks it tilled.
     void Till(double XM, double YM);
     bool IsTilled(double XM, double YM) const;
@@ -52,10 +54,14 @@ public:
     /// Bytes held: chunks and the hash table's nodes and buckets.
     size_t MemoryBytes() const;
 
+    /// Depths in units of 10 um (0.35 m is 35000), tillage as bits: 548 bytes per 4 m x 4 m.
+    static constexpr double DepthUnitM = 1e-5;
     struct FChunk
     {
-        float DepthM[ChunkCells * ChunkCells] = {};
-        uint8_t bTilled[ChunkCells * ChunkCells] = {};
+        uint16_t Depth[ChunkCells * ChunkCells] = {};
+        uint8_t Tilled[ChunkCells * ChunkCells / 8] = {};
+        float VolumeM3 = 0.0f; ///< rut volume of the chunk: sum of depth x cell area
+        bool IsTilled(int Index) const { return (Tilled[Index >> 3] >> (Index & 7)) & 1; }
     };
     /// The chunks by key, for saving; the key packs the chunk coordinates (ChunkKey).
     const std::unordered_map<uint64_t, FChunk>& AllChunks() const { return Chunks; }

@@ -87,6 +87,8 @@ const char* SoilTextureName(ESoilTexture Texture);
 double VanGenuchtenSuctionPa(double Se, double AlphaPerM, double N);
 /// Inverse of van Genuchten (1980): effective saturation at a suction [Pa].
 double VanGenuchtenSaturation(double SuctionPa, double AlphaPerM, double N);
+/// Mualem (1976) with van Genuchten (1980): unsaturated conductivity K_s S_e^0.5 [1 - (1 - S_e^(1/m))^m]^2 [m/s].
+double MualemConductivityMS(double Se, double SaturatedConductivityMS, double VgN);
 /// Lu and Likos (2006): suction stress S_e psi [Pa], capped at 150 kPa (spec).
 double LuLikosSuctionStressPa(double Se, double SuctionPa);
 /// Wroth and Wood (1978): undrained strength S_t 170 kPa 100^(-max(0, LI)) + c_R [Pa].

@@ -1,0 +1,416 @@
+// AcresFarmRuntime.cpp: water, ruts, tillage and saves of the farm. The water model is this project's design
+// (Docs/SoilWater.md).
+#include "AcresFarmRuntime.h"
+
+#include "AcresFileIO.h"
+#include "AcresSimModel.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+
+namespace Acres
+{
+namespace
+{
+constexpr char SaveMagic[8] = {'A', 'C', 'R', 'E', 'S', 'F', 'R', 'M'};
+constexpr uint32_t SaveVersion = 1;
+constexpr double CellAreaM2 = WaterCellM * WaterCellM;
+constexpr double HardRunoffMS = 20e-3 / 3600.0; // [m/s] ponded water leaves a hard surface at 20 mm/h
+
+uint64_t Fnv(const char* Data, size_t Size, uint64_t H = 1469598103934665603ull)
+{
+    for (size_t I = 0; I < Size; ++I)
+        H = (H ^ static_cast<unsigned char>(Data[I])) * 1099511628211ull;
+    return H;
+}
+
+template <typename T>
+void Put(std::string& Out, const T& V)
+{
+    char B[sizeof(T)];
+    std::memcpy(B, &V, sizeof(T));
+    Out.append(B, sizeof(T));
+}
+
+struct FReader
+{
+    const std::string& In;
+    size_t At = 0;
+    bool bGood = true;
+    template <typename T>
+    T Get()
+    {
+        T V{};
+        if (At + sizeof(T) > In.size())
+        {
+            bGood = false;
+            return V;
+        }
+        std::memcpy(&V, In.data() + At, sizeof(T));
+        At += sizeof(T);
+        return V;
+    }
+    void Bytes(void* Out, size_t N)
+    {
+        if (At + N > In.size())
+        {
+            bGood = false;
+            return;
+        }
+        std::memcpy(Out, In.data() + At, N);
+        At += N;
+    }
+};
+} // namespace
+
+bool FAcresFarmRuntime::Init(const FFarmLayout& L, std::string& Error)
+{
+    if (L.Width == 0 || L.Height == 0 || static_cast<uint64_t>(L.Width) * L.Height > 50'000'000ull)
+    {
+        Error = "farm layout: the water grid needs 1 .. 50 million cells";
+        return false;
+    }
+    if (std::fmod(L.OriginXM, WaterCellM) != 0.0 || std::fmod(L.OriginYM, WaterCellM) != 0.0)
+    {
+        Error = "farm layout: the origin must lie on multiples of 4 m (the rut chunks align with the water cells)";
+        return false;
+    }
+    OriginX = L.OriginXM, OriginY = L.OriginYM, GridWidth = L.Width, GridHeight = L.Height, Time = 0.0;
+    const size_t N = static_cast<size_t>(GridWidth) * GridHeight;
+    Theta.assign(N, 0.2f);
+    Pond.assign(N, 0.0f);
+    Film.assign(N, 0.0f);
+    Classes.assign(N, nullptr);
+    Compaction.assign(N, 0.0f);
+    RutMap.Clear();
+    LayoutHash = 1469598103934665603ull;
+    for (uint32_t R = 0; R < GridHeight; ++R)
+        for (uint32_t C = 0; C < GridWidth; ++C)
+        {
+            const double X = OriginX + (C + 0.5) * WaterCellM, Y = OriginY + (R + 0.5) * WaterCellM;
+            const size_t I = Index(C, R);
+            Classes[I] = L.ClassAt ? L.ClassAt(X, Y) : FindSoilClass("silt_loam");
+            Compaction[I] = static_cast<float>(L.TrafficCompactionAt ? std::clamp(L.TrafficCompactionAt(X, Y), 0.0, 1.0) : 0.0);
+            if (Classes[I])
+            {
+                const double T = L.InitialThetaAt ? L.InitialThetaAt(X, Y) : FieldCapacityTheta(*Classes[I]);
+                Theta[I] = static_cast<float>(std::clamp(T, Classes[I]->ThetaResidual,
+                                                         SaturatedThetaAtDensity(*Classes[I], Classes[I]->FirmDensityKgM3)));
+            }
+            const char Id = Classes[I] ? static_cast<char>(Classes[I] - SoilLibrary().data()) : char(-1);
+            LayoutHash = Fnv(&Id, 1, LayoutHash);
+            LayoutHash = Fnv(reinterpret_cast<const char*>(&Compaction[I]), sizeof(float), LayoutHash);
+        }
+    return true;
+}
+
+bool FAcresFarmRuntime::CellOf(double X, double Y, uint32_t& C, uint32_t& R) const
+{
+    const double Cf = std::floor((X - OriginX) / WaterCellM), Rf = std::floor((Y - OriginY) / WaterCellM);
+    if (!(Cf >= 0 && Rf >= 0 && Cf < GridWidth && Rf < GridHeight))
+        return false;
+    C = static_cast<uint32_t>(Cf), R = static_cast<uint32_t>(Rf);
+    return true;
+}
+
+double FAcresFarmRuntime::BlendTheta(double X, double Y) const
+{
+    // Bilinear between the centres of the four nearest cells; hard cells take their soil neighbours' value.
+    const double U = (X - OriginX) / WaterCellM - 0.5, V = (Y - OriginY) / WaterCellM - 0.5;
+    const double U0 = std::floor(U), V0 = std::floor(V);
+    const double Fu = U - U0, Fv = V - V0;
+    double Sum = 0.0, Weight = 0.0;
+    for (int Dv = 0; Dv <= 1; ++Dv)
+        for (int Du = 0; Du <= 1; ++Du)
+        {
+            const int64_t C = std::clamp<int64_t>(static_cast<int64_t>(U0) + Du, 0, GridWidth - 1);
+            const int64_t R = std::clamp<int64_t>(static_cast<int64_t>(V0) + Dv, 0, GridHeight - 1);
+            const size_t I = Index(static_cast<uint32_t>(C), static_cast<uint32_t>(R));
+            if (!Classes[I])
+                continue;
+            const double W = (Du ? Fu : 1.0 - Fu) * (Dv ? Fv : 1.0 - Fv);
+            Sum += W * Theta[I];
+            Weight += W;
+        }
+    return Weight > 0.0 ? Sum / Weight : 0.2;
+}
+
+double FAcresFarmRuntime::RutVolumeM3(uint32_t C, uint32_t R) const
+{
+    return RutMap.ChunkVolumeM3(OriginX + (C + 0.5) * WaterCellM, OriginY + (R + 0.5) * WaterCellM);
+}
+
+FFarmSample FAcresFarmRuntime::Sample(double X, double Y, const FSoilClass* Class, double DensityKgM3) const
+{
+    FFarmSample S;
+    S.RutDepthM = RutMap.DepthAt(X, Y);
+    S.bTilled = RutMap.IsTilled(X, Y);
+    uint32_t C = 0, R = 0;
+    if (!CellOf(X, Y, C, R))
+        return S; // outside the farm: the template's values stay with the caller
+    S.bOnFarm = true;
+    const size_t I = Index(C, R);
+    // Standing water fills the ruts first, then covers the cell.
+    const double RutVolume = RutVolumeM3(C, R);
+    const double Fill = RutVolume > 0.0 ? std::min(1.0, Pond[I] / RutVolume) : 0.0;
+    const double Open = std::max(0.0, Pond[I] - RutVolume) / CellAreaM2;
+    S.WaterDepthM = Open + Fill * S.RutDepthM;
+    if (!Class || !Classes[I])
+    {
+        // A hard surface: the water depth over 2 mm, at most 1.
+        S.Wetness = std::min(1.0, S.WaterDepthM / FullWetnessWaterM);
+        return S;
+    }
+    S.Theta = BlendTheta(X, Y);
+    const double ThetaS = SaturatedThetaAtDensity(*Class, std::clamp(DensityKgM3, 0.7 * Class->LooseDensityKgM3,
+                                                                      Class->MaxDensityKgM3));
+    // Sub-grid value of the wheel tracks: water standing in a rut saturates the soil below it by its share.
+    if (S.RutDepthM > 0.0 && Fill > 0.0)
+        S.Theta += Fill * std::max(0.0, ThetaS - S.Theta);
+    const double ThetaFc = SoilThetaAtSuction(*Class, FieldCapacitySuctionPa, DensityKgM3);
+    S.LayerWetting = ThetaS > ThetaFc ? std::clamp((S.Theta - ThetaFc) / (ThetaS - ThetaFc), 0.0, 1.0) : 0.0;
+    S.RainFilm = std::min(1.0, Film[I] / FullWetnessFilmM);
+    S.Wetness = std::min(1.0, std::max({S.LayerWetting, S.RainFilm, S.WaterDepthM / FullWetnessWaterM}));
+    return S;
+}
+
+void FAcresFarmRuntime::Wheel(double X, double Y, double HeadingRad, double BackM, double AheadM, double WidthM,
+                              double WheelDepthM)
+{
+    RutMap.PressFootprint(X, Y, HeadingRad, BackM, AheadM, WidthM, WheelDepthM);
+}
+
+void FAcresFarmRuntime::Till(double X, double Y, double HeadingRad, double WidthM, double LengthM)
+{
+    const double Cx = std::cos(HeadingRad), Cy = std::sin(HeadingRad);
+    const int Along = static_cast<int>(std::ceil(LengthM / FootprintStepM));
+    const int Across = static_cast<int>(std::ceil(WidthM / FootprintStepM));
+    for (int I = 0; I <= Along; ++I)
+        for (int K = 0; K <= Across; ++K)
+        {
+            const double S = -0.5 * LengthM + std::min(LengthM, I * FootprintStepM);
+            const double T = -0.5 * WidthM + std::min(WidthM, K * FootprintStepM);
+            RutMap.Till(X + S * Cx - T * Cy, Y + S * Cy + T * Cx);
+        }
+}
+
+void FAcresFarmRuntime::SetTheta(double Value)
+{
+    SetTheta(-INFINITY, -INFINITY, INFINITY, INFINITY, Value);
+}
+
+void FAcresFarmRuntime::SetTheta(double MinX, double MinY, double MaxX, double MaxY, double Value)
+{
+    for (uint32_t R = 0; R < GridHeight; ++R)
+        for (uint32_t C = 0; C < GridWidth; ++C)
+        {
+            const double X = OriginX + (C + 0.5) * WaterCellM, Y = OriginY + (R + 0.5) * WaterCellM;
+            if (X >= MinX && X <= MaxX && Y >= MinY && Y <= MaxY && Classes[Index(C, R)])
+                Theta[Index(C, R)] = static_cast<float>(Value);
+        }
+}
+
+void FAcresFarmRuntime::AddPondM(double X, double Y, double DepthM)
+{
+    uint32_t C = 0, R = 0;
+    if (CellOf(X, Y, C, R))
+        Pond[Index(C, R)] += static_cast<float>(std::max(0.0, DepthM) * CellAreaM2);
+}
+
+void FAcresFarmRuntime::Advance(double Dt, const FFarmWeather& W)
+{
+    if (!(Dt > 0.0))
+        return;
+    const double Rain = std::max(0.0, W.RainMmH) * 1e-3 / 3600.0;             // [m/s]
+    const double Evap = std::max(0.0, W.EvaporationMmDay) * 1e-3 / 86400.0;   // [m/s]
+    const double FilmDecay = std::exp(-Dt / RainFilmTimeS);
+    for (uint32_t R = 0; R < GridHeight; ++R)
+        for (uint32_t C = 0; C < GridWidth; ++C)
+        {
+            const size_t I = Index(C, R);
+            // Rain film: d(film)/dt = rain - film / tau, exactly integrated over the step.
+            Film[I] = static_cast<float>(Rain * RainFilmTimeS + (Film[I] - Rain * RainFilmTimeS) * FilmDecay);
+            double PondM = Pond[I] / CellAreaM2 + Rain * Dt;                  // [m] water on the surface
+            double EvapLeft = Evap * Dt;
+            const double FromPond = std::min(PondM, EvapLeft);
+            PondM -= FromPond;
+            EvapLeft -= FromPond;
+            const FSoilClass* Cls = Classes[I];
+            if (!Cls)
+            {
+                PondM = std::max(0.0, PondM - HardRunoffMS * Dt);             // hard: runoff to the verges
+                Pond[I] = static_cast<float>(PondM * CellAreaM2);
+                continue;
+            }
+            const double ThetaS = SaturatedThetaAtDensity(*Cls, Cls->FirmDensityKgM3);
+            double Th = Theta[I];
+            const double Se = std::clamp((Th - Cls->ThetaResidual) / (ThetaS - Cls->ThetaResidual), 0.0, 1.0);
+            // Infiltration: K_s with a suction boost when dry (Green-Ampt in spirit), less on compacted cells.
+            const double RuttedShare = std::min(1.0, RutVolumeM3(C, R) / (CellAreaM2 * 0.02));
+            const double Compacted = std::max<double>(Compaction[I], RuttedShare);
+            const double Capacity = Cls->ConductivityMS * (1.0 + 2.0 * (1.0 - Se)) * (1.0 - 0.8 * Compacted);
+            const double Infiltration = std::min({PondM, Capacity * Dt, std::max(0.0, ThetaS - Th) * SoilLayerM});
+            Th += Infiltration / SoilLayerM;
+            PondM -= Infiltration;
+            // Drainage below the layer above field capacity, at the unsaturated conductivity (unit gradient).
+            const double ThetaFc = FieldCapacityTheta(*Cls);
+            if (Th > ThetaFc)
+            {
+                const double SeNow = std::clamp((Th - Cls->ThetaResidual) / (ThetaS - Cls->ThetaResidual), 0.0, 1.0);
+                const double Drain = std::min(MualemConductivityMS(SeNow, Cls->ConductivityMS, Cls->VgN) * Dt,
+                                              (Th - ThetaFc) * SoilLayerM);
+                Th -= Drain / SoilLayerM;
+            }
+            // Evaporation from the soil, scaled from field capacity (full) to the wilting point (none).
+            const double ThetaWp = WiltingTheta(*Cls);
+            const double Beta = std::clamp((Th - ThetaWp) / std::max(1e-6, ThetaFc - ThetaWp), 0.0, 1.0);
+            Th -= std::min(EvapLeft * Beta, std::max(0.0, Th - Cls->ThetaResidual) * SoilLayerM) / SoilLayerM;
+            Theta[I] = static_cast<float>(Th);
+            Pond[I] = static_cast<float>(PondM * CellAreaM2);
+        }
+    Time += Dt;
+}
+
+// ---- Saves ---------------------------------------------------------------------------------------------------------
+// Layout: "ACRESFRM", u32 version, u32 reserved, u64 payload bytes, u64 FNV-1a of the payload, payload:
+//   f64 origin x, origin y, time; u32 width, height; u64 layout hash; f32 theta[], pond[], film[];
+//   u64 chunk count; per chunk: u64 key, u16 depth[256], u8 tilled[32]; u64 end marker.
+
+std::string FAcresFarmRuntime::Serialize() const
+{
+    std::string P;
+    Put(P, OriginX);
+    Put(P, OriginY);
+    Put(P, Time);
+    Put(P, GridWidth);
+    Put(P, GridHeight);
+    Put(P, LayoutHash);
+    for (const std::vector<float>* V : {&Theta, &Pond, &Film})
+        P.append(reinterpret_cast<const char*>(V->data()), V->size() * sizeof(float));
+    // Chunks in key order, so the same state gives the same bytes.
+    std::vector<uint64_t> Keys;
+    Keys.reserve(RutMap.AllChunks().size());
+    for (const auto& [Key, Chunk] : RutMap.AllChunks())
+        Keys.push_back(Key);
+    std::sort(Keys.begin(), Keys.end());
+    Put<uint64_t>(P, Keys.size());
+    for (uint64_t Key : Keys)
+    {
+        const FRutMap::FChunk& C = RutMap.AllChunks().at(Key);
+        Put(P, Key);
+        P.append(reinterpret_cast<const char*>(C.Depth), sizeof C.Depth);
+        P.append(reinterpret_cast<const char*>(C.Tilled), sizeof C.Tilled);
+    }
+    Put<uint64_t>(P, 0x454e44534156454eull); // "NEVASDNE": the end marker
+    std::string Out(SaveMagic, 8);
+    Put(Out, SaveVersion);
+    Put<uint32_t>(Out, 0);
+    Put<uint64_t>(Out, P.size());
+    Put<uint64_t>(Out, Fnv(P.data(), P.size()));
+    return Out + P;
+}
+
+bool FAcresFarmRuntime::Deserialize(const std::string& Bytes, const std::string& FileName, std::string& Error)
+{
+    FReader H{Bytes};
+    char Magic[8] = {};
+    H.Bytes(Magic, 8);
+    if (!H.bGood || std::memcmp(Magic, SaveMagic, 8) != 0)
+    {
+        Error = FileName + ": not an Acres farm state (no ACRESFRM header)";
+        return false;
+    }
+    const uint32_t Version = H.Get<uint32_t>();
+    H.Get<uint32_t>();
+    const uint64_t Size = H.Get<uint64_t>(), Sum = H.Get<uint64_t>();
+    if (!H.bGood || Version != SaveVersion)
+    {
+        Error = FileName + ": farm state version " + std::to_string(Version) + ": this build reads version " +
+                std::to_string(SaveVersion);
+        return false;
+    }
+    if (Bytes.size() - H.At != Size)
+    {
+        Error = FileName + ": " + std::to_string(Bytes.size()) + " bytes, the header promises " +
+                std::to_string(Size + H.At) + ": truncated or padded";
+        return false;
+    }
+    if (Fnv(Bytes.data() + H.At, Size) != Sum)
+    {
+        Error = FileName + ": checksum mismatch: the file is corrupt";
+        return false;
+    }
+    FReader R{Bytes, H.At};
+    FAcresFarmRuntime Next = *this; // parse into a copy; the live state changes only on success
+    Next.OriginX = R.Get<double>();
+    Next.OriginY = R.Get<double>();
+    Next.Time = R.Get<double>();
+    const uint32_t W = R.Get<uint32_t>(), Ht = R.Get<uint32_t>();
+    const uint64_t Layout = R.Get<uint64_t>();
+    if (!R.bGood || W != GridWidth || Ht != GridHeight || Layout != LayoutHash || Next.OriginX != OriginX ||
+        Next.OriginY != OriginY)
+    {
+        Error = FileName + ": the farm state is for another map (grid " + std::to_string(W) + " x " +
+                std::to_string(Ht) + ", this map " + std::to_string(GridWidth) + " x " + std::to_string(GridHeight) + ")";
+        return false;
+    }
+    for (std::vector<float>* V : {&Next.Theta, &Next.Pond, &Next.Film})
+        R.Bytes(V->data(), V->size() * sizeof(float));
+    const uint64_t Chunks = R.Get<uint64_t>();
+    if (!R.bGood || Chunks > (Bytes.size() - R.At) / (sizeof(uint64_t) + sizeof(FRutMap::FChunk::Depth)))
+    {
+        Error = FileName + ": the rut section is corrupt";
+        return false;
+    }
+    Next.RutMap.Clear();
+    for (uint64_t K = 0; K < Chunks && R.bGood; ++K)
+    {
+        const uint64_t Key = R.Get<uint64_t>();
+        FRutMap::FChunk& C = Next.RutMap.AllChunks()[Key];
+        R.Bytes(C.Depth, sizeof C.Depth);
+        R.Bytes(C.Tilled, sizeof C.Tilled);
+        double Volume = 0.0;
+        for (uint16_t D : C.Depth)
+            Volume += D * FRutMap::DepthUnitM * RutCellM * RutCellM;
+        C.VolumeM3 = static_cast<float>(Volume);
+    }
+    const uint64_t End = R.Get<uint64_t>();
+    if (!R.bGood || End != 0x454e44534156454eull || R.At != Bytes.size())
+    {
+        Error = FileName + ": the farm state ends early or has extra bytes";
+        return false;
+    }
+    for (float V : Next.Theta)
+        if (!std::isfinite(V) || V < 0.0f || V > 1.0f)
+        {
+            Error = FileName + ": a water content outside 0 .. 1";
+            return false;
+        }
+    *this = std::move(Next);
+    return true;
+}
+
+bool FAcresFarmRuntime::Save(const std::string& Path, std::string& Error) const
+{
+    return WriteFileAtomic(Path, Serialize(), Error);
+}
+
+bool FAcresFarmRuntime::Load(const std::string& Path, std::string& Error)
+{
+    const auto Bytes = ReadWholeFile(Path, Error);
+    return Bytes && Deserialize(*Bytes, Path, Error);
+}
+
+uint64_t FAcresFarmRuntime::Hash() const
+{
+    const std::string S = Serialize();
+    return Fnv(S.data(), S.size());
+}
+
+size_t FAcresFarmRuntime::MemoryBytes() const
+{
+    return sizeof(*this) + (Theta.capacity() + Pond.capacity() + Film.capacity() + Compaction.capacity()) * sizeof(float) +
+           Classes.capacity() * sizeof(void*) + RutMap.MemoryBytes();
+}
+} // namespace Acres

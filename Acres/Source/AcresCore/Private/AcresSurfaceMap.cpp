@@ -1,0 +1,462 @@
+// AcresSurfaceMap.cpp: polygons in buckets, survey grids, the surface and soil selection of a wheel.
+#include "AcresSurfaceMap.h"
+
+#include "AcresFileIO.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+
+namespace Acres
+{
+namespace
+{
+struct FClassInfo
+{
+    ESurfaceClass Class;
+    const char* Name;
+    int Priority;
+    const char* Template;
+};
+// Spec, "Surface under a Wheel": map class, priority, template.
+constexpr FClassInfo ClassTable[SurfaceClassCount] = {
+    {ESurfaceClass::Field, "field", 0, "dry_soil"},        {ESurfaceClass::Asphalt, "asphalt", 60, "asphalt"},
+    {ESurfaceClass::Concrete, "concrete", 55, "concrete"}, {ESurfaceClass::Gravel, "gravel", 40, "gravel"},
+    {ESurfaceClass::Dirt, "dirt", 30, "dirt_track"},       {ESurfaceClass::GrassLane, "grass_lane", 20, "sod_lane"},
+    {ESurfaceClass::Grass, "grass", 10, "sod"},
+};
+
+const FClassInfo& Info(ESurfaceClass C) { return ClassTable[static_cast<int>(C)]; }
+
+bool OnSegment(const FPoint2& A, const FPoint2& B, double X, double Y)
+{
+    const double Cross = (B.X - A.X) * (Y - A.Y) - (B.Y - A.Y) * (X - A.X);
+    const double Scale = std::max({std::abs(B.X - A.X), std::abs(B.Y - A.Y), 1.0});
+    if (std::abs(Cross) > 1e-9 * Scale * Scale)
+        return false;
+    return X >= std::min(A.X, B.X) - 1e-12 && X <= std::max(A.X, B.X) + 1e-12 && Y >= std::min(A.Y, B.Y) - 1e-12 &&
+           Y <= std::max(A.Y, B.Y) + 1e-12;
+}
+
+constexpr char U8Magic[8] = {'A', 'C', 'R', 'E', 'S', 'U', '8', '\0'};
+constexpr size_t U8HeaderBytes = 64;
+
+template <typename T>
+void Put(std::string& Out, T Value)
+{
+    char B[sizeof(T)];
+    std::memcpy(B, &Value, sizeof(T));
+    Out.append(B, sizeof(T));
+}
+
+template <typename T>
+T Take(const std::string& In, size_t Offset)
+{
+    T V;
+    std::memcpy(&V, In.data() + Offset, sizeof(T));
+    return V;
+}
+} // namespace
+
+const char* SurfaceClassName(ESurfaceClass C) { return Info(C).Name; }
+int SurfaceClassPriority(ESurfaceClass C) { return Info(C).Priority; }
+const char* TemplateForSurfaceClass(ESurfaceClass C) { return Info(C).Template; }
+
+std::optional<ESurfaceClass> ParseSurfaceClass(std::string_view Name)
+{
+    for (const FClassInfo& I : ClassTable)
+        if (Name == I.Name)
+            return I.Class;
+    return std::nullopt;
+}
+
+bool PointInPolygon(const std::vector<FPoint2>& P, double X, double Y)
+{
+    const size_t N = P.size();
+    if (N < 3)
+        return false;
+    bool bInside = false;
+    for (size_t I = 0, J = N - 1; I < N; J = I++)
+    {
+        if (OnSegment(P[J], P[I], X, Y))
+            return true; // the boundary belongs to the polygon
+        if ((P[I].Y > Y) != (P[J].Y > Y))
+        {
+            const double XCross = P[J].X + (Y - P[J].Y) * (P[I].X - P[J].X) / (P[I].Y - P[J].Y);
+            if (X < XCross)
+                bInside = !bInside;
+        }
+    }
+    return bInside;
+}
+
+// ---- FSurfaceMap ---------------------------------------------------------------------------------------------
+
+bool FSurfaceMap::Load(const std::string& Path, std::vector<std::string>& Errors)
+{
+    std::string Error;
+    const auto Text = ReadWholeFile(Path, Error);
+    if (!Text)
+    {
+        Errors.push_back(Error);
+        return false;
+    }
+    return Parse(*Text, Path, Errors);
+}
+
+void FSurfaceMap::Build(std::vector<FSurfacePolygon> Polygons)
+{
+    Items = std::move(Polygons);
+    All = Fields = FBucketTable{};
+    if (Items.empty())
+        return;
+    double MinX = INFINITY, MinY = INFINITY, MaxX = -INFINITY, MaxY = -INFINITY;
+    for (FSurfacePolygon& P : Items)
+    {
+        P.MinX = P.MinY = INFINITY;
+        P.MaxX = P.MaxY = -INFINITY;
+        for (const FPoint2& Q : P.Points)
+        {
+            P.MinX = std::min(P.MinX, Q.X), P.MaxX = std::max(P.MaxX, Q.X);
+            P.MinY = std::min(P.MinY, Q.Y), P.MaxY = std::max(P.MaxY, Q.Y);
+        }
+        MinX = std::min(MinX, P.MinX), MaxX = std::max(MaxX, P.MaxX);
+        MinY = std::min(MinY, P.MinY), MaxY = std::max(MaxY, P.MaxY);
+    }
+    OriginX = std::floor(MinX / BucketM) * BucketM;
+    OriginY = std::floor(MinY / BucketM) * BucketM;
+    Columns = static_cast<int64_t>(std::floor((MaxX - OriginX) / BucketM)) + 1;
+    Rows = static_cast<int64_t>(std::floor((MaxY - OriginY) / BucketM)) + 1;
+    // Precedence: higher priority first; equal priority, the later polygon in the file first.
+    std::vector<uint32_t> Order(Items.size());
+    for (uint32_t I = 0; I < Order.size(); ++I)
+        Order[I] = I;
+    std::stable_sort(Order.begin(), Order.end(), [&](uint32_t A, uint32_t B) {
+        return Items[A].Priority != Items[B].Priority ? Items[A].Priority > Items[B].Priority : A > B;
+    });
+    BuildTable(All, Order, false);
+    BuildTable(Fields, Order, true);
+}
+
+void FSurfaceMap::BuildTable(FBucketTable& Table, const std::vector<uint32_t>& Order, bool bFieldsOnly)
+{
+    const size_t Count = static_cast<size_t>(Columns * Rows);
+    Table.Start.assign(Count + 1, 0);
+    // Two passes: count, then fill in precedence order (a counting sort by bucket keeps that order).
+    for (int Pass = 0; Pass < 2; ++Pass)
+    {
+        std::vector<uint32_t> Fill;
+        if (Pass == 1)
+        {
+            for (size_t B = 0; B < Count; ++B)
+                Table.Start[B + 1] += Table.Start[B];
+            Table.Items.assign(Table.Start[Count], 0);
+            Fill.assign(Table.Start.begin(), Table.Start.end() - 1);
+        }
+        for (uint32_t I : Order)
+        {
+            const FSurfacePolygon& P = Items[I];
+            if (bFieldsOnly && P.Class != ESurfaceClass::Field)
+                continue;
+            const int64_t C0 = static_cast<int64_t>(std::floor((P.MinX - OriginX) / BucketM));
+            const int64_t C1 = static_cast<int64_t>(std::floor((P.MaxX - OriginX) / BucketM));
+            const int64_t R0 = static_cast<int64_t>(std::floor((P.MinY - OriginY) / BucketM));
+            const int64_t R1 = static_cast<int64_t>(std::floor((P.MaxY - OriginY) / BucketM));
+            for (int64_t R = R0; R <= R1; ++R)
+                for (int64_t C = C0; C <= C1; ++C)
+                {
+                    const size_t B = static_cast<size_t>(R * Columns + C);
+                    if (Pass == 0)
+                        ++Table.Start[B + 1];
+                    else
+                        Table.Items[Fill[B]++] = static_cast<uint16_t>(I);
+                }
+        }
+    }
+}
+
+int64_t FSurfaceMap::BucketIndex(double X, double Y) const
+{
+    if (All.Start.empty() || !std::isfinite(X) || !std::isfinite(Y))
+        return -1;
+    const double Cf = std::floor((X - OriginX) / BucketM), Rf = std::floor((Y - OriginY) / BucketM);
+    if (Cf < 0 || Rf < 0 || Cf >= static_cast<double>(Columns) || Rf >= static_cast<double>(Rows))
+        return -1;
+    return static_cast<int64_t>(Rf) * Columns + static_cast<int64_t>(Cf);
+}
+
+FMapHit FSurfaceMap::HitAt(double X, double Y) const
+{
+    FMapHit Hit;
+    const int64_t B = BucketIndex(X, Y);
+    if (B < 0)
+        return Hit;
+    for (uint32_t K = All.Start[B]; K < All.Start[B + 1]; ++K)
+    {
+        const FSurfacePolygon& P = Items[All.Items[K]];
+        if (X < P.MinX || X > P.MaxX || Y < P.MinY || Y > P.MaxY)
+            continue;
+        if (PointInPolygon(P.Points, X, Y))
+        {
+            Hit.Class = P.Class;
+            Hit.Polygon = All.Items[K];
+            return Hit;
+        }
+    }
+    return Hit;
+}
+
+const std::string* FSurfaceMap::FieldAt(double X, double Y) const
+{
+    const int64_t B = BucketIndex(X, Y);
+    if (B < 0)
+        return nullptr;
+    for (uint32_t K = Fields.Start[B]; K < Fields.Start[B + 1]; ++K)
+    {
+        const FSurfacePolygon& P = Items[Fields.Items[K]];
+        if (X >= P.MinX && X <= P.MaxX && Y >= P.MinY && Y <= P.MaxY && PointInPolygon(P.Points, X, Y))
+            return &P.Id;
+    }
+    return nullptr;
+}
+
+size_t FSurfaceMap::MemoryBytes() const
+{
+    size_t Bytes = sizeof(*this);
+    for (const FSurfacePolygon& P : Items)
+        Bytes += sizeof(P) + P.Points.capacity() * sizeof(FPoint2) + P.Id.capacity();
+    for (const FBucketTable* T : {&All, &Fields})
+        Bytes += T->Start.capacity() * sizeof(uint32_t) + T->Items.capacity() * sizeof(uint16_t);
+    return Bytes;
+}
+
+// ---- FU8Grid -------------------------------------------------------------------------------------------------
+
+void FU8Grid::Reset(uint32_t InWidth, uint32_t InHeight, double InCellM, double InOriginXM, double InOriginYM,
+                    uint8_t Fill)
+{
+    Width = InWidth, Height = InHeight, CellM = InCellM, OriginXM = InOriginXM, OriginYM = InOriginYM;
+    Cells.assign(static_cast<size_t>(Width) * Height, Fill);
+}
+
+bool FU8Grid::Parse(const std::string& Bytes, const std::string& FileName, std::string& Error)
+{
+    if (Bytes.size() < U8HeaderBytes || std::memcmp(Bytes.data(), U8Magic, 8) != 0)
+    {
+        Error = FileName + ": not an ACRESU8 grid (the header must start with \"ACRESU8\")";
+        return false;
+    }
+    const uint32_t Version = Take<uint32_t>(Bytes, 8), W = Take<uint32_t>(Bytes, 12), H = Take<uint32_t>(Bytes, 16);
+    const double Cell = Take<double>(Bytes, 24), Ox = Take<double>(Bytes, 32), Oy = Take<double>(Bytes, 40);
+    if (Version != 1)
+    {
+        Error = FileName + ": version " + std::to_string(Version) + ": only version 1 is known";
+        return false;
+    }
+    if (W == 0 || H == 0 || W > 100000 || H > 100000)
+    {
+        Error = FileName + ": width " + std::to_string(W) + " x height " + std::to_string(H) + ": must be 1 .. 100000 each";
+        return false;
+    }
+    if (!std::isfinite(Cell) || !(Cell > 0.0) || !std::isfinite(Ox) || !std::isfinite(Oy))
+    {
+        Error = FileName + ": cell size and origin must be finite, the cell size > 0";
+        return false;
+    }
+    const size_t Expected = U8HeaderBytes + static_cast<size_t>(W) * H;
+    if (Bytes.size() != Expected)
+    {
+        Error = FileName + ": " + std::to_string(Bytes.size()) + " bytes: a " + std::to_string(W) + " x " +
+                std::to_string(H) + " grid has " + std::to_string(Expected) + " (truncated or padded)";
+        return false;
+    }
+    Reset(W, H, Cell, Ox, Oy, 0);
+    std::memcpy(Cells.data(), Bytes.data() + U8HeaderBytes, Cells.size());
+    return true;
+}
+
+bool FU8Grid::Load(const std::string& Path, std::string& Error)
+{
+    const auto Bytes = ReadWholeFile(Path, Error);
+    return Bytes && Parse(*Bytes, Path, Error);
+}
+
+std::string FU8Grid::Serialize() const
+{
+    std::string Out(U8Magic, 8);
+    Put<uint32_t>(Out, 1);
+    Put<uint32_t>(Out, Width);
+    Put<uint32_t>(Out, Height);
+    Put<uint32_t>(Out, 0);
+    Put<double>(Out, CellM);
+    Put<double>(Out, OriginXM);
+    Put<double>(Out, OriginYM);
+    Out.append(16, '\0');
+    Out.append(reinterpret_cast<const char*>(Cells.data()), Cells.size());
+    return Out;
+}
+
+std::optional<uint8_t> FU8Grid::ValueAt(double X, double Y) const
+{
+    if (Cells.empty() || !std::isfinite(X) || !std::isfinite(Y))
+        return std::nullopt;
+    const double C = std::floor((X - OriginXM) / CellM), R = std::floor((Y - OriginYM) / CellM);
+    if (C < 0 || R < 0 || C >= Width || R >= Height)
+        return std::nullopt;
+    return At(static_cast<uint32_t>(C), static_cast<uint32_t>(R));
+}
+
+// ---- Selection -------------------------------------------------------------------------------------------------
+
+ESurfaceClass FSurfaceSource::ClassAt(double X, double Y) const
+{
+    if (Polygons && !Polygons->Empty())
+        return Polygons->ClassAt(X, Y);
+    if (SurveyGrid)
+    {
+        const auto V = SurveyGrid->ValueAt(X, Y);
+        return V && *V < SurfaceClassCount ? static_cast<ESurfaceClass>(*V) : ESurfaceClass::Field;
+    }
+    if (RoadMask)
+    {
+        const auto V = RoadMask->ValueAt(X, Y);
+        return V && *V != 0 ? ESurfaceClass::Gravel : ESurfaceClass::Field;
+    }
+    return ESurfaceClass::Field;
+}
+
+std::optional<FSurfaceChoice> SurfaceChoiceForKey(int Key)
+{
+    if (Key == 0)
+        return FSurfaceChoice{};
+    if (Key >= 1 && Key <= 6)
+        return FSurfaceChoice{Key - 1};
+    return std::nullopt;
+}
+
+std::optional<FSurfaceChoice> SurfaceChoiceForName(const FVehicleConfig& Config, const std::string& Name,
+                                                   std::string& Error)
+{
+    if (Name == "mapped")
+        return FSurfaceChoice{};
+    if (const FSurfaceTemplate* T = Config.FindSurface(Name))
+        return FSurfaceChoice{T->Index};
+    std::string Names = "mapped";
+    for (const FSurfaceTemplate& T : Config.Surfaces)
+        Names += ", " + T.Name;
+    Error = "-VehicleSurface=" + Name + ": unknown surface template; valid: " + Names;
+    return std::nullopt;
+}
+
+FSurfaceSelection SampleSurface(const FVehicleConfig& Config, const FSurfaceChoice& Choice,
+                                const FSurfaceSource& Source, double X, double Y)
+{
+    FSurfaceSelection S;
+    if (!Choice.bMapped())
+    {
+        S.bMapped = false;
+        S.Template = Config.SurfaceByIndex(Choice.TemplateIndex);
+    }
+    else
+    {
+        if (Source.Polygons && !Source.Polygons->Empty())
+        {
+            const FMapHit Hit = Source.Polygons->HitAt(X, Y);
+            S.MapClass = Hit.Class;
+            S.MapPolygon = Hit.Polygon;
+        }
+        else
+            S.MapClass = Source.ClassAt(X, Y);
+        S.Template = Config.FindSurface(TemplateForSurfaceClass(S.MapClass));
+    }
+    if (!S.Template)
+        S.Template = Config.FindSurface("dry_soil");
+    if (!S.Template && !Config.Surfaces.empty())
+        S.Template = &Config.Surfaces.front();
+    return S;
+}
+
+const FSoilUnit* FSoilUnits::UnitAt(double X, double Y) const
+{
+    const auto V = Grid.ValueAt(X, Y);
+    if (!V || *V == 255)
+        return nullptr;
+    for (const FSoilUnit& U : Units)
+        if (U.Id == *V)
+            return &U;
+    return nullptr;
+}
+
+std::optional<ESoilTexture> SoilTextureAt(const FSoilSelectionContext& Ctx, double X, double Y)
+{
+    if (Ctx.OptionTexture)
+        return Ctx.OptionTexture;
+    const std::string* Field = Ctx.Map ? Ctx.Map->FieldAt(X, Y) : nullptr;
+    if (Field && Ctx.Fields)
+    {
+        const auto It = Ctx.Fields->find(*Field);
+        if (It != Ctx.Fields->end() && It->second.CustomWiltingTheta)
+            return SoilTextureFromWiltingPoint(*It->second.CustomWiltingTheta);
+    }
+    if (const FSoilUnit* U = Ctx.Units ? Ctx.Units->UnitAt(X, Y) : nullptr)
+        return SoilTextureFromWiltingPoint(U->WiltingTheta);
+    return std::nullopt;
+}
+
+FSoilClassAt SoilLibraryClassAt(const FSoilSelectionContext& Ctx, double X, double Y)
+{
+    FSoilClassAt R;
+    const std::string* Field = Ctx.Map ? Ctx.Map->FieldAt(X, Y) : nullptr;
+    const FFieldSoilSetting* Setting = nullptr;
+    if (Field && Ctx.Fields)
+    {
+        const auto It = Ctx.Fields->find(*Field);
+        if (It != Ctx.Fields->end())
+            Setting = &It->second;
+    }
+    // 1. A texture preset of the field (a class id, or a texture group name).
+    if (Setting && !Setting->PresetClassId.empty())
+    {
+        if (const FSoilClass* C = FindSoilClass(Setting->PresetClassId))
+            return {C, ESoilRule::FieldPreset, std::nullopt};
+        if (const auto T = ParseSoilTexture(Setting->PresetClassId))
+            return {&SoilClassFromTexture(*T), ESoilRule::FieldPreset, T};
+    }
+    // soil.class (or -VehicleSoilClass=) as a class id: all wheels use it, after the presets.
+    const std::string& Configured = !Ctx.OptionClass.empty() ? Ctx.OptionClass : (Ctx.Soil ? Ctx.Soil->ClassId : "auto");
+    if (Configured != "auto")
+        if (const FSoilClass* C = FindSoilClass(Configured))
+            return {C, ESoilRule::ConfiguredClass, std::nullopt};
+    // 2. -VehicleSoilTexture=.
+    if (Ctx.OptionTexture)
+        return {&SoilClassFromTexture(*Ctx.OptionTexture), ESoilRule::OptionTexture, Ctx.OptionTexture};
+    // 3. A custom soil of the field: the group of its wilting point.
+    if (Setting && Setting->CustomWiltingTheta)
+    {
+        const ESoilTexture T = SoilTextureFromWiltingPoint(*Setting->CustomWiltingTheta);
+        return {&SoilClassFromTexture(T), ESoilRule::CustomSoil, T};
+    }
+    // 4 to 6. The soil unit of the survey cell.
+    if (const FSoilUnit* U = Ctx.Units ? Ctx.Units->UnitAt(X, Y) : nullptr)
+    {
+        const ESoilTexture T = SoilTextureFromWiltingPoint(U->WiltingTheta);
+        return {&SoilClassFromTexture(T), ESoilRule::SoilUnit, T};
+    }
+    // 7. Outside the soil grid.
+    R.Class = FindSoilClass("silt_loam");
+    R.Rule = ESoilRule::OutsideGrid;
+    return R;
+}
+
+double UndisturbedDensityKgM3(const FSoilClass& Class, bool bTilled, double TrafficCompaction,
+                              double ConfiguredDensityKgM3)
+{
+    if (bTilled)
+        return Class.LooseDensityKgM3;
+    if (TrafficCompaction > 0.0)
+        return DensityFromCompaction(Class, TrafficCompaction);
+    if (ConfiguredDensityKgM3 > 0.0)
+        return ConfiguredDensityKgM3;
+    return Class.FirmDensityKgM3;
+}
+} // namespace Acres

@@ -1,0 +1,152 @@
+#include "AcresWheelGround.h"
+
+#include "AcresFileIO.h"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+
+namespace Acres
+{
+FSurfaceSource FMapFiles::Source() const
+{
+    FSurfaceSource S;
+    if (bHasPolygons)
+        S.Polygons = &Polygons;
+    else if (bHasSurvey)
+        S.SurveyGrid = &SurveyGrid;
+    else if (bHasRoadMask)
+        S.RoadMask = &RoadMask;
+    return S;
+}
+
+bool LoadMapFiles(const std::string& Folder, FMapFiles& Out, std::vector<std::string>& Errors)
+{
+    const size_t Before = Errors.size();
+    namespace fs = std::filesystem;
+    const fs::path Dir(Folder);
+    if (!fs::is_directory(Dir))
+    {
+        Errors.push_back(Folder + ": no such map folder");
+        return false;
+    }
+    std::string Error;
+    if (fs::exists(Dir / "surface_polygons.json"))
+        Out.bHasPolygons = Out.Polygons.Load((Dir / "surface_polygons.json").string(), Errors);
+    else if (fs::exists(Dir / "surfaces.u8"))
+    {
+        Out.bHasSurvey = Out.SurveyGrid.Load((Dir / "surfaces.u8").string(), Error);
+        if (!Out.bHasSurvey)
+            Errors.push_back(Error);
+    }
+    else if (fs::exists(Dir / "road_mask.u8"))
+    {
+        Out.bHasRoadMask = Out.RoadMask.Load((Dir / "road_mask.u8").string(), Error);
+        if (!Out.bHasRoadMask)
+            Errors.push_back(Error);
+    }
+    if (fs::exists(Dir / "soil_units.u8"))
+    {
+        if (!Out.SoilUnits.Grid.Load((Dir / "soil_units.u8").string(), Error))
+            Errors.push_back(Error);
+        const auto Json = ReadWholeFile((Dir / "soils.json").string(), Error);
+        if (!Json)
+            Errors.push_back(Error + " (soil_units.u8 needs soils.json beside it)");
+        else
+            Out.SoilUnits.Parse(*Json, (Dir / "soils.json").string(), Errors);
+    }
+    return Errors.size() == Before;
+}
+
+bool UsesLegacySoil(const FSoilConfig& Soil, const std::string& OptionClass)
+{
+    return !Soil.bHasClass && OptionClass.empty();
+}
+
+FFootprint WheelFootprint(const FPreparedWheel& W, double TravelM)
+{
+    const double HalfFlat = 0.5 * W.Contact.FlatLengthM;
+    const double Front = std::max(0.0, W.ContactLengthM - HalfFlat);
+    FFootprint F{HalfFlat + std::abs(TravelM), Front, Front + RutLookAheadM};
+    if (W.VxMS < 0.0)
+        F = {Front + std::abs(TravelM), HalfFlat, -(HalfFlat + RutLookAheadM)};
+    return F;
+}
+
+FWheelGround GroundUnderWheel(const FGroundContext& Ctx, double X, double Y, double RutX, double RutY,
+                              double MaxSinkageM)
+{
+    FWheelGround G;
+    const FVehicleConfig& Config = *Ctx.Config;
+    G.Surface = SampleSurface(Config, Ctx.Choice, Ctx.Source, X, Y);
+    const FSurfaceTemplate& T = *G.Surface.Template;
+    FGroundSample& S = G.Sample;
+    S.SurfaceIndex = T.Index;
+    S.MaxSinkageM = MaxSinkageM;
+    S.bSteadySlip = Ctx.bLegacy;
+    G.bReadsRuts = G.Surface.bMapped;
+    const bool bFarm = G.Surface.bMapped && Ctx.Farm;
+
+    if (!T.bDeformable)
+    {
+        // A hard surface: wetness from standing water only (spec, "Limitations").
+        double Wetness = T.Wetness;
+        S.WaterDepthM = T.WaterDepthM;
+        if (bFarm)
+        {
+            const FFarmSample F = Ctx.Farm->Sample(X, Y, nullptr, 0.0);
+            if (F.bOnFarm)
+            {
+                Wetness = F.Wetness;
+                S.WaterDepthM = F.WaterDepthM;
+            }
+        }
+        S.Model = EGroundModel::Hard;
+        S.Friction = Ctx.bLegacy ? T.Friction * LegacyHardWetFactor(Wetness)
+                                 : HardSurfaceFriction(T.Friction, T.WetToDryRatio, Wetness);
+        S.Rolling = T.Rolling;
+        S.Theta = T.Theta;
+        return G;
+    }
+
+    const FRutMap* Ruts = bFarm ? &Ctx.Farm->Ruts() : (G.Surface.bMapped ? Ctx.VehicleRuts : nullptr);
+    S.RutDepthM = Ruts ? Ruts->DepthAt(RutX, RutY) : 0.0;
+    S.Theta = T.Theta;
+    double Wetness = T.Wetness;
+    S.WaterDepthM = T.WaterDepthM;
+    if (Ctx.bLegacy)
+    {
+        S.Model = EGroundModel::LegacySoil;
+        S.Legacy = &Config.Soil.Legacy;
+        if (bFarm)
+        {
+            const FFarmSample F = Ctx.Farm->Sample(X, Y, FindSoilClass("silt_loam"), 0.0);
+            if (F.bOnFarm)
+                S.Theta = F.Theta;
+        }
+        return G;
+    }
+    const FSoilClassAt C = SoilLibraryClassAt(Ctx.Soil, X, Y);
+    G.Class = C.Class;
+    G.Rule = C.Rule;
+    G.bTilled = Ruts && Ruts->IsTilled(X, Y);
+    // Tilled ground: the loose density, no root cohesion, no traffic compaction.
+    const double Compaction = G.bTilled ? 0.0 : T.TrafficCompaction;
+    const double Root = G.bTilled ? 0.0 : T.RootCohesionPa;
+    G.UndisturbedDensityKgM3 = UndisturbedDensityKgM3(*C.Class, G.bTilled, Compaction, Config.Soil.DensityKgM3);
+    const double Rho = CompactedDensity(*C.Class, G.UndisturbedDensityKgM3, S.RutDepthM, Config.Soil.CompactionLayerM);
+    if (bFarm)
+    {
+        const FFarmSample F = Ctx.Farm->Sample(X, Y, C.Class, Rho);
+        if (F.bOnFarm)
+        {
+            S.Theta = F.Theta;
+            Wetness = F.Wetness;
+            S.WaterDepthM = F.WaterDepthM;
+        }
+    }
+    S.Model = EGroundModel::SoilLibrary;
+    S.Soil = SoilStateAt(*C.Class, S.Theta, Rho, Wetness, Root);
+    return G;
+}
+} // namespace Acres

@@ -1,0 +1,70 @@
+// AcresWheelGround.h: the ground under one wheel in one step, as the pawn assembles it (spec, "Surface under a
+// Wheel"): SampleSurface, then the live state of the farm on the mapped surface (FAcresFarmRuntime::Sample), the
+// soil class (SoilLibraryClassAt), the density chain, the rut below the wheel and the compacted density, the soil
+// state. The pawn shim, the headless host and the tests call GroundUnderWheel.
+#pragma once
+
+#include "AcresConfig.h"
+#include "AcresFarmRuntime.h"
+#include "AcresSurfaceMap.h"
+#include "AcresVehicleModel.h"
+
+#include <string>
+#include <vector>
+
+namespace Acres
+{
+/// The map files of ACRE (or of another map) as loaded.
+struct FMapFiles
+{
+    FSurfaceMap Polygons;           ///< surface_polygons.json (empty when the file is absent)
+    FU8Grid SurveyGrid;             ///< surfaces.u8 (used when the polygon file is absent)
+    FU8Grid RoadMask;               ///< other maps
+    FSoilUnits SoilUnits;           ///< soil_units.u8 and soils.json
+    bool bHasPolygons = false, bHasSurvey = false, bHasRoadMask = false;
+    FSurfaceSource Source() const;
+};
+/// Loads a map folder: surface_polygons.json, else surfaces.u8; soil_units.u8 with soils.json; road_mask.u8 on other
+/// maps. A present but malformed file is an error (every message); a missing polygon file falls back to the grid.
+bool LoadMapFiles(const std::string& Folder, FMapFiles& Out, std::vector<std::string>& Errors);
+
+/// Everything the selection needs besides the point.
+struct FGroundContext
+{
+    const FVehicleConfig* Config = nullptr;
+    FSurfaceChoice Choice;                  ///< keys 0 .. 6, -VehicleSurface=
+    FSurfaceSource Source;
+    FSoilSelectionContext Soil;             ///< soil.class, -VehicleSoilClass=, -VehicleSoilTexture=, menu, units
+    const FAcresFarmRuntime* Farm = nullptr;///< the farm state; nullptr without a farm
+    const FRutMap* VehicleRuts = nullptr;   ///< without a farm, the vehicle's own rut map
+    bool bLegacy = false;                   ///< soil.class absent and no option: the legacy soil model
+};
+/// The legacy model runs when soil.class is absent and no option selects a class (spec, "Legacy Soil Model").
+bool UsesLegacySoil(const FSoilConfig& Soil, const std::string& OptionClass);
+
+/// The ground of one wheel and how it was found.
+struct FWheelGround
+{
+    FGroundSample Sample;
+    FSurfaceSelection Surface;
+    const FSoilClass* Class = nullptr;      ///< soil library: the class at the point
+    ESoilRule Rule = ESoilRule::OutsideGrid;
+    double UndisturbedDensityKgM3 = 0.0;
+    bool bTilled = false;
+    bool bReadsRuts = false;                ///< the mapped surface (the spec: keys 1 to 6 do not read the ruts)
+};
+/// The footprint a wheel presses in a step and where it reads the rut (this project's reading, Docs/Ruts.md): from
+/// the rear of the flat part plus this step's travel to the front of the contact (the contact length plus the travel,
+/// as the spec says), and the rut ahead of the leading edge by RutLookAheadM, so a wheel never reads its own rut.
+struct FFootprint
+{
+    double BackM = 0.0;         ///< [m] behind the contact point, along the wheel heading
+    double AheadM = 0.0;        ///< [m] ahead of it
+    double RutReadM = 0.0;      ///< [m] where the rut is read, along the heading (negative when reversing)
+};
+FFootprint WheelFootprint(const FPreparedWheel& Wheel, double TravelM);
+
+/// The ground at the contact point (X, Y); the rut is read at (RutX, RutY), ahead of the contact.
+FWheelGround GroundUnderWheel(const FGroundContext& Context, double X, double Y, double RutX, double RutY,
+                              double MaxSinkageM);
+} // namespace Acres

@@ -1,0 +1,252 @@
+#include "DriveHost.h"
+
+#include "AcreMap.h"
+
+#include <cmath>
+#include <cstring>
+
+namespace Acres::Host
+{
+FDriveHost::FDriveHost(const FVehicleConfig& Config, const FMapFiles& InMap, FAcresFarmRuntime* InFarm,
+                       const FHostOptions& InOptions, double InX, double InY, double InYaw)
+    : X(InX), Y(InY), Yaw(InYaw), Wheels(MakeVehicleWheels(Config.Vehicle)), VehicleConfig(Config), Map(InMap),
+      Farm(InFarm), Options(InOptions)
+{
+    Context.Config = &VehicleConfig;
+    Context.Choice = Options.Choice;
+    Context.Source = Map.Source();
+    Context.Soil.Soil = &VehicleConfig.Soil;
+    Context.Soil.OptionClass = Options.OptionClass;
+    Context.Soil.OptionTexture = Options.OptionTexture;
+    Context.Soil.Map = Map.bHasPolygons ? &Map.Polygons : nullptr;
+    Context.Soil.Units = Map.SoilUnits.Units.empty() ? nullptr : &Map.SoilUnits;
+    Context.Farm = Farm;
+    Context.VehicleRuts = Farm ? nullptr : &OwnRuts;
+    Context.bLegacy = UsesLegacySoil(VehicleConfig.Soil, Options.OptionClass);
+    for (int I = 0; I < WheelCount; ++I)
+    {
+        StaticCompression[I] = StaticCompressionM(Wheels.Params[I]);
+        Last.Prepared[I].ContactLengthM = 0.3;
+    }
+    const FVehicleParameters& Vp = VehicleConfig.Vehicle;
+    YawInertiaKgM2 = Vp.MassKg * (Vp.WheelbaseM * Vp.WheelbaseM + Vp.Rear.TrackM * Vp.Rear.TrackM) / 12.0 * 1.6;
+}
+
+double FDriveHost::WheelX(int I) const
+{
+    const FVehicleParameters& Vp = VehicleConfig.Vehicle;
+    return IsFrontWheel(I) ? Vp.CgBehindFrontAxleM : -(Vp.WheelbaseM - Vp.CgBehindFrontAxleM);
+}
+
+double FDriveHost::WheelY(int I) const
+{
+    const double Track = IsFrontWheel(I) ? VehicleConfig.Vehicle.Front.TrackM : VehicleConfig.Vehicle.Rear.TrackM;
+    return (I == FL || I == RL) ? 0.5 * Track : -0.5 * Track;
+}
+
+void FDriveHost::Step(const FDriveControls& Controls, double SteerRad)
+{
+    const FVehicleParameters& Vp = VehicleConfig.Vehicle;
+    const double Dt = Options.DtS, M = Vp.MassKg;
+    const double Cy = std::cos(Yaw), Sy = std::sin(Yaw);
+    FWheelStepInput In;
+    In.Controls = Controls;
+    In.DtS = Dt;
+    double Steer[WheelCount];
+    for (int I = 0; I < WheelCount; ++I)
+    {
+        const double Xi = WheelX(I), Yi = WheelY(I);
+        Steer[I] = IsFrontWheel(I) ? SteerRad : 0.0;
+        const double Heading = Yaw + Steer[I];
+        ContactPoints[I] = {X + Xi * Cy - Yi * Sy, Y + Xi * Sy + Yi * Cy};
+        // Contact-point velocity in the body frame, then in the wheel frame (v_y to the wheel's right).
+        const double Vcx = U - R * Yi + Q * (Vp.CgHeightM + Z), Vcy = V + R * Xi;
+        const double Cs = std::cos(Steer[I]), Ss = std::sin(Steer[I]);
+        FWheelKinematics& K = In.Motion[I];
+        K.VxMS = Vcx * Cs + Vcy * Ss;
+        K.VyMS = -(-Vcx * Ss + Vcy * Cs);
+        K.CompressionM = StaticCompression[I] - Z - Xi * std::sin(Pitch);
+        K.CompressionRateMS = -(W + Xi * Q * std::cos(Pitch));
+        const FFootprint F = WheelFootprint(Last.Prepared[I], 0.0);
+        const double Rx = ContactPoints[I].X + F.RutReadM * std::cos(Heading);
+        const double Ry = ContactPoints[I].Y + F.RutReadM * std::sin(Heading);
+        LastGround[I] = GroundUnderWheel(Context, ContactPoints[I].X, ContactPoints[I].Y, Rx, Ry,
+                                         VehicleConfig.MaxSinkageM());
+        In.Ground[I] = LastGround[I].Sample;
+    }
+    const std::array<FWheelState, WheelCount> Before = Wheels.States;
+    StepWheels(Vp, Wheels, In, Last);
+
+    // Wheel forces into the body frame: F_x along the wheel, F_y to its right.
+    double Fx[WheelCount], Fy[WheelCount];
+    double Drag = 0.0;
+    for (int I = 0; I < WheelCount; ++I)
+    {
+        const double Cs = std::cos(Steer[I]), Ss = std::sin(Steer[I]);
+        const double Long = Last.Forces[I].LongitudinalForceN, Left = -Last.Forces[I].LateralForceN;
+        Fx[I] = Long * Cs - Left * Ss;
+        Fy[I] = Long * Ss + Left * Cs;
+        Drag += Last.Prepared[I].WaterDragN.X;
+    }
+    if (Controls.Brake > 0.0)
+    {
+        const FStandstillHold Hold = StandstillHold(Last.Prepared, Wheels.States, U, Drag, M, Dt);
+        if (Hold.bHeld)
+            for (int I = 0; I < WheelCount; ++I)
+            {
+                Fx[I] = Hold.LongitudinalForceN[I];
+                Wheels.States[I].ShearDisplacementM = Before[I].ShearDisplacementM;
+            }
+    }
+    double SumX = Drag, SumY = 0.0, SumZ = 0.0, Mz = 0.0, My = 0.0;
+    for (int I = 0; I < WheelCount; ++I)
+    {
+        const double Xi = WheelX(I), Yi = WheelY(I);
+        SumX += Fx[I];
+        SumY += Fy[I];
+        SumZ += Last.Prepared[I].LoadN;
+        Mz += Xi * Fy[I] - Yi * Fx[I];
+        My += Xi * Last.Prepared[I].LoadN + (Vp.CgHeightM + Z + Last.Prepared[I].WheelDepthM) * Fx[I];
+    }
+    // Semi-implicit Euler in the body frame.
+    U += Dt * (SumX / M + R * V);
+    V += Dt * (SumY / M - R * U);
+    R += Dt * Mz / YawInertiaKgM2;
+    W += Dt * (SumZ / M - GravityMS2);
+    Q += Dt * My / Vp.PitchInertiaKgM2;
+    if (Controls.Brake > 0.0 && std::abs(U) < StandstillHoldSpeedMS && std::abs(V) < StandstillHoldSpeedMS)
+    {
+        bool bAllHeld = true;
+        for (int I = 0; I < WheelCount; ++I)
+            bAllHeld = bAllHeld && (!Last.Prepared[I].bContact || Wheels.States[I].SpeedRadS == 0.0);
+        if (bAllHeld)
+            U = V = R = 0.0;
+    }
+    const double C2 = std::cos(Yaw), S2 = std::sin(Yaw);
+    X += Dt * (U * C2 - V * S2);
+    Y += Dt * (U * S2 + V * C2);
+    Yaw += Dt * R;
+    Z += Dt * W;
+    Pitch += Dt * Q;
+    TimeS += Dt;
+
+    // The ruts: into the farm on the mapped surface, else into the vehicle's own map.
+    for (int I = 0; I < WheelCount; ++I)
+    {
+        const FPreparedWheel& P = Last.Prepared[I];
+        if (!P.bContact || P.Model == EGroundModel::Hard || !LastGround[I].bReadsRuts)
+            continue;
+        const FFootprint F = WheelFootprint(P, Dt * In.Motion[I].VxMS);
+        const double Heading = Yaw + Steer[I];
+        const double Width = Wheels.Params[I].Tyre.WidthM;
+        if (Farm)
+            Farm->Wheel(ContactPoints[I].X, ContactPoints[I].Y, Heading, F.BackM, F.AheadM, Width, P.WheelDepthM);
+        else
+            OwnRuts.PressFootprint(ContactPoints[I].X, ContactPoints[I].Y, Heading, F.BackM, F.AheadM, Width,
+                                   P.WheelDepthM);
+    }
+    FarmClock += Dt;
+    if (Farm && FarmClock >= Options.FarmStepS)
+    {
+        Farm->Advance(FarmClock, Options.Weather);
+        FarmClock = 0.0;
+    }
+}
+
+uint64_t FDriveHost::StateHash() const
+{
+    uint64_t H = 1469598103934665603ull;
+    auto Mix = [&H](double Value) {
+        unsigned char B[sizeof(double)];
+        std::memcpy(B, &Value, sizeof Value);
+        for (unsigned char C : B)
+            H = (H ^ C) * 1099511628211ull;
+    };
+    for (double Value : {X, Y, Yaw, U, V, R, Z, W, Pitch, Q, TimeS})
+        Mix(Value);
+    for (const FWheelState& S : Wheels.States)
+        for (double Value : {S.SpeedRadS, S.ShearDisplacementM, S.SlipLag, S.LateralForceN})
+            Mix(Value);
+    return H;
+}
+
+bool MakeFarm(const FVehicleConfig& Config, const FMapFiles& Map, const FSoilSelectionContext& Soil,
+              FAcresFarmRuntime& Farm, std::string& Error)
+{
+    double MaxX = 0, MaxY = 0;
+    if (Map.bHasPolygons)
+        for (const FSurfacePolygon& P : Map.Polygons.Polygons())
+            MaxX = std::max(MaxX, P.MaxX), MaxY = std::max(MaxY, P.MaxY);
+    else if (Map.bHasSurvey)
+        MaxX = Map.SurveyGrid.OriginXM + Map.SurveyGrid.Width * Map.SurveyGrid.CellM,
+        MaxY = Map.SurveyGrid.OriginYM + Map.SurveyGrid.Height * Map.SurveyGrid.CellM;
+    else
+    {
+        Error = "the map has no surface polygons and no survey grid: no farm";
+        return false;
+    }
+    const FSurfaceSource Source = Map.Source();
+    FFarmLayout L;
+    L.Width = static_cast<uint32_t>(std::ceil(MaxX / WaterCellM));
+    L.Height = static_cast<uint32_t>(std::ceil(MaxY / WaterCellM));
+    L.ClassAt = [&](double X, double Y) -> const FSoilClass* {
+        const FSurfaceSelection S = SampleSurface(Config, FSurfaceChoice{}, Source, X, Y);
+        if (!S.Template || !S.Template->bDeformable)
+            return nullptr;
+        return SoilLibraryClassAt(Soil, X, Y).Class;
+    };
+    L.TrafficCompactionAt = [&](double X, double Y) {
+        const FSurfaceSelection S = SampleSurface(Config, FSurfaceChoice{}, Source, X, Y);
+        return S.Template ? S.Template->TrafficCompaction : 0.0;
+    };
+    return Farm.Init(L, Error);
+}
+
+FDriverOutput FollowRoute(const FDriveHost& Host, const FRoute& Route, size_t& Next)
+{
+    FDriverOutput Out;
+    const FVehicleParameters& V = Host.Config().Vehicle;
+    // Advance along the route: the next point at least 6 m ahead (pure pursuit look-ahead).
+    const double LookAhead = 6.0;
+    while (Next < Route.Points.size() &&
+           std::hypot(Route.Points[Next].X - Host.X, Route.Points[Next].Y - Host.Y) < LookAhead &&
+           Next + 1 < Route.Points.size())
+        ++Next;
+    const bool bLast = Next + 1 >= Route.Points.size();
+    const FPoint2& Target = Route.Points[std::min(Next, Route.Points.size() - 1)];
+    const double Dx = Target.X - Host.X, Dy = Target.Y - Host.Y;
+    const double Distance = std::hypot(Dx, Dy);
+    // Past the last point (it lies behind the vehicle) or close to it: stop.
+    const double Ahead = Dx * std::cos(Host.Yaw) + Dy * std::sin(Host.Yaw);
+    if (bLast && (Distance < 1.0 || Ahead < 0.0))
+    {
+        Out.Controls.Brake = 1.0;
+        Out.Controls.Gear = -1;
+        Out.bDone = std::abs(Host.U) < 0.01;
+        return Out;
+    }
+    const double Alpha = std::atan2(Dy, Dx) - Host.Yaw;
+    Out.SteerRad = std::clamp(std::atan2(2.0 * V.WheelbaseM * std::sin(Alpha), std::max(LookAhead, Distance)), -0.6, 0.6);
+    Out.Controls.Gear = Route.Gear;
+    Out.Controls.Throttle = std::clamp(0.9 + 2.0 * (Route.SpeedMS - Host.U), 0.0, 1.0);
+    return Out;
+}
+
+std::optional<FScenario> FindScenario(const std::string& Name)
+{
+    if (Name != "f21")
+        return std::nullopt;
+    const AcreMap::FBox F21 = AcreMap::FieldBox(2, 1);
+    FScenario S;
+    S.Name = "f21";
+    const double Y = 0.5 * (F21.MinY + F21.MaxY);
+    S.StartX = F21.MinX + 40.0;
+    S.StartY = Y;
+    S.Route.Points = {{S.StartX, Y}, {S.StartX + 140.0, Y}};
+    S.Route.SpeedMS = 2.0;
+    S.Route.Gear = 3;
+    S.Theta = 0.2242; // the tutorial's state of F21 (spec, "Worked Example"; clarification 7)
+    S.FieldMinX = F21.MinX, S.FieldMinY = F21.MinY, S.FieldMaxX = F21.MaxX, S.FieldMaxY = F21.MaxY;
+    return S;
+}
+} // namespace Acres::Host

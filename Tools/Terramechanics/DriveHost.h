@@ -1,0 +1,96 @@
+// DriveHost.h: the headless game host. Each physics step it does what AAcresVehiclePawn does, with the same core
+// calls: GroundUnderWheel for each wheel (SampleSurface, the farm state, SoilLibraryClassAt, the ruts), StepWheels,
+// the rut footprint into the farm (or the vehicle's own rut map), and the farm's water model. The engine's rigid
+// body is replaced by a small one: planar motion (x, y, yaw) with heave and pitch; roll is not modelled, so the
+// left and right wheels of an axle share the vertical motion.
+#pragma once
+
+#include "AcresFarmRuntime.h"
+#include "AcresVehicleStep.h"
+#include "AcresWheelGround.h"
+
+#include <array>
+#include <string>
+#include <vector>
+
+namespace Acres::Host
+{
+struct FHostOptions
+{
+    double DtS = DefaultStepS;
+    FSurfaceChoice Choice;                  ///< --surface / -VehicleSurface=
+    std::string OptionClass;                ///< -VehicleSoilClass=
+    std::optional<ESoilTexture> OptionTexture; ///< -VehicleSoilTexture=
+    double FarmStepS = 1.0;                 ///< the water model advances every second
+    FFarmWeather Weather;
+};
+
+class FDriveHost
+{
+public:
+    /// The map and the farm live outside the host (the farm may be nullptr: the vehicle keeps its own ruts).
+    FDriveHost(const FVehicleConfig& Config, const FMapFiles& Map, FAcresFarmRuntime* Farm, const FHostOptions& Options,
+               double X, double Y, double YawRad);
+
+    /// One physics step with the driver's controls and the front wheels' steering angle [rad, + left].
+    void Step(const FDriveControls& Controls, double SteerRad);
+    /// Clears the vehicle's own rut map (a reset of the game without a farm).
+    void ResetOwnRuts() { OwnRuts.Clear(); }
+
+    // Rigid body: world position and yaw, body-frame velocities, heave and pitch.
+    double X = 0, Y = 0, Yaw = 0, U = 0, V = 0, R = 0, Z = 0, W = 0, Pitch = 0, Q = 0, TimeS = 0;
+    FVehicleWheels Wheels;
+    FWheelStepOutput Last;
+    std::array<FWheelGround, WheelCount> LastGround;
+    std::array<FPoint2, WheelCount> ContactPoints;
+    FRutMap OwnRuts;
+    const FVehicleConfig& Config() const { return VehicleConfig; }
+    uint64_t StateHash() const;
+
+private:
+    double WheelX(int I) const;
+    double WheelY(int I) const;
+    FVehicleConfig VehicleConfig;
+    const FMapFiles& Map;
+    FAcresFarmRuntime* Farm;
+    FHostOptions Options;
+    FGroundContext Context;
+    double StaticCompression[WheelCount] = {};
+    double YawInertiaKgM2 = 0.0;
+    double FarmClock = 0.0;
+};
+
+/// Builds the farm runtime of a map: 4 m cells over the polygons' extent (or the survey grid's), the class of each
+/// cell by SoilLibraryClassAt, hard cells where the mapped template is not deformable, the templates' compaction,
+/// the field capacity of each class as the initial water content.
+bool MakeFarm(const FVehicleConfig& Config, const FMapFiles& Map, const FSoilSelectionContext& Soil,
+              FAcresFarmRuntime& Farm, std::string& Error);
+
+/// A route: waypoints driven at a speed in a gear, then a stop.
+struct FRoute
+{
+    std::vector<FPoint2> Points;
+    double SpeedMS = 2.0;
+    int Gear = 3;
+};
+/// Pure pursuit on the route and a speed controller: the controls and the steering of this step. Done once the
+/// vehicle stood still after the last point.
+struct FDriverOutput
+{
+    FDriveControls Controls;
+    double SteerRad = 0.0;
+    bool bDone = false;
+};
+FDriverOutput FollowRoute(const FDriveHost& Host, const FRoute& Route, size_t& NextPoint);
+
+/// The shipped scenarios: "f21" drives the Maxxum 140 m east across field F21 at 2 m/s in the tutorial's state.
+struct FScenario
+{
+    std::string Name;
+    FRoute Route;
+    double StartX = 0, StartY = 0, StartYaw = 0;
+    double Theta = -1.0;                ///< the water content of the scenario's field, or < 0 for the farm's own
+    double FieldMinX = 0, FieldMinY = 0, FieldMaxX = 0, FieldMaxY = 0;
+};
+std::optional<FScenario> FindScenario(const std::string& Name);
+} // namespace Acres::Host

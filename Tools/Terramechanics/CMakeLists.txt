@@ -21,7 +21,10 @@ if(ACRES_BUILD_TESTS)
     Tests/CliTests.cpp
     Tests/LayoutTests.cpp
     Tests/ConfigTests.cpp
+    Tests/DriveHostTests.cpp
+    Tests/FarmRuntimeTests.cpp
     Tests/SoilModelTests.cpp
+    Tests/SurfaceMapTests.cpp
     Tests/TyreModelTests.cpp
     Tests/VehicleBenchTests.cpp
   )

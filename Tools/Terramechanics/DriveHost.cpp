@@ -67,10 +67,9 @@ void FDriveHost::Step(const FDriveControls& Controls, double SteerRad)
         K.VyMS = -(-Vcx * Ss + Vcy * Cs);
         K.CompressionM = StaticCompression[I] - Z - Xi * std::sin(Pitch);
         K.CompressionRateMS = -(W + Xi * Q * std::cos(Pitch));
-        const FFootprint F = WheelFootprint(Last.Prepared[I], 0.0);
-        const double Rx = ContactPoints[I].X + F.RutReadM * std::cos(Heading);
-        const double Ry = ContactPoints[I].Y + F.RutReadM * std::sin(Heading);
-        LastGround[I] = GroundUnderWheel(Context, ContactPoints[I].X, ContactPoints[I].Y, Rx, Ry,
+        const FPoint2 Read = RutReadPoint(ContactPoints[I].X, ContactPoints[I].Y, Heading,
+                                          WheelFootprint(Last.Prepared[I], 0.0));
+        LastGround[I] = GroundUnderWheel(Context, ContactPoints[I].X, ContactPoints[I].Y, Read.X, Read.Y,
                                          VehicleConfig.MaxSinkageM());
         In.Ground[I] = LastGround[I].Sample;
     }

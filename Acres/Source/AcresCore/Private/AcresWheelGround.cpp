@@ -73,6 +73,11 @@ FFootprint WheelFootprint(const FPreparedWheel& W, double TravelM)
     return F;
 }
 
+FPoint2 RutReadPoint(double X, double Y, double HeadingRad, const FFootprint& F)
+{
+    return {X + F.RutReadM * std::cos(HeadingRad), Y + F.RutReadM * std::sin(HeadingRad)};
+}
+
 FWheelGround GroundUnderWheel(const FGroundContext& Ctx, double X, double Y, double RutX, double RutY,
                               double MaxSinkageM)
 {

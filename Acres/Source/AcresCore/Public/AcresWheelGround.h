@@ -63,6 +63,8 @@ struct FFootprint
     double RutReadM = 0.0;      ///< [m] where the rut is read, along the heading (negative when reversing)
 };
 FFootprint WheelFootprint(const FPreparedWheel& Wheel, double TravelM);
+/// The point where a wheel at (X, Y) heading HeadingRad reads the rut.
+FPoint2 RutReadPoint(double X, double Y, double HeadingRad, const FFootprint& Footprint);
 
 /// The ground at the contact point (X, Y); the rut is read at (RutX, RutY), ahead of the contact.
 FWheelGround GroundUnderWheel(const FGroundContext& Context, double X, double Y, double RutX, double RutY,

@@ -1,0 +1,25 @@
+// AcresEngineBoundary.h: the one conversion between the engine's frame and units and the core's.
+// Unreal: x forward, y right, z up, centimetres, degrees, yaw clockwise seen from above.
+// Core:   x forward (east on maps), y left (north), z up, metres, radians, yaw counter-clockwise.
+// The shim calls these functions from one file (AcresVehicle.cpp) and does no other arithmetic on physics values.
+#pragma once
+
+namespace Acres
+{
+struct FCoreVector
+{
+    double X = 0, Y = 0, Z = 0; ///< [m] core frame
+};
+struct FEngineVector
+{
+    double X = 0, Y = 0, Z = 0; ///< [cm] engine frame
+};
+
+inline constexpr double EngineUnitsPerMetre = 100.0;
+
+FCoreVector ToCore(const FEngineVector& V);     ///< position or velocity (cm, cm/s -> m, m/s)
+FEngineVector ToEngine(const FCoreVector& V);   ///< force stays a force: use ForceToEngine
+FEngineVector ForceToEngine(const FCoreVector& ForceN); ///< [N] -> [kg cm/s^2] (Unreal's force unit)
+double YawToCore(double EngineYawDeg);          ///< [deg clockwise] -> [rad counter-clockwise]
+double YawToEngine(double CoreYawRad);
+} // namespace Acres

@@ -1,0 +1,152 @@
+// Tests of the headless game host (DriveHost.h) on the ACRE map: the F21 scenario's figures, the multipass effect,
+// the vehicle's own ruts without a farm, and the limitation of keys 1 to 6.
+#include "AcreMap.h"
+#include "DriveHost.h"
+#include "TestSupport.h"
+
+#include <gtest/gtest.h>
+
+using namespace Acres;
+using namespace Acres::Host;
+
+namespace
+{
+const FVehicleConfig& Tractor()
+{
+    static const FVehicleConfig C = *LoadVehicleConfig(Tests::RepoPath("Content/Simulation/tractor.json")).Config;
+    return C;
+}
+
+const FMapFiles& Acre()
+{
+    static FMapFiles M = [] {
+        FMapFiles F;
+        std::vector<std::string> E;
+        LoadMapFiles(Tests::RepoPath("Content/Simulation/ACRE"), F, E);
+        return F;
+    }();
+    return M;
+}
+
+FSoilSelectionContext SoilContext()
+{
+    FSoilSelectionContext S;
+    S.Soil = &Tractor().Soil;
+    S.Map = &Acre().Polygons;
+    S.Units = &Acre().SoilUnits;
+    return S;
+}
+
+struct FRunResult
+{
+    double FrontSinkage = 0, RearSinkage = 0, FrontCi = 0, RearCi = 0, RearRut = 0, FrontRut = 0, RearDensity = 0;
+    std::string Class;
+    uint64_t Hash = 0;
+};
+
+// Drives the f21 route (or a part of it) and averages the steady part.
+FRunResult Drive(FAcresFarmRuntime* Farm, const FHostOptions& O, double Seconds = 40.0, FDriveHost** Keep = nullptr)
+{
+    const FScenario S = *FindScenario("f21");
+    static std::unique_ptr<FDriveHost> Kept;
+    auto H = std::make_unique<FDriveHost>(Tractor(), Acre(), Farm, O, S.StartX, S.StartY, 0.0);
+    FRunResult R;
+    size_t Next = 1;
+    int N = 0;
+    while (H->TimeS < Seconds)
+    {
+        const FDriverOutput D = FollowRoute(*H, S.Route, Next);
+        H->Step(D.Controls, D.SteerRad);
+        if (H->TimeS < 15.0)
+            continue;
+        ++N;
+        R.FrontSinkage += H->Last.Prepared[FL].WheelDepthM;
+        R.RearSinkage += H->Last.Prepared[RL].WheelDepthM;
+        R.FrontCi += H->LastGround[FL].Sample.Soil.ConeIndexPa;
+        R.RearCi += H->LastGround[RL].Sample.Soil.ConeIndexPa;
+        R.FrontRut += H->LastGround[FL].Sample.RutDepthM;
+        R.RearRut += H->LastGround[RL].Sample.RutDepthM;
+        R.RearDensity += H->LastGround[RL].Sample.Soil.DensityKgM3;
+    }
+    for (double* V : {&R.FrontSinkage, &R.RearSinkage, &R.FrontCi, &R.RearCi, &R.FrontRut, &R.RearRut, &R.RearDensity})
+        *V /= N;
+    R.Class = H->LastGround[RL].Class ? H->LastGround[RL].Class->Id : "";
+    R.Hash = H->StateHash();
+    if (Keep)
+    {
+        Kept = std::move(H);
+        *Keep = Kept.get();
+    }
+    return R;
+}
+
+FAcresFarmRuntime F21Farm()
+{
+    FAcresFarmRuntime Farm;
+    std::string Error;
+    EXPECT_TRUE(MakeFarm(Tractor(), Acre(), SoilContext(), Farm, Error)) << Error;
+    const FScenario S = *FindScenario("f21");
+    Farm.SetTheta(S.FieldMinX, S.FieldMinY, S.FieldMaxX, S.FieldMaxY, S.Theta);
+    return Farm;
+}
+} // namespace
+
+TEST(DriveF21, GameValuesOfTheWorkedExampleField)
+{
+    // Spec: in the game the rear tyre showed a sinkage of 1.1 cm and a cone index of 2.42 MPa on F21; the
+    // clarifications: one earlier pass in the same track gives 1.467 Mg/m^3, 2.42 MPa and 1.05 cm.
+    FAcresFarmRuntime Farm = F21Farm();
+    const FRunResult R = Drive(&Farm, FHostOptions{});
+    EXPECT_EQ(R.Class, "silt_loam");
+    EXPECT_NEAR(R.RearSinkage * 100.0, 1.1, 0.05);
+    EXPECT_NEAR(R.RearCi / 1e6, 2.42, 0.005);
+    EXPECT_NEAR(R.RearDensity / 1000.0, 1.467, 0.0015);
+    EXPECT_NEAR(R.FrontCi / 1e6, 2.26, 0.005);      // the fronts run on undisturbed soil
+    EXPECT_DOUBLE_EQ(R.FrontRut, 0.0);
+    // Multipass: the rears run in the ruts of the fronts, 0.65 of the front wheel depth.
+    EXPECT_NEAR(R.RearRut, 0.65 * R.FrontSinkage, 2e-5);
+}
+
+TEST(DriveF21, WithoutAFarmTheVehicleKeepsItsOwnRutsAndAResetClearsThem)
+{
+    FDriveHost* H = nullptr;
+    const FRunResult R = Drive(nullptr, FHostOptions{}, 30.0, &H);
+    EXPECT_NEAR(R.RearRut, 0.65 * R.FrontSinkage, 2e-5);
+    EXPECT_GT(H->OwnRuts.ChunkCount(), 0u);
+    H->ResetOwnRuts();
+    EXPECT_EQ(H->OwnRuts.ChunkCount(), 0u);
+}
+
+TEST(DriveF21, KeysOneToSixDoNotReadTheRuts)
+{
+    // The spec's limitation: with a soil surface selected by keys 1 to 6 the wheels do not read the ruts.
+    FAcresFarmRuntime Farm = F21Farm();
+    Farm.Wheel(120.0, 610.915, 0.0, 100.0, 100.0, 2.0, 0.05); // an old rut in both tracks
+    Farm.Wheel(120.0, 609.085, 0.0, 100.0, 100.0, 2.0, 0.05);
+    FHostOptions Mapped;
+    EXPECT_GT(Drive(&Farm, Mapped, 25.0).FrontRut, 0.03);
+    FHostOptions Key4;
+    Key4.Choice = *SurfaceChoiceForKey(4); // dry_soil
+    const FRunResult R = Drive(&Farm, Key4, 25.0);
+    EXPECT_DOUBLE_EQ(R.FrontRut, 0.0);
+    EXPECT_DOUBLE_EQ(R.RearRut, 0.0);
+}
+
+TEST(DriveF21, SameDriveTwiceIsBitIdentical)
+{
+    FAcresFarmRuntime A = F21Farm(), B = F21Farm();
+    EXPECT_EQ(Drive(&A, FHostOptions{}, 20.0).Hash, Drive(&B, FHostOptions{}, 20.0).Hash);
+    EXPECT_EQ(A.Hash(), B.Hash());
+}
+
+TEST(DriveF21, TillageLoosensTheTrack)
+{
+    // Tilled cells: the loose density of the class, no root cohesion, no traffic compaction, no ruts.
+    FAcresFarmRuntime Farm = F21Farm();
+    Farm.Till(120.0, 610.0, 0.0, 6.0, 200.0);
+    FDriveHost* H = nullptr;
+    Drive(&Farm, FHostOptions{}, 20.0, &H);
+    EXPECT_TRUE(H->LastGround[FL].bTilled);
+    EXPECT_DOUBLE_EQ(H->LastGround[FL].UndisturbedDensityKgM3, FindSoilClass("silt_loam")->LooseDensityKgM3);
+    EXPECT_GT(H->Last.Prepared[FL].WheelDepthM, 0.02); // loose soil sinks more than firm F21 (1.1 cm)
+}

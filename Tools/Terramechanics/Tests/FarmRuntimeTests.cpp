@@ -1,0 +1,296 @@
+// Tests of AcresFarmRuntime and AcresRutMap: the blend, the wetness rules, the ruts, tillage, the water model and the
+// saves (round trip, truncated, corrupt, a crash in the middle of a save).
+#include "AcresFarmRuntime.h"
+#include "AcresFileIO.h"
+#include "AcresRutMap.h"
+#include "TestSupport.h"
+
+#include <cmath>
+#include <csignal>
+#include <filesystem>
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+using namespace Acres;
+
+namespace
+{
+const FSoilClass& Silt() { return *FindSoilClass("silt_loam"); }
+
+// A 10 x 10 cell farm (40 m x 40 m) of silt loam; the cells with C >= 8 are a hard surface.
+FAcresFarmRuntime SmallFarm(double Theta = 0.25)
+{
+    FAcresFarmRuntime F;
+    FFarmLayout L;
+    L.Width = L.Height = 10;
+    L.ClassAt = [](double X, double) -> const FSoilClass* { return X >= 32.0 ? nullptr : &Silt(); };
+    L.InitialThetaAt = [Theta](double, double) { return Theta; };
+    std::string Error;
+    EXPECT_TRUE(F.Init(L, Error)) << Error;
+    return F;
+}
+
+std::string TempPath(const std::string& Name)
+{
+    return (std::filesystem::temp_directory_path() / ("acres-" + Name + "-" + std::to_string(::getpid()))).string();
+}
+} // namespace
+
+TEST(FarmSample, BilinearBlendOfTheFourNearestCells)
+{
+    FAcresFarmRuntime F = SmallFarm(0.20);
+    F.SetTheta(8.0, 0.0, 12.0, 40.0, 0.30); // column 2 (centre x = 10) wetter
+    const double Rho = Silt().FirmDensityKgM3;
+    EXPECT_NEAR(F.Sample(10.0, 10.0, &Silt(), Rho).Theta, 0.30, 1e-6);   // a cell centre
+    EXPECT_NEAR(F.Sample(6.0, 10.0, &Silt(), Rho).Theta, 0.20, 1e-6);    // the next centre
+    EXPECT_NEAR(F.Sample(8.0, 10.0, &Silt(), Rho).Theta, 0.25, 1e-6);    // half way: the blend
+    EXPECT_NEAR(F.Sample(9.0, 13.0, &Silt(), Rho).Theta, 0.275, 1e-6);   // three quarters
+    EXPECT_TRUE(F.Sample(9.0, 13.0, &Silt(), Rho).bOnFarm);
+    EXPECT_FALSE(F.Sample(-1.0, 13.0, &Silt(), Rho).bOnFarm);
+}
+
+TEST(FarmSample, WetnessOnSoilAndOnHardSurfaces)
+{
+    FAcresFarmRuntime F = SmallFarm(0.20);
+    const double Rho = Silt().FirmDensityKgM3;
+    // Soil below field capacity, dry surface: no wetness.
+    EXPECT_DOUBLE_EQ(F.Sample(10, 10, &Silt(), Rho).Wetness, 0.0);
+    // Standing water of 1 mm: wetness 0.5 (water depth / 2 mm).
+    F.AddPondM(10, 10, 0.001);
+    EXPECT_NEAR(F.Sample(10, 10, &Silt(), Rho).Wetness, 0.5, 1e-6);
+    // The layer wetting dominates on a saturated layer.
+    F.SetTheta(0.43);
+    const FFarmSample Wet = F.Sample(22, 22, &Silt(), Rho);
+    EXPECT_NEAR(Wet.Wetness, std::max({Wet.LayerWetting, Wet.RainFilm, Wet.WaterDepthM / 0.002}), 1e-12);
+    EXPECT_NEAR(Wet.LayerWetting, 1.0, 1e-3);
+    // Rain film: after 20 min of 2 mm/h rain the film is 2 mm/h x tau (1 - 1/e).
+    FAcresFarmRuntime R = SmallFarm(0.20);
+    R.Advance(1200.0, {2.0, 0.0});
+    const double Film = 2e-3 / 3600.0 * 1200.0 * (1.0 - std::exp(-1.0));
+    EXPECT_NEAR(R.Sample(10, 10, &Silt(), Rho).RainFilm, Film / 0.5e-3, 1e-3);
+    // A hard surface: water depth / 2 mm, at most 1.
+    F.AddPondM(36, 10, 0.001);
+    EXPECT_NEAR(F.Sample(36, 10, nullptr, 0.0).Wetness, 0.5, 1e-6);
+    F.AddPondM(36, 10, 0.010);
+    EXPECT_DOUBLE_EQ(F.Sample(36, 10, nullptr, 0.0).Wetness, 1.0);
+}
+
+TEST(Ruts, RuleCapAndCells)
+{
+    FRutMap M;
+    M.Press(1.1, 1.1, 0.10);
+    EXPECT_NEAR(M.DepthAt(1.1, 1.1), 0.065, 1e-5);          // 0.65 z_w
+    M.Press(1.1, 1.1, 0.05);
+    EXPECT_NEAR(M.DepthAt(1.1, 1.1), 0.065, 1e-5);          // never shallower
+    M.Press(1.1, 1.1, 1.00);
+    EXPECT_NEAR(M.DepthAt(1.1, 1.1), 0.35, 1e-5);           // the 0.35 m cap
+    EXPECT_NEAR(M.DepthAt(1.0, 1.249), 0.35, 1e-5);         // same 0.25 m cell
+    EXPECT_DOUBLE_EQ(M.DepthAt(1.26, 1.1), 0.0);            // the next cell
+    EXPECT_DOUBLE_EQ(M.DepthAt(-0.01, 1.1), 0.0);
+    M.Press(-0.01, -0.01, 0.1);                              // negative coordinates: cell -1
+    EXPECT_NEAR(M.DepthAt(-0.2, -0.2), 0.065, 1e-5);
+    EXPECT_DOUBLE_EQ(M.DepthAt(0.01, 0.01), 0.0);
+    // The footprint walk in 0.125 m steps over the length and the width.
+    FRutMap F;
+    F.PressFootprint(10.0, 10.0, 0.0, 0.2, 0.3, 0.5, 0.02);
+    EXPECT_NEAR(F.DepthAt(9.85, 10.0), 0.013, 1e-5);
+    EXPECT_NEAR(F.DepthAt(10.29, 9.76), 0.013, 1e-5);
+    EXPECT_DOUBLE_EQ(F.DepthAt(10.6, 10.0), 0.0);
+    EXPECT_DOUBLE_EQ(F.DepthAt(10.0, 10.5), 0.0);
+    EXPECT_EQ(F.CellCountDriven(), 3u * 3u); // 0.5 m x 0.5 m over 0.25 m cells, from 9.8 .. 10.3 and 9.75 .. 10.25
+}
+
+TEST(Ruts, MemoryGrowsWithTheAreaDriven)
+{
+    FRutMap M;
+    EXPECT_EQ(M.ChunkCount(), 0u);
+    for (double X = 0; X < 100.0; X += 0.02)
+        M.PressFootprint(X, 50.0, 0.0, 0.1, 0.2, 0.65, 0.02);
+    const size_t After100 = M.MemoryBytes();
+    for (double X = 100; X < 200.0; X += 0.02)
+        M.PressFootprint(X, 50.0, 0.0, 0.1, 0.2, 0.65, 0.02);
+    const size_t After200 = M.MemoryBytes();
+    EXPECT_NEAR(static_cast<double>(After200) / static_cast<double>(After100), 2.0, 0.15);
+    // Per square metre of track (0.65 m wide): a 4 m chunk of 548 bytes holds 4 m of track.
+    const double PerM2 = static_cast<double>(After200) / (200.0 * 0.65);
+    EXPECT_LT(PerM2, 300.0);
+    // Pressing with no depth makes no chunk.
+    FRutMap Empty;
+    Empty.PressFootprint(0, 0, 0, 1, 1, 1, 0.0);
+    EXPECT_EQ(Empty.ChunkCount(), 0u);
+}
+
+TEST(Tillage, RemovesRutsAndMarksCells)
+{
+    FAcresFarmRuntime F = SmallFarm();
+    F.Wheel(10.0, 10.0, 0.0, 0.3, 0.3, 0.6, 0.05);
+    EXPECT_NEAR(F.Sample(10.0, 10.0, &Silt(), 1450).RutDepthM, 0.0325, 1e-5);
+    F.Till(10.0, 10.0, 0.0, 3.0, 2.0);
+    const FFarmSample S = F.Sample(10.0, 10.0, &Silt(), 1450);
+    EXPECT_DOUBLE_EQ(S.RutDepthM, 0.0);
+    EXPECT_TRUE(S.bTilled);
+    EXPECT_FALSE(F.Sample(20.0, 20.0, &Silt(), 1450).bTilled);
+}
+
+TEST(SoilWater, RainInfiltrationPondingDrainageEvaporation)
+{
+    const double Rho = Silt().FirmDensityKgM3;
+    // Mass balance without drainage and evaporation: theta well below field capacity, 10 mm of rain in an hour.
+    FAcresFarmRuntime F = SmallFarm(0.15);
+    F.Advance(3600.0, {10.0, 0.0});
+    const double Stored = (F.CellTheta(2, 2) - 0.15) * 0.3 + F.CellPondM3(2, 2) / 16.0;
+    EXPECT_NEAR(Stored, 0.010, 1e-6);
+    // Silt loam (K_s 6.5 mm/h, times 1 + 2 (1 - S_e) when dry) takes 10 mm/h; heavy rain ponds.
+    EXPECT_LT(F.CellPondM3(2, 2), 1e-9);
+    FAcresFarmRuntime Heavy = SmallFarm(0.15);
+    Heavy.Advance(600.0, {100.0, 0.0});
+    EXPECT_GT(Heavy.CellPondM3(2, 2), 0.0);
+    // A rutted (compacted) cell infiltrates less: its pond is larger.
+    FAcresFarmRuntime Rutted = SmallFarm(0.15);
+    for (double Y = 0.1; Y < 4.0; Y += 0.6)
+        Rutted.Wheel(2.0, Y, 0.0, 2.0, 2.0, 0.6, 0.10);
+    Rutted.Advance(600.0, {100.0, 0.0});
+    EXPECT_GT(Rutted.CellPondM3(0, 0), Heavy.CellPondM3(0, 0));
+    // Standing water fills the ruts first: a little water stays in the rut, none on the open cell.
+    FAcresFarmRuntime Ponds = SmallFarm(0.15);
+    Ponds.Wheel(2.0, 2.0, 0.0, 1.0, 1.0, 0.6, 0.10);
+    Ponds.AddPondM(2.0, 2.0, 0.0002);
+    const FFarmSample InRut = Ponds.Sample(2.0, 2.0, &Silt(), Rho);
+    const FFarmSample Beside = Ponds.Sample(3.5, 3.5, &Silt(), Rho);
+    EXPECT_GT(InRut.WaterDepthM, 0.0);
+    EXPECT_DOUBLE_EQ(Beside.WaterDepthM, 0.0);
+    EXPECT_GT(InRut.Theta, Beside.Theta); // the sub-grid value of the wheel track
+    // Drainage: a saturated layer drains towards field capacity over days, not below it.
+    FAcresFarmRuntime D = SmallFarm(0.43);
+    for (int I = 0; I < 24 * 10; ++I)
+        D.Advance(3600.0, {0.0, 0.0});
+    const double Fc = FieldCapacityTheta(Silt());
+    EXPECT_LT(D.CellTheta(2, 2), 0.43);
+    EXPECT_GE(D.CellTheta(2, 2), Fc - 1e-6);
+    // Evaporation dries the layer; at the wilting point it stops.
+    FAcresFarmRuntime E = SmallFarm(0.20);
+    E.Advance(86400.0, {0.0, 3.0});
+    EXPECT_LT(E.CellTheta(2, 2), 0.20);
+    EXPECT_GT(E.CellTheta(2, 2), WiltingTheta(Silt()));
+    // A hard surface sheds its water.
+    FAcresFarmRuntime H = SmallFarm(0.20);
+    H.AddPondM(36, 10, 0.005);
+    H.Advance(3600.0, {0.0, 0.0});
+    EXPECT_LT(H.Sample(36, 10, nullptr, 0.0).WaterDepthM, 1e-12);
+}
+
+// ---- Saves ----------------------------------------------------------------------------------------------------------
+
+TEST(FarmSave, RoundTripIsBitExact)
+{
+    FAcresFarmRuntime F = SmallFarm(0.22);
+    F.Wheel(10.0, 10.0, 0.3, 0.2, 0.3, 0.6, 0.031);
+    F.Till(30.0, 30.0, 0.0, 3.0, 3.0);
+    F.Advance(600.0, {5.0, 2.0});
+    const std::string Path = TempPath("farm-roundtrip");
+    std::string Error;
+    ASSERT_TRUE(F.Save(Path, Error)) << Error;
+    FAcresFarmRuntime G = SmallFarm(0.30);
+    ASSERT_TRUE(G.Load(Path, Error)) << Error;
+    EXPECT_EQ(G.Serialize(), F.Serialize());
+    EXPECT_EQ(G.Hash(), F.Hash());
+    EXPECT_DOUBLE_EQ(G.Sample(10.0, 10.0, &Silt(), 1450).RutDepthM, F.Sample(10.0, 10.0, &Silt(), 1450).RutDepthM);
+    EXPECT_TRUE(G.Sample(30.0, 30.0, &Silt(), 1450).bTilled);
+    std::filesystem::remove(Path);
+}
+
+TEST(FarmSave, TruncatedCorruptOrForeignFilesAreRefusedAndTheStateIsKept)
+{
+    FAcresFarmRuntime F = SmallFarm(0.22);
+    F.Wheel(10.0, 10.0, 0.0, 0.2, 0.3, 0.6, 0.03);
+    const std::string Good = F.Serialize();
+    FAcresFarmRuntime G = SmallFarm(0.30);
+    const uint64_t Before = G.Hash();
+    std::string Error;
+    EXPECT_FALSE(G.Deserialize(Good.substr(0, Good.size() - 7), "farm.sav", Error));
+    EXPECT_NE(Error.find("farm.sav: "), std::string::npos);
+    EXPECT_NE(Error.find("truncated"), std::string::npos) << Error;
+    EXPECT_EQ(G.Hash(), Before);
+    std::string Corrupt = Good;
+    Corrupt[Corrupt.size() / 2] ^= 0x5a;
+    EXPECT_FALSE(G.Deserialize(Corrupt, "farm.sav", Error));
+    EXPECT_NE(Error.find("checksum mismatch: the file is corrupt"), std::string::npos) << Error;
+    EXPECT_EQ(G.Hash(), Before);
+    EXPECT_FALSE(G.Deserialize("ACRESFRM", "farm.sav", Error));
+    EXPECT_FALSE(G.Deserialize("hello world, not a save", "farm.sav", Error));
+    EXPECT_NE(Error.find("not an Acres farm state"), std::string::npos);
+    std::string Version = Good;
+    Version[8] = 9;
+    EXPECT_FALSE(G.Deserialize(Version, "farm.sav", Error));
+    EXPECT_NE(Error.find("version 9"), std::string::npos) << Error;
+    // A state of another map (another grid) is refused.
+    FAcresFarmRuntime Other;
+    FFarmLayout L;
+    L.Width = 5;
+    L.Height = 5;
+    ASSERT_TRUE(Other.Init(L, Error));
+    EXPECT_FALSE(G.Deserialize(Other.Serialize(), "farm.sav", Error));
+    EXPECT_NE(Error.find("another map"), std::string::npos) << Error;
+    EXPECT_EQ(G.Hash(), Before);
+    // A missing file.
+    EXPECT_FALSE(G.Load("/nonexistent/farm.sav", Error));
+    EXPECT_NE(Error.find("/nonexistent/farm.sav: cannot open"), std::string::npos);
+}
+
+TEST(FarmSave, ACrashInTheMiddleOfASaveLeavesTheLastGoodStateLoadable)
+{
+    const std::string Path = TempPath("farm-crash");
+    FAcresFarmRuntime F = SmallFarm(0.22);
+    std::string Error;
+    ASSERT_TRUE(F.Save(Path, Error));
+    const uint64_t First = F.Hash();
+    // A child saves larger and larger states without end; it is killed at five moments.
+    for (int Round = 0; Round < 5; ++Round)
+    {
+        const pid_t Child = ::fork();
+        ASSERT_GE(Child, 0);
+        if (Child == 0)
+        {
+            FAcresFarmRuntime Big = SmallFarm(0.22);
+            for (int I = 0;; ++I)
+            {
+                Big.Wheel(1.0 + 0.01 * (I % 3000), 1.0 + 0.3 * (I / 3000 % 100), 0.0, 0.3, 0.3, 0.6, 0.03);
+                std::string E;
+                Big.Save(Path, E);
+            }
+        }
+        ::usleep(static_cast<useconds_t>(20000 + 17000 * Round));
+        ::kill(Child, SIGKILL);
+        int Status = 0;
+        ::waitpid(Child, &Status, 0);
+        FAcresFarmRuntime G = SmallFarm(0.30);
+        ASSERT_TRUE(G.Load(Path, Error)) << "round " << Round << ": " << Error;
+        // Either the first state or a complete later one of the child (which has ruts).
+        EXPECT_TRUE(G.Hash() == First || G.Ruts().ChunkCount() > 0) << "round " << Round;
+    }
+    std::filesystem::remove(Path);
+    for (const auto& E : std::filesystem::directory_iterator(std::filesystem::temp_directory_path()))
+    {
+        if (E.path().filename().string().rfind("acres-farm-crash", 0) == 0)
+            std::filesystem::remove(E.path()); // temporary files of the killed writers
+    }
+}
+
+TEST(FarmLayout, BadLayoutsAndAFullSizeFarm)
+{
+    FAcresFarmRuntime F;
+    FFarmLayout L;
+    std::string Error;
+    EXPECT_FALSE(F.Init(L, Error));
+    EXPECT_NE(Error.find("1 .. 50 million cells"), std::string::npos);
+    L.Width = L.Height = 4;
+    L.OriginXM = 1.0;
+    EXPECT_FALSE(F.Init(L, Error));
+    EXPECT_NE(Error.find("multiples of 4 m"), std::string::npos);
+    // 1,400 acres (5.67 km^2) of 4 m cells: the water grid takes a few MB.
+    FFarmLayout Big;
+    Big.Width = Big.Height = 595;
+    ASSERT_TRUE(F.Init(Big, Error));
+    EXPECT_LT(F.MemoryBytes(), 10u << 20);
+}

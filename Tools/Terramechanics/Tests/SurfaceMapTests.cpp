@@ -1,0 +1,381 @@
+// Tests of AcresSurfaceMap and AcresWheelGround's selection: polygons, grids, SampleSurface, SoilLibraryClassAt, the
+// density chain, the map loaders, and the shipped ACRE stand-in.
+#include "AcreMap.h"
+#include "AcresConfig.h"
+#include "AcresEngineBoundary.h"
+#include "AcresFileIO.h"
+#include "AcresSurfaceMap.h"
+#include "AcresWheelGround.h"
+#include "TestSupport.h"
+
+#include <filesystem>
+#include <fstream>
+#include <gtest/gtest.h>
+#include <random>
+
+using namespace Acres;
+
+namespace
+{
+FSurfacePolygon Poly(const char* Id, ESurfaceClass C, std::vector<FPoint2> Points, int Priority = -1)
+{
+    FSurfacePolygon P;
+    P.Id = Id;
+    P.Class = C;
+    P.Priority = Priority >= 0 ? Priority : SurfaceClassPriority(C);
+    P.Points = std::move(Points);
+    return P;
+}
+
+std::string TempDir(const std::string& Name)
+{
+    const std::filesystem::path P = std::filesystem::temp_directory_path() / ("acres-test-" + Name + "-" +
+                                                                              std::to_string(::getpid()));
+    std::filesystem::remove_all(P);
+    std::filesystem::create_directories(P);
+    return P.string();
+}
+
+const FMapFiles& Acre()
+{
+    static FMapFiles M = [] {
+        FMapFiles F;
+        std::vector<std::string> Errors;
+        EXPECT_TRUE(LoadMapFiles(Tests::RepoPath("Content/Simulation/ACRE"), F, Errors)) << Errors.size();
+        return F;
+    }();
+    return M;
+}
+
+const FVehicleConfig& Tractor()
+{
+    static const FVehicleConfig C = *LoadVehicleConfig(Tests::RepoPath("Content/Simulation/tractor.json")).Config;
+    return C;
+}
+
+bool HasError(const std::vector<std::string>& Errors, const std::string& Text)
+{
+    for (const std::string& E : Errors)
+        if (E.find(Text) != std::string::npos)
+            return true;
+    return false;
+}
+} // namespace
+
+// ---- Polygons --------------------------------------------------------------------------------------------------
+
+TEST(SurfaceMap, PriorityTiesAndNoPolygon)
+{
+    FSurfaceMap M;
+    M.Build({Poly("grass", ESurfaceClass::Grass, {{0, 0}, {10, 0}, {10, 10}, {0, 10}}),
+             Poly("road", ESurfaceClass::Asphalt, {{4, -5}, {6, -5}, {6, 15}, {4, 15}}),
+             Poly("lane_a", ESurfaceClass::GrassLane, {{20, 0}, {30, 0}, {30, 10}, {20, 10}}),
+             Poly("dirt_as_lane", ESurfaceClass::Dirt, {{25, 0}, {35, 0}, {35, 10}, {25, 10}}, 20)});
+    EXPECT_EQ(M.ClassAt(5, 5), ESurfaceClass::Asphalt);   // 60 over 10
+    EXPECT_EQ(M.ClassAt(2, 5), ESurfaceClass::Grass);
+    EXPECT_EQ(M.ClassAt(27, 5), ESurfaceClass::Dirt);     // equal priority 20: the later polygon in the file
+    EXPECT_EQ(M.ClassAt(22, 5), ESurfaceClass::GrassLane);
+    EXPECT_EQ(M.ClassAt(15, 5), ESurfaceClass::Field);    // in no polygon: field soil
+    EXPECT_EQ(M.ClassAt(-100, 5), ESurfaceClass::Field);  // outside every bucket
+    EXPECT_EQ(M.ClassAt(NAN, 5), ESurfaceClass::Field);
+    EXPECT_EQ(M.HitAt(5, 5).Polygon, 1);
+}
+
+TEST(SurfaceMap, ConcavePolygonsEdgesAndVertices)
+{
+    // An L: the notch (7, 7) is outside; the arms are inside; edges and vertices belong to the polygon.
+    const std::vector<FPoint2> L = {{0, 0}, {10, 0}, {10, 4}, {4, 4}, {4, 10}, {0, 10}};
+    EXPECT_TRUE(PointInPolygon(L, 2, 8));
+    EXPECT_TRUE(PointInPolygon(L, 8, 2));
+    EXPECT_FALSE(PointInPolygon(L, 7, 7));
+    EXPECT_TRUE(PointInPolygon(L, 10, 2));  // on an edge
+    EXPECT_TRUE(PointInPolygon(L, 4, 7));   // on the inner edge
+    EXPECT_TRUE(PointInPolygon(L, 4, 4));   // the reflex vertex
+    EXPECT_TRUE(PointInPolygon(L, 0, 0));   // a vertex
+    EXPECT_FALSE(PointInPolygon(L, 10.0001, 2));
+    EXPECT_FALSE(PointInPolygon(L, 5, 4.0001));
+    FSurfaceMap M;
+    M.Build({Poly("L", ESurfaceClass::Gravel, L)});
+    EXPECT_EQ(M.ClassAt(7, 7), ESurfaceClass::Field);
+    EXPECT_EQ(M.ClassAt(4, 7), ESurfaceClass::Gravel);
+}
+
+TEST(SurfaceMap, BucketBordersAgreeWithBruteForce)
+{
+    // Edges on the 2 m bucket borders, and 20000 random points on the ACRE map against a brute-force search.
+    FSurfaceMap Small;
+    Small.Build({Poly("a", ESurfaceClass::Concrete, {{2, 2}, {4, 2}, {4, 4}, {2, 4}})});
+    for (double X : {2.0, 3.0, 4.0})
+        for (double Y : {2.0, 4.0})
+            EXPECT_EQ(Small.ClassAt(X, Y), ESurfaceClass::Concrete) << X << " " << Y;
+    EXPECT_EQ(Small.ClassAt(4.000001, 3), ESurfaceClass::Field);
+    const FSurfaceMap& M = Acre().Polygons;
+    std::mt19937_64 Rng(21);
+    std::uniform_real_distribution<double> D(-5.0, AcreMap::MapSizeM + 5.0);
+    int Roads = 0;
+    for (int I = 0; I < 20000; ++I)
+    {
+        // Half the points snapped to the bucket grid.
+        double X = D(Rng), Y = D(Rng);
+        if (I % 2)
+            X = std::round(X / 2.0) * 2.0, Y = std::round(Y / 2.0) * 2.0;
+        ESurfaceClass Brute = ESurfaceClass::Field;
+        int BestPriority = -1, BestIndex = -1;
+        for (size_t K = 0; K < M.Polygons().size(); ++K)
+        {
+            const FSurfacePolygon& P = M.Polygons()[K];
+            if (PointInPolygon(P.Points, X, Y) &&
+                (P.Priority > BestPriority || (P.Priority == BestPriority && static_cast<int>(K) > BestIndex)))
+                BestPriority = P.Priority, BestIndex = static_cast<int>(K), Brute = P.Class;
+        }
+        ASSERT_EQ(M.ClassAt(X, Y), Brute) << X << " " << Y;
+        Roads += Brute == ESurfaceClass::Asphalt;
+    }
+    EXPECT_GT(Roads, 10);
+}
+
+TEST(SurfaceMap, MalformedFilesGiveClearErrors)
+{
+    FSurfaceMap M;
+    std::vector<std::string> E;
+    EXPECT_FALSE(M.Parse("{ \"polygons\": [ ", "surface_polygons.json", E));
+    EXPECT_TRUE(HasError(E, "surface_polygons.json: not valid JSON"));
+    E.clear();
+    EXPECT_FALSE(M.Parse(R"({"polygons": [{"class": "asphalt", "points": [[0,0],[1,0]]}]})", "map.json", E));
+    EXPECT_TRUE(HasError(E, "map.json: polygons[0].points: must be a list of at least 3")) << E[0];
+    E.clear();
+    EXPECT_FALSE(M.Parse(R"({"polygons": [{"class": "lava", "points": [[0,0],[1,0],[1,1]]}]})", "map.json", E));
+    EXPECT_TRUE(HasError(E, "map.json: polygons[0].class = \"lava\": must be one of field, asphalt")) << E[0];
+    E.clear();
+    EXPECT_FALSE(M.Parse(R"({"polygons": [{"class": "gravel", "points": [[0,0],[1,1],[2,2]]}]})", "map.json", E));
+    EXPECT_TRUE(HasError(E, "polygons[0].points: the polygon has no area (malformed)"));
+    E.clear();
+    EXPECT_FALSE(M.Parse(R"({"polygons": [{"class": "gravel", "points": [[0,0],[1,"a"],[2,2]]}]})", "map.json", E));
+    EXPECT_TRUE(HasError(E, "polygons[0].points[1] = [1,\"a\"]: must be [x, y]"));
+    E.clear();
+    EXPECT_FALSE(M.Parse(R"({"polygons": [{"class": "gravel", "priority": -3, "points": [[0,0],[1,0],[1,1]]}]})", "m.json", E));
+    EXPECT_TRUE(HasError(E, "polygons[0].priority = -3: must be an integer in 0 .. 1000"));
+    E.clear();
+    EXPECT_FALSE(M.Parse(R"({"polygons": [{"class": "gravel", "colour": 1, "points": [[0,0],[1,0],[1,1]]}]})", "m.json", E));
+    EXPECT_TRUE(HasError(E, "polygons[0].colour: unknown key"));
+    // A missing file names itself.
+    E.clear();
+    EXPECT_FALSE(M.Load("/nonexistent/surface_polygons.json", E));
+    EXPECT_TRUE(HasError(E, "/nonexistent/surface_polygons.json: cannot open"));
+}
+
+TEST(SurfaceMap, GridFormatAndBadGrids)
+{
+    FU8Grid G;
+    G.Reset(3, 2, 4.0, 100.0, 200.0, 7);
+    G.At(2, 1) = 9;
+    FU8Grid Back;
+    std::string Error;
+    ASSERT_TRUE(Back.Parse(G.Serialize(), "g.u8", Error)) << Error;
+    EXPECT_EQ(Back.ValueAt(100.0 + 8.5, 200.0 + 4.5), 9);
+    EXPECT_EQ(Back.ValueAt(100.5, 200.5), 7);
+    EXPECT_FALSE(Back.ValueAt(99.9, 200.5).has_value());
+    EXPECT_FALSE(Back.ValueAt(112.0, 200.5).has_value());
+    const std::string Bytes = G.Serialize();
+    EXPECT_FALSE(Back.Parse(Bytes.substr(0, Bytes.size() - 1), "g.u8", Error));
+    EXPECT_NE(Error.find("g.u8: 69 bytes: a 3 x 2 grid has 70 (truncated or padded)"), std::string::npos) << Error;
+    EXPECT_FALSE(Back.Parse("not a grid at all, not a grid at all, not a grid at all, not a grid!", "x.u8", Error));
+    EXPECT_NE(Error.find("x.u8: not an ACRESU8 grid"), std::string::npos);
+    EXPECT_FALSE(Back.Load("/nonexistent/surfaces.u8", Error));
+    EXPECT_NE(Error.find("/nonexistent/surfaces.u8: cannot open"), std::string::npos);
+}
+
+TEST(SurfaceMap, SurveyGridWithoutThePolygonFileAndRoadMaskElsewhere)
+{
+    // Without surface_polygons.json the survey grid gives the class.
+    const std::string Dir = TempDir("survey");
+    for (const char* F : {"surfaces.u8", "soil_units.u8", "soils.json"})
+        std::filesystem::copy_file(Tests::RepoPath("Content/Simulation/ACRE/") + F, Dir + "/" + F);
+    FMapFiles M;
+    std::vector<std::string> E;
+    ASSERT_TRUE(LoadMapFiles(Dir, M, E));
+    EXPECT_FALSE(M.bHasPolygons);
+    EXPECT_TRUE(M.bHasSurvey);
+    const FSurfaceSource S = M.Source();
+    EXPECT_EQ(S.ClassAt(1210.0, 600.0), ESurfaceClass::Asphalt); // the north-south county road
+    EXPECT_EQ(S.ClassAt(200.0, 600.0), ESurfaceClass::Field);
+    EXPECT_EQ(SampleSurface(Tractor(), {}, S, 1210.0, 600.0).Template->Name, "asphalt");
+    // Another map: a road mask selects gravel or dry_soil.
+    const std::string Other = TempDir("other");
+    FU8Grid Mask;
+    Mask.Reset(10, 10, 1.0, 0.0, 0.0, 0);
+    Mask.At(3, 3) = 1;
+    std::string Error;
+    ASSERT_TRUE(WriteFileAtomic(Other + "/road_mask.u8", Mask.Serialize(), Error));
+    FMapFiles O;
+    ASSERT_TRUE(LoadMapFiles(Other, O, E));
+    EXPECT_TRUE(O.Source().bRoadMaskMap());
+    EXPECT_EQ(SampleSurface(Tractor(), {}, O.Source(), 3.5, 3.5).Template->Name, "gravel");
+    EXPECT_EQ(SampleSurface(Tractor(), {}, O.Source(), 5.5, 3.5).Template->Name, "dry_soil");
+    std::filesystem::remove_all(Dir);
+    std::filesystem::remove_all(Other);
+}
+
+// ---- SampleSurface ------------------------------------------------------------------------------------------------
+
+TEST(SampleSurface, UserOverMappedOverMapAndTheTemplateTable)
+{
+    const FSurfaceSource S = Acre().Source();
+    const FVehicleConfig& C = Tractor();
+    // Map classes to templates (spec): field dry_soil, asphalt, concrete, gravel, dirt dirt_track, grass_lane
+    // sod_lane, grass sod.
+    for (int K = 0; K < SurfaceClassCount; ++K)
+    {
+        const auto Class = static_cast<ESurfaceClass>(K);
+        EXPECT_NE(C.FindSurface(TemplateForSurfaceClass(Class)), nullptr) << SurfaceClassName(Class);
+    }
+    EXPECT_STREQ(TemplateForSurfaceClass(ESurfaceClass::Dirt), "dirt_track");
+    EXPECT_STREQ(TemplateForSurfaceClass(ESurfaceClass::GrassLane), "sod_lane");
+    EXPECT_STREQ(TemplateForSurfaceClass(ESurfaceClass::Grass), "sod");
+    EXPECT_STREQ(TemplateForSurfaceClass(ESurfaceClass::Field), "dry_soil");
+    // Mapped: the road's class; key 3 (gravel, index 2) wins over the map; key 0 maps again.
+    const FSurfaceSelection Road = SampleSurface(C, *SurfaceChoiceForKey(0), S, 1210.0, 600.0);
+    EXPECT_TRUE(Road.bMapped);
+    EXPECT_EQ(Road.Template->Name, "asphalt");
+    EXPECT_EQ(Road.SelectionIndex(), MappedSurfaceIndex);
+    const FSurfaceSelection Key3 = SampleSurface(C, *SurfaceChoiceForKey(3), S, 1210.0, 600.0);
+    EXPECT_FALSE(Key3.bMapped);
+    EXPECT_EQ(Key3.Template->Name, "gravel");
+    EXPECT_EQ(Key3.SelectionIndex(), 2);
+    EXPECT_EQ(SampleSurface(C, *SurfaceChoiceForKey(6), S, 200.0, 600.0).Template->Name, "mud");
+    EXPECT_FALSE(SurfaceChoiceForKey(7).has_value());
+    EXPECT_FALSE(SurfaceChoiceForKey(-1).has_value());
+    // -VehicleSurface=: a template name or mapped; an unknown name lists the valid ones.
+    std::string Error;
+    EXPECT_EQ(SurfaceChoiceForName(C, "sod", Error)->TemplateIndex, 8);
+    EXPECT_TRUE(SurfaceChoiceForName(C, "mapped", Error)->bMapped());
+    EXPECT_FALSE(SurfaceChoiceForName(C, "ice", Error).has_value());
+    EXPECT_NE(Error.find("-VehicleSurface=ice: unknown surface template; valid: mapped, asphalt, concrete, gravel"),
+              std::string::npos)
+        << Error;
+}
+
+// ---- Soil class at a point and the density chain ------------------------------------------------------------------
+
+TEST(SoilLibraryClassAt, EveryRowOfTheRuleTable)
+{
+    const FMapFiles& M = Acre();
+    FSoilConfig Auto;
+    std::map<std::string, FFieldSoilSetting> Menu;
+    FSoilSelectionContext Ctx;
+    Ctx.Soil = &Auto;
+    Ctx.Map = &M.Polygons;
+    Ctx.Units = &M.SoilUnits;
+    Ctx.Fields = &Menu;
+    const AcreMap::FBox F21 = AcreMap::FieldBox(2, 1);
+    const double X = 0.5 * (F21.MinX + F21.MaxX), Y = 0.5 * (F21.MinY + F21.MaxY);
+    // The soil unit: F21 is Raub silt loam (wilting point 0.14, medium) -> silt_loam.
+    FSoilClassAt R = SoilLibraryClassAt(Ctx, X, Y);
+    EXPECT_STREQ(R.Class->Id, "silt_loam");
+    EXPECT_EQ(R.Rule, ESoilRule::SoilUnit);
+    // Fine and coarse units by their wilting points (0.19 or more; 0.10 or less).
+    FSoilUnits Units;
+    Units.Units = {{0, "fine", 0.19}, {1, "coarse", 0.10}, {2, "medium", 0.15}};
+    Units.Grid.Reset(3, 1, 10.0, 0.0, 0.0, 0);
+    Units.Grid.At(1, 0) = 1;
+    Units.Grid.At(2, 0) = 2;
+    FSoilSelectionContext U;
+    U.Soil = &Auto;
+    U.Units = &Units;
+    EXPECT_STREQ(SoilLibraryClassAt(U, 5, 5).Class->Id, "silty_clay_loam");
+    EXPECT_STREQ(SoilLibraryClassAt(U, 15, 5).Class->Id, "sandy_loam");
+    EXPECT_STREQ(SoilLibraryClassAt(U, 25, 5).Class->Id, "silt_loam");
+    // Outside the soil grid: silt_loam.
+    const FSoilClassAt Out = SoilLibraryClassAt(U, 500, 5);
+    EXPECT_STREQ(Out.Class->Id, "silt_loam");
+    EXPECT_EQ(Out.Rule, ESoilRule::OutsideGrid);
+    // A custom soil from the menu: the group of its wilting point.
+    Menu["F21"].CustomWiltingTheta = 0.25;
+    R = SoilLibraryClassAt(Ctx, X, Y);
+    EXPECT_STREQ(R.Class->Id, "silty_clay_loam");
+    EXPECT_EQ(R.Rule, ESoilRule::CustomSoil);
+    // -VehicleSoilTexture= comes before the custom soil.
+    Ctx.OptionTexture = ESoilTexture::Coarse;
+    R = SoilLibraryClassAt(Ctx, X, Y);
+    EXPECT_STREQ(R.Class->Id, "sandy_loam");
+    EXPECT_EQ(R.Rule, ESoilRule::OptionTexture);
+    EXPECT_EQ(SoilTextureAt(Ctx, X, Y), ESoilTexture::Coarse);
+    // A texture preset of the field comes first.
+    Menu["F21"].PresetClassId = "clay";
+    R = SoilLibraryClassAt(Ctx, X, Y);
+    EXPECT_STREQ(R.Class->Id, "clay");
+    EXPECT_EQ(R.Rule, ESoilRule::FieldPreset);
+    // soil.class as a class id: all wheels use it, but the preset of a field has priority.
+    FSoilConfig Fixed;
+    Fixed.ClassId = "loam";
+    Ctx.Soil = &Fixed;
+    EXPECT_STREQ(SoilLibraryClassAt(Ctx, X, Y).Class->Id, "clay");
+    EXPECT_STREQ(SoilLibraryClassAt(Ctx, 1000, 1000).Class->Id, "loam");
+    EXPECT_EQ(SoilLibraryClassAt(Ctx, 1000, 1000).Rule, ESoilRule::ConfiguredClass);
+    // -VehicleSoilClass= overrides soil.class.
+    Ctx.OptionClass = "sand";
+    EXPECT_STREQ(SoilLibraryClassAt(Ctx, 1000, 1000).Class->Id, "sand");
+}
+
+TEST(DensityChain, TilledCompactionConfiguredFirm)
+{
+    const FSoilClass& C = *FindSoilClass("silt_loam");
+    EXPECT_DOUBLE_EQ(UndisturbedDensityKgM3(C, true, 0.6, 1500.0), 1150.0);       // 1. loose when tilled
+    EXPECT_NEAR(UndisturbedDensityKgM3(C, false, 0.6, 1500.0), 1630.0, 1e-9);     // 2. traffic compaction
+    EXPECT_DOUBLE_EQ(UndisturbedDensityKgM3(C, false, 0.0, 1500.0), 1500.0);      // 3. soil.density_mg_m3
+    EXPECT_DOUBLE_EQ(UndisturbedDensityKgM3(C, false, 0.0, 0.0), 1450.0);         // 4. firm
+    // On the map: a grass lane (sod_lane, t_c 0.6, c_R 3 kPa) versus the field.
+    FGroundContext G;
+    G.Config = &Tractor();
+    G.Source = Acre().Source();
+    G.Soil.Soil = &Tractor().Soil;
+    G.Soil.Map = &Acre().Polygons;
+    G.Soil.Units = &Acre().SoilUnits;
+    const FWheelGround Lane = GroundUnderWheel(G, 813.0, 615.0, 813.0, 615.0, 0.35); // the lane beside dirt track k=2
+    ASSERT_EQ(Lane.Surface.Template->Name, "sod_lane");
+    EXPECT_NEAR(Lane.UndisturbedDensityKgM3, DensityFromCompaction(*Lane.Class, 0.6), 1e-9);
+    EXPECT_DOUBLE_EQ(Lane.Sample.Soil.RootCohesionPa, 3000.0);
+    const FWheelGround Field = GroundUnderWheel(G, 200.0, 600.0, 200.0, 600.0, 0.35);
+    EXPECT_EQ(Field.Surface.Template->Name, "dry_soil");
+    EXPECT_DOUBLE_EQ(Field.UndisturbedDensityKgM3, Field.Class->FirmDensityKgM3);
+}
+
+// ---- The shipped stand-in --------------------------------------------------------------------------------------------
+
+TEST(AcreMap, ShippedContentIsTheGeneratorOutput)
+{
+    const AcreMap::FContent C = AcreMap::Generate();
+    std::string Error;
+    for (const auto& [Name, Bytes] : {std::pair{"surface_polygons.json", &C.SurfacePolygonsJson},
+                                      std::pair{"surfaces.u8", &C.SurfacesU8}, std::pair{"soil_units.u8", &C.SoilUnitsU8},
+                                      std::pair{"soils.json", &C.SoilsJson}})
+    {
+        const auto Shipped = ReadWholeFile(Tests::RepoPath("Content/Simulation/ACRE/") + Name, Error);
+        ASSERT_TRUE(Shipped.has_value()) << Error;
+        EXPECT_TRUE(*Shipped == *Bytes) << Name << " differs from Tools/AcreMap; re-run build/Tools/AcreMap/acre_map_generator";
+    }
+    EXPECT_EQ(Acre().Polygons.Polygons().size(), 521u); // as the surveyed file of the spec
+    // Every map class is present.
+    std::set<ESurfaceClass> Seen;
+    for (const FSurfacePolygon& P : Acre().Polygons.Polygons())
+        Seen.insert(P.Class);
+    EXPECT_EQ(Seen.size(), static_cast<size_t>(SurfaceClassCount));
+    EXPECT_LT(Acre().Polygons.MemoryBytes(), 40u << 20);
+}
+
+TEST(EngineBoundary, RoundTripAndAxes)
+{
+    const FEngineVector E{123.0, -456.0, 78.9};
+    const FCoreVector C = ToCore(E);
+    EXPECT_DOUBLE_EQ(C.X, 1.23);
+    EXPECT_DOUBLE_EQ(C.Y, 4.56); // engine right is core right = -left
+    EXPECT_DOUBLE_EQ(C.Z, 0.789);
+    const FEngineVector Back = ToEngine(C);
+    EXPECT_NEAR(Back.X, E.X, 1e-12);
+    EXPECT_NEAR(Back.Y, E.Y, 1e-12);
+    EXPECT_NEAR(Back.Z, E.Z, 1e-12);
+    EXPECT_NEAR(YawToEngine(YawToCore(37.5)), 37.5, 1e-12);
+    EXPECT_NEAR(YawToCore(90.0), -Pi / 2.0, 1e-15);
+    EXPECT_DOUBLE_EQ(ForceToEngine({10.0, 1.0, 0.0}).X, 1000.0);
+    EXPECT_DOUBLE_EQ(ForceToEngine({10.0, 1.0, 0.0}).Y, -100.0);
+}

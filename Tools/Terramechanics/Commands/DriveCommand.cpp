@@ -61,7 +61,7 @@ void RenderRutMap(const FRutMap& Ruts, const std::string& Png, const std::string
         MinX = std::min(MinX, Cx), MaxX = std::max(MaxX, Cx), MinY = std::min(MinY, Cy), MaxY = std::max(MaxY, Cy);
     }
     if (Ruts.AllChunks().empty())
-        throw std::runtime_error("no ruts to draw");
+        MinX = MinY = MaxX = MaxY = 0; // an empty map: one chunk of zeros
     const int64_t N = FRutMap::ChunkCells;
     const int64_t W = std::min<int64_t>((MaxX - MinX + 1) * N, 4000), H = std::min<int64_t>((MaxY - MinY + 1) * N, 4000);
     const std::string Data = Png + ".dat";

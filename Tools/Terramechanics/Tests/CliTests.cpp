@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -201,4 +202,43 @@ TEST(Cli, DrawbarPolarisAndBadInput)
     const FRun Broken = RunTool("-VehicleConfig=" + Dir + "/broken.json drawbar --no-plot");
     EXPECT_EQ(Broken.Status, 2);
     EXPECT_NE(Broken.Out.find("broken.json: not valid JSON"), std::string::npos) << Broken.Out;
+}
+
+TEST(Cli, DriveScenarioF21WritesTheSessionLogAndTheRutMap)
+{
+    const std::string Dir = std::string(ACRES_SOURCE_DIR) + "/build/test-out";
+    std::filesystem::create_directories(Dir);
+    const FRun R = RunTool("drive --scenario f21 --max-time 25 --log " + Dir + "/s.csv --rut-map " + Dir +
+                           "/r.png --save-farm-state " + Dir + "/farm.sav");
+    ASSERT_EQ(R.Status, 0) << R.Out;
+    std::ifstream Csv(Dir + "/s.csv");
+    std::string Header;
+    std::getline(Csv, Header);
+    for (const char* Column : {"time_s", "wheel", "surface_index", "soil_class", "theta", "se", "cone_index_pa",
+                               "sinkage_m", "rut_m", "load_n", "slip", "fx_n", "fy_n"})
+        EXPECT_NE(Header.find(Column), std::string::npos) << Column;
+    std::string Line;
+    std::set<std::string> Wheels;
+    int Rows = 0;
+    while (std::getline(Csv, Line))
+    {
+        ++Rows;
+        Wheels.insert(Line.substr(Line.find(',') + 1, 2));
+    }
+    EXPECT_EQ(Wheels, (std::set<std::string>{"FL", "FR", "RL", "RR"}));
+    EXPECT_NEAR(Rows, 4 * 25 * 120, 8);
+    EXPECT_GT(std::filesystem::file_size(Dir + "/r.png"), 5000u);
+    // The saved state loads back; a corrupt one is refused with exit status 2.
+    const std::string Quiet = " --max-time 1 --log " + Dir + "/s2.csv --rut-map " + Dir + "/r2.png";
+    EXPECT_EQ(RunTool("drive --farm-state " + Dir + "/farm.sav" + Quiet).Status, 0);
+    std::ofstream(Dir + "/bad.sav") << "ACRESFRM but nothing after it";
+    const FRun Bad = RunTool("drive --farm-state " + Dir + "/bad.sav" + Quiet);
+    EXPECT_EQ(Bad.Status, 2);
+    EXPECT_NE(Bad.Out.find("bad.sav"), std::string::npos) << Bad.Out;
+    const FRun Ice = RunTool("drive --surface ice" + Quiet);
+    EXPECT_EQ(Ice.Status, 2);
+    EXPECT_NE(Ice.Out.find("valid: mapped, asphalt"), std::string::npos) << Ice.Out;
+    EXPECT_EQ(RunTool("-VehicleSurface=lava drive" + Quiet).Status, 2);
+    EXPECT_EQ(RunTool("drive --scenario moon" + Quiet).Status, 2);
+    EXPECT_EQ(RunTool("-VehicleSurface=gravel drive" + Quiet).Status, 0);
 }

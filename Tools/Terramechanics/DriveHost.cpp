@@ -44,7 +44,7 @@ double FDriveHost::WheelY(int I) const
     return (I == FL || I == RL) ? 0.5 * Track : -0.5 * Track;
 }
 
-void FDriveHost::Step(const FDriveControls& Controls, double SteerRad)
+void FDriveHost::Step(const FDriveControls& Controls, double SteerRad, double DrawbarN)
 {
     const FVehicleParameters& Vp = VehicleConfig.Vehicle;
     const double Dt = Options.DtS, M = Vp.MassKg;
@@ -70,7 +70,7 @@ void FDriveHost::Step(const FDriveControls& Controls, double SteerRad)
         const FPoint2 Read = RutReadPoint(ContactPoints[I].X, ContactPoints[I].Y, Heading,
                                           WheelFootprint(Last.Prepared[I], 0.0));
         LastGround[I] = GroundUnderWheel(Context, ContactPoints[I].X, ContactPoints[I].Y, Read.X, Read.Y,
-                                         VehicleConfig.MaxSinkageM());
+                                         VehicleConfig.MaxSinkageM(), &SoilCache[I]);
         In.Ground[I] = LastGround[I].Sample;
     }
     const std::array<FWheelState, WheelCount> Before = Wheels.States;
@@ -89,7 +89,7 @@ void FDriveHost::Step(const FDriveControls& Controls, double SteerRad)
     }
     if (Controls.Brake > 0.0)
     {
-        const FStandstillHold Hold = StandstillHold(Last.Prepared, Wheels.States, U, Drag, M, Dt);
+        const FStandstillHold Hold = StandstillHold(Last.Prepared, Wheels.States, U, Drag - DrawbarN, M, Dt);
         if (Hold.bHeld)
             for (int I = 0; I < WheelCount; ++I)
             {
@@ -97,7 +97,7 @@ void FDriveHost::Step(const FDriveControls& Controls, double SteerRad)
                 Wheels.States[I].ShearDisplacementM = Before[I].ShearDisplacementM;
             }
     }
-    double SumX = Drag, SumY = 0.0, SumZ = 0.0, Mz = 0.0, My = 0.0;
+    double SumX = Drag - DrawbarN, SumY = 0.0, SumZ = 0.0, Mz = 0.0, My = -(Vp.CgHeightM + Z - Vp.HitchHeightM) * DrawbarN;
     for (int I = 0; I < WheelCount; ++I)
     {
         const double Xi = WheelX(I), Yi = WheelY(I);
@@ -145,7 +145,7 @@ void FDriveHost::Step(const FDriveControls& Controls, double SteerRad)
                                    P.WheelDepthM);
     }
     FarmClock += Dt;
-    if (Farm && FarmClock >= Options.FarmStepS)
+    if (Farm && Options.bAdvanceFarm && FarmClock >= Options.FarmStepS)
     {
         Farm->Advance(FarmClock, Options.Weather);
         FarmClock = 0.0;

@@ -22,6 +22,7 @@ struct FHostOptions
     std::string OptionClass;                ///< -VehicleSoilClass=
     std::optional<ESoilTexture> OptionTexture; ///< -VehicleSoilTexture=
     double FarmStepS = 1.0;                 ///< the water model advances every second
+    bool bAdvanceFarm = true;               ///< false when the farm is shared and advanced by its owner
     FFarmWeather Weather;
 };
 
@@ -32,8 +33,9 @@ public:
     FDriveHost(const FVehicleConfig& Config, const FMapFiles& Map, FAcresFarmRuntime* Farm, const FHostOptions& Options,
                double X, double Y, double YawRad);
 
-    /// One physics step with the driver's controls and the front wheels' steering angle [rad, + left].
-    void Step(const FDriveControls& Controls, double SteerRad);
+    /// One physics step with the driver's controls, the front wheels' steering angle [rad, + left] and the pull
+    /// of an implement at the hitch [N, backwards along the heading].
+    void Step(const FDriveControls& Controls, double SteerRad, double DrawbarN = 0.0);
     /// Clears the vehicle's own rut map (a reset of the game without a farm).
     void ResetOwnRuts() { OwnRuts.Clear(); }
 
@@ -43,6 +45,7 @@ public:
     FWheelStepOutput Last;
     std::array<FWheelGround, WheelCount> LastGround;
     std::array<FPoint2, WheelCount> ContactPoints;
+    std::array<FSoilStateCache, WheelCount> SoilCache;
     FRutMap OwnRuts;
     const FVehicleConfig& Config() const { return VehicleConfig; }
     uint64_t StateHash() const;

@@ -84,6 +84,9 @@ bool FAcresFarmRuntime::Init(const FFarmLayout& L, std::string& Error)
     Classes.assign(N, nullptr);
     Compaction.assign(N, 0.0f);
     RutMap.Clear();
+    ClassWater.clear();
+    for (const FSoilClass& Cls : SoilLibrary())
+        ClassWater.push_back({SaturatedThetaAtDensity(Cls, Cls.FirmDensityKgM3), FieldCapacityTheta(Cls), WiltingTheta(Cls)});
     LayoutHash = 1469598103934665603ull;
     for (uint32_t R = 0; R < GridHeight; ++R)
         for (uint32_t C = 0; C < GridWidth; ++C)
@@ -121,6 +124,8 @@ double FAcresFarmRuntime::BlendTheta(double X, double Y) const
     const double U0 = std::floor(U), V0 = std::floor(V);
     const double Fu = U - U0, Fv = V - V0;
     double Sum = 0.0, Weight = 0.0;
+    float First = NAN;
+    bool bAllEqual = true;
     for (int Dv = 0; Dv <= 1; ++Dv)
         for (int Du = 0; Du <= 1; ++Du)
         {
@@ -132,7 +137,12 @@ double FAcresFarmRuntime::BlendTheta(double X, double Y) const
             const double W = (Du ? Fu : 1.0 - Fu) * (Dv ? Fv : 1.0 - Fv);
             Sum += W * Theta[I];
             Weight += W;
+            if (std::isnan(First))
+                First = Theta[I];
+            bAllEqual = bAllEqual && Theta[I] == First;
         }
+    if (bAllEqual && !std::isnan(First))
+        return First; // equal neighbours: the blend is their value, exactly
     return Weight > 0.0 ? Sum / Weight : 0.2;
 }
 
@@ -243,7 +253,13 @@ void FAcresFarmRuntime::Advance(double Dt, const FFarmWeather& W)
                 Pond[I] = static_cast<float>(PondM * CellAreaM2);
                 continue;
             }
-            const double ThetaS = SaturatedThetaAtDensity(*Cls, Cls->FirmDensityKgM3);
+            const auto Library = SoilLibrary();
+            const size_t ClassIndex = static_cast<size_t>(Cls - Library.data());
+            const FClassWater Water = ClassIndex < ClassWater.size()
+                                          ? ClassWater[ClassIndex]
+                                          : FClassWater{SaturatedThetaAtDensity(*Cls, Cls->FirmDensityKgM3),
+                                                        FieldCapacityTheta(*Cls), WiltingTheta(*Cls)};
+            const double ThetaS = Water.ThetaS;
             double Th = Theta[I];
             const double Se = std::clamp((Th - Cls->ThetaResidual) / (ThetaS - Cls->ThetaResidual), 0.0, 1.0);
             // Infiltration: K_s with a suction boost when dry (Green-Ampt in spirit), less on compacted cells.
@@ -254,7 +270,7 @@ void FAcresFarmRuntime::Advance(double Dt, const FFarmWeather& W)
             Th += Infiltration / SoilLayerM;
             PondM -= Infiltration;
             // Drainage below the layer above field capacity, at the unsaturated conductivity (unit gradient).
-            const double ThetaFc = FieldCapacityTheta(*Cls);
+            const double ThetaFc = Water.ThetaFc;
             if (Th > ThetaFc)
             {
                 const double SeNow = std::clamp((Th - Cls->ThetaResidual) / (ThetaS - Cls->ThetaResidual), 0.0, 1.0);
@@ -263,7 +279,7 @@ void FAcresFarmRuntime::Advance(double Dt, const FFarmWeather& W)
                 Th -= Drain / SoilLayerM;
             }
             // Evaporation from the soil, scaled from field capacity (full) to the wilting point (none).
-            const double ThetaWp = WiltingTheta(*Cls);
+            const double ThetaWp = Water.ThetaWp;
             const double Beta = std::clamp((Th - ThetaWp) / std::max(1e-6, ThetaFc - ThetaWp), 0.0, 1.0);
             Th -= std::min(EvapLeft * Beta, std::max(0.0, Th - Cls->ThetaResidual) * SoilLayerM) / SoilLayerM;
             Theta[I] = static_cast<float>(Th);

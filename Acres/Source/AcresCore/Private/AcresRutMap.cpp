@@ -45,7 +45,8 @@ namespace
 constexpr double CellAreaM2 = RutCellM * RutCellM;
 uint16_t Quantize(double DepthM)
 {
-    return static_cast<uint16_t>(std::lround(std::clamp(DepthM, 0.0, MaxRutDepthM) / FRutMap::DepthUnitM));
+    // Round to the nearest 10 um; the depth is in 0 .. 0.35 m, so + 0.5 and truncation is the rounding.
+    return static_cast<uint16_t>(std::clamp(DepthM, 0.0, MaxRutDepthM) / FRutMap::DepthUnitM + 0.5);
 }
 void SetChunkDepth(FRutMap::FChunk& C, int Index, uint16_t Depth)
 {
@@ -106,18 +107,37 @@ bool FRutMap::IsTilled(double XM, double YM) const
 void FRutMap::PressFootprint(double XM, double YM, double HeadingRad, double BackM, double AheadM, double WidthM,
                              double WheelDepthM)
 {
-    if (!(WheelDepthM > 0.0))
+    if (!(WheelDepthM > 0.0) || !std::isfinite(XM) || !std::isfinite(YM))
         return;
     const double Cx = std::cos(HeadingRad), Cy = std::sin(HeadingRad);
     const int Along = std::max(0, static_cast<int>(std::ceil((BackM + AheadM) / FootprintStepM)));
     const int Across = std::max(0, static_cast<int>(std::ceil(WidthM / FootprintStepM)));
+    // The footprint's points fall into one or two chunks: keep the last one instead of a hash look-up per point.
+    uint64_t LastKey = ~0ull;
+    FChunk* Chunk = nullptr;
     for (int I = 0; I <= Along; ++I)
     {
         const double S = -BackM + std::min(BackM + AheadM, I * FootprintStepM);
         for (int K = 0; K <= Across; ++K)
         {
             const double T = -0.5 * WidthM + std::min(WidthM, K * FootprintStepM);
-            Press(XM + S * Cx - T * Cy, YM + S * Cy + T * Cx, WheelDepthM);
+            const int64_t CellX = CellOf(XM + S * Cx - T * Cy), CellY = CellOf(YM + S * Cy + T * Cx);
+            const int64_t ChunkX = FloorDiv(CellX, ChunkCells), ChunkY = FloorDiv(CellY, ChunkCells);
+            const uint64_t Key = ChunkKey(ChunkX, ChunkY);
+            const int Index = static_cast<int>((CellY - ChunkY * ChunkCells) * ChunkCells + (CellX - ChunkX * ChunkCells));
+            if (Key != LastKey)
+            {
+                const auto It = Chunks.find(Key);
+                Chunk = It == Chunks.end() ? nullptr : &It->second;
+                LastKey = Key;
+            }
+            const double Current = Chunk ? Chunk->Depth[Index] * DepthUnitM : 0.0;
+            const uint16_t New = Quantize(RutAfterPass(Current, WheelDepthM));
+            if (New == (Chunk ? Chunk->Depth[Index] : 0))
+                continue;
+            if (!Chunk)
+                Chunk = &Chunks[Key]; // made only when a cell deepens
+            SetChunkDepth(*Chunk, Index, New);
         }
     }
 }

@@ -109,68 +109,58 @@ namespace Acres
 {
 namespace
 {
-// Root of a non-decreasing function on [Lo, Hi] with F(Lo) <= 0 <= F(Hi): Illinois false position, with bisection
-// where it stalls. Tolerance in x relative to the bracket scale.
-template <typename TFunction>
-double SolveIncreasing(const TFunction& F, double Lo, double Hi, double FLo, double FHi)
+struct FValueSlope
 {
-    int Side = 0;
-    double X = Lo;
-    for (int I = 0; I < 100; ++I)
+    double Value;   // F(x)
+    double Slope;   // dF/dx (an estimate is enough: the bracket keeps the iteration safe)
+};
+
+double SignOf(double X) { return X > 0.0 ? 1.0 : (X < 0.0 ? -1.0 : 0.0); }
+
+// Root of a non-decreasing F: Newton from a guess, kept inside a bracket once the sign has changed, bisection where
+// a Newton step leaves the bracket or the slope vanishes. Converges to the last bits in a few steps for the smooth
+// wheel torques; the bracket makes jumps (brakes) safe.
+template <typename TFunction>
+double SolveMonotone(const TFunction& F, double Guess, double StepScale)
+{
+    double Lo = -INFINITY, Hi = INFINITY;
+    double X = Guess;
+    double Step = std::max(1e-6, StepScale);
+    for (int I = 0; I < 200; ++I)
     {
-        if (FHi - FLo <= 0.0)
-            return 0.5 * (Lo + Hi);
-        X = (I % 4 == 3) ? 0.5 * (Lo + Hi) : Lo - FLo * (Hi - Lo) / (FHi - FLo);
-        X = std::clamp(X, Lo, Hi);
-        const double FX = F(X);
-        if (FX == 0.0)
+        const FValueSlope V = F(X);
+        // Converged when the Newton estimate of the error is below 1e-13 of the value (or of 1).
+        if (V.Value == 0.0 || (V.Slope > 0.0 && std::abs(V.Value) <= 1e-13 * V.Slope * std::max(1.0, std::abs(X))))
             return X;
-        if (FX < 0.0)
-        {
+        if (V.Value < 0.0)
             Lo = X;
-            FLo = FX;
-            if (Side == -1)
-                FHi *= 0.5;
-            Side = -1;
+        else
+            Hi = X;
+        double Next;
+        if (std::isfinite(Lo) && std::isfinite(Hi))
+        {
+            Next = V.Slope > 0.0 ? X - V.Value / V.Slope : 0.5 * (Lo + Hi);
+            if (!(Next > Lo && Next < Hi))
+                Next = 0.5 * (Lo + Hi);
+            if (Hi - Lo <= 4e-16 * std::max(1.0, std::abs(X)))
+                return 0.5 * (Lo + Hi);
         }
         else
         {
-            Hi = X;
-            FHi = FX;
-            if (Side == 1)
-                FLo *= 0.5;
-            Side = 1;
+            // No bracket yet: a Newton step, limited to a growing step towards the root.
+            const double Dir = V.Value < 0.0 ? 1.0 : -1.0;
+            double Newton = V.Slope > 0.0 ? -V.Value / V.Slope : Dir * Step;
+            if (!(Newton * Dir > 0.0) || std::abs(Newton) > Step)
+                Newton = Dir * Step;
+            Next = X + Newton;
+            Step *= 4.0;
         }
-        if (Hi - Lo <= 1e-12 * std::max(1.0, std::abs(X)))
-            break;
+        if (std::abs(Next - X) <= 1e-15 * std::max(1.0, std::abs(X)))
+            return Next;
+        X = Next;
     }
-    return 0.5 * (Lo + Hi);
+    return X;
 }
-
-// Finds x with F(x) = 0 for a non-decreasing F that may jump at x = 0 (Coulomb brakes): exactly 0 when
-// F(0-) <= 0 <= F(0+). Scale is a typical |x| to start the bracket.
-template <typename TFunction>
-double SolveIncreasingWithStick(const TFunction& F, double Scale)
-{
-    constexpr double Eps = 1e-9;
-    const double FMinus = F(-Eps), FPlus = F(Eps);
-    if (FMinus <= 0.0 && FPlus >= 0.0)
-        return 0.0;
-    const bool bUp = FPlus < 0.0; // the root is above zero
-    double Near = bUp ? Eps : -Eps, FNear = bUp ? FPlus : FMinus;
-    double Far = bUp ? std::max(1.0, 2.0 * Scale) : -std::max(1.0, 2.0 * Scale);
-    double FFar = F(Far);
-    for (int I = 0; I < 60 && (bUp ? FFar < 0.0 : FFar > 0.0); ++I)
-    {
-        Near = Far;
-        FNear = FFar;
-        Far *= 2.0;
-        FFar = F(Far);
-    }
-    return bUp ? SolveIncreasing(F, Near, Far, FNear, FFar) : SolveIncreasing(F, Far, Near, FFar, FNear);
-}
-
-double SignOf(double X) { return X > 0.0 ? 1.0 : (X < 0.0 ? -1.0 : 0.0); }
 } // namespace
 
 double SuspensionLoad(const FSuspensionParams& S, double CompressionM, double CompressionRateMS)
@@ -199,6 +189,41 @@ double WheelDepthAtLoad(const FGroundSample& Ground, const FTyreParams& Tyre, do
     return 0.0;
 }
 
+double WheelLoadBisection(const FWheelParams& Wheel, const FGroundSample& Ground, const FWheelKinematics& Motion,
+                          double SlipLag, bool bFast)
+{
+    // The flexible mode's sinkage does not depend on the load: above the load N* where p_gcr(N*) = p_g the wheel
+    // depth is a constant, found once. N* from z_0(N*) = (p_g / k)^(1/n):
+    //   N* = z_f^((2n+1)/2) (3 - n)(k_c + b k_phi) sqrt(2 r) / 3.
+    // Trial loads clearly above N* (by 1e-9) take the constant; the others, and the band around N*, take the full
+    // TyreSinkage, so the bisection makes the same decisions as the plain one, bit for bit (test PrepareWheel.*).
+    double FlatDepth = 0.0, Threshold = INFINITY;
+    const FTyreParams& T = Wheel.Tyre;
+    if (bFast && Ground.Model == EGroundModel::SoilLibrary && T.InflationPa > 0.0)
+    {
+        const FSoilState& S = Ground.Soil;
+        const double K = S.BekkerKc / T.WidthM + S.BekkerKphi, Nb = S.BekkerN;
+        const double Zf = std::pow(T.GroundPressurePa() / K, 1.0 / Nb);
+        Threshold = std::pow(Zf, (2.0 * Nb + 1.0) / 2.0) * (3.0 - Nb) * (S.BekkerKc + T.WidthM * S.BekkerKphi) *
+                    std::sqrt(2.0 * T.RadiusM) / 3.0 * (1.0 + 1e-9);
+        const double ZMax = std::isfinite(Ground.MaxSinkageM) ? std::max(0.0, Ground.MaxSinkageM) : 0.0;
+        FlatDepth = std::max(Ground.RutDepthM, std::min(LyaskoSlipSinkageM(Zf, SlipLag), ZMax));
+    }
+    auto Residual = [&](double N) {
+        const double Depth = N > Threshold ? FlatDepth : WheelDepthAtLoad(Ground, T, N, SlipLag);
+        return SuspensionLoad(Wheel.Suspension, Motion.CompressionM - Depth, Motion.CompressionRateMS) - N;
+    };
+    if (!(Residual(0.0) > 0.0))
+        return 0.0;
+    double Lo = 0.0, Hi = PrepareLoadRange * Wheel.StaticLoadN;
+    for (int I = 0; I < PrepareBisectionSteps; ++I)
+    {
+        const double Mid = 0.5 * (Lo + Hi);
+        (Residual(Mid) > 0.0 ? Lo : Hi) = Mid;
+    }
+    return 0.5 * (Lo + Hi);
+}
+
 FPreparedWheel PrepareWheel(const FWheelParams& Wheel, const FGroundSample& Ground, const FWheelKinematics& Motion,
                             FWheelState& State, double DtS)
 {
@@ -213,22 +238,12 @@ FPreparedWheel PrepareWheel(const FWheelParams& Wheel, const FGroundSample& Grou
     P.bSteadySlip = Ground.bSteadySlip || Ground.Model == EGroundModel::LegacySoil;
 
     // Load and sinkage together: bisection of 0 .. 6 N_0 in 18 steps for SuspensionLoad(c - z_w(N)) = N.
-    auto Residual = [&](double N) {
-        return SuspensionLoad(Wheel.Suspension, Motion.CompressionM - WheelDepthAtLoad(Ground, Wheel.Tyre, N, State.SlipLag),
-                              Motion.CompressionRateMS) - N;
-    };
-    if (!(Residual(0.0) > 0.0))
+    const double N = WheelLoadBisection(Wheel, Ground, Motion, State.SlipLag, true);
+    if (!(N > 0.0))
     {
         State.LateralForceN = 0.0;
         return P; // off the ground
     }
-    double Lo = 0.0, Hi = PrepareLoadRange * Wheel.StaticLoadN;
-    for (int I = 0; I < PrepareBisectionSteps; ++I)
-    {
-        const double Mid = 0.5 * (Lo + Hi);
-        (Residual(Mid) > 0.0 ? Lo : Hi) = Mid;
-    }
-    const double N = 0.5 * (Lo + Hi);
     P.bContact = true;
     P.LoadN = N;
     const FTyreDeflection Hard = TyreDeflection(Wheel.Tyre, N);
@@ -287,56 +302,113 @@ FPreparedWheel PrepareUtvWheel(const FWheelParams& Wheel, const FGroundSample& G
 
 // ---- Implicit wheel-speed solve -------------------------------------------------------------------------------
 
-double ShearForceAtSpeed(const FPreparedWheel& W, const FWheelState& State, double SpeedRadS, double DtS,
-                         double* ShearDisplacementOut)
+namespace
+{
+// The shear force at an end-of-step wheel speed and its slope dF_s/dw.
+FValueSlope ShearForceAndSlope(const FPreparedWheel& W, const FWheelState& State, double Speed, double Dt, double* JOut)
 {
     if (!W.bContact)
     {
-        if (ShearDisplacementOut)
-            *ShearDisplacementOut = 0.0;
-        return 0.0;
+        if (JOut)
+            *JOut = 0.0;
+        return {0.0, 0.0};
     }
-    const double Tread = SpeedRadS * W.RadiusM;
-    FTyreForceInput In;
-    In.Law = W.Law;
-    In.GripForceN = W.GripForceN;
-    In.ContactLengthM = W.ContactLengthM;
-    In.ShearModulusM = W.ShearModulusM;
-    In.SlipStiffness = W.SlipStiffness;
-    In.LimitN = W.LimitN;
+    const double R = W.RadiusM, Tread = Speed * R;
+    double St = 0.0, DStDw = 0.0;
     if (W.bSteadySlip)
     {
-        In.SlipT = Slip(Tread, W.VxMS); // the legacy model uses the steady slip, on soil and on hard ground
-        if (ShearDisplacementOut)
-            *ShearDisplacementOut = 0.0;
+        // s = (w r - v) / D with D = max(0.2, |w r|, |v|).
+        const double D = std::max({SlipSpeedFloorMS, std::abs(Tread), std::abs(W.VxMS)});
+        St = (Tread - W.VxMS) / D;
+        DStDw = R / D - (std::abs(Tread) >= D ? (Tread - W.VxMS) * R * SignOf(Tread) / (D * D) : 0.0);
+        if (JOut)
+            *JOut = 0.0;
     }
     else
     {
-        const double J = ShearDisplacement(State.ShearDisplacementM, Tread, W.VxMS, W.RelaxationLengthM, DtS);
-        In.SlipT = J / W.RelaxationLengthM;
-        if (ShearDisplacementOut)
-            *ShearDisplacementOut = J;
+        // Backward Euler of the shear displacement (ShearDisplacement), differentiated in w.
+        const double Hr = std::max(0.05, W.RelaxationLengthM);
+        const double Rate = std::max({std::abs(Tread), std::abs(W.VxMS), SlipSpeedFloorMS});
+        const double Num = State.ShearDisplacementM + Dt * (Tread - W.VxMS), Den = 1.0 + Dt * Rate / Hr;
+        const double J = ShearDisplacement(State.ShearDisplacementM, Tread, W.VxMS, W.RelaxationLengthM, Dt);
+        if (std::abs(Num / Den) < Hr)
+        {
+            const double DRate = std::abs(Tread) >= std::max(std::abs(W.VxMS), SlipSpeedFloorMS) ? R * SignOf(Tread) : 0.0;
+            DStDw = (Dt * R * Den - Num * Dt * DRate / Hr) / (Den * Den) / Hr;
+        }
+        St = J / Hr;
+        if (JOut)
+            *JOut = J;
     }
-    return TyreForce(In);
+    // TyreForce and its slope with one exp (soil) or one tanh (hard); the same expressions as JanosiForce and
+    // HardSurfaceForce, so F is bit for bit the value of TyreForce.
+    double F = 0.0, DFDs = 0.0;
+    if (W.Law == EContactLaw::Soil)
+    {
+        const double E = std::exp(-std::abs(St) * W.ContactLengthM / (2.0 * W.ShearModulusM));
+        const double Magnitude = W.GripForceN * (1.0 - E);
+        F = St >= 0.0 ? Magnitude : -Magnitude;
+        DFDs = W.GripForceN * (W.ContactLengthM / (2.0 * W.ShearModulusM)) * E;
+    }
+    else
+    {
+        const double Th = std::tanh(W.SlipStiffness * St);
+        F = W.GripForceN * Th;
+        DFDs = W.GripForceN * W.SlipStiffness * (1.0 - Th * Th);
+    }
+    const double Limit = std::max(0.0, W.LimitN);
+    if (std::abs(F) >= Limit)
+    {
+        F = std::clamp(F, -Limit, Limit);
+        DFDs = 0.0;
+    }
+    return {F, DFDs * DStDw};
+}
+
+// The resisting torque of a wheel at an end-of-step speed, brakes aside, and its slope.
+FValueSlope WheelTorque(const FPreparedWheel& W, const FWheelState& State, double Speed, double Dt)
+{
+    const double Inertial = W.InertiaKgM2 / Dt;
+    FValueSlope Q{Inertial * (Speed - State.SpeedRadS), Inertial};
+    if (!W.bContact)
+        return Q;
+    const FValueSlope F = ShearForceAndSlope(W, State, Speed, Dt, nullptr);
+    const double Th = W.RollingTorqueNm(), Smooth = std::tanh(Speed * W.RadiusM / 0.1);
+    Q.Value += W.RadiusM * F.Value + Th * Smooth;
+    Q.Slope += W.RadiusM * F.Slope + Th * (1.0 - Smooth * Smooth) * W.RadiusM / 0.1;
+    return Q;
+}
+} // namespace
+
+double ShearForceAtSpeed(const FPreparedWheel& W, const FWheelState& State, double SpeedRadS, double DtS,
+                         double* ShearDisplacementOut)
+{
+    return ShearForceAndSlope(W, State, SpeedRadS, DtS, ShearDisplacementOut).Value;
 }
 
 double WheelResistingTorque(const FPreparedWheel& W, const FWheelState& State, double SpeedRadS, double DtS)
 {
-    const double Inertial = W.InertiaKgM2 * (SpeedRadS - State.SpeedRadS) / DtS;
-    if (!W.bContact)
-        return Inertial;
-    return Inertial + W.RadiusM * ShearForceAtSpeed(W, State, SpeedRadS, DtS) +
-           W.RollingTorqueNm() * std::tanh(SpeedRadS * W.RadiusM / 0.1);
+    return WheelTorque(W, State, SpeedRadS, DtS).Value;
 }
 
 double WheelSpeedForTorque(const FPreparedWheel& W, const FWheelState& State, double AxleTorqueNm, double BrakeTorqueNm,
                            double DtS)
 {
+    // The brake holds the wheel when the torque left at zero speed is within its capacity: exactly zero.
     const double B = std::max(0.0, BrakeTorqueNm);
+    const double Q0 = WheelTorque(W, State, 0.0, DtS).Value;
+    if (B > 0.0 && std::abs(AxleTorqueNm - Q0) <= B)
+        return 0.0;
+    const double Side = AxleTorqueNm > Q0 ? 1.0 : -1.0;
+    const double Target = AxleTorqueNm - Side * B;
     auto F = [&](double Speed) {
-        return WheelResistingTorque(W, State, Speed, DtS) + B * SignOf(Speed) - AxleTorqueNm;
+        FValueSlope Q = WheelTorque(W, State, Speed, DtS);
+        Q.Value -= Target;
+        return Q;
     };
-    return SolveIncreasingWithStick(F, std::abs(State.SpeedRadS) + 1.0);
+    const double Guess = B > 0.0 && State.SpeedRadS * Side <= 0.0 ? 0.0 : State.SpeedRadS;
+    const double Speed = SolveMonotone(F, Guess, std::abs(State.SpeedRadS) + 1.0);
+    return B > 0.0 && Speed * Side < 0.0 ? 0.0 : Speed;
 }
 
 namespace
@@ -356,51 +428,88 @@ struct FSystem
     std::span<FWheelState, WheelCount> States;
     double DtS;
 
-    // Torque at the carrier for a carrier speed Speed (not zero) and the wheel speeds it gives.
-    double AxleTorque(const FAxle& A, double Speed, double* SpeedL, double* SpeedR) const
+    FValueSlope Side(int I, double Speed, double Brake) const
     {
-        const FPreparedWheel& L = Wheels[A.Left];
-        const FPreparedWheel& R = Wheels[A.Right];
+        FValueSlope Q = WheelTorque(Wheels[I], States[I], Speed, DtS);
+        Q.Value += Brake * SignOf(Speed);
+        return Q;
+    }
+
+    // Torque at the carrier for a carrier speed (not zero) and its slope; the wheel speeds it gives.
+    FValueSlope AxleTorque(const FAxle& A, double Carrier, double* SpeedL, double* SpeedR) const
+    {
         if (A.bLocked)
         {
             if (SpeedL)
-                *SpeedL = *SpeedR = Speed;
-            return WheelResistingTorque(L, States[A.Left], Speed, DtS) +
-                   WheelResistingTorque(R, States[A.Right], Speed, DtS) + (A.Brake[0] + A.Brake[1]) * SignOf(Speed);
+                *SpeedL = *SpeedR = Carrier;
+            const FValueSlope L = Side(A.Left, Carrier, A.Brake[0]), R = Side(A.Right, Carrier, A.Brake[1]);
+            return {L.Value + R.Value, L.Slope + R.Slope};
         }
-        // Open: equal torque T on both sides, w_L(T) + w_R(T) = 2 w_carrier.
-        auto Sum = [&](double T) {
-            return WheelSpeedForTorque(L, States[A.Left], T, A.Brake[0], DtS) +
-                   WheelSpeedForTorque(R, States[A.Right], T, A.Brake[1], DtS) - 2.0 * Speed;
+        // Open: equal torque on both sides at w_L = c + d, w_R = c - d; G(d) = T_L - T_R rises with d.
+        auto G = [&](double D) {
+            const FValueSlope L = Side(A.Left, Carrier + D, A.Brake[0]), R = Side(A.Right, Carrier - D, A.Brake[1]);
+            return FValueSlope{L.Value - R.Value, L.Slope + R.Slope};
         };
-        const double Scale = std::abs(WheelResistingTorque(L, States[A.Left], Speed, DtS)) + A.Brake[0] + 100.0;
-        const double T = SolveIncreasingWithStick(Sum, Scale);
+        const double Guess = 0.5 * (States[A.Left].SpeedRadS - States[A.Right].SpeedRadS);
+        const double D = SolveMonotone(G, Guess, 0.01 * (std::abs(Carrier) + 1.0));
+        const FValueSlope L = Side(A.Left, Carrier + D, A.Brake[0]), R = Side(A.Right, Carrier - D, A.Brake[1]);
         if (SpeedL)
-        {
-            *SpeedL = WheelSpeedForTorque(L, States[A.Left], T, A.Brake[0], DtS);
-            *SpeedR = 2.0 * Speed - *SpeedL;
-        }
-        return 2.0 * T;
+            *SpeedL = Carrier + D, *SpeedR = Carrier - D;
+        // dA/dc with the difference following: the harmonic combination 4 L' R' / (L' + R').
+        const double Slope = L.Slope + R.Slope > 0.0 ? 4.0 * L.Slope * R.Slope / (L.Slope + R.Slope) : 0.0;
+        return {L.Value + R.Value, Slope};
+    }
+
+    // The carrier torque at zero carrier speed, brakes at the end of their band (Sign -1 or +1).
+    double AxleTorqueAtRest(const FAxle& A, double Sign) const
+    {
+        return WheelTorque(Wheels[A.Left], States[A.Left], 0.0, DtS).Value +
+               WheelTorque(Wheels[A.Right], States[A.Right], 0.0, DtS).Value + Sign * (A.Brake[0] + A.Brake[1]);
     }
 };
 
-// Solves the coupled wheels for the rear carrier speed x: sum over the driven axles of kappa * carrier torque
-// + I_refl (x - x_0)/dt = DriveTorque(x). Undriven axles roll free. Writes the wheel speeds.
+// Solves the coupled wheels for the rear carrier speed x:
+//   sum over the driven axles of kappa A(kappa x) + I_refl (x - x_0)/dt - T_in(x) = 0,
+// exactly x = 0 when the brakes hold; the undriven axles roll free. Writes the wheel speeds.
 template <typename TDrive>
 double SolveCoupled(const FSystem& Sys, std::span<const FAxle> Driven, std::span<const FAxle> Free, double X0,
                     double ReflectedInertia, const TDrive& DriveTorque)
 {
-    auto H = [&](double X) {
-        double Sum = ReflectedInertia * (X - X0) / Sys.DtS - DriveTorque(X);
+    double BrakeSum = 0.0;
+    for (const FAxle& A : Driven)
+        BrakeSum += A.Brake[0] + A.Brake[1];
+    double X = 0.0;
+    bool bHeld = false;
+    if (BrakeSum > 0.0)
+    {
+        const FValueSlope T0 = DriveTorque(0.0);
+        double AtRestLo = -ReflectedInertia * X0 / Sys.DtS - T0.Value, AtRestHi = AtRestLo;
         for (const FAxle& A : Driven)
-            Sum += A.Kappa * Sys.AxleTorque(A, A.Kappa * X, nullptr, nullptr);
-        return Sum;
-    };
-    const double X = SolveIncreasingWithStick(H, std::abs(X0) + 1.0);
+        {
+            AtRestLo += A.Kappa * Sys.AxleTorqueAtRest(A, -1.0);
+            AtRestHi += A.Kappa * Sys.AxleTorqueAtRest(A, 1.0);
+        }
+        bHeld = AtRestLo <= 0.0 && AtRestHi >= 0.0;
+    }
+    if (!bHeld)
+    {
+        auto H = [&](double Speed) {
+            const FValueSlope T = DriveTorque(Speed);
+            FValueSlope Sum{ReflectedInertia * (Speed - X0) / Sys.DtS - T.Value, ReflectedInertia / Sys.DtS - T.Slope};
+            for (const FAxle& A : Driven)
+            {
+                const FValueSlope Axle = Sys.AxleTorque(A, A.Kappa * Speed, nullptr, nullptr);
+                Sum.Value += A.Kappa * Axle.Value;
+                Sum.Slope += A.Kappa * A.Kappa * Axle.Slope;
+            }
+            return Sum;
+        };
+        X = SolveMonotone(H, X0, std::abs(X0) + 1.0);
+    }
     for (const FAxle& A : Driven)
     {
         double L = 0.0, R = 0.0;
-        if (X != 0.0)
+        if (!bHeld)
             Sys.AxleTorque(A, A.Kappa * X, &L, &R);
         Sys.States[A.Left].SpeedRadS = L;
         Sys.States[A.Right].SpeedRadS = R;
@@ -415,20 +524,35 @@ double SolveCoupled(const FSystem& Sys, std::span<const FAxle> Driven, std::span
     return X;
 }
 
-double InterpolateTorque(const std::vector<FEngineCurvePoint>& Curve, double Speed)
+// The full-load curve and its slope.
+FValueSlope InterpolateTorque(const std::vector<FEngineCurvePoint>& Curve, double Speed)
 {
     if (Curve.empty() || Speed <= 0.0)
-        return 0.0;
+        return {0.0, 0.0};
     if (Speed <= Curve.front().SpeedRadS)
-        return Curve.front().TorqueNm;
+        return {Curve.front().TorqueNm, 0.0};
     for (size_t I = 1; I < Curve.size(); ++I)
         if (Speed <= Curve[I].SpeedRadS)
         {
             const FEngineCurvePoint& A = Curve[I - 1];
             const FEngineCurvePoint& B = Curve[I];
-            return A.TorqueNm + (B.TorqueNm - A.TorqueNm) * (Speed - A.SpeedRadS) / (B.SpeedRadS - A.SpeedRadS);
+            const double Slope = (B.TorqueNm - A.TorqueNm) / (B.SpeedRadS - A.SpeedRadS);
+            return {A.TorqueNm + Slope * (Speed - A.SpeedRadS), Slope};
         }
-    return Curve.back().TorqueNm;
+    return {Curve.back().TorqueNm, 0.0};
+}
+
+FValueSlope GovernedTorque(const FDrivelineParameters& P, double Speed, double Throttle)
+{
+    const double Set = P.IdleSpeedRadS + std::clamp(Throttle, 0.0, 1.0) * (P.HighIdleSpeedRadS - P.IdleSpeedRadS);
+    const double Droop = std::max(1.0, P.HighIdleSpeedRadS - P.RatedSpeedRadS);
+    const double Share = (Set - Speed) / Droop;
+    const FValueSlope Full = InterpolateTorque(P.TorqueCurve, Speed);
+    if (Share >= 1.0)
+        return Full;
+    if (Share <= 0.0)
+        return {0.0, 0.0};
+    return {Full.Value * Share, Full.Slope * Share - Full.Value / Droop};
 }
 
 double FrontKappa(std::span<const FPreparedWheel, WheelCount> Wheels, double Lead)
@@ -440,9 +564,7 @@ double FrontKappa(std::span<const FPreparedWheel, WheelCount> Wheels, double Lea
 
 double GovernedEngineTorqueNm(const FDrivelineParameters& P, double EngineSpeedRadS, double Throttle)
 {
-    const double Set = P.IdleSpeedRadS + std::clamp(Throttle, 0.0, 1.0) * (P.HighIdleSpeedRadS - P.IdleSpeedRadS);
-    const double Droop = std::max(1.0, P.HighIdleSpeedRadS - P.RatedSpeedRadS);
-    return InterpolateTorque(P.TorqueCurve, EngineSpeedRadS) * std::clamp((Set - EngineSpeedRadS) / Droop, 0.0, 1.0);
+    return GovernedTorque(P, EngineSpeedRadS, Throttle).Value;
 }
 
 void SolveDriveline(const FDrivelineParameters& P, const FDriveControls& Controls,
@@ -456,7 +578,7 @@ void SolveDriveline(const FDrivelineParameters& P, const FDriveControls& Control
         Brake[I] = 1.5 * Bk * Wheels[I].LoadN * Wheels[I].RadiusM;
     const FAxle Rear{RL, RR, P.bRearDiffLocked, 1.0, {Brake[RL], Brake[RR]}};
     const FAxle Front{FL, FR, P.bFrontDiffLocked, FrontKappa(Wheels, P.FrontDriveLead), {Brake[FL], Brake[FR]}};
-    FAxle Driven[2] = {Rear, Front};
+    const FAxle Driven[2] = {Rear, Front};
     const std::span<const FAxle> DrivenSpan(Driven, P.bFrontDriveEngaged ? 2 : 1);
     const std::span<const FAxle> FreeSpan(&Front, P.bFrontDriveEngaged ? 0 : 1);
     const FSystem Sys{Wheels, States, DtS};
@@ -465,7 +587,7 @@ void SolveDriveline(const FDrivelineParameters& P, const FDriveControls& Control
     const bool bInGear = Controls.Gear >= 0 && Controls.Gear < static_cast<int>(P.GearRatios.size());
     if (!bInGear)
     {
-        SolveCoupled(Sys, DrivenSpan, FreeSpan, X0, 0.0, [](double) { return 0.0; });
+        SolveCoupled(Sys, DrivenSpan, FreeSpan, X0, 0.0, [](double) { return FValueSlope{0.0, 0.0}; });
         Driveline.bClutchLocked = false;
         Driveline.AxleTorqueNm = 0.0;
         Driveline.EngineSpeedRadS = P.IdleSpeedRadS + std::clamp(Controls.Throttle, 0.0, 1.0) *
@@ -478,18 +600,22 @@ void SolveDriveline(const FDrivelineParameters& P, const FDriveControls& Control
     const double Launch = P.IdleSpeedRadS + 0.3 * std::clamp(Controls.Throttle, 0.0, 1.0) *
                                                 (P.RatedSpeedRadS - P.IdleSpeedRadS);
     auto Locked = [&](double X) {
-        return Dir * P.Efficiency * G * GovernedEngineTorqueNm(P, Dir * G * X, Controls.Throttle);
+        const FValueSlope E = GovernedTorque(P, Dir * G * X, Controls.Throttle);
+        return FValueSlope{Dir * P.Efficiency * G * E.Value, P.Efficiency * G * G * E.Slope};
     };
+    const std::array<FWheelState, WheelCount> Start{States[0], States[1], States[2], States[3]};
     const double XLocked = SolveCoupled(Sys, DrivenSpan, FreeSpan, X0, P.EngineInertiaKgM2 * G * G, Locked);
     if (Dir * G * XLocked >= Launch)
     {
         Driveline.bClutchLocked = true;
         Driveline.EngineSpeedRadS = Dir * G * XLocked;
-        Driveline.AxleTorqueNm = Locked(XLocked);
+        Driveline.AxleTorqueNm = Locked(XLocked).Value;
         return;
     }
-    const double Slipping = Dir * P.Efficiency * G * GovernedEngineTorqueNm(P, Launch, Controls.Throttle);
-    SolveCoupled(Sys, DrivenSpan, FreeSpan, X0, 0.0, [&](double) { return Slipping; });
+    for (int I = 0; I < WheelCount; ++I)
+        States[I] = Start[I]; // the locked trial wrote its speeds: start again from the step's state
+    const double Slipping = Dir * P.Efficiency * G * GovernedTorque(P, Launch, Controls.Throttle).Value;
+    SolveCoupled(Sys, DrivenSpan, FreeSpan, X0, 0.0, [&](double) { return FValueSlope{Slipping, 0.0}; });
     Driveline.bClutchLocked = false;
     Driveline.EngineSpeedRadS = Launch;
     Driveline.AxleTorqueNm = Slipping;
@@ -504,7 +630,7 @@ void SolveUtvDriveline(const FDrivelineParameters& P, const FDriveControls& Cont
     const double BF = Pressure * P.FrontBrakeGainNmPerPa, BR = Pressure * P.RearBrakeGainNmPerPa;
     const FAxle Rear{RL, RR, P.bRearDiffLocked, 1.0, {BR, BR}};
     const FAxle Front{FL, FR, P.bFrontDiffLocked, FrontKappa(Wheels, P.FrontDriveLead), {BF, BF}};
-    FAxle Driven[2] = {Rear, Front};
+    const FAxle Driven[2] = {Rear, Front};
     const std::span<const FAxle> DrivenSpan(Driven, P.bFrontDriveEngaged ? 2 : 1);
     const std::span<const FAxle> FreeSpan(&Front, P.bFrontDriveEngaged ? 0 : 1);
     const FSystem Sys{Wheels, States, DtS};
@@ -516,13 +642,18 @@ void SolveUtvDriveline(const FDrivelineParameters& P, const FDriveControls& Cont
     // Constant power P / w at the rear carrier, limited by the lowest ratio, faded to zero at the top speed.
     auto Drive = [&](double X) {
         const double Speed = std::abs(X);
-        const double Torque = std::min(P.MaxAxleTorqueNm, P.Efficiency * P.EnginePowerW / std::max(Speed, 1e-6));
-        const double Fade = std::clamp((TopSpeed - Speed * Radius) / (0.1 * TopSpeed), 0.0, 1.0);
-        return Dir * Throttle * Torque * Fade;
+        const double PowerTorque = P.Efficiency * P.EnginePowerW / std::max(Speed, 1e-6);
+        const bool bPowerLimited = PowerTorque < P.MaxAxleTorqueNm;
+        const double Torque = bPowerLimited ? PowerTorque : P.MaxAxleTorqueNm;
+        const double DTorque = bPowerLimited ? -PowerTorque / std::max(Speed, 1e-6) * SignOf(X) : 0.0;
+        const double FadeArg = (TopSpeed - Speed * Radius) / (0.1 * TopSpeed);
+        const double Fade = std::clamp(FadeArg, 0.0, 1.0);
+        const double DFade = FadeArg > 0.0 && FadeArg < 1.0 ? -Radius * SignOf(X) / (0.1 * TopSpeed) : 0.0;
+        return FValueSlope{Dir * Throttle * Torque * Fade, Dir * Throttle * (DTorque * Fade + Torque * DFade)};
     };
     const double X = SolveCoupled(Sys, DrivenSpan, FreeSpan, X0, 0.0, Drive);
     Driveline.bClutchLocked = Throttle > 0.0;
-    Driveline.AxleTorqueNm = Drive(X);
+    Driveline.AxleTorqueNm = Drive(X).Value;
     Driveline.EngineSpeedRadS = 0.0;
 }
 

@@ -78,8 +78,19 @@ FPoint2 RutReadPoint(double X, double Y, double HeadingRad, const FFootprint& F)
     return {X + F.RutReadM * std::cos(HeadingRad), Y + F.RutReadM * std::sin(HeadingRad)};
 }
 
+const FSoilState& FSoilStateCache::Get(const FSoilClass& C, double InTheta, double InDensity, double InWetness,
+                                       double InRoot)
+{
+    if (Class != &C || Theta != InTheta || DensityKgM3 != InDensity || Wetness != InWetness || RootCohesionPa != InRoot)
+    {
+        State = SoilStateAt(C, InTheta, InDensity, InWetness, InRoot);
+        Class = &C, Theta = InTheta, DensityKgM3 = InDensity, Wetness = InWetness, RootCohesionPa = InRoot;
+    }
+    return State;
+}
+
 FWheelGround GroundUnderWheel(const FGroundContext& Ctx, double X, double Y, double RutX, double RutY,
-                              double MaxSinkageM)
+                              double MaxSinkageM, FSoilStateCache* Cache)
 {
     FWheelGround G;
     const FVehicleConfig& Config = *Ctx.Config;
@@ -151,7 +162,7 @@ FWheelGround GroundUnderWheel(const FGroundContext& Ctx, double X, double Y, dou
         }
     }
     S.Model = EGroundModel::SoilLibrary;
-    S.Soil = SoilStateAt(*C.Class, S.Theta, Rho, Wetness, Root);
+    S.Soil = Cache ? Cache->Get(*C.Class, S.Theta, Rho, Wetness, Root) : SoilStateAt(*C.Class, S.Theta, Rho, Wetness, Root);
     return G;
 }
 } // namespace Acres

@@ -219,6 +219,11 @@ inline constexpr double PrepareLoadRange = 6.0;
 /// The sinkage of the wheel bottom at a load: z_w = max(z_rut, z_j(N)) on soil, 0 on a hard surface [m].
 double WheelDepthAtLoad(const FGroundSample& Ground, const FTyreParams& Tyre, double LoadN, double SlipLag);
 
+/// The load of PrepareWheel: the N in 0 .. 6 N_0 with SuspensionLoad(c - z_w(N), c') = N, bisection in 18 steps;
+/// 0 off the ground. bFast skips the sinkage evaluation where the flexible mode makes it constant (same result).
+double WheelLoadBisection(const FWheelParams& Wheel, const FGroundSample& Ground, const FWheelKinematics& Motion,
+                          double SlipLag, bool bFast);
+
 /// Load and sinkage solved together, the contact, the lateral force and the friction circle (spec, PrepareWheel).
 /// The load is the N in 0 .. 6 N_0 for which SuspensionLoad(c - z_w(N), c') = N, by bisection in 18 steps.
 /// Updates State.LateralForceN.

@@ -9,6 +9,7 @@
 #include "AcresSurfaceMap.h"
 #include "AcresVehicleModel.h"
 
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -66,7 +67,18 @@ FFootprint WheelFootprint(const FPreparedWheel& Wheel, double TravelM);
 /// The point where a wheel at (X, Y) heading HeadingRad reads the rut.
 FPoint2 RutReadPoint(double X, double Y, double HeadingRad, const FFootprint& Footprint);
 
-/// The ground at the contact point (X, Y); the rut is read at (RutX, RutY), ahead of the contact.
+/// The last soil state of a wheel and its inputs: SoilStateAt runs again only when an input changed in any bit,
+/// so the state is exactly the one a fresh call would give.
+struct FSoilStateCache
+{
+    const FSoilClass* Class = nullptr;
+    double Theta = NAN, DensityKgM3 = NAN, Wetness = NAN, RootCohesionPa = NAN;
+    FSoilState State;
+    const FSoilState& Get(const FSoilClass& C, double Theta, double DensityKgM3, double Wetness, double RootCohesionPa);
+};
+
+/// The ground at the contact point (X, Y); the rut is read at (RutX, RutY), ahead of the contact. Cache, when
+/// given, holds the wheel's last soil state.
 FWheelGround GroundUnderWheel(const FGroundContext& Context, double X, double Y, double RutX, double RutY,
-                              double MaxSinkageM);
+                              double MaxSinkageM, FSoilStateCache* Cache = nullptr);
 } // namespace Acres

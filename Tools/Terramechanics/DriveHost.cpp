@@ -23,6 +23,7 @@ FDriveHost::FDriveHost(const FVehicleConfig& Config, const FMapFiles& InMap, FAc
     Context.Farm = Farm;
     Context.VehicleRuts = Farm ? nullptr : &OwnRuts;
     Context.bLegacy = UsesLegacySoil(VehicleConfig.Soil, Options.OptionClass);
+    Context.Templates = MappedTemplates(VehicleConfig);
     for (int I = 0; I < WheelCount; ++I)
     {
         StaticCompression[I] = StaticCompressionM(Wheels.Params[I]);

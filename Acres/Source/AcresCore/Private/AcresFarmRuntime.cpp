@@ -110,18 +110,20 @@ bool FAcresFarmRuntime::Init(const FFarmLayout& L, std::string& Error)
 
 bool FAcresFarmRuntime::CellOf(double X, double Y, uint32_t& C, uint32_t& R) const
 {
-    const double Cf = std::floor((X - OriginX) / WaterCellM), Rf = std::floor((Y - OriginY) / WaterCellM);
-    if (!(Cf >= 0 && Rf >= 0 && Cf < GridWidth && Rf < GridHeight))
-        return false;
-    C = static_cast<uint32_t>(Cf), R = static_cast<uint32_t>(Rf);
+    const double U = (X - OriginX) * (1.0 / WaterCellM), V = (Y - OriginY) * (1.0 / WaterCellM); // exact: 1/4 m
+    if (!(U >= 0 && V >= 0 && U < GridWidth && V < GridHeight))
+        return false; // also NaN
+    C = static_cast<uint32_t>(U), R = static_cast<uint32_t>(V); // non-negative: truncation is the floor
     return true;
 }
 
 double FAcresFarmRuntime::BlendTheta(double X, double Y) const
 {
     // Bilinear between the centres of the four nearest cells; hard cells take their soil neighbours' value.
-    const double U = (X - OriginX) / WaterCellM - 0.5, V = (Y - OriginY) / WaterCellM - 0.5;
-    const double U0 = std::floor(U), V0 = std::floor(V);
+    const double U = (X - OriginX) * (1.0 / WaterCellM) - 0.5, V = (Y - OriginY) * (1.0 / WaterCellM) - 0.5;
+    if (!(std::abs(U) < 1e12 && std::abs(V) < 1e12))
+        return 0.2;
+    const double U0 = static_cast<double>(FloorToInt(U)), V0 = static_cast<double>(FloorToInt(V));
     const double Fu = U - U0, Fv = V - V0;
     double Sum = 0.0, Weight = 0.0;
     float First = NAN;
@@ -154,15 +156,16 @@ double FAcresFarmRuntime::RutVolumeM3(uint32_t C, uint32_t R) const
 FFarmSample FAcresFarmRuntime::Sample(double X, double Y, const FSoilClass* Class, double DensityKgM3) const
 {
     FFarmSample S;
-    S.RutDepthM = RutMap.DepthAt(X, Y);
-    S.bTilled = RutMap.IsTilled(X, Y);
+    const FRutMap::FCellView Cell = RutMap.CellAt(X, Y); // the chunk of the point is its water cell's chunk
+    S.RutDepthM = Cell.DepthM;
+    S.bTilled = Cell.bTilled;
     uint32_t C = 0, R = 0;
     if (!CellOf(X, Y, C, R))
         return S; // outside the farm: the template's values stay with the caller
     S.bOnFarm = true;
     const size_t I = Index(C, R);
     // Standing water fills the ruts first, then covers the cell.
-    const double RutVolume = RutVolumeM3(C, R);
+    const double RutVolume = Cell.ChunkVolumeM3;
     const double Fill = RutVolume > 0.0 ? std::min(1.0, Pond[I] / RutVolume) : 0.0;
     const double Open = std::max(0.0, Pond[I] - RutVolume) / CellAreaM2;
     S.WaterDepthM = Open + Fill * S.RutDepthM;

@@ -1,5 +1,7 @@
 #include "AcresRutMap.h"
 
+#include "AcresSimModel.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -10,7 +12,12 @@ namespace
 int64_t FloorDiv(int64_t A, int64_t B) { return (A >= 0) ? A / B : -((-A + B - 1) / B); }
 } // namespace
 
-int64_t FRutMap::CellOf(double M) { return static_cast<int64_t>(std::floor(M / RutCellM)); }
+int64_t FRutMap::CellOf(double M)
+{
+    // floor(M / 0.25) = floor(4 M), exactly; coordinates beyond 10^15 m are clamped (no cell is that far).
+    const double Scaled = M * (1.0 / RutCellM);
+    return FloorToInt(std::clamp(Scaled, -4e15, 4e15));
+}
 
 uint64_t FRutMap::ChunkKey(int64_t ChunkX, int64_t ChunkY)
 {
@@ -97,6 +104,15 @@ void FRutMap::Till(double XM, double YM)
     C.Tilled[Index >> 3] = static_cast<uint8_t>(C.Tilled[Index >> 3] | (1u << (Index & 7)));
 }
 
+FRutMap::FCellView FRutMap::CellAt(double XM, double YM) const
+{
+    int Index = 0;
+    const FChunk* C = Find(CellOf(XM), CellOf(YM), Index);
+    if (!C)
+        return {};
+    return {C->Depth[Index] * DepthUnitM, C->IsTilled(Index), C->VolumeM3};
+}
+
 bool FRutMap::IsTilled(double XM, double YM) const
 {
     int Index = 0;
@@ -107,37 +123,53 @@ bool FRutMap::IsTilled(double XM, double YM) const
 void FRutMap::PressFootprint(double XM, double YM, double HeadingRad, double BackM, double AheadM, double WidthM,
                              double WheelDepthM)
 {
-    if (!(WheelDepthM > 0.0) || !std::isfinite(XM) || !std::isfinite(YM))
+    if (!(WheelDepthM > 0.0) || !(std::abs(XM) < 1e12 && std::abs(YM) < 1e12) || !(BackM + AheadM <= 1e4) ||
+        !(WidthM < 10.0))
         return;
     const double Cx = std::cos(HeadingRad), Cy = std::sin(HeadingRad);
     const int Along = std::max(0, static_cast<int>(std::ceil((BackM + AheadM) / FootprintStepM)));
     const int Across = std::max(0, static_cast<int>(std::ceil(WidthM / FootprintStepM)));
-    // The footprint's points fall into one or two chunks: keep the last one instead of a hash look-up per point.
+    // The target depth is the same for the whole footprint: max(z_rut, q) with q the quantized min(0.35, 0.65 z_w)
+    // (RutAfterPass), so each point compares integers. The points fall into one or two chunks: keep the last one
+    // instead of a hash look-up per point. Cells are floor(x / 0.25) = floor(4 x), chunks are cells >> 4.
+    const uint16_t Target = Quantize(RutAfterPass(0.0, WheelDepthM));
+    if (Target == 0)
+        return;
+    static_assert(ChunkCells == 16, "the shifts below assume 16 cells per chunk");
+    double AcrossX[81], AcrossY[81]; // the offsets across the width (at most 10 m / 0.125 m + 1)
+    for (int K = 0; K <= Across; ++K)
+    {
+        const double T = -0.5 * WidthM + std::min(WidthM, K * FootprintStepM);
+        AcrossX[K] = -T * Cy;
+        AcrossY[K] = T * Cx;
+    }
     uint64_t LastKey = ~0ull;
+    int64_t LastCellX = INT64_MIN, LastCellY = INT64_MIN;
     FChunk* Chunk = nullptr;
     for (int I = 0; I <= Along; ++I)
     {
         const double S = -BackM + std::min(BackM + AheadM, I * FootprintStepM);
+        const double Bx = XM + S * Cx, By = YM + S * Cy;
         for (int K = 0; K <= Across; ++K)
         {
-            const double T = -0.5 * WidthM + std::min(WidthM, K * FootprintStepM);
-            const int64_t CellX = CellOf(XM + S * Cx - T * Cy), CellY = CellOf(YM + S * Cy + T * Cx);
-            const int64_t ChunkX = FloorDiv(CellX, ChunkCells), ChunkY = FloorDiv(CellY, ChunkCells);
-            const uint64_t Key = ChunkKey(ChunkX, ChunkY);
-            const int Index = static_cast<int>((CellY - ChunkY * ChunkCells) * ChunkCells + (CellX - ChunkX * ChunkCells));
+            const int64_t CellX = FloorToInt((Bx + AcrossX[K]) * (1.0 / RutCellM));
+            const int64_t CellY = FloorToInt((By + AcrossY[K]) * (1.0 / RutCellM));
+            if (CellX == LastCellX && CellY == LastCellY)
+                continue; // the same cell as the point before: already pressed
+            LastCellX = CellX, LastCellY = CellY;
+            const uint64_t Key = ChunkKey(CellX >> 4, CellY >> 4);
+            const int Index = static_cast<int>(((CellY & 15) << 4) | (CellX & 15));
             if (Key != LastKey)
             {
                 const auto It = Chunks.find(Key);
                 Chunk = It == Chunks.end() ? nullptr : &It->second;
                 LastKey = Key;
             }
-            const double Current = Chunk ? Chunk->Depth[Index] * DepthUnitM : 0.0;
-            const uint16_t New = Quantize(RutAfterPass(Current, WheelDepthM));
-            if (New == (Chunk ? Chunk->Depth[Index] : 0))
+            if (Chunk && Chunk->Depth[Index] >= Target)
                 continue;
             if (!Chunk)
                 Chunk = &Chunks[Key]; // made only when a cell deepens
-            SetChunkDepth(*Chunk, Index, New);
+            SetChunkDepth(*Chunk, Index, Target);
         }
     }
 }

@@ -308,6 +308,7 @@ FSoilState SoilStateAt(const FSoilClass& Class, double Theta, double DensityKgM3
     St.DensityPosition = S.P;
     St.Looseness = S.Lambda;
     St.DrainedFrictionDeg = S.PhiDeg;
+    St.TanDrainedFriction = std::tan(DegToRad(S.PhiDeg));
     St.DrainedCohesionPa = S.CPrimePa;
     St.JanosiKM = S.JanosiKM;
     St.ThetaSaturated = S.ThetaS;
@@ -358,7 +359,7 @@ FSoilState SoilStateAt(const FSoilClass& Class, double Theta, double DensityKgM3
 double SoilShearStrengthPa(const FSoilState& State, double NormalStressPa)
 {
     // tau = (1 - f_u) tau_d + f_u min(tau_d, c_u + sigma tan 4 deg); tau_d = c_d + sigma tan phi'.
-    const double TauD = State.CohesionWithSuctionPa + NormalStressPa * std::tan(DegToRad(State.DrainedFrictionDeg));
+    const double TauD = State.CohesionWithSuctionPa + NormalStressPa * State.TanDrainedFriction;
     if (State.UndrainedShare <= 0.0)
         return TauD;
     const double TauU = State.UndrainedStrengthPa + NormalStressPa * std::tan(DegToRad(UndrainedFrictionDeg));

@@ -2,6 +2,7 @@
 #include "AcresSurfaceMap.h"
 
 #include "AcresFileIO.h"
+#include "AcresSimModel.h"
 
 #include <algorithm>
 #include <cmath>
@@ -173,24 +174,50 @@ void FSurfaceMap::BuildTable(FBucketTable& Table, const std::vector<uint32_t>& O
                 }
         }
     }
+    // Buckets answered without a search: empty ones, and those inside the first rectangle of their list.
+    Table.Uniform.assign(Count, -2);
+    for (size_t B = 0; B < Count; ++B)
+    {
+        if (Table.Start[B] == Table.Start[B + 1])
+        {
+            Table.Uniform[B] = -1;
+            continue;
+        }
+        const FSurfacePolygon& P = Items[Table.Items[Table.Start[B]]];
+        const double X0 = OriginX + static_cast<double>(B % static_cast<size_t>(Columns)) * BucketM;
+        const double Y0 = OriginY + static_cast<double>(B / static_cast<size_t>(Columns)) * BucketM;
+        bool bRectangle = P.Points.size() == 4;
+        for (size_t K = 0; bRectangle && K < 4; ++K)
+        {
+            const FPoint2& A = P.Points[K];
+            const FPoint2& C = P.Points[(K + 1) % 4];
+            bRectangle = A.X == C.X || A.Y == C.Y;
+        }
+        if (bRectangle && P.MinX <= X0 && P.MaxX >= X0 + BucketM && P.MinY <= Y0 && P.MaxY >= Y0 + BucketM)
+            Table.Uniform[B] = Table.Items[Table.Start[B]];
+    }
 }
 
 int64_t FSurfaceMap::BucketIndex(double X, double Y) const
 {
-    if (All.Start.empty() || !std::isfinite(X) || !std::isfinite(Y))
-        return -1;
-    const double Cf = std::floor((X - OriginX) / BucketM), Rf = std::floor((Y - OriginY) / BucketM);
-    if (Cf < 0 || Rf < 0 || Cf >= static_cast<double>(Columns) || Rf >= static_cast<double>(Rows))
-        return -1;
-    return static_cast<int64_t>(Rf) * Columns + static_cast<int64_t>(Cf);
+    const double U = (X - OriginX) * (1.0 / BucketM), V = (Y - OriginY) * (1.0 / BucketM); // exact: 1/2 m
+    if (All.Start.empty() || !(U >= 0.0 && V >= 0.0 && U < static_cast<double>(Columns) && V < static_cast<double>(Rows)))
+        return -1; // also NaN
+    return FloorToInt(V) * Columns + FloorToInt(U);
 }
 
 FMapHit FSurfaceMap::HitAt(double X, double Y) const
 {
     FMapHit Hit;
     const int64_t B = BucketIndex(X, Y);
-    if (B < 0)
+    if (B < 0 || All.Uniform[B] == -1)
         return Hit;
+    if (All.Uniform[B] >= 0)
+    {
+        Hit.Polygon = All.Uniform[B];
+        Hit.Class = Items[Hit.Polygon].Class;
+        return Hit;
+    }
     for (uint32_t K = All.Start[B]; K < All.Start[B + 1]; ++K)
     {
         const FSurfacePolygon& P = Items[All.Items[K]];
@@ -209,8 +236,10 @@ FMapHit FSurfaceMap::HitAt(double X, double Y) const
 const std::string* FSurfaceMap::FieldAt(double X, double Y) const
 {
     const int64_t B = BucketIndex(X, Y);
-    if (B < 0)
+    if (B < 0 || Fields.Uniform[B] == -1)
         return nullptr;
+    if (Fields.Uniform[B] >= 0)
+        return &Items[Fields.Uniform[B]].Id;
     for (uint32_t K = Fields.Start[B]; K < Fields.Start[B + 1]; ++K)
     {
         const FSurfacePolygon& P = Items[Fields.Items[K]];
@@ -226,7 +255,8 @@ size_t FSurfaceMap::MemoryBytes() const
     for (const FSurfacePolygon& P : Items)
         Bytes += sizeof(P) + P.Points.capacity() * sizeof(FPoint2) + P.Id.capacity();
     for (const FBucketTable* T : {&All, &Fields})
-        Bytes += T->Start.capacity() * sizeof(uint32_t) + T->Items.capacity() * sizeof(uint16_t);
+        Bytes += T->Start.capacity() * sizeof(uint32_t) + T->Items.capacity() * sizeof(uint16_t) +
+                 T->Uniform.capacity() * sizeof(int32_t);
     return Bytes;
 }
 
@@ -298,12 +328,10 @@ std::string FU8Grid::Serialize() const
 
 std::optional<uint8_t> FU8Grid::ValueAt(double X, double Y) const
 {
-    if (Cells.empty() || !std::isfinite(X) || !std::isfinite(Y))
-        return std::nullopt;
-    const double C = std::floor((X - OriginXM) / CellM), R = std::floor((Y - OriginYM) / CellM);
-    if (C < 0 || R < 0 || C >= Width || R >= Height)
-        return std::nullopt;
-    return At(static_cast<uint32_t>(C), static_cast<uint32_t>(R));
+    const double U = (X - OriginXM) / CellM, V = (Y - OriginYM) / CellM;
+    if (Cells.empty() || !(U >= 0.0 && V >= 0.0 && U < Width && V < Height))
+        return std::nullopt; // also NaN
+    return At(static_cast<uint32_t>(U), static_cast<uint32_t>(V)); // non-negative: truncation is the floor
 }
 
 // ---- Selection -------------------------------------------------------------------------------------------------
@@ -348,32 +376,49 @@ std::optional<FSurfaceChoice> SurfaceChoiceForName(const FVehicleConfig& Config,
     return std::nullopt;
 }
 
-FSurfaceSelection SampleSurface(const FVehicleConfig& Config, const FSurfaceChoice& Choice,
-                                const FSurfaceSource& Source, double X, double Y)
+FClassTemplates MappedTemplates(const FVehicleConfig& Config)
+{
+    FClassTemplates T{};
+    const FSurfaceTemplate* Fallback = Config.FindSurface("dry_soil");
+    if (!Fallback && !Config.Surfaces.empty())
+        Fallback = &Config.Surfaces.front();
+    for (int K = 0; K < SurfaceClassCount; ++K)
+    {
+        T[K] = Config.FindSurface(TemplateForSurfaceClass(static_cast<ESurfaceClass>(K)));
+        if (!T[K])
+            T[K] = Fallback;
+    }
+    return T;
+}
+
+FSurfaceSelection SampleSurface(const FVehicleConfig& Config, const FClassTemplates& Templates,
+                                const FSurfaceChoice& Choice, const FSurfaceSource& Source, double X, double Y)
 {
     FSurfaceSelection S;
     if (!Choice.bMapped())
     {
         S.bMapped = false;
         S.Template = Config.SurfaceByIndex(Choice.TemplateIndex);
+        if (!S.Template)
+            S.Template = Templates[static_cast<int>(ESurfaceClass::Field)];
+        return S;
+    }
+    if (Source.Polygons && !Source.Polygons->Empty())
+    {
+        const FMapHit Hit = Source.Polygons->HitAt(X, Y);
+        S.MapClass = Hit.Class;
+        S.MapPolygon = Hit.Polygon;
     }
     else
-    {
-        if (Source.Polygons && !Source.Polygons->Empty())
-        {
-            const FMapHit Hit = Source.Polygons->HitAt(X, Y);
-            S.MapClass = Hit.Class;
-            S.MapPolygon = Hit.Polygon;
-        }
-        else
-            S.MapClass = Source.ClassAt(X, Y);
-        S.Template = Config.FindSurface(TemplateForSurfaceClass(S.MapClass));
-    }
-    if (!S.Template)
-        S.Template = Config.FindSurface("dry_soil");
-    if (!S.Template && !Config.Surfaces.empty())
-        S.Template = &Config.Surfaces.front();
+        S.MapClass = Source.ClassAt(X, Y);
+    S.Template = Templates[static_cast<int>(S.MapClass)];
     return S;
+}
+
+FSurfaceSelection SampleSurface(const FVehicleConfig& Config, const FSurfaceChoice& Choice,
+                                const FSurfaceSource& Source, double X, double Y)
+{
+    return SampleSurface(Config, MappedTemplates(Config), Choice, Source, X, Y);
 }
 
 const FSoilUnit* FSoilUnits::UnitAt(double X, double Y) const

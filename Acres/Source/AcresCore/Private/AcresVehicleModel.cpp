@@ -163,14 +163,6 @@ double SolveMonotone(const TFunction& F, double Guess, double StepScale)
 }
 } // namespace
 
-double SuspensionLoad(const FSuspensionParams& S, double CompressionM, double CompressionRateMS)
-{
-    if (!(CompressionM > 0.0))
-        return 0.0;
-    const double Bump = std::max(0.0, CompressionM - S.BumpStopM);
-    return std::max(0.0, S.RateNM * CompressionM + S.DampingNsM * CompressionRateMS + S.BumpStopRateNM * Bump);
-}
-
 double WheelDepthAtLoad(const FGroundSample& Ground, const FTyreParams& Tyre, double LoadN, double SlipLag)
 {
     switch (Ground.Model)
@@ -190,7 +182,7 @@ double WheelDepthAtLoad(const FGroundSample& Ground, const FTyreParams& Tyre, do
 }
 
 double WheelLoadBisection(const FWheelParams& Wheel, const FGroundSample& Ground, const FWheelKinematics& Motion,
-                          double SlipLag, bool bFast)
+                          double SlipLag, bool bFast, FSinkageCache* Cache)
 {
     // The flexible mode's sinkage does not depend on the load: above the load N* where p_gcr(N*) = p_g the wheel
     // depth is a constant, found once. N* from z_0(N*) = (p_g / k)^(1/n):
@@ -202,10 +194,22 @@ double WheelLoadBisection(const FWheelParams& Wheel, const FGroundSample& Ground
     if (bFast && Ground.Model == EGroundModel::SoilLibrary && T.InflationPa > 0.0)
     {
         const FSoilState& S = Ground.Soil;
-        const double K = S.BekkerKc / T.WidthM + S.BekkerKphi, Nb = S.BekkerN;
-        const double Zf = std::pow(T.GroundPressurePa() / K, 1.0 / Nb);
-        Threshold = std::pow(Zf, (2.0 * Nb + 1.0) / 2.0) * (3.0 - Nb) * (S.BekkerKc + T.WidthM * S.BekkerKphi) *
-                    std::sqrt(2.0 * T.RadiusM) / 3.0 * (1.0 + 1e-9);
+        double Zf = 0.0;
+        if (Cache && Cache->Kc == S.BekkerKc && Cache->Kphi == S.BekkerKphi && Cache->N == S.BekkerN &&
+            Cache->GroundPressurePa == T.GroundPressurePa() && Cache->WidthM == T.WidthM && Cache->RadiusM == T.RadiusM)
+        {
+            Zf = Cache->FlatSinkageM;
+            Threshold = Cache->ThresholdN;
+        }
+        else
+        {
+            const double K = S.BekkerKc / T.WidthM + S.BekkerKphi, Nb = S.BekkerN;
+            Zf = std::pow(T.GroundPressurePa() / K, 1.0 / Nb);
+            Threshold = std::pow(Zf, (2.0 * Nb + 1.0) / 2.0) * (3.0 - Nb) * (S.BekkerKc + T.WidthM * S.BekkerKphi) *
+                        std::sqrt(2.0 * T.RadiusM) / 3.0 * (1.0 + 1e-9);
+            if (Cache)
+                *Cache = {S.BekkerKc, S.BekkerKphi, S.BekkerN, T.GroundPressurePa(), T.WidthM, T.RadiusM, Zf, Threshold};
+        }
         const double ZMax = std::isfinite(Ground.MaxSinkageM) ? std::max(0.0, Ground.MaxSinkageM) : 0.0;
         FlatDepth = std::max(Ground.RutDepthM, std::min(LyaskoSlipSinkageM(Zf, SlipLag), ZMax));
     }
@@ -238,7 +242,7 @@ FPreparedWheel PrepareWheel(const FWheelParams& Wheel, const FGroundSample& Grou
     P.bSteadySlip = Ground.bSteadySlip || Ground.Model == EGroundModel::LegacySoil;
 
     // Load and sinkage together: bisection of 0 .. 6 N_0 in 18 steps for SuspensionLoad(c - z_w(N)) = N.
-    const double N = WheelLoadBisection(Wheel, Ground, Motion, State.SlipLag, true);
+    const double N = WheelLoadBisection(Wheel, Ground, Motion, State.SlipLag, true, &State.SinkageCache);
     if (!(N > 0.0))
     {
         State.LateralForceN = 0.0;

@@ -94,7 +94,8 @@ FWheelGround GroundUnderWheel(const FGroundContext& Ctx, double X, double Y, dou
 {
     FWheelGround G;
     const FVehicleConfig& Config = *Ctx.Config;
-    G.Surface = SampleSurface(Config, Ctx.Choice, Ctx.Source, X, Y);
+    G.Surface = Ctx.Templates[0] ? SampleSurface(Config, Ctx.Templates, Ctx.Choice, Ctx.Source, X, Y)
+                                 : SampleSurface(Config, Ctx.Choice, Ctx.Source, X, Y);
     const FSurfaceTemplate& T = *G.Surface.Template;
     FGroundSample& S = G.Sample;
     S.SurfaceIndex = T.Index;
@@ -145,7 +146,9 @@ FWheelGround GroundUnderWheel(const FGroundContext& Ctx, double X, double Y, dou
     const FSoilClassAt C = SoilLibraryClassAt(Ctx.Soil, X, Y);
     G.Class = C.Class;
     G.Rule = C.Rule;
-    G.bTilled = Ruts && Ruts->IsTilled(X, Y);
+    // The farm's water needs the density, the density needs the tillage: read the cell once, the water after.
+    const FRutMap::FCellView Cell = Ruts ? Ruts->CellAt(X, Y) : FRutMap::FCellView{};
+    G.bTilled = Cell.bTilled;
     // Tilled ground: the loose density, no root cohesion, no traffic compaction.
     const double Compaction = G.bTilled ? 0.0 : T.TrafficCompaction;
     const double Root = G.bTilled ? 0.0 : T.RootCohesionPa;

@@ -42,6 +42,14 @@ public:
     /// Tillage: removes the rut of the cell that contains (x, y) and marks it tilled.
     void Till(double XM, double YM);
     bool IsTilled(double XM, double YM) const;
+    /// One look-up for what the farm needs at a point: the cell's depth and tillage, and the chunk's rut volume.
+    struct FCellView
+    {
+        double DepthM = 0.0;
+        bool bTilled = false;
+        double ChunkVolumeM3 = 0.0;
+    };
+    FCellView CellAt(double XM, double YM) const;
     void Clear() { Chunks.clear(); }
 
     /// Walks the footprint of a tyre: along the heading from BackM behind the point to AheadM ahead of it, and

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 
 namespace Acres
 {
@@ -23,6 +24,13 @@ inline double Smoothstep(double T)
 {
     const double U = std::clamp(T, 0.0, 1.0);
     return U * U * (3.0 - 2.0 * U);
+}
+
+/// floor(x) as an integer for finite |x| < 2^62, without a call into libm (the cell look-ups of every step).
+inline int64_t FloorToInt(double X)
+{
+    const int64_t I = static_cast<int64_t>(X);
+    return I - (X < static_cast<double>(I) ? 1 : 0);
 }
 
 /// True when every argument is a finite number (no NaN, no Inf).

@@ -135,6 +135,7 @@ struct FSoilState
     double DensityPosition = 0;         ///< [-] P: 0 loose, 1 firm
     double Looseness = 0;               ///< [-] Lambda = clamp(1 - P, 0, 1)
     double DrainedFrictionDeg = 0;      ///< [deg] phi'
+    double TanDrainedFriction = 0;      ///< [-] tan phi', for SoilShearStrengthPa
     double DrainedCohesionPa = 0;       ///< [Pa] c'
     double JanosiKM = 0;                ///< [m] K_soil, shear deformation modulus of the soil
     double ThetaSaturated = 0;          ///< [m^3/m^3] theta_s(rho)

@@ -93,6 +93,9 @@ private:
     {
         std::vector<uint32_t> Start;
         std::vector<uint16_t> Items;
+        // Per bucket: the polygon that covers the whole bucket ahead of every other (an axis-aligned rectangle
+        // first in precedence), -1 when no polygon touches it, -2 when the point must be searched.
+        std::vector<int32_t> Uniform;
     };
     std::vector<FSurfacePolygon> Items;
     FBucketTable All, Fields;
@@ -155,9 +158,15 @@ struct FSurfaceSelection
     int MapPolygon = -1;
     int SelectionIndex() const { return bMapped ? MappedSurfaceIndex : Template->Index; }
 };
+/// The template of each map class in a configuration (dry_soil, or the first template, where one is missing).
+using FClassTemplates = std::array<const FSurfaceTemplate*, SurfaceClassCount>;
+FClassTemplates MappedTemplates(const FVehicleConfig& Config);
 /// AAcresVehiclePawn::SampleSurface in the core: the user's template over mapped over the map's class.
 FSurfaceSelection SampleSurface(const FVehicleConfig& Config, const FSurfaceChoice& Choice,
                                 const FSurfaceSource& Source, double X, double Y);
+/// The same with the table of MappedTemplates (no name look-up per call).
+FSurfaceSelection SampleSurface(const FVehicleConfig& Config, const FClassTemplates& Templates,
+                                const FSurfaceChoice& Choice, const FSurfaceSource& Source, double X, double Y);
 
 // ---- Soil class and density at a point (spec, SoilLibraryClassAt) -------------------------------------------------
 

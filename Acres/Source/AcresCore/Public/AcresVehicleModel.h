@@ -9,6 +9,7 @@
 #include "AcresSoilModel.h"
 
 #include <array>
+#include <cmath>
 #include <optional>
 #include <span>
 #include <string>
@@ -149,7 +150,14 @@ struct FSuspensionParams
     double BumpStopRateNM = 3e6;        ///< [N/m] added rate beyond the bump stop
 };
 /// N = max(0, k c + d c' + k_b max(0, c - c_b)) for c > 0, else 0 [N]. c is the compression, c' its rate.
-double SuspensionLoad(const FSuspensionParams& Suspension, double CompressionM, double CompressionRateMS);
+inline double SuspensionLoad(const FSuspensionParams& S, double CompressionM, double CompressionRateMS)
+{
+    if (!(CompressionM > 0.0))
+        return 0.0;
+    const double Bump = CompressionM > S.BumpStopM ? CompressionM - S.BumpStopM : 0.0;
+    const double N = S.RateNM * CompressionM + S.DampingNsM * CompressionRateMS + S.BumpStopRateNM * Bump;
+    return N > 0.0 ? N : 0.0;
+}
 
 /// One wheel of a vehicle, as PrepareWheel and SettleWheels need it.
 struct FWheelParams
@@ -164,6 +172,13 @@ struct FWheelParams
     double WaterDragCd = 1.1;           ///< [-]
 };
 
+/// The flexible-mode constants of PrepareWheel's bisection for the last inputs (bit-identical reuse only).
+struct FSinkageCache
+{
+    double Kc = NAN, Kphi = NAN, N = NAN, GroundPressurePa = NAN, WidthM = NAN, RadiusM = NAN;
+    double FlatSinkageM = 0.0, ThresholdN = INFINITY; ///< z_f = (p_g / k)^(1/n) and N* (with its 1e-9 margin)
+};
+
 /// The state a wheel keeps from step to step.
 struct FWheelState
 {
@@ -171,6 +186,7 @@ struct FWheelState
     double ShearDisplacementM = 0.0;    ///< [m] j
     double SlipLag = 0.0;               ///< [-] s~
     double LateralForceN = 0.0;         ///< [N] F_y (to the wheel's right, as v_y)
+    FSinkageCache SinkageCache;         ///< not state: a cache of PrepareWheel, rebuilt when an input changes
 };
 
 /// The motion of the wheel's contact point and its suspension in this step.
@@ -222,7 +238,7 @@ double WheelDepthAtLoad(const FGroundSample& Ground, const FTyreParams& Tyre, do
 /// The load of PrepareWheel: the N in 0 .. 6 N_0 with SuspensionLoad(c - z_w(N), c') = N, bisection in 18 steps;
 /// 0 off the ground. bFast skips the sinkage evaluation where the flexible mode makes it constant (same result).
 double WheelLoadBisection(const FWheelParams& Wheel, const FGroundSample& Ground, const FWheelKinematics& Motion,
-                          double SlipLag, bool bFast);
+                          double SlipLag, bool bFast, FSinkageCache* Cache = nullptr);
 
 /// Load and sinkage solved together, the contact, the lateral force and the friction circle (spec, PrepareWheel).
 /// The load is the N in 0 .. 6 N_0 for which SuspensionLoad(c - z_w(N), c') = N, by bisection in 18 steps.

@@ -39,6 +39,7 @@ struct FGroundContext
     const FAcresFarmRuntime* Farm = nullptr;///< the farm state; nullptr without a farm
     const FRutMap* VehicleRuts = nullptr;   ///< without a farm, the vehicle's own rut map
     bool bLegacy = false;                   ///< soil.class absent and no option: the legacy soil model
+    FClassTemplates Templates{};            ///< MappedTemplates(*Config); filled by GroundUnderWheel when empty
 };
 /// The legacy model runs when soil.class is absent and no option selects a class (spec, "Legacy Soil Model").
 bool UsesLegacySoil(const FSoilConfig& Soil, const std::string& OptionClass);

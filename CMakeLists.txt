@@ -23,9 +23,13 @@ find_package(fmt REQUIRED)
 add_library(acres_warnings INTERFACE)
 target_compile_options(acres_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion
   $<$<BOOL:${ACRES_WERROR}>:-Werror>)
-if(ACRES_SANITIZE)
+if(ACRES_SANITIZE OR ACRES_BUILD_FUZZERS)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
+endif()
+if(ACRES_BUILD_FUZZERS)
+  # The libraries take the fuzzer's coverage instrumentation; the targets add -fsanitize=fuzzer (the main).
+  add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
 
 add_subdirectory(Acres/Source/AcresCore)

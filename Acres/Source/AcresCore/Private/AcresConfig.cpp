@@ -370,8 +370,8 @@ void ReadDriveline(const Json& J, const std::string& File, FDrivelineParameters&
                 Out.GearRatios.push_back(G.get<double>());
         }
     const Json* Gear = R.Find("gear");
-    if (!Gear || !Gear->is_number_integer() || Gear->get<int>() < 0 ||
-        Gear->get<int>() >= static_cast<int>(std::max<size_t>(1, Out.GearRatios.size())))
+    if (!Gear || !Gear->is_number_integer() || Gear->get<int64_t>() < 0 ||
+        Gear->get<int64_t>() >= static_cast<int64_t>(std::max<size_t>(1, Out.GearRatios.size())))
         R.Error("gear", (Gear ? " = " + Gear->dump() : std::string()) + ": must be an index in 0 .. " +
                             std::to_string(static_cast<int>(Out.GearRatios.size()) - 1) + " of gear_ratios");
     else
@@ -505,7 +505,7 @@ FConfigResult ParseVehicleConfig(std::string_view Text, const std::string& FileN
     {
         J = Json::parse(Text);
     }
-    catch (const Json::parse_error& E)
+    catch (const Json::exception& E) // parse errors, and numbers out of range
     {
         Result.Errors.push_back(FileName + ": not valid JSON: " + E.what());
         return Result;

@@ -341,12 +341,17 @@ bool FAcresFarmRuntime::Deserialize(const std::string& Bytes, const std::string&
         return false;
     }
     const uint32_t Version = H.Get<uint32_t>();
-    H.Get<uint32_t>();
+    const uint32_t Reserved = H.Get<uint32_t>();
     const uint64_t Size = H.Get<uint64_t>(), Sum = H.Get<uint64_t>();
     if (!H.bGood || Version != SaveVersion)
     {
         Error = FileName + ": farm state version " + std::to_string(Version) + ": this build reads version " +
                 std::to_string(SaveVersion);
+        return false;
+    }
+    if (Reserved != 0)
+    {
+        Error = FileName + ": the reserved header field is not 0: corrupt";
         return false;
     }
     if (Bytes.size() - H.At != Size)
@@ -383,15 +388,29 @@ bool FAcresFarmRuntime::Deserialize(const std::string& Bytes, const std::string&
         return false;
     }
     Next.RutMap.Clear();
+    uint64_t LastKey = 0;
     for (uint64_t K = 0; K < Chunks && R.bGood; ++K)
     {
         const uint64_t Key = R.Get<uint64_t>();
+        if (K > 0 && Key <= LastKey)
+        {
+            Error = FileName + ": the rut chunks are not in key order (a save is canonical): corrupt";
+            return false;
+        }
+        LastKey = Key;
         FRutMap::FChunk& C = Next.RutMap.AllChunks()[Key];
         R.Bytes(C.Depth, sizeof C.Depth);
         R.Bytes(C.Tilled, sizeof C.Tilled);
         double Volume = 0.0;
         for (uint16_t D : C.Depth)
+        {
+            if (D * FRutMap::DepthUnitM > MaxRutDepthM + 1e-12)
+            {
+                Error = FileName + ": a rut deeper than 0.35 m: corrupt";
+                return false;
+            }
             Volume += D * FRutMap::DepthUnitM * RutCellM * RutCellM;
+        }
         C.VolumeM3 = static_cast<float>(Volume);
     }
     const uint64_t End = R.Get<uint64_t>();
@@ -406,6 +425,18 @@ bool FAcresFarmRuntime::Deserialize(const std::string& Bytes, const std::string&
             Error = FileName + ": a water content outside 0 .. 1";
             return false;
         }
+    for (const std::vector<float>* V : {&Next.Pond, &Next.Film})
+        for (float X : *V)
+            if (!std::isfinite(X) || X < 0.0f || X > 1e6f)
+            {
+                Error = FileName + ": standing water or a rain film that is negative or not finite";
+                return false;
+            }
+    if (!std::isfinite(Next.Time) || Next.Time < 0.0)
+    {
+        Error = FileName + ": the farm time is negative or not finite";
+        return false;
+    }
     *this = std::move(Next);
     return true;
 }

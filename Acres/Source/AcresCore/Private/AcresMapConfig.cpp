@@ -16,7 +16,7 @@ std::optional<Json> ParseJson(const std::string& Text, const std::string& FileNa
     {
         return Json::parse(Text);
     }
-    catch (const Json::parse_error& E)
+    catch (const Json::exception& E) // parse errors, and numbers out of range
     {
         Errors.push_back(FileName + ": not valid JSON: " + E.what());
         return std::nullopt;
@@ -75,7 +75,7 @@ bool FSurfaceMap::Parse(const std::string& Text, const std::string& FileName, st
         P.Priority = SurfaceClassPriority(P.Class);
         if (E.contains("priority"))
         {
-            if (!E["priority"].is_number_integer() || E["priority"].get<int>() < 0 || E["priority"].get<int>() > 1000)
+            if (!E["priority"].is_number_integer() || E["priority"].get<int64_t>() < 0 || E["priority"].get<int64_t>() > 1000)
             {
                 Errors.push_back(Path + ".priority = " + E["priority"].dump() + ": must be an integer in 0 .. 1000");
                 continue;
@@ -138,8 +138,8 @@ bool FSoilUnits::Parse(const std::string& Text, const std::string& FileName, std
     {
         const Json& E = List[I];
         const std::string Path = FileName + ": units[" + std::to_string(I) + "]";
-        if (!E.is_object() || !E.contains("id") || !E["id"].is_number_integer() || E["id"].get<int>() < 0 ||
-            E["id"].get<int>() > 254)
+        if (!E.is_object() || !E.contains("id") || !E["id"].is_number_integer() || E["id"].get<int64_t>() < 0 ||
+            E["id"].get<int64_t>() > 254)
         {
             Errors.push_back(Path + ".id: must be an integer in 0 .. 254 (255 is outside the survey)");
             continue;

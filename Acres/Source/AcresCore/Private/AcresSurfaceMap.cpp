@@ -277,10 +277,18 @@ bool FU8Grid::Parse(const std::string& Bytes, const std::string& FileName, std::
         return false;
     }
     const uint32_t Version = Take<uint32_t>(Bytes, 8), W = Take<uint32_t>(Bytes, 12), H = Take<uint32_t>(Bytes, 16);
+    bool bReservedZero = Take<uint32_t>(Bytes, 20) == 0;
+    for (size_t I = 48; I < U8HeaderBytes; ++I)
+        bReservedZero = bReservedZero && Bytes[I] == 0;
     const double Cell = Take<double>(Bytes, 24), Ox = Take<double>(Bytes, 32), Oy = Take<double>(Bytes, 40);
     if (Version != 1)
     {
         Error = FileName + ": version " + std::to_string(Version) + ": only version 1 is known";
+        return false;
+    }
+    if (!bReservedZero)
+    {
+        Error = FileName + ": the reserved header bytes (20 .. 23, 48 .. 63) must be 0";
         return false;
     }
     if (W == 0 || H == 0 || W > 100000 || H > 100000)

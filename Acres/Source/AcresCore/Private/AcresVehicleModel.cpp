@@ -449,14 +449,20 @@ struct FSystem
             const FValueSlope L = Side(A.Left, Carrier, A.Brake[0]), R = Side(A.Right, Carrier, A.Brake[1]);
             return {L.Value + R.Value, L.Slope + R.Slope};
         }
-        // Open: equal torque on both sides at w_L = c + d, w_R = c - d; G(d) = T_L - T_R rises with d.
+        // Open: equal torque on both sides at w_L = c + d, w_R = c - d; G(d) = T_L - T_R rises with d. The sides of
+        // the last trial are kept: the solver returns the point it evaluated last.
+        double LastD = NAN;
+        FValueSlope L{}, R{};
         auto G = [&](double D) {
-            const FValueSlope L = Side(A.Left, Carrier + D, A.Brake[0]), R = Side(A.Right, Carrier - D, A.Brake[1]);
+            L = Side(A.Left, Carrier + D, A.Brake[0]);
+            R = Side(A.Right, Carrier - D, A.Brake[1]);
+            LastD = D;
             return FValueSlope{L.Value - R.Value, L.Slope + R.Slope};
         };
         const double Guess = 0.5 * (States[A.Left].SpeedRadS - States[A.Right].SpeedRadS);
         const double D = SolveMonotone(G, Guess, 0.01 * (std::abs(Carrier) + 1.0));
-        const FValueSlope L = Side(A.Left, Carrier + D, A.Brake[0]), R = Side(A.Right, Carrier - D, A.Brake[1]);
+        if (D != LastD)
+            G(D);
         if (SpeedL)
             *SpeedL = Carrier + D, *SpeedR = Carrier - D;
         // dA/dc with the difference following: the harmonic combination 4 L' R' / (L' + R').
@@ -495,28 +501,33 @@ double SolveCoupled(const FSystem& Sys, std::span<const FAxle> Driven, std::span
         }
         bHeld = AtRestLo <= 0.0 && AtRestHi >= 0.0;
     }
+    // The wheel speeds of the last trial are kept: the solver returns the point it evaluated last.
+    double LastX = NAN;
+    double Speeds[2][2] = {};
     if (!bHeld)
     {
         auto H = [&](double Speed) {
             const FValueSlope T = DriveTorque(Speed);
             FValueSlope Sum{ReflectedInertia * (Speed - X0) / Sys.DtS - T.Value, ReflectedInertia / Sys.DtS - T.Slope};
-            for (const FAxle& A : Driven)
+            for (size_t K = 0; K < Driven.size(); ++K)
             {
-                const FValueSlope Axle = Sys.AxleTorque(A, A.Kappa * Speed, nullptr, nullptr);
+                const FAxle& A = Driven[K];
+                const FValueSlope Axle = Sys.AxleTorque(A, A.Kappa * Speed, &Speeds[K][0], &Speeds[K][1]);
                 Sum.Value += A.Kappa * Axle.Value;
                 Sum.Slope += A.Kappa * A.Kappa * Axle.Slope;
             }
+            LastX = Speed;
             return Sum;
         };
         X = SolveMonotone(H, X0, std::abs(X0) + 1.0);
+        if (X != LastX)
+            H(X);
     }
-    for (const FAxle& A : Driven)
+    for (size_t K = 0; K < Driven.size(); ++K)
     {
-        double L = 0.0, R = 0.0;
-        if (!bHeld)
-            Sys.AxleTorque(A, A.Kappa * X, &L, &R);
-        Sys.States[A.Left].SpeedRadS = L;
-        Sys.States[A.Right].SpeedRadS = R;
+        const FAxle& A = Driven[K];
+        Sys.States[A.Left].SpeedRadS = bHeld ? 0.0 : Speeds[K][0];
+        Sys.States[A.Right].SpeedRadS = bHeld ? 0.0 : Speeds[K][1];
     }
     for (const FAxle& A : Free)
     {

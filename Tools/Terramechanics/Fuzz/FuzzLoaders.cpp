@@ -1,0 +1,109 @@
+// libFuzzer targets for the loaders. One source, one target per loader (ACRES_FUZZ_TARGET picks the function).
+// Every input must give a clean accept or a clean error: no crash, no sanitizer report, no NaN in what is accepted.
+#include "AcresConfig.h"
+#include "AcresFarmRuntime.h"
+#include "AcresSurfaceMap.h"
+#include "SoilLibraryFile.h"
+
+#include <cmath>
+#include <cstdint>
+#include <cstdlib>
+#include <string>
+
+using namespace Acres;
+
+namespace
+{
+void Check(bool bCondition)
+{
+    if (!bCondition)
+        std::abort();
+}
+
+void FuzzConfig(const std::string& Text)
+{
+    const FConfigResult R = ParseVehicleConfig(Text, "tractor.json");
+    Check(R.Config.has_value() != !R.Errors.empty());
+    if (R.Config)
+    {
+        Check(std::isfinite(R.Config->Vehicle.MassKg) && R.Config->Vehicle.MassKg > 0.0);
+        Check(!CheckTyre(R.Config->Vehicle.Rear.Tyre).has_value());
+        // polaris.json with the shipped tractor as the shared soil and surfaces.
+        const FVehicleConfig Base = DefaultMaxxumConfig();
+        const FConfigResult P = ParseVehicleConfig(Text, "polaris.json", &Base);
+        Check(P.Config.has_value() != !P.Errors.empty());
+    }
+}
+
+void FuzzSoilLibrary(const std::string& Text)
+{
+    const auto Diffs = Tools::CompareSoilLibrary(Text, "soil_library.json");
+    (void)Diffs;
+}
+
+void FuzzSurfacePolygons(const std::string& Text)
+{
+    FSurfaceMap Map;
+    std::vector<std::string> Errors;
+    if (Map.Parse(Text, "surface_polygons.json", Errors))
+    {
+        Check(Errors.empty());
+        // Look-ups anywhere, also on the box corners, are safe.
+        for (const FSurfacePolygon& P : Map.Polygons())
+        {
+            Map.ClassAt(P.MinX, P.MinY);
+            Map.ClassAt(P.MaxX, P.MaxY);
+            Map.FieldAt(0.5 * (P.MinX + P.MaxX), 0.5 * (P.MinY + P.MaxY));
+        }
+        Map.ClassAt(NAN, 0.0);
+    }
+    else
+        Check(!Errors.empty());
+}
+
+void FuzzU8Grid(const std::string& Bytes)
+{
+    FU8Grid Grid;
+    std::string Error;
+    if (Grid.Parse(Bytes, "grid.u8", Error))
+    {
+        Check(Grid.Width > 0 && Grid.Height > 0);
+        Grid.ValueAt(Grid.OriginXM, Grid.OriginYM);
+        Grid.ValueAt(Grid.OriginXM + Grid.Width * Grid.CellM * 0.999, Grid.OriginYM + Grid.Height * Grid.CellM * 0.999);
+        Check(Grid.Serialize() == Bytes);
+    }
+    else
+        Check(!Error.empty());
+}
+
+void FuzzFarmState(const std::string& Bytes)
+{
+    static FAcresFarmRuntime Base = [] {
+        FAcresFarmRuntime F;
+        FFarmLayout L;
+        L.Width = L.Height = 4;
+        std::string Error;
+        F.Init(L, Error);
+        F.Wheel(5.0, 5.0, 0.0, 0.3, 0.3, 0.6, 0.02);
+        return F;
+    }();
+    FAcresFarmRuntime F = Base;
+    const uint64_t Before = F.Hash();
+    std::string Error;
+    if (F.Deserialize(Bytes, "farm.sav", Error))
+    {
+        Check(F.Serialize() == Bytes); // what loads, saves back to the same bytes
+        const FFarmSample S = F.Sample(8.0, 8.0, FindSoilClass("silt_loam"), 1450.0);
+        Check(std::isfinite(S.Theta) && std::isfinite(S.Wetness) && std::isfinite(S.WaterDepthM));
+    }
+    else
+        Check(F.Hash() == Before && !Error.empty()); // a refused file leaves the state as it was
+}
+} // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* Data, size_t Size)
+{
+    const std::string Input(reinterpret_cast<const char*>(Data), Size);
+    ACRES_FUZZ_TARGET(Input);
+    return 0;
+}

@@ -1,0 +1,29 @@
+#!/bin/sh
+# Runs every libFuzzer target for SECONDS each (default 10) from the seeds: the shipped content files and the small
+# binary seeds beside this script. The working corpora grow in build-fuzz/corpus/ between runs.
+#   cmake --preset fuzz && cmake --build --preset fuzz && sh Tools/Terramechanics/Fuzz/run_fuzzers.sh 600
+set -eu
+here=$(cd "$(dirname "$0")" && pwd)
+root=$(cd "$here/../../.." && pwd)
+bin=${ACRES_FUZZ_BUILD:-$root/build-fuzz}/Tools/Terramechanics
+seconds=${1:-10}
+corpus=${ACRES_FUZZ_BUILD:-$root/build-fuzz}/corpus
+seed() { mkdir -p "$corpus/$1"; shift; for f in "$@"; do cp "$f" "$corpus/$(basename "$(dirname "$f")")_$(basename "$f")" 2>/dev/null || true; done; }
+mkdir -p "$corpus"
+for t in config soil_library surface_polygons u8_grid farm_state model; do mkdir -p "$corpus/$t"; done
+cp "$root/Content/Simulation/tractor.json" "$root/Content/Simulation/polaris.json" "$corpus/config/"
+cp "$root/Content/Simulation/soil_library.json" "$corpus/soil_library/"
+cp "$root/Content/Simulation/ACRE/surface_polygons.json" "$corpus/surface_polygons/"
+cp "$here/seeds/u8_grid/"* "$corpus/u8_grid/"
+cp "$here/seeds/farm_state/"* "$corpus/farm_state/"
+status=0
+for t in config soil_library surface_polygons u8_grid farm_state model; do
+  echo "== fuzz_$t: $seconds s"
+  if ! "$bin/fuzz_$t" -max_total_time="$seconds" -max_len=200000 -rss_limit_mb=4096 -print_final_stats=1 \
+      -artifact_prefix="$corpus/crash_${t}_" "$corpus/$t" > "$corpus/fuzz_$t.log" 2>&1; then
+    echo "fuzz_$t FAILED:"; tail -n 40 "$corpus/fuzz_$t.log"; status=1
+  else
+    grep -E "stat::number_of_executed_units|stat::new_units_added" "$corpus/fuzz_$t.log" | tr '\n' ' '; echo
+  fi
+done
+exit $status

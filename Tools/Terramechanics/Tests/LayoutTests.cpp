@@ -4,7 +4,6 @@
 #include <filesystem>
 #include <fstream>
 #include <gtest/gtest.h>
-#include <regex>
 #include <set>
 #include <string>
 
@@ -15,11 +14,19 @@ std::set<std::string> IncludesOf(const std::filesystem::path& File)
     std::ifstream In(File);
     std::set<std::string> Out;
     std::string Line;
-    const std::regex Include(R"(^\s*#\s*include\s*[<"]([^>"]+)[>"])");
-    std::smatch M;
     while (std::getline(In, Line))
-        if (std::regex_search(Line, M, Include))
-            Out.insert(M[1]);
+    {
+        const size_t Hash = Line.find_first_not_of(" \t");
+        if (Hash == std::string::npos || Line[Hash] != '#')
+            continue;
+        const size_t Word = Line.find_first_not_of(" \t", Hash + 1);
+        if (Word == std::string::npos || Line.compare(Word, 7, "include") != 0)
+            continue;
+        const size_t Open = Line.find_first_of("<\"", Word + 7);
+        const size_t Close = Open == std::string::npos ? Open : Line.find_first_of(">\"", Open + 1);
+        if (Close != std::string::npos)
+            Out.insert(Line.substr(Open + 1, Close - Open - 1));
+    }
     return Out;
 }
 } // namespace

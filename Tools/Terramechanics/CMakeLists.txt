@@ -19,6 +19,7 @@ if(ACRES_BUILD_TESTS)
   add_executable(physics_tests
     physics_tests.cpp
     Tests/CliTests.cpp
+    Tests/DeterminismTests.cpp
     Tests/LayoutTests.cpp
     Tests/ConfigTests.cpp
     Tests/DriveHostTests.cpp
@@ -29,11 +30,17 @@ if(ACRES_BUILD_TESTS)
     Tests/VehicleBenchTests.cpp
   )
   target_link_libraries(physics_tests PRIVATE TerramechanicsTooling GTest::gtest fmt::fmt acres_warnings)
+  set(Toolchain "${CMAKE_CXX_COMPILER_ID}-${CMAKE_CXX_COMPILER_VERSION}-${CMAKE_BUILD_TYPE}")
+  if(ACRES_SANITIZE)
+    string(APPEND Toolchain "-asan")
+  endif()
+  target_compile_definitions(physics_tests PRIVATE ACRES_TOOLCHAIN="${Toolchain}")
 endif()
 
 if(ACRES_BUILD_TOOLS)
   add_executable(terramechanics
     terramechanics.cpp
+    Commands/CalibrateCommand.cpp
     Commands/DrawbarCommand.cpp
     Commands/DriveCommand.cpp
     Commands/SoilCommands.cpp

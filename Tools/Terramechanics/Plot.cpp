@@ -26,7 +26,8 @@ bool RenderPlot(const FPlot& Plot, const std::string& PngPath, std::string& Erro
         if (!Plot.Y2Label.empty())
             S << "set y2label '" << Plot.Y2Label << "'\nset y2tics\nset ytics nomirror\n";
         S << "set grid\nset key left top\n" << Plot.Extra << "\n";
-        S << "plot ";
+        if (!Plot.Series.empty())
+            S << "plot ";
         for (size_t I = 0; I < Plot.Series.size(); ++I)
         {
             const FPlotSeries& P = Plot.Series[I];

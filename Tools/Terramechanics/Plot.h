@@ -20,7 +20,7 @@ struct FPlot
     std::string Title, XLabel, YLabel, Y2Label;
     std::string DataPath;           ///< whitespace-separated columns, '#' header
     std::vector<FPlotSeries> Series;
-    std::string Extra;              ///< extra gnuplot commands (ranges, keys)
+    std::string Extra;              ///< extra gnuplot commands (ranges, keys); may hold the plot command itself
     int WidthPx = 900, HeightPx = 600;
 };
 

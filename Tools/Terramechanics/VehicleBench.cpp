@@ -62,6 +62,12 @@ FVehicleBench::FVehicleBench(const FVehicleConfig& InConfig, const FSoilConditio
         StaticCompression[I] = StaticCompressionM(Wheels.Params[I]);
     for (int I = 0; I < WheelCount; ++I)
         Last.Prepared[I].ContactLengthM = 0.3;
+    // Ruts of earlier passes: bands of the tyre width along both tracks, from 10 m behind to 400 m ahead.
+    if (Options.bRuts && Options.InitialRutM > 0.0)
+        for (int I : {RL, RR})
+            for (double X0 = -10.0; X0 < 400.0; X0 += 0.1)
+                Ruts.PressFootprint(X0, WheelY(I), 0.0, 0.0, 0.0, Wheels.Params[I].Tyre.WidthM,
+                                    Options.InitialRutM / RutShare);
 }
 
 double FVehicleBench::WheelX(int I) const

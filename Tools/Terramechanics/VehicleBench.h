@@ -49,6 +49,7 @@ struct FBenchOptions
     /// whose equations predict each tyre on undisturbed soil of the field's cone index.
     bool bRuts = false;
     double CompactionLayerM = 0.3;      ///< [m] H_c
+    double InitialRutM = 0.0;           ///< [m] ruts of earlier passes along both tracks (with bRuts)
 };
 
 /// One planar vehicle on the stand.

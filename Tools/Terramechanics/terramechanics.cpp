@@ -42,6 +42,7 @@ int main(int Argc, char** Argv)
     AddTyreCommands(App, Commands, Engine);
     AddDrawbarCommand(App, Commands, Engine);
     AddDriveCommand(App, Commands, Engine);
+    AddCalibrateCommand(App, Commands, Engine);
 
     std::vector<std::string> Args = NormaliseArguments(Argc, Argv);
     std::reverse(Args.begin(), Args.end()); // CLI11 takes the vector in reverse order

@@ -34,5 +34,6 @@ struct FCommand
 void AddSoilCommands(CLI::App& App, std::vector<FCommand>& Commands);
 void AddDrawbarCommand(CLI::App& App, std::vector<FCommand>& Commands, const FEngineOptions& Engine);
 void AddDriveCommand(CLI::App& App, std::vector<FCommand>& Commands, const FEngineOptions& Engine);
+void AddCalibrateCommand(CLI::App& App, std::vector<FCommand>& Commands, const FEngineOptions& Engine);
 void AddTyreCommands(CLI::App& App, std::vector<FCommand>& Commands, const FEngineOptions& Engine);
 } // namespace Acres::Cli

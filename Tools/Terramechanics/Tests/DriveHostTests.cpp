@@ -2,6 +2,7 @@
 // the vehicle's own ruts without a farm, and the limitation of keys 1 to 6.
 #include "AcreMap.h"
 #include "DriveHost.h"
+#include "VehicleBench.h"
 #include "TestSupport.h"
 
 #include <gtest/gtest.h>
@@ -149,4 +150,38 @@ TEST(DriveF21, TillageLoosensTheTrack)
     EXPECT_TRUE(H->LastGround[FL].bTilled);
     EXPECT_DOUBLE_EQ(H->LastGround[FL].UndisturbedDensityKgM3, FindSoilClass("silt_loam")->LooseDensityKgM3);
     EXPECT_GT(H->Last.Prepared[FL].WheelDepthM, 0.02); // loose soil sinks more than firm F21 (1.1 cm)
+}
+
+TEST(Calibration, GameAndStandRearSlipAgreeWithinPointThreePercent)
+{
+    // Spec, "Verification": the rear slip of the game and of the test stand agree to 0.3 percentage points. Here at
+    // 12 kN on F21 at field capacity and saturated (the full study: Calibration/Tractor/soil_weather_results.md).
+    const FSoilClass& Silt = *FindSoilClass("silt_loam");
+    for (double Theta : {FieldCapacityTheta(Silt), ThetaAtSaturation(Silt, 1.0, Silt.FirmDensityKgM3)})
+    {
+        FAcresFarmRuntime Farm = F21Farm();
+        const AcreMap::FBox F21 = AcreMap::FieldBox(2, 1);
+        Farm.SetTheta(F21.MinX, F21.MinY, F21.MaxX, F21.MaxY, Theta);
+        FRoute Route;
+        Route.Points = {{F21.MinX + 20.0, 500.0}, {F21.MaxX - 20.0, 500.0}};
+        Route.SpeedMS = 10.0;
+        FDriveHost H(Tractor(), Acre(), &Farm, FHostOptions{}, Route.Points[0].X, 500.0, 0.0);
+        size_t Next = 1;
+        double Game = 0.0;
+        int N = 0;
+        while (H.TimeS < 25.0)
+        {
+            const FDriverOutput D = FollowRoute(H, Route, Next);
+            H.Step(D.Controls, D.SteerRad, 12000.0 * std::min(1.0, H.TimeS / 2.0));
+            if (H.TimeS >= 12.0)
+                Game += 0.5 * (H.Last.Forces[RL].SlipValue + H.Last.Forces[RR].SlipValue), ++N;
+        }
+        Game /= N;
+        Bench::FBenchOptions O;
+        O.bRuts = true;
+        const Bench::FSetPullResult S =
+            Bench::RunSetPull(Tractor(), *Bench::NamedCondition(Silt, "firm", Theta), 12000.0, 3, O, 25.0);
+        EXPECT_NEAR(Game * 100.0, S.RearSlip * 100.0, 0.3) << Theta;
+        EXPECT_GT(Game, 0.02);
+    }
 }

@@ -1,0 +1,30 @@
+// GoldenHashes.h: the state hashes of the F21 scenario (20 s of the game host with the farm) and of the drawbar sweep
+// on firm loam, per toolchain. A change of the model or of its arithmetic changes them: update them in the same
+// commit, with the reason. The toolchain key is COMPILER-VERSION-BUILDTYPE[-asan], from CMake.
+#pragma once
+
+#include <cstdint>
+#include <string_view>
+
+namespace Acres::Tests
+{
+struct FGoldenHashes
+{
+    std::string_view Toolchain;
+    uint64_t F21;
+    uint64_t Drawbar;
+};
+
+inline constexpr FGoldenHashes GoldenHashes[] = {
+    {"GNU-12.2.0-RelWithDebInfo", 0x3d754ba2e75c4247ull, 0xd1755cd4ca8978c7ull},
+    {"GNU-12.2.0-RelWithDebInfo-asan", 0x3d754ba2e75c4247ull, 0xd1755cd4ca8978c7ull},
+};
+
+inline const FGoldenHashes* GoldenHashesFor(std::string_view Toolchain)
+{
+    for (const FGoldenHashes& G : GoldenHashes)
+        if (G.Toolchain == Toolchain)
+            return &G;
+    return nullptr;
+}
+} // namespace Acres::Tests

@@ -47,13 +47,21 @@ double FDriveHost::WheelY(int I) const
 
 void FDriveHost::Step(const FDriveControls& Controls, double SteerRad, double DrawbarN)
 {
+    BeginStep(Controls, SteerRad, DrawbarN);
+    StepWheels(VehicleConfig.Vehicle, Wheels, In, Last);
+    EndStep();
+}
+
+FWheelBatchItem FDriveHost::BatchItem() { return {&VehicleConfig.Vehicle, &Wheels, &In, &Last}; }
+
+void FDriveHost::BeginStep(const FDriveControls& Controls, double SteerRad, double DrawbarN)
+{
     const FVehicleParameters& Vp = VehicleConfig.Vehicle;
-    const double Dt = Options.DtS, M = Vp.MassKg;
+    const double Dt = Options.DtS;
     const double Cy = std::cos(Yaw), Sy = std::sin(Yaw);
-    FWheelStepInput In;
+    Drawbar = DrawbarN;
     In.Controls = Controls;
     In.DtS = Dt;
-    double Steer[WheelCount];
     for (int I = 0; I < WheelCount; ++I)
     {
         const double Xi = WheelX(I), Yi = WheelY(I);
@@ -74,8 +82,14 @@ void FDriveHost::Step(const FDriveControls& Controls, double SteerRad, double Dr
                                          VehicleConfig.MaxSinkageM(), &SoilCache[I]);
         In.Ground[I] = LastGround[I].Sample;
     }
-    const std::array<FWheelState, WheelCount> Before = Wheels.States;
-    StepWheels(Vp, Wheels, In, Last);
+    Before = Wheels.States;
+}
+
+void FDriveHost::EndStep()
+{
+    const FVehicleParameters& Vp = VehicleConfig.Vehicle;
+    const double Dt = Options.DtS, M = Vp.MassKg, DrawbarN = Drawbar;
+    const FDriveControls& Controls = In.Controls;
 
     // Wheel forces into the body frame: F_x along the wheel, F_y to its right.
     double Fx[WheelCount], Fy[WheelCount];

@@ -36,6 +36,11 @@ public:
     /// One physics step with the driver's controls, the front wheels' steering angle [rad, + left] and the pull
     /// of an implement at the hitch [N, backwards along the heading].
     void Step(const FDriveControls& Controls, double SteerRad, double DrawbarN = 0.0);
+    /// The step in three parts, so that a fleet can step the wheels of all its vehicles in one batch:
+    /// BeginStep (ground and kinematics), StepWheels or StepWheelsBatch on BatchItem(), EndStep (chassis, ruts, farm).
+    void BeginStep(const FDriveControls& Controls, double SteerRad, double DrawbarN = 0.0);
+    FWheelBatchItem BatchItem();
+    void EndStep();
     /// Clears the vehicle's own rut map (a reset of the game without a farm).
     void ResetOwnRuts() { OwnRuts.Clear(); }
 
@@ -47,6 +52,7 @@ public:
     std::array<FPoint2, WheelCount> ContactPoints;
     std::array<FSoilStateCache, WheelCount> SoilCache;
     FRutMap OwnRuts;
+    FWheelStepInput In;
     const FVehicleConfig& Config() const { return VehicleConfig; }
     uint64_t StateHash() const;
 
@@ -61,6 +67,9 @@ private:
     double StaticCompression[WheelCount] = {};
     double YawInertiaKgM2 = 0.0;
     double FarmClock = 0.0;
+    double Drawbar = 0.0;
+    std::array<double, WheelCount> Steer{};
+    std::array<FWheelState, WheelCount> Before{};
 };
 
 /// Builds the farm runtime of a map: 4 m cells over the polygons' extent (or the survey grid's), the class of each

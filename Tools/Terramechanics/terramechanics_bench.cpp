@@ -81,6 +81,27 @@ struct FFleet
                 H.X = StartX[I];
         }
     }
+    // The same step with the wheels of all vehicles in one batch (StepWheelsBatch).
+    std::vector<FWheelBatchItem> Items;
+    void StepBatched()
+    {
+        FDriveControls C;
+        C.Gear = 3;
+        C.Throttle = 0.9;
+        Items.clear();
+        for (auto& H : Hosts)
+        {
+            H->BeginStep(C, 0.0);
+            Items.push_back(H->BatchItem());
+        }
+        StepWheelsBatch(Items);
+        for (size_t I = 0; I < Hosts.size(); ++I)
+        {
+            Hosts[I]->EndStep();
+            if (Hosts[I]->X > StartX[I] + 300.0)
+                Hosts[I]->X = StartX[I];
+        }
+    }
 };
 } // namespace
 
@@ -169,6 +190,23 @@ static void BM_VehicleStep(benchmark::State& State)
                                                                                              benchmark::Counter::kInvert);
 }
 BENCHMARK(BM_VehicleStep)->Arg(1)->Arg(100)->Arg(1000)->Unit(benchmark::kMicrosecond);
+
+// The whole step of many vehicles with their wheels batched: per wheel and per vehicle.
+static void BM_VehicleStepBatched(benchmark::State& State)
+{
+    FFleet Fleet(static_cast<int>(State.range(0)));
+    for (int I = 0; I < 120; ++I)
+        Fleet.StepBatched();
+    for (auto _ : State)
+        Fleet.StepBatched();
+    const double Wheels = static_cast<double>(State.range(0)) * WheelCount;
+    State.SetItemsProcessed(State.iterations() * State.range(0));
+    State.counters["ns_per_wheel"] = benchmark::Counter(static_cast<double>(State.iterations()) * Wheels,
+                                                        benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+    State.counters["ns_per_vehicle"] = benchmark::Counter(static_cast<double>(State.iterations()) * Wheels / WheelCount,
+                                                          benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+BENCHMARK(BM_VehicleStepBatched)->Arg(100)->Arg(1000)->Unit(benchmark::kMicrosecond);
 
 // The farm's water model over the whole ACRE map (about 366,000 cells of 4 m), one step.
 static void BM_FarmAdvance(benchmark::State& State)

@@ -6,6 +6,8 @@
 #include "TestSupport.h"
 
 #include <gtest/gtest.h>
+#include <memory>
+#include <random>
 
 using namespace Acres;
 using namespace Acres::Host;
@@ -184,4 +186,73 @@ TEST(Calibration, GameAndStandRearSlipAgreeWithinPointThreePercent)
         EXPECT_NEAR(Game * 100.0, S.RearSlip * 100.0, 0.3) << Theta;
         EXPECT_GT(Game, 0.02);
     }
+}
+
+TEST(Batch, StepWheelsBatchIsBitIdenticalToStepWheels)
+{
+    // Twelve Maxxums on different fields, stepped one by one and in one batch: the same bits after 300 steps. The
+    // farm's water step belongs to its owner here (stepping it inside each vehicle would order it between them).
+    auto Fleet = [](FAcresFarmRuntime& Farm) {
+        std::vector<std::unique_ptr<FDriveHost>> Hosts;
+        FHostOptions O;
+        O.bAdvanceFarm = false;
+        for (int I = 0; I < 12; ++I)
+        {
+            const AcreMap::FBox B = AcreMap::FieldBox(1 + I % 6, 1 + I / 6);
+            Hosts.push_back(std::make_unique<FDriveHost>(Tractor(), Acre(), &Farm, O, B.MinX + 30.0,
+                                                         B.MinY + 50.0, 0.1 * I));
+            Hosts.back()->U = 1.0 + 0.1 * I;
+        }
+        return Hosts;
+    };
+    FAcresFarmRuntime FarmA = F21Farm(), FarmB = F21Farm();
+    auto A = Fleet(FarmA), B = Fleet(FarmB);
+    FDriveControls C;
+    C.Gear = 3;
+    C.Throttle = 0.8;
+    std::vector<FWheelBatchItem> Items;
+    for (int Step = 0; Step < 300; ++Step)
+    {
+        for (auto& H : A)
+            H->Step(C, 0.05, 3000.0);
+        Items.clear();
+        for (auto& H : B)
+        {
+            H->BeginStep(C, 0.05, 3000.0);
+            Items.push_back(H->BatchItem());
+        }
+        StepWheelsBatch(Items);
+        for (auto& H : B)
+            H->EndStep();
+    }
+    for (size_t I = 0; I < A.size(); ++I)
+        EXPECT_EQ(A[I]->StateHash(), B[I]->StateHash()) << I;
+    EXPECT_EQ(FarmA.Hash(), FarmB.Hash());
+}
+
+TEST(Batch, FastBisectionIsTheReferenceBisection)
+{
+    // The flexible-mode shortcut of PrepareWheel's bisection against the plain bisection: the same load, bit for
+    // bit, over random soils, loads, compressions, slips and ruts.
+    std::mt19937_64 Rng(7);
+    std::uniform_real_distribution<double> U(0.0, 1.0);
+    const FWheelParams W = MakeVehicleWheels(Tractor().Vehicle).Params[RL];
+    int Flexible = 0;
+    for (int I = 0; I < 20000; ++I)
+    {
+        const FSoilClass& C = SoilClassAt(static_cast<int>(U(Rng) * 7));
+        FGroundSample G;
+        G.Model = EGroundModel::SoilLibrary;
+        G.Soil = SoilStateAt(C, C.ThetaResidual + U(Rng) * 0.4, C.LooseDensityKgM3 + U(Rng) * 500.0);
+        G.RutDepthM = U(Rng) < 0.5 ? 0.0 : 0.05 * U(Rng);
+        G.MaxSinkageM = 0.35;
+        FWheelKinematics K;
+        K.CompressionM = U(Rng) * 0.2;
+        K.CompressionRateMS = (U(Rng) - 0.5) * 0.2;
+        const double Lag = U(Rng) * 0.9;
+        const double Fast = WheelLoadBisection(W, G, K, Lag, true), Plain = WheelLoadBisection(W, G, K, Lag, false);
+        ASSERT_EQ(Fast, Plain) << I;
+        Flexible += TyreOnSoil(G.Soil, W.Tyre, Fast, Lag).Mode == ETyreMode::Flexible;
+    }
+    EXPECT_GT(Flexible, 1000); // the shortcut was exercised
 }

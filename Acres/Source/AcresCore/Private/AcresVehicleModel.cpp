@@ -181,55 +181,119 @@ double WheelDepthAtLoad(const FGroundSample& Ground, const FTyreParams& Tyre, do
     return 0.0;
 }
 
-double WheelLoadBisection(const FWheelParams& Wheel, const FGroundSample& Ground, const FWheelKinematics& Motion,
-                          double SlipLag, bool bFast, FSinkageCache* Cache)
+namespace
 {
-    // The flexible mode's sinkage does not depend on the load: above the load N* where p_gcr(N*) = p_g the wheel
-    // depth is a constant, found once. N* from z_0(N*) = (p_g / k)^(1/n):
-    //   N* = z_f^((2n+1)/2) (3 - n)(k_c + b k_phi) sqrt(2 r) / 3.
-    // Trial loads clearly above N* (by 1e-9) take the constant; the others, and the band around N*, take the full
-    // TyreSinkage, so the bisection makes the same decisions as the plain one, bit for bit (test PrepareWheel.*).
+// The bisection of one wheel, split so that a batch can interleave the 18 steps of many wheels.
+struct FLoadSearch
+{
+    const FWheelParams* Wheel;
+    const FGroundSample* Ground;
+    const FWheelKinematics* Motion;
+    double SlipLag;
     double FlatDepth = 0.0, Threshold = INFINITY;
-    const FTyreParams& T = Wheel.Tyre;
-    if (bFast && Ground.Model == EGroundModel::SoilLibrary && T.InflationPa > 0.0)
+    double Lo = 0.0, Hi = 0.0;
+    bool bOnGround = false;
+
+    double Residual(double N) const
     {
-        const FSoilState& S = Ground.Soil;
-        double Zf = 0.0;
-        if (Cache && Cache->Kc == S.BekkerKc && Cache->Kphi == S.BekkerKphi && Cache->N == S.BekkerN &&
-            Cache->GroundPressurePa == T.GroundPressurePa() && Cache->WidthM == T.WidthM && Cache->RadiusM == T.RadiusM)
-        {
-            Zf = Cache->FlatSinkageM;
-            Threshold = Cache->ThresholdN;
-        }
-        else
-        {
-            const double K = S.BekkerKc / T.WidthM + S.BekkerKphi, Nb = S.BekkerN;
-            Zf = std::pow(T.GroundPressurePa() / K, 1.0 / Nb);
-            Threshold = std::pow(Zf, (2.0 * Nb + 1.0) / 2.0) * (3.0 - Nb) * (S.BekkerKc + T.WidthM * S.BekkerKphi) *
-                        std::sqrt(2.0 * T.RadiusM) / 3.0 * (1.0 + 1e-9);
-            if (Cache)
-                *Cache = {S.BekkerKc, S.BekkerKphi, S.BekkerN, T.GroundPressurePa(), T.WidthM, T.RadiusM, Zf, Threshold};
-        }
-        const double ZMax = std::isfinite(Ground.MaxSinkageM) ? std::max(0.0, Ground.MaxSinkageM) : 0.0;
-        FlatDepth = std::max(Ground.RutDepthM, std::min(LyaskoSlipSinkageM(Zf, SlipLag), ZMax));
+        const double Depth = N > Threshold ? FlatDepth : WheelDepthAtLoad(*Ground, Wheel->Tyre, N, SlipLag);
+        return SuspensionLoad(Wheel->Suspension, Motion->CompressionM - Depth, Motion->CompressionRateMS) - N;
     }
-    auto Residual = [&](double N) {
-        const double Depth = N > Threshold ? FlatDepth : WheelDepthAtLoad(Ground, T, N, SlipLag);
-        return SuspensionLoad(Wheel.Suspension, Motion.CompressionM - Depth, Motion.CompressionRateMS) - N;
-    };
-    if (!(Residual(0.0) > 0.0))
-        return 0.0;
-    double Lo = 0.0, Hi = PrepareLoadRange * Wheel.StaticLoadN;
-    for (int I = 0; I < PrepareBisectionSteps; ++I)
+
+    void Start(bool bFast, FSinkageCache* Cache)
+    {
+        // The flexible mode's sinkage does not depend on the load: above the load N* where p_gcr(N*) = p_g the
+        // wheel depth is a constant, found once. N* from z_0(N*) = (p_g / k)^(1/n):
+        //   N* = z_f^((2n+1)/2) (3 - n)(k_c + b k_phi) sqrt(2 r) / 3.
+        // Trial loads clearly above N* (by 1e-9) take the constant; the others, and the band around N*, take the
+        // full TyreSinkage, so the bisection makes the same decisions as the plain one, bit for bit.
+        const FTyreParams& T = Wheel->Tyre;
+        if (bFast && Ground->Model == EGroundModel::SoilLibrary && T.InflationPa > 0.0)
+        {
+            const FSoilState& S = Ground->Soil;
+            double Zf = 0.0;
+            if (Cache && Cache->Kc == S.BekkerKc && Cache->Kphi == S.BekkerKphi && Cache->N == S.BekkerN &&
+                Cache->GroundPressurePa == T.GroundPressurePa() && Cache->WidthM == T.WidthM &&
+                Cache->RadiusM == T.RadiusM)
+            {
+                Zf = Cache->FlatSinkageM;
+                Threshold = Cache->ThresholdN;
+            }
+            else
+            {
+                const double K = S.BekkerKc / T.WidthM + S.BekkerKphi, Nb = S.BekkerN;
+                Zf = std::pow(T.GroundPressurePa() / K, 1.0 / Nb);
+                Threshold = std::pow(Zf, (2.0 * Nb + 1.0) / 2.0) * (3.0 - Nb) * (S.BekkerKc + T.WidthM * S.BekkerKphi) *
+                            std::sqrt(2.0 * T.RadiusM) / 3.0 * (1.0 + 1e-9);
+                if (Cache)
+                    *Cache = {S.BekkerKc, S.BekkerKphi, S.BekkerN, T.GroundPressurePa(), T.WidthM, T.RadiusM, Zf, Threshold};
+            }
+            const double ZMax = std::isfinite(Ground->MaxSinkageM) ? std::max(0.0, Ground->MaxSinkageM) : 0.0;
+            FlatDepth = std::max(Ground->RutDepthM, std::min(LyaskoSlipSinkageM(Zf, SlipLag), ZMax));
+        }
+        bOnGround = Residual(0.0) > 0.0;
+        Lo = 0.0;
+        Hi = PrepareLoadRange * Wheel->StaticLoadN;
+    }
+
+    void Step()
     {
         const double Mid = 0.5 * (Lo + Hi);
         (Residual(Mid) > 0.0 ? Lo : Hi) = Mid;
     }
-    return 0.5 * (Lo + Hi);
+
+    double Load() const { return bOnGround ? 0.5 * (Lo + Hi) : 0.0; }
+};
+} // namespace
+
+double WheelLoadBisection(const FWheelParams& Wheel, const FGroundSample& Ground, const FWheelKinematics& Motion,
+                          double SlipLag, bool bFast, FSinkageCache* Cache)
+{
+    FLoadSearch S{&Wheel, &Ground, &Motion, SlipLag};
+    S.Start(bFast, Cache);
+    if (!S.bOnGround)
+        return 0.0;
+    for (int I = 0; I < PrepareBisectionSteps; ++I)
+        S.Step();
+    return S.Load();
+}
+
+void WheelLoadBisectionBatch(std::span<const FWheelParams* const> Wheels, std::span<const FGroundSample* const> Grounds,
+                             std::span<const FWheelKinematics* const> Motions, std::span<FWheelState* const> States,
+                             std::span<double> LoadsN)
+{
+    // The 18 steps of every wheel, interleaved: the steps of different wheels are independent, so their latencies
+    // overlap. Each wheel makes exactly the decisions of WheelLoadBisection (test Batch.*).
+    constexpr size_t Block = 64;
+    FLoadSearch Search[Block] = {};
+    for (size_t First = 0; First < Wheels.size(); First += Block)
+    {
+        const size_t Count = std::min(Block, Wheels.size() - First);
+        for (size_t I = 0; I < Count; ++I)
+        {
+            const size_t W = First + I;
+            Search[I] = FLoadSearch{Wheels[W], Grounds[W], Motions[W], States[W]->SlipLag};
+            Search[I].Start(true, &States[W]->SinkageCache);
+        }
+        for (int Step = 0; Step < PrepareBisectionSteps; ++Step)
+            for (size_t I = 0; I < Count; ++I)
+                if (Search[I].bOnGround)
+                    Search[I].Step();
+        for (size_t I = 0; I < Count; ++I)
+            LoadsN[First + I] = Search[I].Load();
+    }
 }
 
 FPreparedWheel PrepareWheel(const FWheelParams& Wheel, const FGroundSample& Ground, const FWheelKinematics& Motion,
                             FWheelState& State, double DtS)
+{
+    // Load and sinkage together: bisection of 0 .. 6 N_0 in 18 steps for SuspensionLoad(c - z_w(N)) = N.
+    const double N = WheelLoadBisection(Wheel, Ground, Motion, State.SlipLag, true, &State.SinkageCache);
+    return PrepareWheelWithLoad(Wheel, Ground, Motion, State, DtS, N);
+}
+
+FPreparedWheel PrepareWheelWithLoad(const FWheelParams& Wheel, const FGroundSample& Ground,
+                                    const FWheelKinematics& Motion, FWheelState& State, double DtS, double N)
 {
     FPreparedWheel P;
     P.Model = Ground.Model;
@@ -241,8 +305,6 @@ FPreparedWheel PrepareWheel(const FWheelParams& Wheel, const FGroundSample& Grou
     P.Law = Ground.Model == EGroundModel::Hard ? EContactLaw::Hard : EContactLaw::Soil;
     P.bSteadySlip = Ground.bSteadySlip || Ground.Model == EGroundModel::LegacySoil;
 
-    // Load and sinkage together: bisection of 0 .. 6 N_0 in 18 steps for SuspensionLoad(c - z_w(N)) = N.
-    const double N = WheelLoadBisection(Wheel, Ground, Motion, State.SlipLag, true, &State.SinkageCache);
     if (!(N > 0.0))
     {
         State.LateralForceN = 0.0;

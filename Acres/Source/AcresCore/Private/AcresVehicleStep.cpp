@@ -1,6 +1,7 @@
 #include "AcresVehicleStep.h"
 
 #include <cmath>
+#include <vector>
 
 namespace Acres
 {
@@ -35,11 +36,12 @@ FVehicleWheels MakeVehicleWheels(const FVehicleParameters& V)
 
 double StaticCompressionM(const FWheelParams& Wheel) { return Wheel.StaticLoadN / Wheel.Suspension.RateNM; }
 
-void StepWheels(const FVehicleParameters& Vehicle, FVehicleWheels& Wheels, const FWheelStepInput& In,
+namespace
+{
+// The driveline and the settling of one vehicle whose wheels are prepared.
+void FinishStep(const FVehicleParameters& Vehicle, FVehicleWheels& Wheels, const FWheelStepInput& In,
                 FWheelStepOutput& Out)
 {
-    for (int I = 0; I < WheelCount; ++I)
-        Out.Prepared[I] = PrepareWheel(Wheels.Params[I], In.Ground[I], In.Motion[I], Wheels.States[I], In.DtS);
     if (In.bPrescribedSpeeds)
         for (int I = 0; I < WheelCount; ++I)
             Wheels.States[I].SpeedRadS = In.PrescribedSpeedRadS[I];
@@ -48,5 +50,44 @@ void StepWheels(const FVehicleParameters& Vehicle, FVehicleWheels& Wheels, const
     else
         SolveDriveline(Vehicle.Driveline, In.Controls, Out.Prepared, Wheels.States, Wheels.Driveline, In.DtS);
     SettleWheels(Out.Prepared, Wheels.States, Out.Forces, In.DtS);
+}
+} // namespace
+
+void StepWheels(const FVehicleParameters& Vehicle, FVehicleWheels& Wheels, const FWheelStepInput& In,
+                FWheelStepOutput& Out)
+{
+    for (int I = 0; I < WheelCount; ++I)
+        Out.Prepared[I] = PrepareWheel(Wheels.Params[I], In.Ground[I], In.Motion[I], Wheels.States[I], In.DtS);
+    FinishStep(Vehicle, Wheels, In, Out);
+}
+
+void StepWheelsBatch(std::span<const FWheelBatchItem> Items)
+{
+    // Structure of arrays for the bisections: pointers to every wheel's inputs and state.
+    static thread_local std::vector<const FWheelParams*> Params;
+    static thread_local std::vector<const FGroundSample*> Grounds;
+    static thread_local std::vector<const FWheelKinematics*> Motions;
+    static thread_local std::vector<FWheelState*> States;
+    static thread_local std::vector<double> Loads;
+    const size_t Count = Items.size() * WheelCount;
+    Params.resize(Count), Grounds.resize(Count), Motions.resize(Count), States.resize(Count), Loads.resize(Count);
+    for (size_t V = 0; V < Items.size(); ++V)
+        for (int I = 0; I < WheelCount; ++I)
+        {
+            const size_t W = V * WheelCount + I;
+            Params[W] = &Items[V].Wheels->Params[I];
+            Grounds[W] = &Items[V].Input->Ground[I];
+            Motions[W] = &Items[V].Input->Motion[I];
+            States[W] = &Items[V].Wheels->States[I];
+        }
+    WheelLoadBisectionBatch(Params, Grounds, Motions, States, Loads);
+    for (size_t V = 0; V < Items.size(); ++V)
+    {
+        const FWheelBatchItem& B = Items[V];
+        for (int I = 0; I < WheelCount; ++I)
+            B.Output->Prepared[I] = PrepareWheelWithLoad(B.Wheels->Params[I], B.Input->Ground[I], B.Input->Motion[I],
+                                                         B.Wheels->States[I], B.Input->DtS, Loads[V * WheelCount + I]);
+        FinishStep(*B.Vehicle, *B.Wheels, *B.Input, *B.Output);
+    }
 }
 } // namespace Acres

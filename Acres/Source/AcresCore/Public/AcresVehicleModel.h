@@ -240,11 +240,19 @@ double WheelDepthAtLoad(const FGroundSample& Ground, const FTyreParams& Tyre, do
 double WheelLoadBisection(const FWheelParams& Wheel, const FGroundSample& Ground, const FWheelKinematics& Motion,
                           double SlipLag, bool bFast, FSinkageCache* Cache = nullptr);
 
+/// The bisections of many wheels at once, their 18 steps interleaved; each load is that of WheelLoadBisection.
+void WheelLoadBisectionBatch(std::span<const FWheelParams* const> Wheels, std::span<const FGroundSample* const> Grounds,
+                             std::span<const FWheelKinematics* const> Motions, std::span<FWheelState* const> States,
+                             std::span<double> LoadsN);
+
 /// Load and sinkage solved together, the contact, the lateral force and the friction circle (spec, PrepareWheel).
 /// The load is the N in 0 .. 6 N_0 for which SuspensionLoad(c - z_w(N), c') = N, by bisection in 18 steps.
 /// Updates State.LateralForceN.
 FPreparedWheel PrepareWheel(const FWheelParams& Wheel, const FGroundSample& Ground, const FWheelKinematics& Motion,
                             FWheelState& State, double DtS);
+/// PrepareWheel after its bisection: the contact, the lateral force and the friction circle at the load N.
+FPreparedWheel PrepareWheelWithLoad(const FWheelParams& Wheel, const FGroundSample& Ground,
+                                    const FWheelKinematics& Motion, FWheelState& State, double DtS, double LoadN);
 /// The Polaris calls the same function with the wheel parameters of polaris.json (spec, "Shared Use by the Polaris").
 FPreparedWheel PrepareUtvWheel(const FWheelParams& Wheel, const FGroundSample& Ground, const FWheelKinematics& Motion,
                                FWheelState& State, double DtS);

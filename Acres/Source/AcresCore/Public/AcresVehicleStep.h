@@ -7,6 +7,7 @@
 #include "AcresVehicleModel.h"
 
 #include <array>
+#include <span>
 
 namespace Acres
 {
@@ -44,4 +45,16 @@ struct FWheelStepOutput
 /// One step of the four wheels: prepare, solve the driveline (Maxxum or Polaris by the driveline kind), settle.
 void StepWheels(const FVehicleParameters& Vehicle, FVehicleWheels& Wheels, const FWheelStepInput& In,
                 FWheelStepOutput& Out);
+
+/// One vehicle of a batch.
+struct FWheelBatchItem
+{
+    const FVehicleParameters* Vehicle;
+    FVehicleWheels* Wheels;
+    const FWheelStepInput* Input;
+    FWheelStepOutput* Output;
+};
+/// StepWheels for many vehicles: the load bisections of all wheels interleaved (structure of arrays), then each
+/// wheel's contact, each vehicle's driveline and settling. The results are those of StepWheels, bit for bit.
+void StepWheelsBatch(std::span<const FWheelBatchItem> Items);
 } // namespace Acres

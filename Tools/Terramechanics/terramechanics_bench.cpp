@@ -42,6 +42,22 @@ FWorld& World()
     return W;
 }
 
+// Every benchmark reports the same counters (the CSV reporter needs one header): per wheel and per vehicle step
+// where they apply (0 elsewhere), and the memory figures of the farm benchmark.
+void SetCounters(benchmark::State& State, double WheelsPerIteration, double VehiclesPerIteration)
+{
+    const double Iterations = static_cast<double>(State.iterations());
+    auto PerItem = [&](double Items) {
+        return Items > 0.0 ? benchmark::Counter(Iterations * Items, benchmark::Counter::kIsRate | benchmark::Counter::kInvert)
+                           : benchmark::Counter(0.0);
+    };
+    State.counters["s_per_wheel"] = PerItem(WheelsPerIteration);
+    State.counters["s_per_vehicle"] = PerItem(VehiclesPerIteration);
+    for (const char* Name : {"farm_state_mb", "saved_state_mb", "rut_bytes_per_m2_driven", "track_area_m2", "cells"})
+        if (!State.counters.count(Name))
+            State.counters[Name] = 0.0;
+}
+
 const FSoilState& F21State()
 {
     static const FSoilState S = SoilStateAt(*FindSoilClass("silt_loam"), 0.2242, 1450.0);
@@ -116,6 +132,7 @@ static void BM_Floor(benchmark::State& State)
             X = std::exp(-X) + 1.0;
         benchmark::DoNotOptimize(X);
     }
+    SetCounters(State, 0.0, 0.0);
 }
 BENCHMARK(BM_Floor);
 
@@ -128,6 +145,7 @@ static void BM_SoilStateAt(benchmark::State& State)
         Theta = Theta > 0.3 ? 0.2242 : Theta + 1e-6;
         benchmark::DoNotOptimize(SoilStateAt(C, Theta, 1450.0, 0.0, 0.0));
     }
+    SetCounters(State, 0.0, 0.0);
 }
 BENCHMARK(BM_SoilStateAt);
 
@@ -140,6 +158,7 @@ static void BM_TyreOnSoil(benchmark::State& State)
         N = N > 18000.0 ? 17120.0 : N + 0.1;
         benchmark::DoNotOptimize(TyreOnSoil(F21State(), T, N, 0.05, 0.0, 0.35));
     }
+    SetCounters(State, 0.0, 0.0);
 }
 BENCHMARK(BM_TyreOnSoil);
 
@@ -158,6 +177,7 @@ static void BM_PrepareWheel(benchmark::State& State)
         K.CompressionM += 1e-9;
         benchmark::DoNotOptimize(PrepareWheel(W, G, K, S, DefaultStepS));
     }
+    SetCounters(State, 0.0, 0.0);
 }
 BENCHMARK(BM_PrepareWheel);
 
@@ -170,10 +190,7 @@ static void BM_WheelStep(benchmark::State& State)
         Fleet.Step();
     for (auto _ : State)
         Fleet.Step();
-    State.SetItemsProcessed(State.iterations() * WheelCount);
-    State.counters["ns_per_wheel"] =
-        benchmark::Counter(static_cast<double>(State.iterations() * WheelCount), benchmark::Counter::kIsRate |
-                                                                                    benchmark::Counter::kInvert);
+    SetCounters(State, WheelCount, 1.0);
 }
 BENCHMARK(BM_WheelStep)->Unit(benchmark::kNanosecond);
 
@@ -185,9 +202,7 @@ static void BM_VehicleStep(benchmark::State& State)
     for (auto _ : State)
         Fleet.Step();
     const double Vehicles = static_cast<double>(State.range(0));
-    State.SetItemsProcessed(State.iterations() * State.range(0));
-    State.counters["ns_per_vehicle"] = benchmark::Counter(static_cast<double>(State.iterations()) * Vehicles, benchmark::Counter::kIsRate |
-                                                                                             benchmark::Counter::kInvert);
+    SetCounters(State, Vehicles * WheelCount, Vehicles);
 }
 BENCHMARK(BM_VehicleStep)->Arg(1)->Arg(100)->Arg(1000)->Unit(benchmark::kMicrosecond);
 
@@ -199,12 +214,8 @@ static void BM_VehicleStepBatched(benchmark::State& State)
         Fleet.StepBatched();
     for (auto _ : State)
         Fleet.StepBatched();
-    const double Wheels = static_cast<double>(State.range(0)) * WheelCount;
-    State.SetItemsProcessed(State.iterations() * State.range(0));
-    State.counters["ns_per_wheel"] = benchmark::Counter(static_cast<double>(State.iterations()) * Wheels,
-                                                        benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
-    State.counters["ns_per_vehicle"] = benchmark::Counter(static_cast<double>(State.iterations()) * Wheels / WheelCount,
-                                                          benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+    const double Vehicles = static_cast<double>(State.range(0));
+    SetCounters(State, Vehicles * WheelCount, Vehicles);
 }
 BENCHMARK(BM_VehicleStepBatched)->Arg(100)->Arg(1000)->Unit(benchmark::kMicrosecond);
 
@@ -214,7 +225,43 @@ static void BM_FarmAdvance(benchmark::State& State)
     for (auto _ : State)
         World().Farm.Advance(1.0, FFarmWeather{2.0, 3.0});
     State.counters["cells"] = static_cast<double>(World().Farm.Width()) * World().Farm.Height();
+    SetCounters(State, 0.0, 0.0);
 }
 BENCHMARK(BM_FarmAdvance)->Unit(benchmark::kMillisecond);
+
+// Memory: a day of field work on the ACRE map. Three fields of 14.4 ha worked with a 6 m implement (63 passes of
+// 380 m each, about 8 h at 2.4 m/s), both tracks of the Maxxum pressed as the farm's Wheel does every 1/120 s.
+static void BM_FarmDayOfFieldWork(benchmark::State& State)
+{
+    double Bytes = 0, SaveBytes = 0, PerM2 = 0, Driven = 0;
+    for (auto _ : State)
+    {
+        FAcresFarmRuntime Farm = World().Farm;
+        const size_t Before = Farm.MemoryBytes();
+        double Track = 0.0;
+        for (int Field : {0, 1, 2})
+        {
+            const AcreMap::FBox B = AcreMap::FieldBox(2, 1 + Field);
+            for (int Pass = 0; Pass < 63; ++Pass)
+            {
+                const double Y = B.MinY + 3.0 + 6.0 * Pass;
+                for (double X = B.MinX; X < B.MaxX; X += 2.4 / 120.0)
+                    for (double Side : {-0.915, 0.915})
+                        Farm.Wheel(X, Y + Side, 0.0, 0.15, 0.19, 0.65, 0.011);
+                Track += 2.0 * (B.MaxX - B.MinX) * 0.65;
+            }
+        }
+        Bytes = static_cast<double>(Farm.MemoryBytes());
+        SaveBytes = static_cast<double>(Farm.Serialize().size());
+        PerM2 = (Bytes - static_cast<double>(Before)) / Track;
+        Driven = Track;
+    }
+    State.counters["farm_state_mb"] = Bytes / 1e6;
+    State.counters["saved_state_mb"] = SaveBytes / 1e6;
+    State.counters["rut_bytes_per_m2_driven"] = PerM2;
+    State.counters["track_area_m2"] = Driven;
+    SetCounters(State, 0.0, 0.0);
+}
+BENCHMARK(BM_FarmDayOfFieldWork)->Unit(benchmark::kMillisecond)->Iterations(1);
 
 BENCHMARK_MAIN();

@@ -78,11 +78,12 @@ void FDriveHost::BeginStep(const FDriveControls& Controls, double SteerRad, doub
         K.CompressionRateMS = -(W + Xi * Q * std::cos(Pitch));
         const FPoint2 Read = RutReadPoint(ContactPoints[I].X, ContactPoints[I].Y, Heading,
                                           WheelFootprint(Last.Prepared[I], 0.0));
-        LastGround[I] = GroundUnderWheel(Context, ContactPoints[I].X, ContactPoints[I].Y, Read.X, Read.Y,
-                                         VehicleConfig.MaxSinkageM(), &SoilCache[I]);
-        In.Ground[I] = LastGround[I].Sample;
+        UpdateGroundUnderWheel(Context, ContactPoints[I].X, ContactPoints[I].Y, Read.X, Read.Y,
+                               VehicleConfig.MaxSinkageM(), SoilInputs[I], LastGround[I]);
+        In.Ground[I] = &LastGround[I].Sample;
     }
-    Before = Wheels.States;
+    for (int I = 0; I < WheelCount; ++I)
+        BeforeShear[I] = Wheels.States[I].ShearDisplacementM;
 }
 
 void FDriveHost::EndStep()
@@ -109,7 +110,7 @@ void FDriveHost::EndStep()
             for (int I = 0; I < WheelCount; ++I)
             {
                 Fx[I] = Hold.LongitudinalForceN[I];
-                Wheels.States[I].ShearDisplacementM = Before[I].ShearDisplacementM;
+                Wheels.States[I].ShearDisplacementM = BeforeShear[I];
             }
     }
     double SumX = Drag - DrawbarN, SumY = 0.0, SumZ = 0.0, Mz = 0.0, My = -(Vp.CgHeightM + Z - Vp.HitchHeightM) * DrawbarN;
@@ -154,10 +155,11 @@ void FDriveHost::EndStep()
         const double Heading = Yaw + Steer[I];
         const double Width = Wheels.Params[I].Tyre.WidthM;
         if (Farm)
-            Farm->Wheel(ContactPoints[I].X, ContactPoints[I].Y, Heading, F.BackM, F.AheadM, Width, P.WheelDepthM);
+            Farm->Wheel(ContactPoints[I].X, ContactPoints[I].Y, Heading, F.BackM, F.AheadM, Width, P.WheelDepthM,
+                        &PressHints[I]);
         else
             OwnRuts.PressFootprint(ContactPoints[I].X, ContactPoints[I].Y, Heading, F.BackM, F.AheadM, Width,
-                                   P.WheelDepthM);
+                                   P.WheelDepthM, &PressHints[I]);
     }
     FarmClock += Dt;
     if (Farm && Options.bAdvanceFarm && FarmClock >= Options.FarmStepS)

@@ -29,7 +29,8 @@ struct FHostOptions
 class FDriveHost
 {
 public:
-    /// The map and the farm live outside the host (the farm may be nullptr: the vehicle keeps its own ruts).
+    /// The configuration, the map and the farm live outside the host and outlive it (the farm may be nullptr: the
+    /// vehicle keeps its own ruts); a fleet shares one configuration.
     FDriveHost(const FVehicleConfig& Config, const FMapFiles& Map, FAcresFarmRuntime* Farm, const FHostOptions& Options,
                double X, double Y, double YawRad);
 
@@ -50,7 +51,8 @@ public:
     FWheelStepOutput Last;
     std::array<FWheelGround, WheelCount> LastGround;
     std::array<FPoint2, WheelCount> ContactPoints;
-    std::array<FSoilStateCache, WheelCount> SoilCache;
+    std::array<FSoilInputs, WheelCount> SoilInputs;
+    std::array<FRutMap::FHint, WheelCount> PressHints;
     FRutMap OwnRuts;
     FWheelStepInput In;
     const FVehicleConfig& Config() const { return VehicleConfig; }
@@ -59,7 +61,7 @@ public:
 private:
     double WheelX(int I) const;
     double WheelY(int I) const;
-    FVehicleConfig VehicleConfig;
+    const FVehicleConfig& VehicleConfig; // shared by a fleet; must outlive the host
     const FMapFiles& Map;
     FAcresFarmRuntime* Farm;
     FHostOptions Options;
@@ -69,7 +71,7 @@ private:
     double FarmClock = 0.0;
     double Drawbar = 0.0;
     std::array<double, WheelCount> Steer{};
-    std::array<FWheelState, WheelCount> Before{};
+    std::array<double, WheelCount> BeforeShear{};
 };
 
 /// Builds the farm runtime of a map: 4 m cells over the polygons' extent (or the survey grid's), the class of each

@@ -135,7 +135,8 @@ void FVehicleBench::Step(const FDriveControls& Controls, double DrawbarN, double
         K.CompressionRateMS = -(W + Xi * Q * std::cos(Pitch));
         K.VxMS = U + Q * (V.CgHeightM + Z);
         K.VyMS = 0.0;
-        In.Ground[I] = SampleGround(I, X + Xi);
+        Grounds[I] = SampleGround(I, X + Xi);
+        In.Ground[I] = &Grounds[I];
     }
     if (In.bPrescribedSpeeds)
     {
@@ -257,7 +258,7 @@ FDrawbarPoint RunSetSlip(const FVehicleConfig& Config, const FSoilCondition& Soi
             const FWheelForces& F = B.Last.Forces[I];
             (IsFrontWheel(I) ? P.FrontLoadN : P.RearLoadN) += W.LoadN;
             (IsFrontWheel(I) ? P.FrontSinkageM : P.RearSinkageM) += 0.5 * W.WheelDepthM;
-            (IsFrontWheel(I) ? P.FrontRutM : P.RearRutM) += 0.5 * B.LastInput.Ground[I].RutDepthM;
+            (IsFrontWheel(I) ? P.FrontRutM : P.RearRutM) += 0.5 * B.Grounds[I].RutDepthM;
             P.RollingResistanceN += F.EffectiveResistanceN + F.RollingTorqueNm / W.RadiusM;
             Power += F.DriveTorqueNm * B.Wheels.States[I].SpeedRadS;
         }

@@ -70,6 +70,7 @@ public:
     bool bLastHeld = false;
     FVehicleWheels Wheels;
     FWheelStepInput LastInput;
+    std::array<FGroundSample, WheelCount> Grounds;
     FWheelStepOutput Last;
     FRutMap Ruts;
 

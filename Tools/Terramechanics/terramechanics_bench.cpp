@@ -219,6 +219,38 @@ static void BM_VehicleStepBatched(benchmark::State& State)
 }
 BENCHMARK(BM_VehicleStepBatched)->Arg(100)->Arg(1000)->Unit(benchmark::kMicrosecond);
 
+// The wheel physics alone (prepare with its bisection, driveline, settle) for many vehicles whose ground was sampled:
+// one by one (StepWheels) and batched (StepWheelsBatch, the bisections interleaved).
+static void WheelPhysics(benchmark::State& State, bool bBatched)
+{
+    FFleet Fleet(static_cast<int>(State.range(0)));
+    for (int I = 0; I < 120; ++I)
+        Fleet.Step();
+    FDriveControls C;
+    C.Gear = 3;
+    C.Throttle = 0.9;
+    std::vector<FWheelBatchItem> Items;
+    for (auto& H : Fleet.Hosts)
+    {
+        H->BeginStep(C, 0.0);
+        Items.push_back(H->BatchItem());
+    }
+    for (auto _ : State)
+    {
+        if (bBatched)
+            StepWheelsBatch(Items);
+        else
+            for (const FWheelBatchItem& B : Items)
+                StepWheels(*B.Vehicle, *B.Wheels, *B.Input, *B.Output);
+    }
+    const double Vehicles = static_cast<double>(State.range(0));
+    SetCounters(State, Vehicles * WheelCount, Vehicles);
+}
+static void BM_WheelPhysics(benchmark::State& State) { WheelPhysics(State, false); }
+static void BM_WheelPhysicsBatched(benchmark::State& State) { WheelPhysics(State, true); }
+BENCHMARK(BM_WheelPhysics)->Arg(1000)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_WheelPhysicsBatched)->Arg(1000)->Unit(benchmark::kMicrosecond);
+
 // The farm's water model over the whole ACRE map (about 366,000 cells of 4 m), one step.
 static void BM_FarmAdvance(benchmark::State& State)
 {

@@ -96,7 +96,8 @@ void AAcresVehiclePawn::AsyncPhysicsStep(float DtSeconds)
         const Acres::FCoreVector P = Acres::ToCore({WheelContactCm[I].X, WheelContactCm[I].Y, WheelContactCm[I].Z});
         const double Heading = Acres::YawToCore(GetActorRotation().Yaw); // wheel steer added by the wheel component
         const Acres::FPoint2 Read = Acres::RutReadPoint(P.X, P.Y, Heading, Acres::WheelFootprint(Last.Prepared[I], 0.0));
-        In.Ground[I] = Acres::GroundUnderWheel(Ground, P.X, P.Y, Read.X, Read.Y, Config.MaxSinkageM()).Sample;
+        Acres::UpdateGroundUnderWheel(Ground, P.X, P.Y, Read.X, Read.Y, Config.MaxSinkageM(), SoilInputs[I], WheelGround[I]);
+        In.Ground[I] = &WheelGround[I].Sample;
         // In.Motion[I] comes from the engine's suspension trace (compression, rate, contact velocity), converted
         // with ToCore.
     }

@@ -44,6 +44,8 @@ private:
     Acres::FGroundContext Ground;
     Acres::FVehicleWheels Wheels;
     Acres::FWheelStepOutput Last;
+    std::array<Acres::FWheelGround, Acres::WheelCount> WheelGround;
+    std::array<Acres::FSoilInputs, Acres::WheelCount> SoilInputs;
     Acres::FDriveControls Controls;
     TArray<FVector> WheelContactCm;             // from the engine's wheel traces
 };

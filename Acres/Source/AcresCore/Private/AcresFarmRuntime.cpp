@@ -155,8 +155,14 @@ double FAcresFarmRuntime::RutVolumeM3(uint32_t C, uint32_t R) const
 
 FFarmSample FAcresFarmRuntime::Sample(double X, double Y, const FSoilClass* Class, double DensityKgM3) const
 {
+    return Sample(X, Y, Class, DensityKgM3, RutMap.CellAt(X, Y));
+}
+
+FFarmSample FAcresFarmRuntime::Sample(double X, double Y, const FSoilClass* Class, double DensityKgM3,
+                                      const FRutMap::FCellView& Cell) const
+{
+    // The chunk of the point is its water cell's chunk: Cell carries the cell's rut and the cell's rut volume.
     FFarmSample S;
-    const FRutMap::FCellView Cell = RutMap.CellAt(X, Y); // the chunk of the point is its water cell's chunk
     S.RutDepthM = Cell.DepthM;
     S.bTilled = Cell.bTilled;
     uint32_t C = 0, R = 0;
@@ -189,9 +195,9 @@ FFarmSample FAcresFarmRuntime::Sample(double X, double Y, const FSoilClass* Clas
 }
 
 void FAcresFarmRuntime::Wheel(double X, double Y, double HeadingRad, double BackM, double AheadM, double WidthM,
-                              double WheelDepthM)
+                              double WheelDepthM, FRutMap::FHint* Hint)
 {
-    RutMap.PressFootprint(X, Y, HeadingRad, BackM, AheadM, WidthM, WheelDepthM);
+    RutMap.PressFootprint(X, Y, HeadingRad, BackM, AheadM, WidthM, WheelDepthM, Hint);
 }
 
 void FAcresFarmRuntime::Till(double X, double Y, double HeadingRad, double WidthM, double LengthM)

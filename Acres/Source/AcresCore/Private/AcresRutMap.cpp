@@ -3,6 +3,7 @@
 #include "AcresSimModel.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 
 namespace Acres
@@ -38,6 +39,41 @@ const FRutMap::FChunk* FRutMap::Find(int64_t CellX, int64_t CellY, int& Index) c
         return nullptr;
     Index = static_cast<int>((CellY - Cy * ChunkCells) * ChunkCells + (CellX - Cx * ChunkCells));
     return &It->second;
+}
+
+uint64_t FRutMap::NextGeneration()
+{
+    static std::atomic<uint64_t> Counter{1};
+    return Counter.fetch_add(1, std::memory_order_relaxed);
+}
+
+const FRutMap::FChunk* FRutMap::FindHinted(int64_t CellX, int64_t CellY, int& Index, FHint& Hint) const
+{
+    const uint64_t Key = ChunkKey(CellX >> 4, CellY >> 4);
+    Index = static_cast<int>(((CellY & 15) << 4) | (CellX & 15));
+    if (Hint.Key == Key && Hint.Generation == Generation && Hint.Chunk)
+        return Hint.Chunk;
+    const auto It = Chunks.find(Key);
+    if (It == Chunks.end())
+        return nullptr;
+    Hint = {Key, &It->second, Generation};
+    return &It->second;
+}
+
+double FRutMap::DepthAt(double XM, double YM, FHint& Hint) const
+{
+    int Index = 0;
+    const FChunk* C = FindHinted(CellOf(XM), CellOf(YM), Index, Hint);
+    return C ? C->Depth[Index] * DepthUnitM : 0.0;
+}
+
+FRutMap::FCellView FRutMap::CellAt(double XM, double YM, FHint& Hint) const
+{
+    int Index = 0;
+    const FChunk* C = FindHinted(CellOf(XM), CellOf(YM), Index, Hint);
+    if (!C)
+        return {};
+    return {C->Depth[Index] * DepthUnitM, C->IsTilled(Index), C->VolumeM3};
 }
 
 FRutMap::FChunk& FRutMap::Get(int64_t CellX, int64_t CellY, int& Index)
@@ -121,7 +157,7 @@ bool FRutMap::IsTilled(double XM, double YM) const
 }
 
 void FRutMap::PressFootprint(double XM, double YM, double HeadingRad, double BackM, double AheadM, double WidthM,
-                             double WheelDepthM)
+                             double WheelDepthM, FHint* Hint)
 {
     if (!(WheelDepthM > 0.0) || !(std::abs(XM) < 1e12 && std::abs(YM) < 1e12) || !(BackM + AheadM <= 1e4) ||
         !(WidthM < 10.0))
@@ -161,8 +197,13 @@ void FRutMap::PressFootprint(double XM, double YM, double HeadingRad, double Bac
             const int Index = static_cast<int>(((CellY & 15) << 4) | (CellX & 15));
             if (Key != LastKey)
             {
-                const auto It = Chunks.find(Key);
-                Chunk = It == Chunks.end() ? nullptr : &It->second;
+                if (Hint && Hint->Key == Key && Hint->Generation == Generation && Hint->Chunk)
+                    Chunk = const_cast<FChunk*>(Hint->Chunk); // the map owns it; the hint only remembers it
+                else
+                {
+                    const auto It = Chunks.find(Key);
+                    Chunk = It == Chunks.end() ? nullptr : &It->second;
+                }
                 LastKey = Key;
             }
             if (Chunk && Chunk->Depth[Index] >= Target)
@@ -170,6 +211,8 @@ void FRutMap::PressFootprint(double XM, double YM, double HeadingRad, double Bac
             if (!Chunk)
                 Chunk = &Chunks[Key]; // made only when a cell deepens
             SetChunkDepth(*Chunk, Index, Target);
+            if (Hint)
+                *Hint = {Key, Chunk, Generation};
         }
     }
 }

@@ -57,7 +57,7 @@ void StepWheels(const FVehicleParameters& Vehicle, FVehicleWheels& Wheels, const
                 FWheelStepOutput& Out)
 {
     for (int I = 0; I < WheelCount; ++I)
-        Out.Prepared[I] = PrepareWheel(Wheels.Params[I], In.Ground[I], In.Motion[I], Wheels.States[I], In.DtS);
+        Out.Prepared[I] = PrepareWheel(Wheels.Params[I], *In.Ground[I], In.Motion[I], Wheels.States[I], In.DtS);
     FinishStep(Vehicle, Wheels, In, Out);
 }
 
@@ -76,7 +76,7 @@ void StepWheelsBatch(std::span<const FWheelBatchItem> Items)
         {
             const size_t W = V * WheelCount + I;
             Params[W] = &Items[V].Wheels->Params[I];
-            Grounds[W] = &Items[V].Input->Ground[I];
+            Grounds[W] = Items[V].Input->Ground[I];
             Motions[W] = &Items[V].Input->Motion[I];
             States[W] = &Items[V].Wheels->States[I];
         }
@@ -85,7 +85,7 @@ void StepWheelsBatch(std::span<const FWheelBatchItem> Items)
     {
         const FWheelBatchItem& B = Items[V];
         for (int I = 0; I < WheelCount; ++I)
-            B.Output->Prepared[I] = PrepareWheelWithLoad(B.Wheels->Params[I], B.Input->Ground[I], B.Input->Motion[I],
+            B.Output->Prepared[I] = PrepareWheelWithLoad(B.Wheels->Params[I], *B.Input->Ground[I], B.Input->Motion[I],
                                                          B.Wheels->States[I], B.Input->DtS, Loads[V * WheelCount + I]);
         FinishStep(*B.Vehicle, *B.Wheels, *B.Input, *B.Output);
     }

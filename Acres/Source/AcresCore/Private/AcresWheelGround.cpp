@@ -78,26 +78,25 @@ FPoint2 RutReadPoint(double X, double Y, double HeadingRad, const FFootprint& F)
     return {X + F.RutReadM * std::cos(HeadingRad), Y + F.RutReadM * std::sin(HeadingRad)};
 }
 
-const FSoilState& FSoilStateCache::Get(const FSoilClass& C, double InTheta, double InDensity, double InWetness,
-                                       double InRoot)
+namespace
 {
-    if (Class != &C || Theta != InTheta || DensityKgM3 != InDensity || Wetness != InWetness || RootCohesionPa != InRoot)
-    {
-        State = SoilStateAt(C, InTheta, InDensity, InWetness, InRoot);
-        Class = &C, Theta = InTheta, DensityKgM3 = InDensity, Wetness = InWetness, RootCohesionPa = InRoot;
-    }
-    return State;
-}
-
-FWheelGround GroundUnderWheel(const FGroundContext& Ctx, double X, double Y, double RutX, double RutY,
-                              double MaxSinkageM, FSoilStateCache* Cache)
+void FillGround(const FGroundContext& Ctx, double X, double Y, double RutX, double RutY, double MaxSinkageM,
+                FSoilInputs* Inputs, FWheelGround& G)
 {
-    FWheelGround G;
+    // Every field but the soil state is set on every call; the state only when its inputs changed.
+    G.Class = nullptr;
+    G.Rule = ESoilRule::OutsideGrid;
+    G.UndisturbedDensityKgM3 = 0.0;
+    G.bTilled = false;
+    FGroundSample& S = G.Sample;
+    S.Legacy = nullptr;
+    S.Friction = 0.9;
+    S.Rolling = 0.015;
+    S.RutDepthM = 0.0;
     const FVehicleConfig& Config = *Ctx.Config;
     G.Surface = Ctx.Templates[0] ? SampleSurface(Config, Ctx.Templates, Ctx.Choice, Ctx.Source, X, Y)
                                  : SampleSurface(Config, Ctx.Choice, Ctx.Source, X, Y);
     const FSurfaceTemplate& T = *G.Surface.Template;
-    FGroundSample& S = G.Sample;
     S.SurfaceIndex = T.Index;
     S.MaxSinkageM = MaxSinkageM;
     S.bSteadySlip = Ctx.bLegacy;
@@ -123,11 +122,13 @@ FWheelGround GroundUnderWheel(const FGroundContext& Ctx, double X, double Y, dou
                                  : HardSurfaceFriction(T.Friction, T.WetToDryRatio, Wetness);
         S.Rolling = T.Rolling;
         S.Theta = T.Theta;
-        return G;
+        if (Inputs)
+            Inputs->Class = nullptr; // no soil state held
+        return;
     }
 
     const FRutMap* Ruts = bFarm ? &Ctx.Farm->Ruts() : (G.Surface.bMapped ? Ctx.VehicleRuts : nullptr);
-    S.RutDepthM = Ruts ? Ruts->DepthAt(RutX, RutY) : 0.0;
+    S.RutDepthM = Ruts ? (Inputs ? Ruts->DepthAt(RutX, RutY, Inputs->ReadHint) : Ruts->DepthAt(RutX, RutY)) : 0.0;
     S.Theta = T.Theta;
     double Wetness = T.Wetness;
     S.WaterDepthM = T.WaterDepthM;
@@ -141,13 +142,16 @@ FWheelGround GroundUnderWheel(const FGroundContext& Ctx, double X, double Y, dou
             if (F.bOnFarm)
                 S.Theta = F.Theta;
         }
-        return G;
+        if (Inputs)
+            Inputs->Class = nullptr;
+        return;
     }
     const FSoilClassAt C = SoilLibraryClassAt(Ctx.Soil, X, Y);
     G.Class = C.Class;
     G.Rule = C.Rule;
     // The farm's water needs the density, the density needs the tillage: read the cell once, the water after.
-    const FRutMap::FCellView Cell = Ruts ? Ruts->CellAt(X, Y) : FRutMap::FCellView{};
+    const FRutMap::FCellView Cell =
+        Ruts ? (Inputs ? Ruts->CellAt(X, Y, Inputs->ContactHint) : Ruts->CellAt(X, Y)) : FRutMap::FCellView{};
     G.bTilled = Cell.bTilled;
     // Tilled ground: the loose density, no root cohesion, no traffic compaction.
     const double Compaction = G.bTilled ? 0.0 : T.TrafficCompaction;
@@ -156,7 +160,7 @@ FWheelGround GroundUnderWheel(const FGroundContext& Ctx, double X, double Y, dou
     const double Rho = CompactedDensity(*C.Class, G.UndisturbedDensityKgM3, S.RutDepthM, Config.Soil.CompactionLayerM);
     if (bFarm)
     {
-        const FFarmSample F = Ctx.Farm->Sample(X, Y, C.Class, Rho);
+        const FFarmSample F = Ctx.Farm->Sample(X, Y, C.Class, Rho, Cell);
         if (F.bOnFarm)
         {
             S.Theta = F.Theta;
@@ -165,7 +169,30 @@ FWheelGround GroundUnderWheel(const FGroundContext& Ctx, double X, double Y, dou
         }
     }
     S.Model = EGroundModel::SoilLibrary;
-    S.Soil = Cache ? Cache->Get(*C.Class, S.Theta, Rho, Wetness, Root) : SoilStateAt(*C.Class, S.Theta, Rho, Wetness, Root);
+    if (!Inputs || Inputs->Class != C.Class || Inputs->Theta != S.Theta || Inputs->DensityKgM3 != Rho ||
+        Inputs->Wetness != Wetness || Inputs->RootCohesionPa != Root)
+    {
+        S.Soil = SoilStateAt(*C.Class, S.Theta, Rho, Wetness, Root);
+        if (Inputs)
+        {
+            Inputs->Class = C.Class, Inputs->Theta = S.Theta, Inputs->DensityKgM3 = Rho;
+            Inputs->Wetness = Wetness, Inputs->RootCohesionPa = Root;
+        }
+    }
+}
+} // namespace
+
+FWheelGround GroundUnderWheel(const FGroundContext& Ctx, double X, double Y, double RutX, double RutY,
+                              double MaxSinkageM)
+{
+    FWheelGround G;
+    FillGround(Ctx, X, Y, RutX, RutY, MaxSinkageM, nullptr, G);
     return G;
+}
+
+void UpdateGroundUnderWheel(const FGroundContext& Ctx, double X, double Y, double RutX, double RutY,
+                            double MaxSinkageM, FSoilInputs& Inputs, FWheelGround& InOut)
+{
+    FillGround(Ctx, X, Y, RutX, RutY, MaxSinkageM, &Inputs, InOut);
 }
 } // namespace Acres

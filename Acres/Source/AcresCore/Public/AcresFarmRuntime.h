@@ -63,10 +63,14 @@ public:
     /// The farm state at a point of the mapped surface; Class and DensityKgM3 are those of the point (for theta_s
     /// and the field capacity of the layer wetting).
     FFarmSample Sample(double X, double Y, const FSoilClass* Class, double DensityKgM3) const;
+    /// The same with the rut cell of the point already read (GroundUnderWheel reads it once for both).
+    FFarmSample Sample(double X, double Y, const FSoilClass* Class, double DensityKgM3,
+                       const FRutMap::FCellView& Cell) const;
 
     /// A wheel pass: presses the footprint (BackM behind to AheadM ahead of the point, over the width) with the
     /// wheel depth z_w, by the rut rule.
-    void Wheel(double X, double Y, double HeadingRad, double BackM, double AheadM, double WidthM, double WheelDepthM);
+    void Wheel(double X, double Y, double HeadingRad, double BackM, double AheadM, double WidthM, double WheelDepthM,
+               FRutMap::FHint* Hint = nullptr);
 
     /// Tillage over a rectangle of the implement (centre, heading, working width, length): removes the ruts of the
     /// worked cells and marks them tilled.

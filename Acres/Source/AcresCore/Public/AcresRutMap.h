@@ -50,12 +50,36 @@ public:
         double ChunkVolumeM3 = 0.0;
     };
     FCellView CellAt(double XM, double YM) const;
-    void Clear() { Chunks.clear(); }
+    /// A wheel's memory of the chunk it read last: a look-up in the same chunk skips the hash table. Only chunks
+    /// that exist are remembered (a chunk made later is found by the next full look-up); chunks are never removed
+    /// but by Clear, which changes the map's generation and so forgets every hint.
+    struct FChunk;
+    struct FHint
+    {
+        uint64_t Key = ~0ull;
+        const FChunk* Chunk = nullptr;
+        uint64_t Generation = 0;
+    };
+    double DepthAt(double XM, double YM, FHint& Hint) const;
+    FCellView CellAt(double XM, double YM, FHint& Hint) const;
+    void Clear() { Chunks.clear(); Generation = NextGeneration(); }
+    FRutMap() : Generation(NextGeneration()) {}
+    FRutMap(const FRutMap& Other) : Chunks(Other.Chunks), Generation(NextGeneration()) {}
+    FRutMap& operator=(const FRutMap& Other) { Chunks = Other.Chunks; Generation = NextGeneration(); return *this; }
+    FRutMap(FRutMap&& Other) noexcept : Chunks(std::move(Other.Chunks)), Generation(NextGeneration()) { Other.Clear(); }
+    FRutMap& operator=(FRutMap&& Other) noexcept
+    {
+        Chunks = std::move(Other.Chunks);
+        Generation = NextGeneration();
+        Other.Clear();
+        return *this;
+    }
 
+    struct FHint;
     /// Walks the footprint of a tyre: along the heading from BackM behind the point to AheadM ahead of it, and
     /// across the width, in steps of 0.125 m, pressing every cell it touches with the wheel depth.
     void PressFootprint(double XM, double YM, double HeadingRad, double BackM, double AheadM, double WidthM,
-                        double WheelDepthM);
+                        double WheelDepthM, FHint* Hint = nullptr);
 
     size_t ChunkCount() const { return Chunks.size(); }
     size_t CellCountDriven() const;
@@ -80,7 +104,10 @@ public:
 
 private:
     const FChunk* Find(int64_t CellX, int64_t CellY, int& Index) const;
+    const FChunk* FindHinted(int64_t CellX, int64_t CellY, int& Index, FHint& Hint) const;
     FChunk& Get(int64_t CellX, int64_t CellY, int& Index);
+    static uint64_t NextGeneration();
     std::unordered_map<uint64_t, FChunk> Chunks;
+    uint64_t Generation;
 };
 } // namespace Acres

@@ -27,7 +27,7 @@ double StaticCompressionM(const FWheelParams& Wheel);
 
 struct FWheelStepInput
 {
-    std::array<FGroundSample, WheelCount> Ground;
+    std::array<const FGroundSample*, WheelCount> Ground{}; ///< the ground of each wheel (owned by the caller)
     std::array<FWheelKinematics, WheelCount> Motion;
     FDriveControls Controls;
     double DtS = DefaultStepS;

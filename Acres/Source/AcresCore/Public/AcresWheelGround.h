@@ -68,18 +68,20 @@ FFootprint WheelFootprint(const FPreparedWheel& Wheel, double TravelM);
 /// The point where a wheel at (X, Y) heading HeadingRad reads the rut.
 FPoint2 RutReadPoint(double X, double Y, double HeadingRad, const FFootprint& Footprint);
 
-/// The last soil state of a wheel and its inputs: SoilStateAt runs again only when an input changed in any bit,
-/// so the state is exactly the one a fresh call would give.
-struct FSoilStateCache
+/// The inputs of the soil state a wheel's FWheelGround holds: UpdateGroundUnderWheel runs SoilStateAt again only when
+/// one of them changed in any bit, so the state is exactly the one a fresh call would give.
+struct FSoilInputs
 {
     const FSoilClass* Class = nullptr;
     double Theta = NAN, DensityKgM3 = NAN, Wetness = NAN, RootCohesionPa = NAN;
-    FSoilState State;
-    const FSoilState& Get(const FSoilClass& C, double Theta, double DensityKgM3, double Wetness, double RootCohesionPa);
+    FRutMap::FHint ReadHint, ContactHint; ///< the wheel's last rut chunks (the read point, the contact)
 };
 
-/// The ground at the contact point (X, Y); the rut is read at (RutX, RutY), ahead of the contact. Cache, when
-/// given, holds the wheel's last soil state.
+/// The ground at the contact point (X, Y); the rut is read at (RutX, RutY), ahead of the contact.
 FWheelGround GroundUnderWheel(const FGroundContext& Context, double X, double Y, double RutX, double RutY,
-                              double MaxSinkageM, FSoilStateCache* Cache = nullptr);
+                              double MaxSinkageM);
+/// The same, in place: the wheel's FWheelGround of the last step is updated, its soil state only when its inputs
+/// changed (the per-step path of the host and the pawn).
+void UpdateGroundUnderWheel(const FGroundContext& Context, double X, double Y, double RutX, double RutY,
+                            double MaxSinkageM, FSoilInputs& Inputs, FWheelGround& InOut);
 } // namespace Acres

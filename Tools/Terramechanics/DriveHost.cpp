@@ -33,17 +33,9 @@ FDriveHost::FDriveHost(const FVehicleConfig& Config, const FMapFiles& InMap, FAc
     YawInertiaKgM2 = Vp.MassKg * (Vp.WheelbaseM * Vp.WheelbaseM + Vp.Rear.TrackM * Vp.Rear.TrackM) / 12.0 * 1.6;
 }
 
-double FDriveHost::WheelX(int I) const
-{
-    const FVehicleParameters& Vp = VehicleConfig.Vehicle;
-    return IsFrontWheel(I) ? Vp.CgBehindFrontAxleM : -(Vp.WheelbaseM - Vp.CgBehindFrontAxleM);
-}
+double FDriveHost::WheelX(int I) const { return VehicleConfig.Vehicle.WheelForwardOfCgM(I); }
 
-double FDriveHost::WheelY(int I) const
-{
-    const double Track = IsFrontWheel(I) ? VehicleConfig.Vehicle.Front.TrackM : VehicleConfig.Vehicle.Rear.TrackM;
-    return (I == FL || I == RL) ? 0.5 * Track : -0.5 * Track;
-}
+double FDriveHost::WheelY(int I) const { return VehicleConfig.Vehicle.WheelLeftOfCgM(I); }
 
 void FDriveHost::Step(const FDriveControls& Controls, double SteerRad, double DrawbarN)
 {

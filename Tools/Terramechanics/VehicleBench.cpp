@@ -70,17 +70,9 @@ FVehicleBench::FVehicleBench(const FVehicleConfig& InConfig, const FSoilConditio
                                     Options.InitialRutM / RutShare);
 }
 
-double FVehicleBench::WheelX(int I) const
-{
-    const FVehicleParameters& V = Config.Vehicle;
-    return IsFrontWheel(I) ? V.CgBehindFrontAxleM : -(V.WheelbaseM - V.CgBehindFrontAxleM);
-}
+double FVehicleBench::WheelX(int I) const { return Config.Vehicle.WheelForwardOfCgM(I); }
 
-double FVehicleBench::WheelY(int I) const
-{
-    const double Track = IsFrontWheel(I) ? Config.Vehicle.Front.TrackM : Config.Vehicle.Rear.TrackM;
-    return (I == FL || I == RL) ? 0.5 * Track : -0.5 * Track;
-}
+double FVehicleBench::WheelY(int I) const { return Config.Vehicle.WheelLeftOfCgM(I); }
 
 double FVehicleBench::LoadSumN() const
 {

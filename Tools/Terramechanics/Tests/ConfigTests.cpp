@@ -59,6 +59,19 @@ TEST(Config, ShippedTractorMatchesTheSpecDefaults)
     EXPECT_DOUBLE_EQ(V.HardSlipStiffness, 9.0);
     // The static rear tyre load of the spec: 17.12 kN.
     EXPECT_NEAR(V.StaticWheelLoadN(false) / 1e3, 17.12, 0.005);
+    // The static loads balance the weight and its moment about the CG at the wheel positions (equilibrium).
+    double SumN = 0.0, PitchNm = 0.0, RollNm = 0.0;
+    for (int I = 0; I < WheelCount; ++I)
+    {
+        const double LoadN = V.StaticWheelLoadN(IsFrontWheel(I));
+        SumN += LoadN;
+        PitchNm += LoadN * V.WheelForwardOfCgM(I);
+        RollNm += LoadN * V.WheelLeftOfCgM(I);
+    }
+    EXPECT_NEAR(SumN / V.WeightN(), 1.0, 1e-12);
+    EXPECT_NEAR(PitchNm, 0.0, 1e-6 * V.WeightN());
+    EXPECT_NEAR(RollNm, 0.0, 1e-6 * V.WeightN());
+    EXPECT_NEAR(V.WheelForwardOfCgM(FL) - V.WheelForwardOfCgM(RR), V.WheelbaseM, 1e-12);
     // Spec, "Block soil in tractor.json".
     EXPECT_TRUE(C.Soil.bHasClass);
     EXPECT_EQ(C.Soil.ClassId, "auto");

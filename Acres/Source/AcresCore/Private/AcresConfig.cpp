@@ -464,6 +464,17 @@ double FVehicleParameters::StaticWheelLoadN(bool bFront) const
     return 0.5 * WeightN() * Share;
 }
 
+double FVehicleParameters::WheelForwardOfCgM(int WheelIndex) const
+{
+    return IsFrontWheel(WheelIndex) ? CgBehindFrontAxleM : -(WheelbaseM - CgBehindFrontAxleM);
+}
+
+double FVehicleParameters::WheelLeftOfCgM(int WheelIndex) const
+{
+    const double TrackM = IsFrontWheel(WheelIndex) ? Front.TrackM : Rear.TrackM;
+    return (WheelIndex == FL || WheelIndex == RL) ? 0.5 * TrackM : -0.5 * TrackM;
+}
+
 const FSurfaceTemplate* FVehicleConfig::FindSurface(std::string_view Name) const
 {
     for (const FSurfaceTemplate& T : Surfaces)

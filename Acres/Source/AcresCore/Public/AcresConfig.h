@@ -79,6 +79,9 @@ struct FVehicleParameters
     double WeightN() const { return MassKg * GravityMS2; }
     /// Static load of one wheel of an axle on level ground [N].
     double StaticWheelLoadN(bool bFront) const;
+    /// Wheel contact offset from the CG in the body frame [m]: + forward, and + left (FL, FR, RL, RR order).
+    double WheelForwardOfCgM(int WheelIndex) const;
+    double WheelLeftOfCgM(int WheelIndex) const;
 };
 
 struct FVehicleConfig

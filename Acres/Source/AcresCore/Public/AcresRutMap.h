@@ -75,7 +75,6 @@ public:
         return *this;
     }
 
-    struct FHint;
     /// Walks the footprint of a tyre: along the heading from BackM behind the point to AheadM ahead of it, and
     /// across the width, in steps of 0.125 m, pressing every cell it touches with the wheel depth.
     void PressFootprint(double XM, double YM, double HeadingRad, double BackM, double AheadM, double WidthM,

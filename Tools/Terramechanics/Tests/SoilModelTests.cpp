@@ -174,6 +174,15 @@ TEST(SoilState, FieldCapacityAndWiltingPoint)
     // The inverse: the suction at the field capacity is 33 kPa.
     const FSoilState S = SoilStateAt(C, FieldCapacityTheta(C), C.FirmDensityKgM3);
     EXPECT_NEAR(S.SuctionPa, 33e3, 1e-6);
+    // The per-step form (its saturation computed once per class) is SoilThetaAtSuction bit for bit, for the table's
+    // classes and for a class outside the table.
+    FSoilClass Copy = C;
+    Copy.VgN *= 1.01;
+    const FSoilClass* const Classes[] = {&SoilLibrary()[0], &SoilLibrary()[3], &SoilLibrary()[6], &C, &Copy};
+    for (const FSoilClass* K : Classes)
+        for (const double Rho : {0.8 * K->LooseDensityKgM3, K->FirmDensityKgM3, K->MaxDensityKgM3})
+            EXPECT_EQ(FieldCapacityThetaAt(*K, Rho), SoilThetaAtSuction(*K, FieldCapacitySuctionPa, Rho));
+    EXPECT_NE(FieldCapacityThetaAt(Copy, Copy.FirmDensityKgM3), FieldCapacityTheta(C));
 }
 
 TEST(SoilState, DensityPositionAndClamps)

@@ -187,7 +187,7 @@ FFarmSample FAcresFarmRuntime::Sample(double X, double Y, const FSoilClass* Clas
     // Sub-grid value of the wheel tracks: water standing in a rut saturates the soil below it by its share.
     if (S.RutDepthM > 0.0 && Fill > 0.0)
         S.Theta += Fill * std::max(0.0, ThetaS - S.Theta);
-    const double ThetaFc = SoilThetaAtSuction(*Class, FieldCapacitySuctionPa, DensityKgM3);
+    const double ThetaFc = FieldCapacityThetaAt(*Class, DensityKgM3);
     S.LayerWetting = ThetaS > ThetaFc ? std::clamp((S.Theta - ThetaFc) / (ThetaS - ThetaFc), 0.0, 1.0) : 0.0;
     S.RainFilm = std::min(1.0, Film[I] / FullWetnessFilmM);
     S.Wetness = std::min(1.0, std::max({S.LayerWetting, S.RainFilm, S.WaterDepthM / FullWetnessWaterM}));

@@ -134,6 +134,21 @@ double ReferenceBearingPa(const FSoilClass& Class)
     const double Rho = ClampDensity(Class, Class.ReferenceDensityKgM3);
     return StrengthCore(Class, ThetaAtSaturation(Class, Class.ReferenceSaturation, Rho), Rho, 0.0).QState;
 }
+
+// S_e at the field-capacity suction of each table class, computed once: the same function, so the same bits.
+double FieldCapacitySaturation(const FSoilClass& Class)
+{
+    static const std::array<double, Library.size()> Se = [] {
+        std::array<double, Library.size()> Out{};
+        for (size_t I = 0; I < Library.size(); ++I)
+            Out[I] = VanGenuchtenSaturation(FieldCapacitySuctionPa, Library[I].VgAlphaPerM, Library[I].VgN);
+        return Out;
+    }();
+    const auto Index = static_cast<size_t>(&Class - Library.data());
+    if (Index < Library.size())
+        return Se[Index];
+    return VanGenuchtenSaturation(FieldCapacitySuctionPa, Class.VgAlphaPerM, Class.VgN);
+}
 } // namespace
 
 std::span<const FSoilClass> SoilLibrary() { return Library; }
@@ -165,13 +180,17 @@ std::string SoilClassIdList()
 
 const FSoilClass& SoilClassFromTexture(ESoilTexture Texture)
 {
+    // Looked up once: this runs for every wheel every step.
+    static const FSoilClass* const Fine = FindSoilClass("silty_clay_loam");
+    static const FSoilClass* const Coarse = FindSoilClass("sandy_loam");
+    static const FSoilClass* const Medium = FindSoilClass("silt_loam");
     switch (Texture)
     {
-    case ESoilTexture::Fine: return *FindSoilClass("silty_clay_loam");
-    case ESoilTexture::Coarse: return *FindSoilClass("sandy_loam");
+    case ESoilTexture::Fine: return *Fine;
+    case ESoilTexture::Coarse: return *Coarse;
     case ESoilTexture::Medium: break;
     }
-    return *FindSoilClass("silt_loam");
+    return *Medium;
 }
 
 ESoilTexture SoilTextureFromWiltingPoint(double WiltingThetaValue)
@@ -280,10 +299,12 @@ double SoilThetaAtSuction(const FSoilClass& Class, double SuctionPa, double Dens
     return ThetaAtSaturation(Class, VanGenuchtenSaturation(SuctionPa, Class.VgAlphaPerM, Class.VgN), DensityKgM3);
 }
 
-double FieldCapacityTheta(const FSoilClass& Class)
+double FieldCapacityThetaAt(const FSoilClass& Class, double DensityKgM3)
 {
-    return SoilThetaAtSuction(Class, FieldCapacitySuctionPa, Class.FirmDensityKgM3);
+    return ThetaAtSaturation(Class, FieldCapacitySaturation(Class), DensityKgM3);
 }
+
+double FieldCapacityTheta(const FSoilClass& Class) { return FieldCapacityThetaAt(Class, Class.FirmDensityKgM3); }
 
 double WiltingTheta(const FSoilClass& Class)
 {
@@ -348,7 +369,7 @@ FSoilState SoilStateAt(const FSoilClass& Class, double Theta, double DensityKgM3
     St.MetalFrictionDeg = Class.MetalFrictionDryDeg - (Class.MetalFrictionDryDeg - Class.MetalFrictionWetDeg) * S.Se;
     const double WPeak = Plasticity(Class) > 0.0
                              ? Class.PlasticLimit
-                             : SoilThetaAtSuction(Class, FieldCapacitySuctionPa, S.DensityKgM3) * WaterDensityKgM3 /
+                             : FieldCapacityThetaAt(Class, S.DensityKgM3) * WaterDensityKgM3 /
                                    S.DensityKgM3; // clarification 11
     const double DW = (S.W - WPeak) / 0.06;
     St.MetalAdhesionPa = Class.MetalAdhesionPa * std::exp(-DW * DW);

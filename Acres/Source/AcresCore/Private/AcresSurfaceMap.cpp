@@ -444,7 +444,7 @@ std::optional<ESoilTexture> SoilTextureAt(const FSoilSelectionContext& Ctx, doub
 {
     if (Ctx.OptionTexture)
         return Ctx.OptionTexture;
-    const std::string* Field = Ctx.Map ? Ctx.Map->FieldAt(X, Y) : nullptr;
+    const std::string* Field = Ctx.Map && Ctx.Fields ? Ctx.Map->FieldAt(X, Y) : nullptr; // no settings: no look-up
     if (Field && Ctx.Fields)
     {
         const auto It = Ctx.Fields->find(*Field);
@@ -476,7 +476,8 @@ FSoilClassAt SoilLibraryClassAt(const FSoilSelectionContext& Ctx, double X, doub
             return {&SoilClassFromTexture(*T), ESoilRule::FieldPreset, T};
     }
     // soil.class (or -VehicleSoilClass=) as a class id: all wheels use it, after the presets.
-    const std::string& Configured = !Ctx.OptionClass.empty() ? Ctx.OptionClass : (Ctx.Soil ? Ctx.Soil->ClassId : "auto");
+    const std::string_view Configured =
+        !Ctx.OptionClass.empty() ? std::string_view(Ctx.OptionClass) : (Ctx.Soil ? std::string_view(Ctx.Soil->ClassId) : std::string_view("auto"));
     if (Configured != "auto")
         if (const FSoilClass* C = FindSoilClass(Configured))
             return {C, ESoilRule::ConfiguredClass, std::nullopt};
@@ -496,7 +497,7 @@ FSoilClassAt SoilLibraryClassAt(const FSoilSelectionContext& Ctx, double X, doub
         return {&SoilClassFromTexture(T), ESoilRule::SoilUnit, T};
     }
     // 7. Outside the soil grid.
-    R.Class = FindSoilClass("silt_loam");
+    R.Class = &SoilClassFromTexture(ESoilTexture::Medium); // silt loam
     R.Rule = ESoilRule::OutsideGrid;
     return R;
 }

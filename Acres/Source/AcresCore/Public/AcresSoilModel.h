@@ -184,6 +184,8 @@ double SaturatedThetaAtDensity(const FSoilClass& Class, double DensityKgM3);
 double ThetaAtSaturation(const FSoilClass& Class, double Se, double DensityKgM3);
 /// Field capacity (33 kPa) and wilting point (1500 kPa) at the firm density.
 double FieldCapacityTheta(const FSoilClass& Class);
+/// The water content at the field-capacity suction at a dry density [m^3/m^3] (SoilThetaAtSuction's value).
+double FieldCapacityThetaAt(const FSoilClass& Class, double DensityKgM3);
 double WiltingTheta(const FSoilClass& Class);
 
 /// Density of undisturbed ground from the traffic compaction t_c: rho_f + t_c (rho_m - rho_f).

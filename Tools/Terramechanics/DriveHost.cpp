@@ -163,18 +163,12 @@ void FDriveHost::EndStep()
 
 uint64_t FDriveHost::StateHash() const
 {
-    uint64_t H = 1469598103934665603ull;
-    auto Mix = [&H](double Value) {
-        unsigned char B[sizeof(double)];
-        std::memcpy(B, &Value, sizeof Value);
-        for (unsigned char C : B)
-            H = (H ^ C) * 1099511628211ull;
-    };
+    uint64_t H = FnvOffsetBasis;
     for (double Value : {X, Y, Yaw, U, V, R, Z, W, Pitch, Q, TimeS})
-        Mix(Value);
+        H = HashDouble(H, Value);
     for (const FWheelState& S : Wheels.States)
         for (double Value : {S.SpeedRadS, S.ShearDisplacementM, S.SlipLag, S.LateralForceN})
-            Mix(Value);
+            H = HashDouble(H, Value);
     return H;
 }
 

@@ -208,20 +208,13 @@ void FVehicleBench::Step(const FDriveControls& Controls, double DrawbarN, double
 
 uint64_t FVehicleBench::StateHash() const
 {
-    uint64_t H = 1469598103934665603ull;
-    auto Mix = [&H](double V) {
-        unsigned char Bytes[sizeof(double)];
-        std::memcpy(Bytes, &V, sizeof V);
-        for (unsigned char B : Bytes)
-            H = (H ^ B) * 1099511628211ull;
-    };
+    uint64_t H = FnvOffsetBasis;
     for (double V : {X, Z, Pitch, U, W, Q, TimeS, LastPullN})
-        Mix(V);
+        H = HashDouble(H, V);
     for (const FWheelState& S : Wheels.States)
         for (double V : {S.SpeedRadS, S.ShearDisplacementM, S.SlipLag, S.LateralForceN})
-            Mix(V);
-    Mix(Wheels.Driveline.EngineSpeedRadS);
-    return H;
+            H = HashDouble(H, V);
+    return HashDouble(H, Wheels.Driveline.EngineSpeedRadS);
 }
 
 FDrawbarPoint RunSetSlip(const FVehicleConfig& Config, const FSoilCondition& Soil, double SetSlip,

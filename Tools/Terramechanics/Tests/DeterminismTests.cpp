@@ -14,15 +14,6 @@ using namespace Acres;
 
 namespace
 {
-uint64_t Mix(uint64_t H, double V)
-{
-    unsigned char B[sizeof(double)];
-    std::memcpy(B, &V, sizeof V);
-    for (unsigned char C : B)
-        H = (H ^ C) * 1099511628211ull;
-    return H;
-}
-
 uint64_t F21Hash()
 {
     const FVehicleConfig Config = *LoadVehicleConfig(Tests::RepoPath("Content/Simulation/tractor.json")).Config;
@@ -40,14 +31,14 @@ uint64_t F21Hash()
     Farm.SetTheta(S.FieldMinX, S.FieldMinY, S.FieldMaxX, S.FieldMaxY, S.Theta);
     Host::FDriveHost H(Config, Map, &Farm, Host::FHostOptions{}, S.StartX, S.StartY, 0.0);
     size_t Next = 1;
-    uint64_t Hash = 1469598103934665603ull;
+    uint64_t Hash = FnvOffsetBasis;
     for (int K = 0; K < 120 * 20; ++K)
     {
         const Host::FDriverOutput D = Host::FollowRoute(H, S.Route, Next);
         H.Step(D.Controls, D.SteerRad);
-        Hash = Mix(Hash, static_cast<double>(H.StateHash()));
+        Hash = HashDouble(Hash, static_cast<double>(H.StateHash()));
     }
-    return Mix(Hash, static_cast<double>(Farm.Hash()));
+    return HashDouble(Hash, static_cast<double>(Farm.Hash()));
 }
 
 uint64_t DrawbarHash()
@@ -55,10 +46,10 @@ uint64_t DrawbarHash()
     const FVehicleConfig Config = *LoadVehicleConfig(Tests::RepoPath("Content/Simulation/tractor.json")).Config;
     const auto Points = Bench::DrawbarSweep(Config, *Bench::NamedCondition(*FindSoilClass("loam"), "firm"),
                                             {0.05, 0.10, 0.15, 0.20, 0.25, 0.30}, Bench::FBenchOptions{});
-    uint64_t Hash = 1469598103934665603ull;
+    uint64_t Hash = FnvOffsetBasis;
     for (const Bench::FDrawbarPoint& P : Points)
         for (double V : {P.PullN, P.TractiveEfficiency, P.FrontLoadN, P.RearLoadN, P.FrontSinkageM, P.RearSinkageM})
-            Hash = Mix(Hash, V);
+            Hash = HashDouble(Hash, V);
     return Hash;
 }
 } // namespace

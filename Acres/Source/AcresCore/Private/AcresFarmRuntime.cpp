@@ -18,13 +18,6 @@ constexpr uint32_t SaveVersion = 1;
 constexpr double CellAreaM2 = WaterCellM * WaterCellM;
 constexpr double HardRunoffMS = 20e-3 / 3600.0; // [m/s] ponded water leaves a hard surface at 20 mm/h
 
-uint64_t Fnv(const char* Data, size_t Size, uint64_t H = 1469598103934665603ull)
-{
-    for (size_t I = 0; I < Size; ++I)
-        H = (H ^ static_cast<unsigned char>(Data[I])) * 1099511628211ull;
-    return H;
-}
-
 template <typename T>
 void Put(std::string& Out, const T& V)
 {
@@ -87,7 +80,7 @@ bool FAcresFarmRuntime::Init(const FFarmLayout& L, std::string& Error)
     ClassWater.clear();
     for (const FSoilClass& Cls : SoilLibrary())
         ClassWater.push_back({SaturatedThetaAtDensity(Cls, Cls.FirmDensityKgM3), FieldCapacityTheta(Cls), WiltingTheta(Cls)});
-    LayoutHash = 1469598103934665603ull;
+    LayoutHash = FnvOffsetBasis;
     for (uint32_t R = 0; R < GridHeight; ++R)
         for (uint32_t C = 0; C < GridWidth; ++C)
         {
@@ -102,8 +95,8 @@ bool FAcresFarmRuntime::Init(const FFarmLayout& L, std::string& Error)
                                                          SaturatedThetaAtDensity(*Classes[I], Classes[I]->FirmDensityKgM3)));
             }
             const char Id = Classes[I] ? static_cast<char>(Classes[I] - SoilLibrary().data()) : char(-1);
-            LayoutHash = Fnv(&Id, 1, LayoutHash);
-            LayoutHash = Fnv(reinterpret_cast<const char*>(&Compaction[I]), sizeof(float), LayoutHash);
+            LayoutHash = Fnv1a(&Id, 1, LayoutHash);
+            LayoutHash = Fnv1a(&Compaction[I], sizeof(float), LayoutHash);
         }
     return true;
 }
@@ -332,7 +325,7 @@ std::string FAcresFarmRuntime::Serialize() const
     Put(Out, SaveVersion);
     Put<uint32_t>(Out, 0);
     Put<uint64_t>(Out, P.size());
-    Put<uint64_t>(Out, Fnv(P.data(), P.size()));
+    Put<uint64_t>(Out, Fnv1a(P.data(), P.size()));
     return Out + P;
 }
 
@@ -366,7 +359,7 @@ bool FAcresFarmRuntime::Deserialize(const std::string& Bytes, const std::string&
                 std::to_string(Size + H.At) + ": truncated or padded";
         return false;
     }
-    if (Fnv(Bytes.data() + H.At, Size) != Sum)
+    if (Fnv1a(Bytes.data() + H.At, Size) != Sum)
     {
         Error = FileName + ": checksum mismatch: the file is corrupt";
         return false;
@@ -461,7 +454,7 @@ bool FAcresFarmRuntime::Load(const std::string& Path, std::string& Error)
 uint64_t FAcresFarmRuntime::Hash() const
 {
     const std::string S = Serialize();
-    return Fnv(S.data(), S.size());
+    return Fnv1a(S.data(), S.size());
 }
 
 size_t FAcresFarmRuntime::MemoryBytes() const

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
 
 namespace Acres
@@ -25,6 +26,18 @@ inline double Smoothstep(double T)
     const double U = std::clamp(T, 0.0, 1.0);
     return U * U * (3.0 - 2.0 * U);
 }
+
+/// FNV-1a, 64 bit: the checksum of a saved farm state, the farm's layout hash and the state hashes of the tests.
+inline constexpr uint64_t FnvOffsetBasis = 1469598103934665603ull;
+inline uint64_t Fnv1a(const void* Data, size_t Size, uint64_t Hash = FnvOffsetBasis)
+{
+    const auto* Bytes = static_cast<const unsigned char*>(Data);
+    for (size_t I = 0; I < Size; ++I)
+        Hash = (Hash ^ Bytes[I]) * 1099511628211ull;
+    return Hash;
+}
+/// Mixes the bytes of a double (in memory order) into an FNV-1a hash.
+inline uint64_t HashDouble(uint64_t Hash, double Value) { return Fnv1a(&Value, sizeof Value, Hash); }
 
 /// floor(x) as an integer for finite |x| < 2^62, without a call into libm (the cell look-ups of every step).
 inline int64_t FloorToInt(double X)

@@ -12,18 +12,8 @@ FDriveHost::FDriveHost(const FVehicleConfig& Config, const FMapFiles& InMap, FAc
     : X(InX), Y(InY), Yaw(InYaw), Wheels(MakeVehicleWheels(Config.Vehicle)), VehicleConfig(Config), Map(InMap),
       Farm(InFarm), Options(InOptions)
 {
-    Context.Config = &VehicleConfig;
-    Context.Choice = Options.Choice;
-    Context.Source = Map.Source();
-    Context.Soil.Soil = &VehicleConfig.Soil;
-    Context.Soil.OptionClass = Options.OptionClass;
-    Context.Soil.OptionTexture = Options.OptionTexture;
-    Context.Soil.Map = Map.bHasPolygons ? &Map.Polygons : nullptr;
-    Context.Soil.Units = Map.SoilUnits.Units.empty() ? nullptr : &Map.SoilUnits;
-    Context.Farm = Farm;
-    Context.VehicleRuts = Farm ? nullptr : &OwnRuts;
-    Context.bLegacy = UsesLegacySoil(VehicleConfig.Soil, Options.OptionClass);
-    Context.Templates = MappedTemplates(VehicleConfig);
+    Context = MakeGroundContext(VehicleConfig, Map, Farm, &OwnRuts,
+                                FGroundOptions{Options.Choice, Options.OptionClass, Options.OptionTexture});
     for (int I = 0; I < WheelCount; ++I)
     {
         StaticCompression[I] = StaticCompressionM(Wheels.Params[I]);

@@ -325,12 +325,16 @@ TEST(DensityChain, TilledCompactionConfiguredFirm)
     EXPECT_DOUBLE_EQ(UndisturbedDensityKgM3(C, false, 0.0, 1500.0), 1500.0);      // 3. soil.density_mg_m3
     EXPECT_DOUBLE_EQ(UndisturbedDensityKgM3(C, false, 0.0, 0.0), 1450.0);         // 4. firm
     // On the map: a grass lane (sod_lane, t_c 0.6, c_R 3 kPa) versus the field.
-    FGroundContext G;
-    G.Config = &Tractor();
-    G.Source = Acre().Source();
-    G.Soil.Soil = &Tractor().Soil;
-    G.Soil.Map = &Acre().Polygons;
-    G.Soil.Units = &Acre().SoilUnits;
+    const FGroundContext G = MakeGroundContext(Tractor(), Acre(), nullptr, nullptr, FGroundOptions{});
+    EXPECT_EQ(G.Soil.Map, &Acre().Polygons);
+    EXPECT_EQ(G.Soil.Units, &Acre().SoilUnits);
+    EXPECT_FALSE(G.bLegacy); // soil.class "auto"
+    EXPECT_EQ(G.Templates, MappedTemplates(Tractor()));
+    // Without a farm the vehicle's own ruts are read; with one, the farm's.
+    FRutMap Own;
+    EXPECT_EQ(MakeGroundContext(Tractor(), Acre(), nullptr, &Own, FGroundOptions{}).VehicleRuts, &Own);
+    FAcresFarmRuntime Farm;
+    EXPECT_EQ(MakeGroundContext(Tractor(), Acre(), &Farm, &Own, FGroundOptions{}).VehicleRuts, nullptr);
     const FWheelGround Lane = GroundUnderWheel(G, 813.0, 615.0, 813.0, 615.0, 0.35); // the lane beside dirt track k=2
     ASSERT_EQ(Lane.Surface.Template->Name, "sod_lane");
     EXPECT_NEAR(Lane.UndisturbedDensityKgM3, DensityFromCompaction(*Lane.Class, 0.6), 1e-9);

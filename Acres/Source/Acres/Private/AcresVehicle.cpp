@@ -27,27 +27,20 @@ void AAcresVehiclePawn::BeginPlay()
         UE_LOG(LogTemp, Warning, TEXT("%s"), UTF8_TO_TCHAR(E.c_str()));
 
     FString Value;
-    Ground.Config = &Config;
-    Ground.Source = Map.Source();
-    Ground.Soil.Soil = &Config.Soil;
-    Ground.Soil.Map = Map.bHasPolygons ? &Map.Polygons : nullptr;
-    Ground.Soil.Units = Map.SoilUnits.Units.empty() ? nullptr : &Map.SoilUnits;
+    Acres::FGroundOptions Options;
     if (FParse::Value(FCommandLine::Get(), TEXT("-VehicleSoilClass="), Value))
-        Ground.Soil.OptionClass = TCHAR_TO_UTF8(*Value);
+        Options.OptionClass = TCHAR_TO_UTF8(*Value);
     if (FParse::Value(FCommandLine::Get(), TEXT("-VehicleSoilTexture="), Value))
-        if (const auto T = Acres::ParseSoilTexture(TCHAR_TO_UTF8(*Value)))
-            Ground.Soil.OptionTexture = *T;
+        Options.OptionTexture = Acres::ParseSoilTexture(TCHAR_TO_UTF8(*Value));
     if (FParse::Value(FCommandLine::Get(), TEXT("-VehicleSurface="), Value))
     {
         std::string Error;
         if (const auto Choice = Acres::SurfaceChoiceForName(Config, TCHAR_TO_UTF8(*Value), Error))
-            Ground.Choice = *Choice;
+            Options.Choice = *Choice;
         else
             UE_LOG(LogTemp, Error, TEXT("%s"), UTF8_TO_TCHAR(Error.c_str()));
     }
-    Ground.bLegacy = Acres::UsesLegacySoil(Config.Soil, Ground.Soil.OptionClass);
-    Ground.Farm = Farm;
-    Ground.VehicleRuts = Farm ? nullptr : &OwnRuts;
+    Ground = Acres::MakeGroundContext(Config, Map, Farm, &OwnRuts, Options);
     Wheels = Acres::MakeVehicleWheels(Config.Vehicle);
 }
 

@@ -63,6 +63,25 @@ bool UsesLegacySoil(const FSoilConfig& Soil, const std::string& OptionClass)
     return !Soil.bHasClass && OptionClass.empty();
 }
 
+FGroundContext MakeGroundContext(const FVehicleConfig& Config, const FMapFiles& Map, const FAcresFarmRuntime* Farm,
+                                 const FRutMap* OwnRuts, const FGroundOptions& Options)
+{
+    FGroundContext C;
+    C.Config = &Config;
+    C.Choice = Options.Choice;
+    C.Source = Map.Source();
+    C.Soil.Soil = &Config.Soil;
+    C.Soil.OptionClass = Options.OptionClass;
+    C.Soil.OptionTexture = Options.OptionTexture;
+    C.Soil.Map = Map.bHasPolygons ? &Map.Polygons : nullptr;
+    C.Soil.Units = Map.SoilUnits.Units.empty() ? nullptr : &Map.SoilUnits;
+    C.Farm = Farm;
+    C.VehicleRuts = Farm ? nullptr : OwnRuts;
+    C.bLegacy = UsesLegacySoil(Config.Soil, Options.OptionClass);
+    C.Templates = MappedTemplates(Config);
+    return C;
+}
+
 FFootprint WheelFootprint(const FPreparedWheel& W, double TravelM)
 {
     const double HalfFlat = 0.5 * W.Contact.FlatLengthM;
@@ -138,7 +157,7 @@ void FillGround(const FGroundContext& Ctx, double X, double Y, double RutX, doub
         S.Legacy = &Config.Soil.Legacy;
         if (bFarm)
         {
-            const FFarmSample F = Ctx.Farm->Sample(X, Y, FindSoilClass("silt_loam"), 0.0);
+            const FFarmSample F = Ctx.Farm->Sample(X, Y, &SoilClassFromTexture(ESoilTexture::Medium), 0.0); // silt loam
             if (F.bOnFarm)
                 S.Theta = F.Theta;
         }

@@ -39,10 +39,23 @@ struct FGroundContext
     const FAcresFarmRuntime* Farm = nullptr;///< the farm state; nullptr without a farm
     const FRutMap* VehicleRuts = nullptr;   ///< without a farm, the vehicle's own rut map
     bool bLegacy = false;                   ///< soil.class absent and no option: the legacy soil model
-    FClassTemplates Templates{};            ///< MappedTemplates(*Config); filled by GroundUnderWheel when empty
+    FClassTemplates Templates{};            ///< MappedTemplates(*Config); empty: looked up by name per sample
 };
 /// The legacy model runs when soil.class is absent and no option selects a class (spec, "Legacy Soil Model").
 bool UsesLegacySoil(const FSoilConfig& Soil, const std::string& OptionClass);
+
+/// The options of the command line and the keys that select the ground (spec, "Command-Line Options").
+struct FGroundOptions
+{
+    FSurfaceChoice Choice;                      ///< keys 0 .. 6, -VehicleSurface=
+    std::string OptionClass;                    ///< -VehicleSoilClass=
+    std::optional<ESoilTexture> OptionTexture;  ///< -VehicleSoilTexture=
+};
+/// The ground context of a vehicle on a map, for the pawn and the host alike: the map's surface source and soil
+/// layers, the legacy choice, the farm or (without one) the vehicle's own rut map, the template table. Config, Map,
+/// Farm and OwnRuts must outlive the context.
+FGroundContext MakeGroundContext(const FVehicleConfig& Config, const FMapFiles& Map, const FAcresFarmRuntime* Farm,
+                                 const FRutMap* OwnRuts, const FGroundOptions& Options);
 
 /// The ground of one wheel and how it was found.
 struct FWheelGround

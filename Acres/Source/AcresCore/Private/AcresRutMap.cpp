@@ -126,12 +126,6 @@ void FRutMap::Press(double XM, double YM, double WheelDepthM)
     SetChunkDepth(C, Index, New);
 }
 
-void FRutMap::SetDepth(int64_t CellX, int64_t CellY, double DepthM)
-{
-    int Index = 0;
-    SetChunkDepth(Get(CellX, CellY, Index), Index, Quantize(DepthM));
-}
-
 void FRutMap::Till(double XM, double YM)
 {
     int Index = 0;

@@ -213,17 +213,6 @@ std::optional<ESoilTexture> ParseSoilTexture(std::string_view Name)
     return std::nullopt;
 }
 
-const char* SoilTextureName(ESoilTexture Texture)
-{
-    switch (Texture)
-    {
-    case ESoilTexture::Fine: return "fine";
-    case ESoilTexture::Coarse: return "coarse";
-    case ESoilTexture::Medium: break;
-    }
-    return "medium";
-}
-
 // ---- Published laws ---------------------------------------------------------------------------------------
 
 double VanGenuchtenSuctionPa(double Se, double AlphaPerM, double N)

@@ -452,11 +452,6 @@ double ShearForceAtSpeed(const FPreparedWheel& W, const FWheelState& State, doub
     return ShearForceAndSlope(W, State, SpeedRadS, DtS, ShearDisplacementOut).Value;
 }
 
-double WheelResistingTorque(const FPreparedWheel& W, const FWheelState& State, double SpeedRadS, double DtS)
-{
-    return WheelTorque(W, State, SpeedRadS, DtS).Value;
-}
-
 double WheelSpeedForTorque(const FPreparedWheel& W, const FWheelState& State, double AxleTorqueNm, double BrakeTorqueNm,
                            double DtS)
 {
@@ -619,6 +614,8 @@ FValueSlope InterpolateTorque(const std::vector<FEngineCurvePoint>& Curve, doubl
     return {Curve.back().TorqueNm, 0.0};
 }
 
+// Engine torque with a droop governor and its slope: the full-load curve up to the set speed minus the droop band
+// (high idle - rated), then linear to zero at the set speed, which runs from idle (throttle 0) to high idle [N m].
 FValueSlope GovernedTorque(const FDrivelineParameters& P, double Speed, double Throttle)
 {
     const double Set = P.IdleSpeedRadS + std::clamp(Throttle, 0.0, 1.0) * (P.HighIdleSpeedRadS - P.IdleSpeedRadS);
@@ -638,11 +635,6 @@ double FrontKappa(std::span<const FPreparedWheel, WheelCount> Wheels, double Lea
     return (1.0 + Lead) * Wheels[RL].RadiusM / Wheels[FL].RadiusM;
 }
 } // namespace
-
-double GovernedEngineTorqueNm(const FDrivelineParameters& P, double EngineSpeedRadS, double Throttle)
-{
-    return GovernedTorque(P, EngineSpeedRadS, Throttle).Value;
-}
 
 void SolveDriveline(const FDrivelineParameters& P, const FDriveControls& Controls,
                     std::span<const FPreparedWheel, WheelCount> Wheels, std::span<FWheelState, WheelCount> States,

@@ -56,8 +56,10 @@ void FinishStep(const FVehicleParameters& Vehicle, FVehicleWheels& Wheels, const
 void StepWheels(const FVehicleParameters& Vehicle, FVehicleWheels& Wheels, const FWheelStepInput& In,
                 FWheelStepOutput& Out)
 {
+    // The Polaris prepares its wheels with PrepareUtvWheel (spec, "Shared Use by the Polaris").
+    const auto Prepare = Vehicle.Driveline.Kind == EDrivelineKind::Cvt ? PrepareUtvWheel : PrepareWheel;
     for (int I = 0; I < WheelCount; ++I)
-        Out.Prepared[I] = PrepareWheel(Wheels.Params[I], *In.Ground[I], In.Motion[I], Wheels.States[I], In.DtS);
+        Out.Prepared[I] = Prepare(Wheels.Params[I], *In.Ground[I], In.Motion[I], Wheels.States[I], In.DtS);
     FinishStep(Vehicle, Wheels, In, Out);
 }
 

@@ -35,8 +35,6 @@ public:
     double DepthAt(double XM, double YM) const;
     /// Applies the rut rule to the cell that contains (x, y).
     void Press(double XM, double YM, double WheelDepthM);
-    /// Sets the depth of a cell directly (tests).
-    void SetDepth(int64_t CellX, int64_t CellY, double DepthM);
     /// Rut volume [m^3] of the chunk that contains (x, y): the ruts of one 4 m water cell.
     double ChunkVolumeM3(double XM, double YM) const;
     /// Tillage: removes the rut of the cell that contains (x, y) and marks it tilled.

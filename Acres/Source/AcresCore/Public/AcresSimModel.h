@@ -46,13 +46,6 @@ inline int64_t FloorToInt(double X)
     return I - (X < static_cast<double>(I) ? 1 : 0);
 }
 
-/// True when every argument is a finite number (no NaN, no Inf).
-template <typename... T>
-inline bool AllFinite(T... Values)
-{
-    return (std::isfinite(static_cast<double>(Values)) && ...);
-}
-
 /// Longitudinal slip s = (w r - v_x) / max(0.2, |w r|, |v_x|) (spec, "Longitudinal Force").
 /// TreadSpeedMS is w r. Positive when driving, negative when braking; the floor keeps it finite at standstill.
 double Slip(double TreadSpeedMS, double VxMS);

@@ -78,7 +78,6 @@ const FSoilClass& SoilClassFromTexture(ESoilTexture Texture);
 ESoilTexture SoilTextureFromWiltingPoint(double WiltingTheta);
 /// "fine", "medium", "coarse" -> group; anything else -> nullopt.
 std::optional<ESoilTexture> ParseSoilTexture(std::string_view Name);
-const char* SoilTextureName(ESoilTexture Texture);
 
 // ---- Published laws, one pure function each --------------------------------------------------------------
 

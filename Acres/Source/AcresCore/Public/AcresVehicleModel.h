@@ -264,10 +264,6 @@ FPreparedWheel PrepareUtvWheel(const FWheelParams& Wheel, const FGroundSample& G
 double ShearForceAtSpeed(const FPreparedWheel& Wheel, const FWheelState& State, double SpeedRadS, double DtS,
                          double* ShearDisplacementOut = nullptr);
 
-/// Torque the axle must deliver so that the wheel ends the step at SpeedRadS, brakes aside [N m]:
-/// I (w - w_0)/dt + r F_s(w) + T_h tanh(w r / 0.1).
-double WheelResistingTorque(const FPreparedWheel& Wheel, const FWheelState& State, double SpeedRadS, double DtS);
-
 /// The end-of-step speed of a wheel driven by an axle torque, with a Coulomb brake of capacity BrakeTorqueNm:
 /// exactly 0 when the brake can hold it [rad/s].
 double WheelSpeedForTorque(const FPreparedWheel& Wheel, const FWheelState& State, double AxleTorqueNm,
@@ -333,9 +329,6 @@ inline constexpr int WheelCount = 4;
 enum EWheelIndex : int { FL = 0, FR = 1, RL = 2, RR = 3 };
 inline bool IsFrontWheel(int Index) { return Index < 2; }
 
-/// Engine torque with a droop governor: the full-load curve up to the set speed minus the droop band
-/// (high idle - rated), then linear to zero at the set speed, which runs from idle (throttle 0) to high idle [N m].
-double GovernedEngineTorqueNm(const FDrivelineParameters& Params, double EngineSpeedRadS, double Throttle);
 
 /// The Maxxum: engine torque curve with a droop governor, the gear ratio, an automatic launch clutch, the front
 /// drive with its lead, open or locked differentials, brakes 1.5 b_k N r on every wheel. Solves the end-of-step

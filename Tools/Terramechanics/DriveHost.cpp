@@ -162,6 +162,45 @@ uint64_t FDriveHost::StateHash() const
     return H;
 }
 
+FDriveHost& FDriveFleet::Add(std::unique_ptr<FDriveHost> Host)
+{
+    Hosts.push_back(std::move(Host));
+    Items.reserve(Hosts.size());
+    return *Hosts.back();
+}
+
+void FDriveFleet::PrefetchHost(size_t I) const
+{
+    if (I < Hosts.size())
+        PrefetchBytes(Hosts[I].get(), sizeof(FDriveHost));
+}
+
+void FDriveFleet::Step(const FDriveControls& Controls, double SteerRad, double DrawbarN)
+{
+    for (size_t I = 0; I < Hosts.size(); ++I)
+    {
+        PrefetchHost(I + 1);
+        Hosts[I]->Step(Controls, SteerRad, DrawbarN);
+    }
+}
+
+void FDriveFleet::StepBatched(const FDriveControls& Controls, double SteerRad, double DrawbarN)
+{
+    Items.clear();
+    for (size_t I = 0; I < Hosts.size(); ++I)
+    {
+        PrefetchHost(I + 1);
+        Hosts[I]->BeginStep(Controls, SteerRad, DrawbarN);
+        Items.push_back(Hosts[I]->BatchItem());
+    }
+    StepWheelsBatch(Items);
+    for (size_t I = 0; I < Hosts.size(); ++I)
+    {
+        PrefetchHost(I + 1);
+        Hosts[I]->EndStep();
+    }
+}
+
 bool MakeFarm(const FVehicleConfig& Config, const FMapFiles& Map, const FSoilSelectionContext& Soil,
               FAcresFarmRuntime& Farm, std::string& Error)
 {

@@ -10,6 +10,7 @@
 #include "AcresWheelGround.h"
 
 #include <array>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -72,6 +73,28 @@ private:
     double Drawbar = 0.0;
     std::array<double, WheelCount> Steer{};
     std::array<double, WheelCount> BeforeShear{};
+};
+
+/// Many vehicles stepped in order, the way a game steps its fleet. While one vehicle steps, the state of the next
+/// (6 KB) is fetched into the cache (PrefetchBytes): at 1,000 vehicles the fleet no longer fits the cache, and each
+/// vehicle would otherwise wait for each of its lines. The order and so the results are those of stepping each host
+/// in turn, bit for bit.
+class FDriveFleet
+{
+public:
+    FDriveHost& Add(std::unique_ptr<FDriveHost> Host);
+    size_t Size() const { return Hosts.size(); }
+    FDriveHost& operator[](size_t I) { return *Hosts[I]; }
+    const FDriveHost& operator[](size_t I) const { return *Hosts[I]; }
+    /// One step of every vehicle with the same controls and steering: FDriveHost::Step of each in turn.
+    void Step(const FDriveControls& Controls, double SteerRad, double DrawbarN = 0.0);
+    /// The same with the wheels of all vehicles in one StepWheelsBatch: BeginStep of each, the batch, EndStep of each.
+    void StepBatched(const FDriveControls& Controls, double SteerRad, double DrawbarN = 0.0);
+
+private:
+    void PrefetchHost(size_t I) const;
+    std::vector<std::unique_ptr<FDriveHost>> Hosts;
+    std::vector<FWheelBatchItem> Items;
 };
 
 /// Builds the farm runtime of a map: 4 m cells over the polygons' extent (or the survey grid's), the class of each

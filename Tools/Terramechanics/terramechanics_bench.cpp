@@ -64,11 +64,13 @@ const FSoilState& F21State()
     return S;
 }
 
-// Vehicles driving east across the fields of row Row, restarted at the field's west edge.
+// Vehicles driving east across the fields, restarted at the field's west edge (checked once a second of game time:
+// a pass over the fleet that touches every host costs a cache miss per vehicle).
 struct FFleet
 {
-    std::vector<std::unique_ptr<Host::FDriveHost>> Hosts;
+    Host::FDriveFleet Vehicles;
     std::vector<double> StartX;
+    int StepsSinceWrap = 0;
     explicit FFleet(int Count)
     {
         for (int I = 0; I < Count; ++I)
@@ -79,44 +81,37 @@ struct FFleet
             StartX.push_back(B.MinX + 30.0);
             Host::FHostOptions O;
             O.bAdvanceFarm = false; // the farm's water step is its own benchmark (BM_FarmAdvance)
-            Hosts.push_back(std::make_unique<Host::FDriveHost>(World().Config, World().Map, &World().Farm, O,
-                                                               StartX.back(), Y, 0.0));
-            Hosts.back()->U = 2.0;
+            Vehicles.Add(std::make_unique<Host::FDriveHost>(World().Config, World().Map, &World().Farm, O,
+                                                            StartX.back(), Y, 0.0))
+                .U = 2.0;
         }
+    }
+    static FDriveControls Controls()
+    {
+        FDriveControls C;
+        C.Gear = 3;
+        C.Throttle = 0.9;
+        return C;
+    }
+    void Wrap()
+    {
+        if (++StepsSinceWrap < 120)
+            return;
+        StepsSinceWrap = 0;
+        for (size_t I = 0; I < Vehicles.Size(); ++I)
+            if (Vehicles[I].X > StartX[I] + 300.0)
+                Vehicles[I].X = StartX[I];
     }
     void Step()
     {
-        FDriveControls C;
-        C.Gear = 3;
-        C.Throttle = 0.9;
-        for (size_t I = 0; I < Hosts.size(); ++I)
-        {
-            Host::FDriveHost& H = *Hosts[I];
-            H.Step(C, 0.0);
-            if (H.X > StartX[I] + 300.0)
-                H.X = StartX[I];
-        }
+        Vehicles.Step(Controls(), 0.0);
+        Wrap();
     }
     // The same step with the wheels of all vehicles in one batch (StepWheelsBatch).
-    std::vector<FWheelBatchItem> Items;
     void StepBatched()
     {
-        FDriveControls C;
-        C.Gear = 3;
-        C.Throttle = 0.9;
-        Items.clear();
-        for (auto& H : Hosts)
-        {
-            H->BeginStep(C, 0.0);
-            Items.push_back(H->BatchItem());
-        }
-        StepWheelsBatch(Items);
-        for (size_t I = 0; I < Hosts.size(); ++I)
-        {
-            Hosts[I]->EndStep();
-            if (Hosts[I]->X > StartX[I] + 300.0)
-                Hosts[I]->X = StartX[I];
-        }
+        Vehicles.StepBatched(Controls(), 0.0);
+        Wrap();
     }
 };
 } // namespace
@@ -226,14 +221,11 @@ static void WheelPhysics(benchmark::State& State, bool bBatched)
     FFleet Fleet(static_cast<int>(State.range(0)));
     for (int I = 0; I < 120; ++I)
         Fleet.Step();
-    FDriveControls C;
-    C.Gear = 3;
-    C.Throttle = 0.9;
     std::vector<FWheelBatchItem> Items;
-    for (auto& H : Fleet.Hosts)
+    for (size_t I = 0; I < Fleet.Vehicles.Size(); ++I)
     {
-        H->BeginStep(C, 0.0);
-        Items.push_back(H->BatchItem());
+        Fleet.Vehicles[I].BeginStep(FFleet::Controls(), 0.0);
+        Items.push_back(Fleet.Vehicles[I].BatchItem());
     }
     for (auto _ : State)
     {

@@ -190,44 +190,58 @@ TEST(Calibration, GameAndStandRearSlipAgreeWithinPointThreePercent)
 
 TEST(Batch, StepWheelsBatchIsBitIdenticalToStepWheels)
 {
-    // Twelve Maxxums on different fields, stepped one by one and in one batch: the same bits after 300 steps. The
-    // farm's water step belongs to its owner here (stepping it inside each vehicle would order it between them).
-    auto Fleet = [](FAcresFarmRuntime& Farm) {
-        std::vector<std::unique_ptr<FDriveHost>> Hosts;
+    // Twelve Maxxums on different fields, stepped one by one, in one batch, and as an FDriveFleet (one by one and
+    // batched, the next host prefetched): the same bits after 300 steps. The farm's water step belongs to its owner
+    // here (stepping it inside each vehicle would order it between them).
+    auto Add = [](FAcresFarmRuntime& Farm, auto&& Push) {
         FHostOptions O;
         O.bAdvanceFarm = false;
         for (int I = 0; I < 12; ++I)
         {
             const AcreMap::FBox B = AcreMap::FieldBox(1 + I % 6, 1 + I / 6);
-            Hosts.push_back(std::make_unique<FDriveHost>(Tractor(), Acre(), &Farm, O, B.MinX + 30.0,
-                                                         B.MinY + 50.0, 0.1 * I));
-            Hosts.back()->U = 1.0 + 0.1 * I;
+            auto H = std::make_unique<FDriveHost>(Tractor(), Acre(), &Farm, O, B.MinX + 30.0, B.MinY + 50.0, 0.1 * I);
+            H->U = 1.0 + 0.1 * I;
+            Push(std::move(H));
         }
-        return Hosts;
     };
-    FAcresFarmRuntime FarmA = F21Farm(), FarmB = F21Farm();
-    auto A = Fleet(FarmA), B = Fleet(FarmB);
-    FDriveControls C;
-    C.Gear = 3;
-    C.Throttle = 0.8;
+    FAcresFarmRuntime FarmA = F21Farm(), FarmB = F21Farm(), FarmC = F21Farm(), FarmD = F21Farm();
+    std::vector<std::unique_ptr<FDriveHost>> A, B;
+    Add(FarmA, [&](std::unique_ptr<FDriveHost> H) { A.push_back(std::move(H)); });
+    Add(FarmB, [&](std::unique_ptr<FDriveHost> H) { B.push_back(std::move(H)); });
+    FDriveFleet C, D;
+    Add(FarmC, [&](std::unique_ptr<FDriveHost> H) { C.Add(std::move(H)); });
+    Add(FarmD, [&](std::unique_ptr<FDriveHost> H) { D.Add(std::move(H)); });
+    FDriveControls Controls;
+    Controls.Gear = 3;
+    Controls.Throttle = 0.8;
     std::vector<FWheelBatchItem> Items;
     for (int Step = 0; Step < 300; ++Step)
     {
         for (auto& H : A)
-            H->Step(C, 0.05, 3000.0);
+            H->Step(Controls, 0.05, 3000.0);
         Items.clear();
         for (auto& H : B)
         {
-            H->BeginStep(C, 0.05, 3000.0);
+            H->BeginStep(Controls, 0.05, 3000.0);
             Items.push_back(H->BatchItem());
         }
         StepWheelsBatch(Items);
         for (auto& H : B)
             H->EndStep();
+        C.Step(Controls, 0.05, 3000.0);
+        D.StepBatched(Controls, 0.05, 3000.0);
     }
+    ASSERT_EQ(C.Size(), A.size());
     for (size_t I = 0; I < A.size(); ++I)
+    {
         EXPECT_EQ(A[I]->StateHash(), B[I]->StateHash()) << I;
+        EXPECT_EQ(A[I]->StateHash(), C[I].StateHash()) << I;
+        EXPECT_EQ(A[I]->StateHash(), D[I].StateHash()) << I;
+    }
     EXPECT_EQ(FarmA.Hash(), FarmB.Hash());
+    EXPECT_EQ(FarmA.Hash(), FarmC.Hash());
+    EXPECT_EQ(FarmA.Hash(), FarmD.Hash());
+    EXPECT_NE(A[0]->StateHash(), A[1]->StateHash()); // the vehicles differ: the comparison is not of twelve copies
 }
 
 TEST(Batch, FastBisectionIsTheReferenceBisection)

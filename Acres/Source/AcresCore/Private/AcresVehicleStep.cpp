@@ -86,6 +86,12 @@ void StepWheelsBatch(std::span<const FWheelBatchItem> Items)
     for (size_t V = 0; V < Items.size(); ++V)
     {
         const FWheelBatchItem& B = Items[V];
+        if (V + 1 < Items.size())
+        {
+            // The next vehicle's wheels and output, fetched while this one steps (a hint: the bits do not change).
+            PrefetchBytes(Items[V + 1].Wheels, sizeof(FVehicleWheels));
+            PrefetchBytes(Items[V + 1].Output, sizeof(FWheelStepOutput));
+        }
         for (int I = 0; I < WheelCount; ++I)
             B.Output->Prepared[I] = PrepareWheelWithLoad(B.Wheels->Params[I], *B.Input->Ground[I], B.Input->Motion[I],
                                                          B.Wheels->States[I], B.Input->DtS, Loads[V * WheelCount + I]);

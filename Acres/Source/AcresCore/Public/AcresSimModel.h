@@ -39,6 +39,19 @@ inline uint64_t Fnv1a(const void* Data, size_t Size, uint64_t Hash = FnvOffsetBa
 /// Mixes the bytes of a double (in memory order) into an FNV-1a hash.
 inline uint64_t HashDouble(uint64_t Hash, double Value) { return Fnv1a(&Value, sizeof Value, Hash); }
 
+/// Asks the cache for the lines of [Data, Data + Size) ahead of their use (a hint; no effect on any result). A loop
+/// over many vehicles fetches the next vehicle's state while it steps this one, instead of stalling on each line.
+inline void PrefetchBytes(const void* Data, size_t Size)
+{
+#if defined(__GNUC__) || defined(__clang__)
+    const char* P = static_cast<const char*>(Data);
+    for (size_t Offset = 0; Offset < Size; Offset += 64)
+        __builtin_prefetch(P + Offset, 1, 3);
+#else
+    (void)Data, (void)Size;
+#endif
+}
+
 /// floor(x) as an integer for finite |x| < 2^62, without a call into libm (the cell look-ups of every step).
 inline int64_t FloorToInt(double X)
 {

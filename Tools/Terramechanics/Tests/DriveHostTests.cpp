@@ -1,10 +1,12 @@
 // Tests of the headless game host (DriveHost.h) on the ACRE map: the F21 scenario's figures, the multipass effect,
-// the vehicle's own ruts without a farm, and the limitation of keys 1 to 6.
+// the vehicle's own ruts without a farm, the limitation of keys 1 to 6, the batch and the fleet, and each cache and
+// shortcut of the step against the straightforward computation.
 #include "AcreMap.h"
 #include "DriveHost.h"
 #include "VehicleBench.h"
 #include "TestSupport.h"
 
+#include <cstring>
 #include <gtest/gtest.h>
 #include <memory>
 #include <random>
@@ -269,4 +271,155 @@ TEST(Batch, FastBisectionIsTheReferenceBisection)
         Flexible += TyreOnSoil(G.Soil, W.Tyre, Fast, Lag).Mode == ETyreMode::Flexible;
     }
     EXPECT_GT(Flexible, 1000); // the shortcut was exercised
+}
+
+// ---- Each cache and shortcut of the step against the straightforward computation (Docs/Performance.md) -----------
+
+TEST(Optimisations, GroundUpdateIsAFreshLookUp)
+{
+    // UpdateGroundUnderWheel keeps the soil state while its inputs keep their bits, and remembers the wheel's rut
+    // chunks; it must give what a fresh GroundUnderWheel gives, bit for bit, while the wheel crosses F21 and the
+    // ground beside it, while ruts are pressed ahead of it, stripes are tilled and the water changes.
+    FAcresFarmRuntime Farm = F21Farm();
+    const FGroundContext Ctx = MakeGroundContext(Tractor(), Acre(), &Farm, nullptr, FGroundOptions{});
+    const AcreMap::FBox F21 = AcreMap::FieldBox(2, 1);
+    std::mt19937_64 Rng(11);
+    std::uniform_real_distribution<double> U(0.0, 1.0);
+    FSoilInputs Inputs;
+    FWheelGround Kept;
+    int Soil = 0, Hard = 0, Tilled = 0, Rutted = 0;
+    double X = F21.MinX - 40.0, Y = 0.5 * (F21.MinY + F21.MaxY);
+    for (int Step = 0; X < F21.MaxX + 40.0; ++Step)
+    {
+        X += 0.02;
+        Y += 0.004 * (U(Rng) - 0.5);
+        if (Step % 400 == 0)
+            Farm.Wheel(X + 2.0, Y, 0.0, 0.2, 0.3, 0.65, 0.01 + 0.03 * U(Rng));
+        if (Step % 3000 == 0)
+            Farm.Till(X + 5.0, Y, 0.0, 3.0, 1.0);
+        if (Step % 5000 == 0)
+            Farm.SetTheta(X, Y - 10.0, X + 20.0, Y + 10.0, 0.15 + 0.2 * U(Rng));
+        if (Step % 7000 == 0)
+            Farm.AddPondM(X + 1.0, Y, 0.002);
+        const double ReadX = X + 0.6;
+        UpdateGroundUnderWheel(Ctx, X, Y, ReadX, Y, 0.35, Inputs, Kept);
+        const FWheelGround Fresh = GroundUnderWheel(Ctx, X, Y, ReadX, Y, 0.35);
+        const FGroundSample &A = Kept.Sample, &B = Fresh.Sample;
+        ASSERT_EQ(A.Model, B.Model) << Step;
+        ASSERT_EQ(A.SurfaceIndex, B.SurfaceIndex) << Step;
+        ASSERT_EQ(A.Theta, B.Theta) << Step;
+        ASSERT_EQ(A.Friction, B.Friction) << Step;
+        ASSERT_EQ(A.Rolling, B.Rolling) << Step;
+        ASSERT_EQ(A.RutDepthM, B.RutDepthM) << Step;
+        ASSERT_EQ(A.WaterDepthM, B.WaterDepthM) << Step;
+        ASSERT_EQ(Kept.Class, Fresh.Class) << Step;
+        ASSERT_EQ(Kept.bTilled, Fresh.bTilled) << Step;
+        ASSERT_EQ(Kept.UndisturbedDensityKgM3, Fresh.UndisturbedDensityKgM3) << Step;
+        if (A.Model == EGroundModel::SoilLibrary)
+        {
+            ASSERT_EQ(std::memcmp(&A.Soil, &B.Soil, sizeof(FSoilState)), 0) << Step; // every field, every bit
+            ++Soil;
+            Tilled += Kept.bTilled;
+            Rutted += A.RutDepthM > 0.0;
+        }
+        else
+            ++Hard;
+    }
+    // The walk saw soil and hard ground, tilled and rutted cells.
+    EXPECT_GT(Soil, 10000);
+    EXPECT_GT(Hard, 100);
+    EXPECT_GT(Tilled, 100);
+    EXPECT_GT(Rutted, 100);
+}
+
+TEST(Optimisations, RutHintsChangeNothing)
+{
+    // A wheel's hints (the chunk of its last press and read) against plain hash look-ups: the same depths read and
+    // the same map, byte for byte, over a random drive that crosses negative coordinates, with tillage and a Clear.
+    FRutMap Hinted, Plain;
+    FRutMap::FHint PressHint, ReadHint;
+    std::mt19937_64 Rng(5);
+    std::uniform_real_distribution<double> U(0.0, 1.0);
+    double X = -6.0, Y = 3.0, Heading = 0.3;
+    for (int Step = 0; Step < 20000; ++Step)
+    {
+        Heading += 0.02 * (U(Rng) - 0.5);
+        X += 0.05 * std::cos(Heading), Y += 0.05 * std::sin(Heading);
+        const double Depth = 0.005 + 0.06 * U(Rng);
+        const double Back = 0.15 + 0.05 * U(Rng);
+        Hinted.PressFootprint(X, Y, Heading, Back, 0.2, 0.65, Depth, &PressHint);
+        Plain.PressFootprint(X, Y, Heading, Back, 0.2, 0.65, Depth);
+        if (Step % 997 == 0)
+            Hinted.Till(X - 1.0, Y), Plain.Till(X - 1.0, Y);
+        if (Step == 12000)
+            Hinted.Clear(), Plain.Clear();
+        const double Rx = X + 2.0 * (U(Rng) - 0.5), Ry = Y + 2.0 * (U(Rng) - 0.5);
+        ASSERT_EQ(Hinted.DepthAt(Rx, Ry, ReadHint), Plain.DepthAt(Rx, Ry)) << Step;
+        const FRutMap::FCellView A = Hinted.CellAt(Rx, Ry, ReadHint), B = Plain.CellAt(Rx, Ry);
+        ASSERT_EQ(A.DepthM, B.DepthM) << Step;
+        ASSERT_EQ(A.bTilled, B.bTilled) << Step;
+        ASSERT_EQ(A.ChunkVolumeM3, B.ChunkVolumeM3) << Step;
+    }
+    ASSERT_EQ(Hinted.ChunkCount(), Plain.ChunkCount());
+    EXPECT_GT(Plain.ChunkCount(), 50u);
+    for (const auto& [Key, Chunk] : Plain.AllChunks())
+    {
+        const auto It = Hinted.AllChunks().find(Key);
+        ASSERT_NE(It, Hinted.AllChunks().end());
+        EXPECT_EQ(std::memcmp(&It->second, &Chunk, sizeof(FRutMap::FChunk)), 0);
+    }
+}
+
+TEST(Optimisations, WheelSpeedSolveIsTheBisectionRoot)
+{
+    // The wheel-speed solve (Newton kept inside a bracket, the solver of every driveline) against a plain
+    // bisection of the same implicit wheel equation,
+    //   I (w - w0) / dt + r F_s(w) + T_r tanh(w r / 0.1) + B sign(w) = T,
+    // over random soils, loads, wheel states, torques and brakes: the same root within 1e-12 relative.
+    std::mt19937_64 Rng(13);
+    std::uniform_real_distribution<double> U(0.0, 1.0);
+    const FWheelParams W = MakeVehicleWheels(Tractor().Vehicle).Params[RL];
+    const double Dt = DefaultStepS;
+    int Held = 0, Clamped = 0;
+    for (int I = 0; I < 5000; ++I)
+    {
+        const FSoilClass& C = SoilClassAt(static_cast<int>(U(Rng) * 7));
+        FGroundSample G;
+        G.Model = U(Rng) < 0.2 ? EGroundModel::Hard : EGroundModel::SoilLibrary;
+        G.Soil = SoilStateAt(C, C.ThetaResidual + U(Rng) * 0.4, C.LooseDensityKgM3 + U(Rng) * 500.0);
+        G.MaxSinkageM = 0.35;
+        FWheelKinematics K;
+        K.CompressionM = StaticCompressionM(W) * (0.5 + U(Rng));
+        K.VxMS = (U(Rng) - 0.3) * 6.0;
+        K.VyMS = (U(Rng) - 0.5) * 4.0;
+        FWheelState S;
+        S.SpeedRadS = K.VxMS / W.Tyre.RadiusM * (0.8 + 0.5 * U(Rng));
+        S.ShearDisplacementM = (U(Rng) - 0.3) * 0.05;
+        S.SlipLag = U(Rng) * 0.4;
+        S.LateralForceN = (U(Rng) - 0.5) * 40000.0; // a large side force leaves a small F_lim: the kink
+        const FPreparedWheel P = PrepareWheel(W, G, K, S, Dt);
+        const double Torque = (U(Rng) - 0.4) * 40000.0;
+        const double Brake = U(Rng) < 0.3 ? U(Rng) * 30000.0 : 0.0;
+        auto Residual = [&](double Speed) {
+            double Q = P.InertiaKgM2 / Dt * (Speed - S.SpeedRadS);
+            if (P.bContact)
+                Q += P.RadiusM * ShearForceAtSpeed(P, S, Speed, Dt) + P.RollingTorqueNm() * std::tanh(Speed * P.RadiusM / 0.1);
+            return Q + Brake * (Speed > 0.0 ? 1.0 : (Speed < 0.0 ? -1.0 : 0.0)) - Torque;
+        };
+        double Lo = -2000.0, Hi = 2000.0;
+        ASSERT_LT(Residual(Lo), 0.0);
+        ASSERT_GT(Residual(Hi), 0.0);
+        for (int K2 = 0; K2 < 200 && Hi - Lo > 1e-16 * std::max(1.0, std::abs(Lo)); ++K2)
+        {
+            const double Mid = 0.5 * (Lo + Hi);
+            (Residual(Mid) < 0.0 ? Lo : Hi) = Mid;
+        }
+        const double Reference = 0.5 * (Lo + Hi);
+        const double Solved = WheelSpeedForTorque(P, S, Torque, Brake, Dt);
+        ASSERT_NEAR(Solved, Reference, 1e-12 * std::max(1.0, std::abs(Reference))) << I;
+        Held += Solved == 0.0;
+        Clamped += P.bContact && std::abs(ShearForceAtSpeed(P, S, Solved, Dt)) >= P.LimitN;
+    }
+    EXPECT_GT(Held, 100);    // brakes that hold the wheel (the root at the jump)
+    EXPECT_GT(Clamped, 10);  // roots on the friction-circle limit (a kink)
 }

@@ -34,6 +34,12 @@ void FDriveHost::Step(const FDriveControls& Controls, double SteerRad, double Dr
     EndStep();
 }
 
+void FDriveHost::PrefetchGround() const
+{
+    for (int I = 0; I < WheelCount; ++I)
+        PrefetchGroundUnderWheel(Context, ContactPoints[I].X, ContactPoints[I].Y, SoilInputs[I]);
+}
+
 FWheelBatchItem FDriveHost::BatchItem() { return {&VehicleConfig.Vehicle, &Wheels, &In, &Last}; }
 
 void FDriveHost::BeginStep(const FDriveControls& Controls, double SteerRad, double DrawbarN)
@@ -169,17 +175,20 @@ FDriveHost& FDriveFleet::Add(std::unique_ptr<FDriveHost> Host)
     return *Hosts.back();
 }
 
-void FDriveFleet::PrefetchHost(size_t I) const
+void FDriveFleet::Prefetch(size_t I) const
 {
-    if (I < Hosts.size())
-        PrefetchBytes(Hosts[I].get(), sizeof(FDriveHost));
+    // Two deep: the state of the vehicle after next, and the ground of the next one (its state is in the cache).
+    if (I + 2 < Hosts.size())
+        PrefetchBytes(Hosts[I + 2].get(), sizeof(FDriveHost));
+    if (I + 1 < Hosts.size())
+        Hosts[I + 1]->PrefetchGround();
 }
 
 void FDriveFleet::Step(const FDriveControls& Controls, double SteerRad, double DrawbarN)
 {
     for (size_t I = 0; I < Hosts.size(); ++I)
     {
-        PrefetchHost(I + 1);
+        Prefetch(I);
         Hosts[I]->Step(Controls, SteerRad, DrawbarN);
     }
 }
@@ -189,14 +198,14 @@ void FDriveFleet::StepBatched(const FDriveControls& Controls, double SteerRad, d
     Items.clear();
     for (size_t I = 0; I < Hosts.size(); ++I)
     {
-        PrefetchHost(I + 1);
+        Prefetch(I);
         Hosts[I]->BeginStep(Controls, SteerRad, DrawbarN);
         Items.push_back(Hosts[I]->BatchItem());
     }
     StepWheelsBatch(Items);
     for (size_t I = 0; I < Hosts.size(); ++I)
     {
-        PrefetchHost(I + 1);
+        Prefetch(I); // the ground's rut chunks are those EndStep presses
         Hosts[I]->EndStep();
     }
 }

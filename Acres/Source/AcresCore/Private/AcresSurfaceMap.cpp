@@ -206,6 +206,13 @@ int64_t FSurfaceMap::BucketIndex(double X, double Y) const
     return FloorToInt(V) * Columns + FloorToInt(U);
 }
 
+void FSurfaceMap::Prefetch(double X, double Y) const
+{
+    const int64_t B = BucketIndex(X, Y);
+    if (B >= 0)
+        PrefetchBytes(&All.Uniform[B], sizeof(int32_t));
+}
+
 FMapHit FSurfaceMap::HitAt(double X, double Y) const
 {
     FMapHit Hit;
@@ -342,6 +349,13 @@ std::optional<uint8_t> FU8Grid::ValueAt(double X, double Y) const
     return At(static_cast<uint32_t>(U), static_cast<uint32_t>(V)); // non-negative: truncation is the floor
 }
 
+void FU8Grid::Prefetch(double X, double Y) const
+{
+    const double U = (X - OriginXM) / CellM, V = (Y - OriginYM) / CellM;
+    if (!Cells.empty() && U >= 0.0 && V >= 0.0 && U < Width && V < Height)
+        PrefetchBytes(&Cells[static_cast<size_t>(static_cast<uint32_t>(V)) * Width + static_cast<uint32_t>(U)], 1);
+}
+
 // ---- Selection -------------------------------------------------------------------------------------------------
 
 ESurfaceClass FSurfaceSource::ClassAt(double X, double Y) const
@@ -459,7 +473,7 @@ std::optional<ESoilTexture> SoilTextureAt(const FSoilSelectionContext& Ctx, doub
 FSoilClassAt SoilLibraryClassAt(const FSoilSelectionContext& Ctx, double X, double Y)
 {
     FSoilClassAt R;
-    const std::string* Field = Ctx.Map ? Ctx.Map->FieldAt(X, Y) : nullptr;
+    const std::string* Field = Ctx.Map && Ctx.Fields ? Ctx.Map->FieldAt(X, Y) : nullptr; // no settings: no look-up
     const FFieldSoilSetting* Setting = nullptr;
     if (Field && Ctx.Fields)
     {

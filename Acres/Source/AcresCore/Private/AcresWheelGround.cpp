@@ -201,6 +201,20 @@ void FillGround(const FGroundContext& Ctx, double X, double Y, double RutX, doub
 }
 } // namespace
 
+void PrefetchGroundUnderWheel(const FGroundContext& Ctx, double X, double Y, const FSoilInputs& Inputs)
+{
+    if (Ctx.Source.Polygons)
+        Ctx.Source.Polygons->Prefetch(X, Y);
+    if (Ctx.Soil.Units)
+        Ctx.Soil.Units->Grid.Prefetch(X, Y);
+    if (Ctx.Farm)
+        Ctx.Farm->Prefetch(X, Y);
+    // The chunks of the last look-ups (a stale hint's pointer is only prefetched, never read).
+    PrefetchBytes(Inputs.ContactHint.Chunk, sizeof(FRutMap::FChunk));
+    if (Inputs.ReadHint.Chunk != Inputs.ContactHint.Chunk)
+        PrefetchBytes(Inputs.ReadHint.Chunk, sizeof(FRutMap::FChunk));
+}
+
 FWheelGround GroundUnderWheel(const FGroundContext& Ctx, double X, double Y, double RutX, double RutY,
                               double MaxSinkageM)
 {

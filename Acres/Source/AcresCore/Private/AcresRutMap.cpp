@@ -60,6 +60,15 @@ const FRutMap::FChunk* FRutMap::FindHinted(int64_t CellX, int64_t CellY, int& In
     return &It->second;
 }
 
+void FRutMap::PrefetchCell(const FHint& Hint, double XM, double YM)
+{
+    if (!Hint.Chunk || !(std::abs(XM) < 1e12 && std::abs(YM) < 1e12))
+        return;
+    const int64_t CellX = CellOf(XM), CellY = CellOf(YM);
+    PrefetchBytes(&Hint.Chunk->Depth[((CellY & 15) << 4) | (CellX & 15)], sizeof(uint16_t));
+    PrefetchBytes(&Hint.Chunk->Tilled[0], sizeof(Hint.Chunk->Tilled) + sizeof(float));
+}
+
 double FRutMap::DepthAt(double XM, double YM, FHint& Hint) const
 {
     int Index = 0;

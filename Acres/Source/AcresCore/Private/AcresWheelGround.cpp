@@ -209,10 +209,10 @@ void PrefetchGroundUnderWheel(const FGroundContext& Ctx, double X, double Y, con
         Ctx.Soil.Units->Grid.Prefetch(X, Y);
     if (Ctx.Farm)
         Ctx.Farm->Prefetch(X, Y);
-    // The chunks of the last look-ups (a stale hint's pointer is only prefetched, never read).
-    PrefetchBytes(Inputs.ContactHint.Chunk, sizeof(FRutMap::FChunk));
+    // The rut cells in the chunks of the last look-ups (the read point lies a few cells ahead, mostly in the row).
+    FRutMap::PrefetchCell(Inputs.ContactHint, X, Y);
     if (Inputs.ReadHint.Chunk != Inputs.ContactHint.Chunk)
-        PrefetchBytes(Inputs.ReadHint.Chunk, sizeof(FRutMap::FChunk));
+        FRutMap::PrefetchCell(Inputs.ReadHint, X, Y);
 }
 
 FWheelGround GroundUnderWheel(const FGroundContext& Ctx, double X, double Y, double RutX, double RutY,

@@ -1,6 +1,7 @@
 #!/bin/sh
-# Runs every libFuzzer target for SECONDS each (default 10) from the seeds: the shipped content files and the small
-# binary seeds beside this script. The working corpora grow in build-fuzz/corpus/ between runs.
+# Runs every libFuzzer target for SECONDS each (default 10) from the seeds: the shipped content files, the small
+# binary seeds beside this script and the inputs a fuzzer once failed on (seeds/surface_polygons: regressions, run
+# first). The working corpora grow in build-fuzz/corpus/ between runs.
 #   cmake --preset fuzz && cmake --build --preset fuzz && sh Tools/Terramechanics/Fuzz/run_fuzzers.sh 600
 set -eu
 here=$(cd "$(dirname "$0")" && pwd)
@@ -14,6 +15,7 @@ for t in config soil_library surface_polygons u8_grid farm_state model; do mkdir
 cp "$root/Content/Simulation/tractor.json" "$root/Content/Simulation/polaris.json" "$corpus/config/"
 cp "$root/Content/Simulation/soil_library.json" "$corpus/soil_library/"
 cp "$root/Content/Simulation/ACRE/surface_polygons.json" "$corpus/surface_polygons/"
+cp "$here/seeds/surface_polygons/"* "$corpus/surface_polygons/" # inputs the fuzzer once failed on (regressions)
 cp "$here/seeds/u8_grid/"* "$corpus/u8_grid/"
 cp "$here/seeds/farm_state/"* "$corpus/farm_state/"
 status=0

@@ -158,6 +158,19 @@ TEST(SurfaceMap, MalformedFilesGiveClearErrors)
     E.clear();
     EXPECT_FALSE(M.Parse(R"({"polygons": [{"class": "gravel", "colour": 1, "points": [[0,0],[1,0],[1,1]]}]})", "m.json", E));
     EXPECT_TRUE(HasError(E, "polygons[0].colour: unknown key"));
+    // A map far larger than a farm, or polygons whose boxes overlap without end, would take gigabytes of buckets
+    // (the fuzzer's out-of-memory input): an error that names the file and the limit, and no allocation.
+    E.clear();
+    EXPECT_FALSE(M.Parse(R"({"polygons": [{"class": "grass", "points": [[0,0],[9e6,0],[9e6,9e6]]}]})", "big.json", E));
+    EXPECT_TRUE(HasError(E, "big.json: polygons: the polygons span 9000000 m x 9000000 m: the map must fit in "
+                            "4,194,304 buckets of 2 m")) << (E.empty() ? "" : E[0]);
+    E.clear();
+    std::string Many = R"({"polygons": [)";
+    for (int I = 0; I < 20; ++I)
+        Many += std::string(I ? "," : "") + R"({"class": "grass", "points": [[0,0],[4000,0],[4000,4000],[0,4000]]})";
+    EXPECT_FALSE(M.Parse(Many + "]}", "overlap.json", E));
+    EXPECT_TRUE(HasError(E, "overlap.json: polygons: the polygons' boxes cover 80080020 buckets of 2 m in all "
+                            "(overlaps counted): at most 16,777,216")) << (E.empty() ? "" : E[0]);
     // A missing file names itself.
     E.clear();
     EXPECT_FALSE(M.Load("/nonexistent/surface_polygons.json", E));
@@ -365,6 +378,7 @@ TEST(AcreMap, ShippedContentIsTheGeneratorOutput)
         Seen.insert(P.Class);
     EXPECT_EQ(Seen.size(), static_cast<size_t>(SurfaceClassCount));
     EXPECT_LT(Acre().Polygons.MemoryBytes(), 40u << 20);
+    EXPECT_FALSE(FSurfaceMap::CheckBuckets(Acre().Polygons.Polygons()).has_value()); // well inside the limits
 }
 
 TEST(EngineBoundary, RoundTripAndAxes)

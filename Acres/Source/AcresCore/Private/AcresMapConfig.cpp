@@ -117,6 +117,11 @@ bool FSurfaceMap::Parse(const std::string& Text, const std::string& FileName, st
     }
     if (Errors.size() != Before)
         return false;
+    if (const auto Error = CheckBuckets(Polygons))
+    {
+        Errors.push_back(FileName + ": polygons: " + *Error);
+        return false;
+    }
     Build(std::move(Polygons));
     return true;
 }

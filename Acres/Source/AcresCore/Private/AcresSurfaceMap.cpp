@@ -105,6 +105,38 @@ bool FSurfaceMap::Load(const std::string& Path, std::vector<std::string>& Errors
     return Parse(*Text, Path, Errors);
 }
 
+std::optional<std::string> FSurfaceMap::CheckBuckets(const std::vector<FSurfacePolygon>& Polygons)
+{
+    // The same bucket arithmetic as Build, in doubles (points are within 10^7 m, so nothing overflows).
+    double MinX = INFINITY, MinY = INFINITY, MaxX = -INFINITY, MaxY = -INFINITY;
+    std::vector<std::array<double, 4>> Boxes;
+    Boxes.reserve(Polygons.size());
+    for (const FSurfacePolygon& P : Polygons)
+    {
+        std::array<double, 4> B{INFINITY, INFINITY, -INFINITY, -INFINITY};
+        for (const FPoint2& Q : P.Points)
+            B = {std::min(B[0], Q.X), std::min(B[1], Q.Y), std::max(B[2], Q.X), std::max(B[3], Q.Y)};
+        MinX = std::min(MinX, B[0]), MinY = std::min(MinY, B[1]), MaxX = std::max(MaxX, B[2]), MaxY = std::max(MaxY, B[3]);
+        Boxes.push_back(B);
+    }
+    if (Boxes.empty())
+        return std::nullopt;
+    const double OriginX = std::floor(MinX / BucketM) * BucketM, OriginY = std::floor(MinY / BucketM) * BucketM;
+    const double Columns = std::floor((MaxX - OriginX) / BucketM) + 1.0, Rows = std::floor((MaxY - OriginY) / BucketM) + 1.0;
+    if (!(Columns * Rows <= MaxBuckets))
+        return "the polygons span " + std::to_string(static_cast<int64_t>(MaxX - MinX)) + " m x " +
+               std::to_string(static_cast<int64_t>(MaxY - MinY)) + " m: the map must fit in 4,194,304 buckets of 2 m " +
+               "(for example 4096 m x 4096 m)";
+    double Entries = 0.0;
+    for (const std::array<double, 4>& B : Boxes)
+        Entries += (std::floor((B[2] - OriginX) / BucketM) - std::floor((B[0] - OriginX) / BucketM) + 1.0) *
+                   (std::floor((B[3] - OriginY) / BucketM) - std::floor((B[1] - OriginY) / BucketM) + 1.0);
+    if (!(Entries <= MaxBucketEntries))
+        return "the polygons' boxes cover " + std::to_string(static_cast<int64_t>(Entries)) +
+               " buckets of 2 m in all (overlaps counted): at most 16,777,216";
+    return std::nullopt;
+}
+
 void FSurfaceMap::Build(std::vector<FSurfacePolygon> Polygons)
 {
     Items = std::move(Polygons);

@@ -225,6 +225,13 @@ bool MakeFarm(const FVehicleConfig& Config, const FMapFiles& Map, const FSoilSel
         Error = "the map has no surface polygons and no survey grid: no farm";
         return false;
     }
+    if (!(MaxX / WaterCellM < 1e6 && MaxY / WaterCellM < 1e6))
+    {
+        // Beyond what a uint32 cell count holds; FAcresFarmRuntime::Init limits the grid to 50 million cells anyway.
+        Error = "the map spans " + std::to_string(MaxX) + " m x " + std::to_string(MaxY) +
+                " m: the farm's water grid needs 1 .. 50 million cells of 4 m";
+        return false;
+    }
     const FSurfaceSource Source = Map.Source();
     FFarmLayout L;
     L.Width = static_cast<uint32_t>(std::ceil(MaxX / WaterCellM));

@@ -46,7 +46,8 @@ void FDriveHost::BeginStep(const FDriveControls& Controls, double SteerRad, doub
 {
     const FVehicleParameters& Vp = VehicleConfig.Vehicle;
     const double Dt = Options.DtS;
-    const double Cy = std::cos(Yaw), Sy = std::sin(Yaw);
+    const FSinCos YawTrig = YawMemo.Of(Yaw);
+    const double Cy = YawTrig.Cos, Sy = YawTrig.Sin;
     Drawbar = DrawbarN;
     In.Controls = Controls;
     In.DtS = Dt;
@@ -58,13 +59,14 @@ void FDriveHost::BeginStep(const FDriveControls& Controls, double SteerRad, doub
         ContactPoints[I] = {X + Xi * Cy - Yi * Sy, Y + Xi * Sy + Yi * Cy};
         // Contact-point velocity in the body frame, then in the wheel frame (v_y to the wheel's right).
         const double Vcx = U - R * Yi + Q * (Vp.CgHeightM + Z), Vcy = V + R * Xi;
-        const double Cs = std::cos(Steer[I]), Ss = std::sin(Steer[I]);
+        const FSinCos& SteerTrig = SteerMemo[I].Of(Steer[I]);
+        const double Cs = SteerTrig.Cos, Ss = SteerTrig.Sin;
         FWheelKinematics& K = In.Motion[I];
         K.VxMS = Vcx * Cs + Vcy * Ss;
         K.VyMS = -(-Vcx * Ss + Vcy * Cs);
         K.CompressionM = StaticCompression[I] - Z - Xi * std::sin(Pitch);
         K.CompressionRateMS = -(W + Xi * Q * std::cos(Pitch));
-        const FPoint2 Read = RutReadPoint(ContactPoints[I].X, ContactPoints[I].Y, Heading,
+        const FPoint2 Read = RutReadPoint(ContactPoints[I].X, ContactPoints[I].Y, ReadMemo[I].Of(Heading),
                                           WheelFootprint(Last.Prepared[I], 0.0));
         UpdateGroundUnderWheel(Context, ContactPoints[I].X, ContactPoints[I].Y, Read.X, Read.Y,
                                VehicleConfig.MaxSinkageM(), SoilInputs[I], LastGround[I]);
@@ -85,7 +87,8 @@ void FDriveHost::EndStep()
     double Drag = 0.0;
     for (int I = 0; I < WheelCount; ++I)
     {
-        const double Cs = std::cos(Steer[I]), Ss = std::sin(Steer[I]);
+        const FSinCos& SteerTrig = SteerMemo[I].Of(Steer[I]);
+        const double Cs = SteerTrig.Cos, Ss = SteerTrig.Sin;
         const double Long = Last.Forces[I].LongitudinalForceN, Left = -Last.Forces[I].LateralForceN;
         Fx[I] = Long * Cs - Left * Ss;
         Fy[I] = Long * Ss + Left * Cs;
@@ -125,7 +128,8 @@ void FDriveHost::EndStep()
         if (bAllHeld)
             U = V = R = 0.0;
     }
-    const double C2 = std::cos(Yaw), S2 = std::sin(Yaw);
+    const FSinCos YawTrig = YawMemo.Of(Yaw);
+    const double C2 = YawTrig.Cos, S2 = YawTrig.Sin;
     X += Dt * (U * C2 - V * S2);
     Y += Dt * (U * S2 + V * C2);
     Yaw += Dt * R;
@@ -140,7 +144,7 @@ void FDriveHost::EndStep()
         if (!P.bContact || P.Model == EGroundModel::Hard || !LastGround[I].bReadsRuts)
             continue;
         const FFootprint F = WheelFootprint(P, Dt * In.Motion[I].VxMS);
-        const double Heading = Yaw + Steer[I];
+        const FSinCos& Heading = PressMemo[I].Of(Yaw + Steer[I]);
         const double Width = Wheels.Params[I].Tyre.WidthM;
         if (Farm)
             Farm->Wheel(ContactPoints[I].X, ContactPoints[I].Y, Heading, F.BackM, F.AheadM, Width, P.WheelDepthM,

@@ -75,6 +75,10 @@ private:
     double Drawbar = 0.0;
     std::array<double, WheelCount> Steer{};
     std::array<double, WheelCount> BeforeShear{};
+    // cos and sin of the yaw, the steering, the heading where the rut is read and where it is pressed: computed
+    // again only when the angle changes (driving straight, never).
+    FSinCosMemo YawMemo;
+    std::array<FSinCosMemo, WheelCount> SteerMemo, ReadMemo, PressMemo;
 };
 
 /// Many vehicles stepped in order, the way a game steps its fleet. While one vehicle steps, the state of the vehicle

@@ -208,6 +208,12 @@ void FAcresFarmRuntime::Wheel(double X, double Y, double HeadingRad, double Back
     RutMap.PressFootprint(X, Y, HeadingRad, BackM, AheadM, WidthM, WheelDepthM, Hint);
 }
 
+void FAcresFarmRuntime::Wheel(double X, double Y, const FSinCos& Heading, double BackM, double AheadM, double WidthM,
+                              double WheelDepthM, FRutMap::FHint* Hint)
+{
+    RutMap.PressFootprint(X, Y, Heading, BackM, AheadM, WidthM, WheelDepthM, Hint);
+}
+
 void FAcresFarmRuntime::Till(double X, double Y, double HeadingRad, double WidthM, double LengthM)
 {
     const double Cx = std::cos(HeadingRad), Cy = std::sin(HeadingRad);

@@ -162,10 +162,16 @@ bool FRutMap::IsTilled(double XM, double YM) const
 void FRutMap::PressFootprint(double XM, double YM, double HeadingRad, double BackM, double AheadM, double WidthM,
                              double WheelDepthM, FHint* Hint)
 {
+    PressFootprint(XM, YM, FSinCos::Of(HeadingRad), BackM, AheadM, WidthM, WheelDepthM, Hint);
+}
+
+void FRutMap::PressFootprint(double XM, double YM, const FSinCos& Heading, double BackM, double AheadM, double WidthM,
+                             double WheelDepthM, FHint* Hint)
+{
     if (!(WheelDepthM > 0.0) || !(std::abs(XM) < 1e12 && std::abs(YM) < 1e12) || !(BackM + AheadM <= 1e4) ||
         !(WidthM < 10.0))
         return;
-    const double Cx = std::cos(HeadingRad), Cy = std::sin(HeadingRad);
+    const double Cx = Heading.Cos, Cy = Heading.Sin;
     const int Along = std::max(0, static_cast<int>(std::ceil((BackM + AheadM) / FootprintStepM)));
     const int Across = std::max(0, static_cast<int>(std::ceil(WidthM / FootprintStepM)));
     // The target depth is the same for the whole footprint: max(z_rut, q) with q the quantized min(0.35, 0.65 z_w)

@@ -94,7 +94,12 @@ FFootprint WheelFootprint(const FPreparedWheel& W, double TravelM)
 
 FPoint2 RutReadPoint(double X, double Y, double HeadingRad, const FFootprint& F)
 {
-    return {X + F.RutReadM * std::cos(HeadingRad), Y + F.RutReadM * std::sin(HeadingRad)};
+    return RutReadPoint(X, Y, FSinCos::Of(HeadingRad), F);
+}
+
+FPoint2 RutReadPoint(double X, double Y, const FSinCos& Heading, const FFootprint& F)
+{
+    return {X + F.RutReadM * Heading.Cos, Y + F.RutReadM * Heading.Sin};
 }
 
 namespace

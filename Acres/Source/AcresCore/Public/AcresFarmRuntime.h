@@ -75,6 +75,8 @@ public:
     /// wheel depth z_w, by the rut rule.
     void Wheel(double X, double Y, double HeadingRad, double BackM, double AheadM, double WidthM, double WheelDepthM,
                FRutMap::FHint* Hint = nullptr);
+    void Wheel(double X, double Y, const FSinCos& Heading, double BackM, double AheadM, double WidthM,
+               double WheelDepthM, FRutMap::FHint* Hint = nullptr);
 
     /// Tillage over a rectangle of the implement (centre, heading, working width, length): removes the ruts of the
     /// worked cells and marks them tilled.

@@ -2,6 +2,8 @@
 // driven, not with the map. Used by the farm runtime and, without a farm, by each vehicle.
 #pragma once
 
+#include "AcresSimModel.h"
+
 #include <algorithm>
 #include <cstdint>
 #include <string>
@@ -79,6 +81,9 @@ public:
     /// Walks the footprint of a tyre: along the heading from BackM behind the point to AheadM ahead of it, and
     /// across the width, in steps of 0.125 m, pressing every cell it touches with the wheel depth.
     void PressFootprint(double XM, double YM, double HeadingRad, double BackM, double AheadM, double WidthM,
+                        double WheelDepthM, FHint* Hint = nullptr);
+    /// The same with the heading's cosine and sine.
+    void PressFootprint(double XM, double YM, const FSinCos& Heading, double BackM, double AheadM, double WidthM,
                         double WheelDepthM, FHint* Hint = nullptr);
 
     size_t ChunkCount() const { return Chunks.size(); }

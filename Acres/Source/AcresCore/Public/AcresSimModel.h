@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <cstring>
 
 namespace Acres
 {
@@ -51,6 +52,30 @@ inline void PrefetchBytes(const void* Data, size_t Size)
     (void)Data, (void)Size;
 #endif
 }
+
+/// The cosine and sine of an angle.
+struct FSinCos
+{
+    double Cos = 1.0, Sin = 0.0;
+    static FSinCos Of(double AngleRad) { return {std::cos(AngleRad), std::sin(AngleRad)}; }
+};
+/// FSinCos::Of, computed again only when the angle changes in any bit: a vehicle that drives straight keeps its
+/// heading and its steering from step to step, and its step needs them several times. The same bits as Of.
+class FSinCosMemo
+{
+public:
+    const FSinCos& Of(double AngleRad)
+    {
+        if (!bValid || std::memcmp(&AngleRad, &Angle, sizeof Angle) != 0)
+            Value = FSinCos::Of(AngleRad), Angle = AngleRad, bValid = true;
+        return Value;
+    }
+
+private:
+    double Angle = 0.0;
+    FSinCos Value;
+    bool bValid = false;
+};
 
 /// floor(x) as an integer for finite |x| < 2^62, without a call into libm (the cell look-ups of every step).
 inline int64_t FloorToInt(double X)

@@ -80,6 +80,7 @@ struct FFootprint
 FFootprint WheelFootprint(const FPreparedWheel& Wheel, double TravelM);
 /// The point where a wheel at (X, Y) heading HeadingRad reads the rut.
 FPoint2 RutReadPoint(double X, double Y, double HeadingRad, const FFootprint& Footprint);
+FPoint2 RutReadPoint(double X, double Y, const FSinCos& Heading, const FFootprint& Footprint);
 
 /// The inputs of the soil state a wheel's FWheelGround holds: UpdateGroundUnderWheel runs SoilStateAt again only when
 /// one of them changed in any bit, so the state is exactly the one a fresh call would give.

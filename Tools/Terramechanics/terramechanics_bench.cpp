@@ -1,12 +1,14 @@
 // terramechanics_bench: Google Benchmark timings of the model, reported per call and per wheel step, with a floor
 // of 10 pow and 10 exp in one dependent chain measured in the same run (the least a wheel step needs).
-//   Tools/Terramechanics/terramechanics_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+// Each benchmark reports the median and the minimum of its repetitions (the machine is shared):
+//   Tools/Terramechanics/terramechanics_bench --benchmark_repetitions=10 --benchmark_report_aggregates_only=true
 #include "AcreMap.h"
 #include "AcresSoilModel.h"
 #include "AcresVehicleModel.h"
 #include "DriveHost.h"
 #include "ToolConfig.h"
 
+#include <algorithm>
 #include <benchmark/benchmark.h>
 #include <cmath>
 #include <memory>
@@ -116,6 +118,10 @@ struct FFleet
 };
 } // namespace
 
+// The machine is shared: besides the median of the repetitions, their minimum (the run least disturbed by the
+// neighbours, the best estimate of the cost itself).
+double MinOf(const std::vector<double>& Values) { return *std::min_element(Values.begin(), Values.end()); }
+
 static void BM_Floor(benchmark::State& State)
 {
     double X = 1.2345;
@@ -129,7 +135,7 @@ static void BM_Floor(benchmark::State& State)
     }
     SetCounters(State, 0.0, 0.0);
 }
-BENCHMARK(BM_Floor);
+BENCHMARK(BM_Floor)->ComputeStatistics("min", MinOf);
 
 static void BM_SoilStateAt(benchmark::State& State)
 {
@@ -142,7 +148,7 @@ static void BM_SoilStateAt(benchmark::State& State)
     }
     SetCounters(State, 0.0, 0.0);
 }
-BENCHMARK(BM_SoilStateAt);
+BENCHMARK(BM_SoilStateAt)->ComputeStatistics("min", MinOf);
 
 static void BM_TyreOnSoil(benchmark::State& State)
 {
@@ -155,7 +161,7 @@ static void BM_TyreOnSoil(benchmark::State& State)
     }
     SetCounters(State, 0.0, 0.0);
 }
-BENCHMARK(BM_TyreOnSoil);
+BENCHMARK(BM_TyreOnSoil)->ComputeStatistics("min", MinOf);
 
 static void BM_PrepareWheel(benchmark::State& State)
 {
@@ -174,7 +180,7 @@ static void BM_PrepareWheel(benchmark::State& State)
     }
     SetCounters(State, 0.0, 0.0);
 }
-BENCHMARK(BM_PrepareWheel);
+BENCHMARK(BM_PrepareWheel)->ComputeStatistics("min", MinOf);
 
 // One whole step of one Maxxum on F21 with the farm: surface sample, farm sample, soil state, prepare, driveline,
 // settle, rut update, for four wheels; reported per wheel.
@@ -187,7 +193,7 @@ static void BM_WheelStep(benchmark::State& State)
         Fleet.Step();
     SetCounters(State, WheelCount, 1.0);
 }
-BENCHMARK(BM_WheelStep)->Unit(benchmark::kNanosecond);
+BENCHMARK(BM_WheelStep)->Unit(benchmark::kNanosecond)->ComputeStatistics("min", MinOf);
 
 static void BM_VehicleStep(benchmark::State& State)
 {
@@ -199,7 +205,12 @@ static void BM_VehicleStep(benchmark::State& State)
     const double Vehicles = static_cast<double>(State.range(0));
     SetCounters(State, Vehicles * WheelCount, Vehicles);
 }
-BENCHMARK(BM_VehicleStep)->Arg(1)->Arg(100)->Arg(1000)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_VehicleStep)
+    ->Arg(1)
+    ->Arg(100)
+    ->Arg(1000)
+    ->Unit(benchmark::kMicrosecond)
+    ->ComputeStatistics("min", MinOf);
 
 // The whole step of many vehicles with their wheels batched: per wheel and per vehicle.
 static void BM_VehicleStepBatched(benchmark::State& State)
@@ -212,7 +223,11 @@ static void BM_VehicleStepBatched(benchmark::State& State)
     const double Vehicles = static_cast<double>(State.range(0));
     SetCounters(State, Vehicles * WheelCount, Vehicles);
 }
-BENCHMARK(BM_VehicleStepBatched)->Arg(100)->Arg(1000)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_VehicleStepBatched)
+    ->Arg(100)
+    ->Arg(1000)
+    ->Unit(benchmark::kMicrosecond)
+    ->ComputeStatistics("min", MinOf);
 
 // The wheel physics alone (prepare with its bisection, driveline, settle) for many vehicles whose ground was sampled:
 // one by one (StepWheels) and batched (StepWheelsBatch, the bisections interleaved).
@@ -240,8 +255,8 @@ static void WheelPhysics(benchmark::State& State, bool bBatched)
 }
 static void BM_WheelPhysics(benchmark::State& State) { WheelPhysics(State, false); }
 static void BM_WheelPhysicsBatched(benchmark::State& State) { WheelPhysics(State, true); }
-BENCHMARK(BM_WheelPhysics)->Arg(1000)->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_WheelPhysicsBatched)->Arg(1000)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_WheelPhysics)->Arg(1000)->Unit(benchmark::kMicrosecond)->ComputeStatistics("min", MinOf);
+BENCHMARK(BM_WheelPhysicsBatched)->Arg(1000)->Unit(benchmark::kMicrosecond)->ComputeStatistics("min", MinOf);
 
 // The farm's water model over the whole ACRE map (about 366,000 cells of 4 m), one step.
 static void BM_FarmAdvance(benchmark::State& State)
@@ -251,7 +266,7 @@ static void BM_FarmAdvance(benchmark::State& State)
     State.counters["cells"] = static_cast<double>(World().Farm.Width()) * World().Farm.Height();
     SetCounters(State, 0.0, 0.0);
 }
-BENCHMARK(BM_FarmAdvance)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_FarmAdvance)->Unit(benchmark::kMillisecond)->ComputeStatistics("min", MinOf);
 
 // Memory: a day of field work on the ACRE map. Three fields of 14.4 ha worked with a 6 m implement (63 passes of
 // 380 m each, about 8 h at 2.4 m/s), both tracks of the Maxxum pressed as the farm's Wheel does every 1/120 s.

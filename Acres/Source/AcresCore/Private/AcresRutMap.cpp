@@ -60,9 +60,9 @@ const FRutMap::FChunk* FRutMap::FindHinted(int64_t CellX, int64_t CellY, int& In
     return &It->second;
 }
 
-void FRutMap::PrefetchCell(const FHint& Hint, double XM, double YM)
+void FRutMap::PrefetchCell(const FHint& Hint, double XM, double YM) const
 {
-    if (!Hint.Chunk || !(std::abs(XM) < 1e12 && std::abs(YM) < 1e12))
+    if (!Hint.Chunk || Hint.Generation != Generation || !(std::abs(XM) < 1e12 && std::abs(YM) < 1e12))
         return;
     const int64_t CellX = CellOf(XM), CellY = CellOf(YM);
     PrefetchBytes(&Hint.Chunk->Depth[((CellY & 15) << 4) | (CellX & 15)], sizeof(uint16_t));

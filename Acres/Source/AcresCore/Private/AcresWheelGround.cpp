@@ -215,9 +215,12 @@ void PrefetchGroundUnderWheel(const FGroundContext& Ctx, double X, double Y, con
     if (Ctx.Farm)
         Ctx.Farm->Prefetch(X, Y);
     // The rut cells in the chunks of the last look-ups (the read point lies a few cells ahead, mostly in the row).
-    FRutMap::PrefetchCell(Inputs.ContactHint, X, Y);
-    if (Inputs.ReadHint.Chunk != Inputs.ContactHint.Chunk)
-        FRutMap::PrefetchCell(Inputs.ReadHint, X, Y);
+    if (const FRutMap* Ruts = Ctx.Farm ? &Ctx.Farm->Ruts() : Ctx.VehicleRuts)
+    {
+        Ruts->PrefetchCell(Inputs.ContactHint, X, Y);
+        if (Inputs.ReadHint.Chunk != Inputs.ContactHint.Chunk)
+            Ruts->PrefetchCell(Inputs.ReadHint, X, Y);
+    }
 }
 
 FWheelGround GroundUnderWheel(const FGroundContext& Ctx, double X, double Y, double RutX, double RutY,

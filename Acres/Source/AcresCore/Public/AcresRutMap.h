@@ -62,8 +62,8 @@ public:
     };
     double DepthAt(double XM, double YM, FHint& Hint) const;
     /// Asks the cache for the cell of a point in the hint's chunk, and for its tillage bits and rut volume (a hint
-    /// ahead of CellAt; a stale hint's pointer is only prefetched, never read).
-    static void PrefetchCell(const FHint& Hint, double XM, double YM);
+    /// ahead of CellAt; nothing for a hint of another generation of the map, whose chunk may be gone).
+    void PrefetchCell(const FHint& Hint, double XM, double YM) const;
     FCellView CellAt(double XM, double YM, FHint& Hint) const;
     void Clear() { Chunks.clear(); Generation = NextGeneration(); }
     FRutMap() : Generation(NextGeneration()) {}

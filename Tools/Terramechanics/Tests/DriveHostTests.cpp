@@ -423,3 +423,31 @@ TEST(Optimisations, WheelSpeedSolveIsTheBisectionRoot)
     EXPECT_GT(Held, 100);    // brakes that hold the wheel (the root at the jump)
     EXPECT_GT(Clamped, 10);  // roots on the friction-circle limit (a kink)
 }
+
+TEST(Optimisations, KnownFlatSinkageChangesNoBit)
+{
+    // PrepareWheel hands TyreOnSoil the flexible sinkage z_f of its bisection's cache instead of computing
+    // (p_g / k)^(1/n) again: every output of the contact keeps its bits, over random soils, loads, slips and ruts.
+    std::mt19937_64 Rng(17);
+    std::uniform_real_distribution<double> U(0.0, 1.0);
+    const FTyreParams T = MakeVehicleWheels(Tractor().Vehicle).Params[RL].Tyre;
+    int Flexible = 0;
+    for (int I = 0; I < 20000; ++I)
+    {
+        const FSoilClass& C = SoilClassAt(static_cast<int>(U(Rng) * 7));
+        const FSoilState S = SoilStateAt(C, C.ThetaResidual + U(Rng) * 0.4, C.LooseDensityKgM3 + U(Rng) * 500.0);
+        const double N = 40000.0 * U(Rng), Lag = U(Rng) * 0.9, Rut = U(Rng) < 0.5 ? 0.0 : 0.05 * U(Rng);
+        const double Zf = std::pow(T.GroundPressurePa() / (S.BekkerKc / T.WidthM + S.BekkerKphi), 1.0 / S.BekkerN);
+        const FTyreContact A = TyreOnSoil(S, T, N, Lag, Rut, 0.35), B = TyreOnSoil(S, T, N, Lag, Rut, 0.35, Zf);
+        ASSERT_EQ(A.Mode, B.Mode) << I;
+        for (auto Field : {&FTyreContact::RigidSinkageM, &FTyreContact::RigidPressurePa, &FTyreContact::SinkageM,
+                           &FTyreContact::SinkageNoSlipM, &FTyreContact::SlipSinkageM, &FTyreContact::FlatLengthM,
+                           &FTyreContact::DeflectionM, &FTyreContact::WheelDepthM, &FTyreContact::ContactLengthM,
+                           &FTyreContact::PressurePa, &FTyreContact::CompactionResistanceN,
+                           &FTyreContact::BulldozingResistanceN, &FTyreContact::LugEmbedding,
+                           &FTyreContact::ShearCapacityN})
+            ASSERT_EQ(std::memcmp(&(A.*Field), &(B.*Field), sizeof(double)), 0) << I;
+        Flexible += A.Mode == ETyreMode::Flexible;
+    }
+    EXPECT_GT(Flexible, 1000); // the known value was used
+}

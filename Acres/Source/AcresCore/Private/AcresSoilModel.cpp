@@ -516,7 +516,7 @@ double BekkerCompactionWorkN(double WidthM, double BekkerKPaM, double N, double 
 }
 
 FTyreSinkage TyreSinkage(const FSoilState& Soil, const FTyreParams& Tyre, double LoadN, double SlipLag,
-                         double MaxSinkageM)
+                         double MaxSinkageM, double FlatSinkageM)
 {
     FTyreSinkage Z;
     if (!(LoadN > 0.0) || !std::isfinite(LoadN))
@@ -533,7 +533,7 @@ FTyreSinkage TyreSinkage(const FSoilState& Soil, const FTyreParams& Tyre, double
     {
         // Flexible (Wong 2008): the flat bottom carries p_g.
         Z.Mode = ETyreMode::Flexible;
-        Z.SinkageM = std::pow(Pg / K, 1.0 / Nb);
+        Z.SinkageM = std::isnan(FlatSinkageM) ? std::pow(Pg / K, 1.0 / Nb) : FlatSinkageM;
         Z.FlatLengthM = std::min(N / (B * Pg), 1.6 * R);
         Z.DeflectionM = R - std::sqrt(R * R - Z.FlatLengthM * Z.FlatLengthM / 4.0);
     }
@@ -548,7 +548,7 @@ FTyreSinkage TyreSinkage(const FSoilState& Soil, const FTyreParams& Tyre, double
 }
 
 FTyreContact TyreOnSoil(const FSoilState& Soil, const FTyreParams& Tyre, double LoadN, double SlipLag,
-                        double RutDepthM, double MaxSinkageM)
+                        double RutDepthM, double MaxSinkageM, double FlatSinkageM)
 {
     FTyreContact C;
     const double R = Tyre.RadiusM, B = Tyre.WidthM;
@@ -566,7 +566,7 @@ FTyreContact TyreOnSoil(const FSoilState& Soil, const FTyreParams& Tyre, double 
     const double K = Soil.BekkerKc / B + Soil.BekkerKphi;
     C.LoadN = N;
     C.BekkerKPaM = K;
-    const FTyreSinkage Z = TyreSinkage(Soil, Tyre, N, SlipLag, MaxSinkageM);
+    const FTyreSinkage Z = TyreSinkage(Soil, Tyre, N, SlipLag, MaxSinkageM, FlatSinkageM);
     C.Mode = Z.Mode;
     C.RigidSinkageM = Z.RigidSinkageM;
     C.RigidPressurePa = Z.RigidPressurePa;

@@ -212,9 +212,7 @@ struct FLoadSearch
         {
             const FSoilState& S = Ground->Soil;
             double Zf = 0.0;
-            if (Cache && Cache->Kc == S.BekkerKc && Cache->Kphi == S.BekkerKphi && Cache->N == S.BekkerN &&
-                Cache->GroundPressurePa == T.GroundPressurePa() && Cache->WidthM == T.WidthM &&
-                Cache->RadiusM == T.RadiusM)
+            if (Cache && Cache->Matches(S, T))
             {
                 Zf = Cache->FlatSinkageM;
                 Threshold = Cache->ThresholdN;
@@ -318,7 +316,10 @@ FPreparedWheel PrepareWheelWithLoad(const FWheelParams& Wheel, const FGroundSamp
     switch (Ground.Model)
     {
     case EGroundModel::SoilLibrary:
-        P.Contact = TyreOnSoil(Ground.Soil, Wheel.Tyre, N, State.SlipLag, Ground.RutDepthM, Ground.MaxSinkageM);
+        // z_f from the bisection's cache when it holds this soil and tyre (the same bits as computing it again).
+        P.Contact = TyreOnSoil(Ground.Soil, Wheel.Tyre, N, State.SlipLag, Ground.RutDepthM, Ground.MaxSinkageM,
+                               State.SinkageCache.Matches(Ground.Soil, Wheel.Tyre) ? State.SinkageCache.FlatSinkageM
+                                                                                  : NAN);
         P.WheelDepthM = P.Contact.WheelDepthM;
         P.GripForceN = P.Contact.ShearCapacityN;
         P.ResistanceN = P.Contact.ResistanceN();

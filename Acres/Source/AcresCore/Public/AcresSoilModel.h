@@ -11,6 +11,7 @@
 // Validated against: every value of the spec's Example States and Worked Example (physics_tests).
 #pragma once
 
+#include <cmath>
 #include <optional>
 #include <span>
 #include <string>
@@ -292,14 +293,17 @@ struct FTyreSinkage
     double FlatLengthM = 0;     ///< [m] l_f
     double DeflectionM = 0;     ///< [m] delta on soil
 };
+/// FlatSinkageM: z_f = (p_g / k)^(1/n) of the flexible mode when the caller holds it (PrepareWheel's sinkage cache,
+/// the same expression and so the same bits); NaN: computed here.
 FTyreSinkage TyreSinkage(const FSoilState& Soil, const FTyreParams& Tyre, double LoadN, double SlipLag,
-                         double MaxSinkageM);
+                         double MaxSinkageM, double FlatSinkageM = NAN);
 
 /// Puts a tyre on a soil state (function TyreOnSoil of the spec). SlipLag is s~, clamped to 0 .. 0.9;
 /// RutDepthM is the rut before the pass (the caller gives the state at the compacted density);
 /// MaxSinkageM is z_max (soil.max_sinkage_m). A load of zero or less gives Mode None and no force.
+/// FlatSinkageM as for TyreSinkage.
 FTyreContact TyreOnSoil(const FSoilState& Soil, const FTyreParams& Tyre, double LoadN, double SlipLag = 0.0,
-                        double RutDepthM = 0.0, double MaxSinkageM = 0.35);
+                        double RutDepthM = 0.0, double MaxSinkageM = 0.35, double FlatSinkageM = NAN);
 
 /// Bekker (1960): sinkage z_0 of a rigid wheel, [3 N / ((3 - n)(k_c + b k_phi) sqrt(2 r))]^(2 / (2 n + 1)).
 double BekkerRigidSinkageM(double LoadN, double Kc, double Kphi, double N, double WidthM, double RadiusM);

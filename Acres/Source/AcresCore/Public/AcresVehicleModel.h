@@ -177,6 +177,12 @@ struct FSinkageCache
 {
     double Kc = NAN, Kphi = NAN, N = NAN, GroundPressurePa = NAN, WidthM = NAN, RadiusM = NAN;
     double FlatSinkageM = 0.0, ThresholdN = INFINITY; ///< z_f = (p_g / k)^(1/n) and N* (with its 1e-9 margin)
+    /// The cache holds this soil's and tyre's values (NaN keys, before the first fill, never match).
+    bool Matches(const FSoilState& S, const FTyreParams& T) const
+    {
+        return Kc == S.BekkerKc && Kphi == S.BekkerKphi && N == S.BekkerN && GroundPressurePa == T.GroundPressurePa() &&
+               WidthM == T.WidthM && RadiusM == T.RadiusM;
+    }
 };
 
 /// The state a wheel keeps from step to step.

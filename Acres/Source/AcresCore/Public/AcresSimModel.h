@@ -45,10 +45,13 @@ inline uint64_t HashDouble(uint64_t Hash, double Value) { return Fnv1a(&Value, s
 inline void PrefetchBytes(const void* Data, size_t Size)
 {
 #if defined(__GNUC__) || defined(__clang__)
-    // Every 64-byte line the range touches, from the line of its first byte.
-    const uintptr_t End = reinterpret_cast<uintptr_t>(Data) + Size;
-    for (uintptr_t Line = reinterpret_cast<uintptr_t>(Data) & ~uintptr_t{63}; Line < End; Line += 64)
-        __builtin_prefetch(reinterpret_cast<const void*>(Line), 1, 3);
+    // Every 64-byte line the range touches: one every 64 bytes from the first, and the line of the last byte (a
+    // range that does not start on a line). With a constant size the loop unrolls to the prefetches alone.
+    const char* P = static_cast<const char*>(Data);
+    for (size_t Offset = 0; Offset < Size; Offset += 64)
+        __builtin_prefetch(P + Offset, 1, 3);
+    if (Size > 0)
+        __builtin_prefetch(P + Size - 1, 1, 3);
 #else
     (void)Data, (void)Size;
 #endif

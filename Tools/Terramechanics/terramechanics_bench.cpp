@@ -195,34 +195,26 @@ static void BM_WheelStep(benchmark::State& State)
 }
 BENCHMARK(BM_WheelStep)->Unit(benchmark::kNanosecond)->ComputeStatistics("min", MinOf);
 
-static void BM_VehicleStep(benchmark::State& State)
+// The whole step of many vehicles, one by one or with their wheels batched (StepWheelsBatch): per wheel and per
+// vehicle.
+static void VehicleStep(benchmark::State& State, bool bBatched)
 {
     FFleet Fleet(static_cast<int>(State.range(0)));
     for (int I = 0; I < 120; ++I)
-        Fleet.Step();
+        bBatched ? Fleet.StepBatched() : Fleet.Step();
     for (auto _ : State)
-        Fleet.Step();
+        bBatched ? Fleet.StepBatched() : Fleet.Step();
     const double Vehicles = static_cast<double>(State.range(0));
     SetCounters(State, Vehicles * WheelCount, Vehicles);
 }
+static void BM_VehicleStep(benchmark::State& State) { VehicleStep(State, false); }
+static void BM_VehicleStepBatched(benchmark::State& State) { VehicleStep(State, true); }
 BENCHMARK(BM_VehicleStep)
     ->Arg(1)
     ->Arg(100)
     ->Arg(1000)
     ->Unit(benchmark::kMicrosecond)
     ->ComputeStatistics("min", MinOf);
-
-// The whole step of many vehicles with their wheels batched: per wheel and per vehicle.
-static void BM_VehicleStepBatched(benchmark::State& State)
-{
-    FFleet Fleet(static_cast<int>(State.range(0)));
-    for (int I = 0; I < 120; ++I)
-        Fleet.StepBatched();
-    for (auto _ : State)
-        Fleet.StepBatched();
-    const double Vehicles = static_cast<double>(State.range(0));
-    SetCounters(State, Vehicles * WheelCount, Vehicles);
-}
 BENCHMARK(BM_VehicleStepBatched)
     ->Arg(100)
     ->Arg(1000)

@@ -373,19 +373,25 @@ std::string FU8Grid::Serialize() const
     return Out;
 }
 
-std::optional<uint8_t> FU8Grid::ValueAt(double X, double Y) const
+std::optional<size_t> FU8Grid::CellIndex(double X, double Y) const
 {
     const double U = (X - OriginXM) / CellM, V = (Y - OriginYM) / CellM;
     if (Cells.empty() || !(U >= 0.0 && V >= 0.0 && U < Width && V < Height))
         return std::nullopt; // also NaN
-    return At(static_cast<uint32_t>(U), static_cast<uint32_t>(V)); // non-negative: truncation is the floor
+    // Non-negative: truncation is the floor.
+    return static_cast<size_t>(static_cast<uint32_t>(V)) * Width + static_cast<uint32_t>(U);
+}
+
+std::optional<uint8_t> FU8Grid::ValueAt(double X, double Y) const
+{
+    const std::optional<size_t> I = CellIndex(X, Y);
+    return I ? std::optional<uint8_t>(Cells[*I]) : std::nullopt;
 }
 
 void FU8Grid::Prefetch(double X, double Y) const
 {
-    const double U = (X - OriginXM) / CellM, V = (Y - OriginYM) / CellM;
-    if (!Cells.empty() && U >= 0.0 && V >= 0.0 && U < Width && V < Height)
-        PrefetchBytes(&Cells[static_cast<size_t>(static_cast<uint32_t>(V)) * Width + static_cast<uint32_t>(U)], 1);
+    if (const std::optional<size_t> I = CellIndex(X, Y))
+        PrefetchBytes(&Cells[*I], 1);
 }
 
 // ---- Selection -------------------------------------------------------------------------------------------------
@@ -491,7 +497,7 @@ std::optional<ESoilTexture> SoilTextureAt(const FSoilSelectionContext& Ctx, doub
     if (Ctx.OptionTexture)
         return Ctx.OptionTexture;
     const std::string* Field = Ctx.Map && Ctx.Fields ? Ctx.Map->FieldAt(X, Y) : nullptr; // no settings: no look-up
-    if (Field && Ctx.Fields)
+    if (Field)
     {
         const auto It = Ctx.Fields->find(*Field);
         if (It != Ctx.Fields->end() && It->second.CustomWiltingTheta)
@@ -507,7 +513,7 @@ FSoilClassAt SoilLibraryClassAt(const FSoilSelectionContext& Ctx, double X, doub
     FSoilClassAt R;
     const std::string* Field = Ctx.Map && Ctx.Fields ? Ctx.Map->FieldAt(X, Y) : nullptr; // no settings: no look-up
     const FFieldSoilSetting* Setting = nullptr;
-    if (Field && Ctx.Fields)
+    if (Field)
     {
         const auto It = Ctx.Fields->find(*Field);
         if (It != Ctx.Fields->end())

@@ -134,6 +134,8 @@ public:
     bool Empty() const { return Cells.empty(); }
 
 private:
+    /// The index in Cells of the cell that contains a point, or nullopt outside the grid (also NaN).
+    std::optional<size_t> CellIndex(double X, double Y) const;
     std::vector<uint8_t> Cells;
 };
 

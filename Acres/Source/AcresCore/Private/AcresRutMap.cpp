@@ -51,8 +51,8 @@ const FRutMap::FChunk* FRutMap::FindHinted(int64_t CellX, int64_t CellY, int& In
 {
     const uint64_t Key = ChunkKey(CellX >> 4, CellY >> 4);
     Index = static_cast<int>(((CellY & 15) << 4) | (CellX & 15));
-    if (Hint.Key == Key && Hint.Generation == Generation && Hint.Chunk)
-        return Hint.Chunk;
+    if (const FChunk* C = HintedChunk(&Hint, Key))
+        return C;
     const auto It = Chunks.find(Key);
     if (It == Chunks.end())
         return nullptr;
@@ -62,11 +62,14 @@ const FRutMap::FChunk* FRutMap::FindHinted(int64_t CellX, int64_t CellY, int& In
 
 void FRutMap::PrefetchCell(const FHint& Hint, double XM, double YM) const
 {
-    if (!Hint.Chunk || Hint.Generation != Generation || !(std::abs(XM) < 1e12 && std::abs(YM) < 1e12))
+    if (!(std::abs(XM) < 1e12 && std::abs(YM) < 1e12))
         return;
     const int64_t CellX = CellOf(XM), CellY = CellOf(YM);
-    PrefetchBytes(&Hint.Chunk->Depth[((CellY & 15) << 4) | (CellX & 15)], sizeof(uint16_t));
-    PrefetchBytes(&Hint.Chunk->Tilled[0], sizeof(Hint.Chunk->Tilled) + sizeof(float));
+    const FChunk* C = HintedChunk(&Hint, ChunkKey(CellX >> 4, CellY >> 4));
+    if (!C)
+        return;
+    PrefetchBytes(&C->Depth[((CellY & 15) << 4) | (CellX & 15)], sizeof(uint16_t));
+    PrefetchBytes(&C->Tilled[0], sizeof(C->Tilled) + sizeof(float));
 }
 
 double FRutMap::DepthAt(double XM, double YM, FHint& Hint) const
@@ -206,8 +209,8 @@ void FRutMap::PressFootprint(double XM, double YM, const FSinCos& Heading, doubl
             const int Index = static_cast<int>(((CellY & 15) << 4) | (CellX & 15));
             if (Key != LastKey)
             {
-                if (Hint && Hint->Key == Key && Hint->Generation == Generation && Hint->Chunk)
-                    Chunk = const_cast<FChunk*>(Hint->Chunk); // the map owns it; the hint only remembers it
+                if (const FChunk* Hinted = HintedChunk(Hint, Key))
+                    Chunk = const_cast<FChunk*>(Hinted); // the map owns it; the hint only remembers it
                 else
                 {
                     const auto It = Chunks.find(Key);

@@ -214,13 +214,10 @@ void PrefetchGroundUnderWheel(const FGroundContext& Ctx, double X, double Y, con
         Ctx.Soil.Units->Grid.Prefetch(X, Y);
     if (Ctx.Farm)
         Ctx.Farm->Prefetch(X, Y);
-    // The rut cells in the chunks of the last look-ups (the read point lies a few cells ahead, mostly in the row).
+    // The rut cell of the contact in the chunk of the last look-up (the read point lies a few cells ahead, mostly in
+    // the same row of the same chunk).
     if (const FRutMap* Ruts = Ctx.Farm ? &Ctx.Farm->Ruts() : Ctx.VehicleRuts)
-    {
         Ruts->PrefetchCell(Inputs.ContactHint, X, Y);
-        if (Inputs.ReadHint.Chunk != Inputs.ContactHint.Chunk)
-            Ruts->PrefetchCell(Inputs.ReadHint, X, Y);
-    }
 }
 
 FWheelGround GroundUnderWheel(const FGroundContext& Ctx, double X, double Y, double RutX, double RutY,

@@ -61,8 +61,8 @@ public:
         uint64_t Generation = 0;
     };
     double DepthAt(double XM, double YM, FHint& Hint) const;
-    /// Asks the cache for the cell of a point in the hint's chunk, and for its tillage bits and rut volume (a hint
-    /// ahead of CellAt; nothing for a hint of another generation of the map, whose chunk may be gone).
+    /// Asks the cache for the cell of a point and for its chunk's tillage bits and rut volume, when the point lies in
+    /// the hint's chunk (a hint ahead of CellAt; nothing for a hint of another generation, whose chunk may be gone).
     void PrefetchCell(const FHint& Hint, double XM, double YM) const;
     FCellView CellAt(double XM, double YM, FHint& Hint) const;
     void Clear() { Chunks.clear(); Generation = NextGeneration(); }
@@ -110,6 +110,11 @@ public:
 private:
     const FChunk* Find(int64_t CellX, int64_t CellY, int& Index) const;
     const FChunk* FindHinted(int64_t CellX, int64_t CellY, int& Index, FHint& Hint) const;
+    /// The hint's chunk when it remembers this key of this generation of the map, else nullptr.
+    const FChunk* HintedChunk(const FHint* Hint, uint64_t Key) const
+    {
+        return Hint && Hint->Key == Key && Hint->Generation == Generation ? Hint->Chunk : nullptr;
+    }
     FChunk& Get(int64_t CellX, int64_t CellY, int& Index);
     static uint64_t NextGeneration();
     std::unordered_map<uint64_t, FChunk> Chunks;

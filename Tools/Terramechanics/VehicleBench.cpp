@@ -282,6 +282,25 @@ std::vector<FDrawbarPoint> DrawbarSweep(const FVehicleConfig& Config, const FSoi
     return Points;
 }
 
+void FWheelSums::Add(const FWheelStepOutput& Step)
+{
+    RearSlip += 0.5 * (Step.Forces[RL].SlipValue + Step.Forces[RR].SlipValue);
+    FrontSlip += 0.5 * (Step.Forces[FL].SlipValue + Step.Forces[FR].SlipValue);
+    for (int I = 0; I < WheelCount; ++I)
+    {
+        const FPreparedWheel& W = Step.Prepared[I];
+        (IsFrontWheel(I) ? FrontSinkageM : RearSinkageM) += 0.5 * W.WheelDepthM;
+        (IsFrontWheel(I) ? FrontLoadN : RearLoadN) += W.LoadN;
+        RollingResistanceN += Step.Forces[I].EffectiveResistanceN + Step.Forces[I].RollingTorqueNm / W.RadiusM;
+    }
+}
+
+void FWheelSums::Divide(int Steps)
+{
+    for (double* V : {&RearSlip, &FrontSlip, &RearSinkageM, &FrontSinkageM, &FrontLoadN, &RearLoadN, &RollingResistanceN})
+        *V /= Steps;
+}
+
 FSetPullResult RunSetPull(const FVehicleConfig& Config, const FSoilCondition& Soil, double DrawbarN, int Gear,
                           const FBenchOptions& Options, double DurationS)
 {
@@ -304,20 +323,12 @@ FSetPullResult RunSetPull(const FVehicleConfig& Config, const FSoilCondition& So
             continue;
         ++N;
         R.SpeedMS += B.U;
-        R.RearSlip += 0.5 * (B.Last.Forces[RL].SlipValue + B.Last.Forces[RR].SlipValue);
-        R.FrontSlip += 0.5 * (B.Last.Forces[FL].SlipValue + B.Last.Forces[FR].SlipValue);
         R.EngineSpeedRadS += B.Wheels.Driveline.EngineSpeedRadS;
-        for (int I = 0; I < WheelCount; ++I)
-        {
-            const FPreparedWheel& W = B.Last.Prepared[I];
-            (IsFrontWheel(I) ? R.FrontSinkageM : R.RearSinkageM) += 0.5 * W.WheelDepthM;
-            (IsFrontWheel(I) ? R.FrontLoadN : R.RearLoadN) += W.LoadN;
-            R.RollingResistanceN += B.Last.Forces[I].EffectiveResistanceN + B.Last.Forces[I].RollingTorqueNm / W.RadiusM;
-        }
+        R.Add(B.Last);
     }
-    for (double* V : {&R.SpeedMS, &R.RearSlip, &R.FrontSlip, &R.EngineSpeedRadS, &R.FrontSinkageM, &R.RearSinkageM,
-                      &R.FrontLoadN, &R.RearLoadN, &R.RollingResistanceN})
-        *V /= N;
+    R.Divide(N);
+    R.SpeedMS /= N;
+    R.EngineSpeedRadS /= N;
     R.NetTractionRatio = DrawbarN / Config.Vehicle.WeightN();
     R.bSteady = std::abs(B.U - SpeedStart) < 0.01 && B.U > 0.05;
     return R;

@@ -116,12 +116,21 @@ std::vector<FDrawbarPoint> DrawbarSweep(const FVehicleConfig& Config, const FSoi
                                         const std::vector<double>& Slips, const FBenchOptions& Options,
                                         const std::function<void(size_t, size_t)>& Progress = {});
 
-/// The set pull: the driveline at full throttle in a gear pulls DrawbarN until the speed is steady.
-struct FSetPullResult
+/// Sums over the steps of a steady run of what the stand and the game host both report: per axle the mean slip and
+/// sinkage of its two wheels and its load, and the rolling resistance of all four wheels (R_eff + T_r / r).
+struct FWheelSums
 {
-    double SpeedMS = 0, RearSlip = 0, FrontSlip = 0, RearSinkageM = 0, FrontSinkageM = 0;
-    double RollingResistanceN = 0, EngineSpeedRadS = 0, NetTractionRatio = 0;
-    double FrontLoadN = 0, RearLoadN = 0;
+    double RearSlip = 0, FrontSlip = 0, RearSinkageM = 0, FrontSinkageM = 0, FrontLoadN = 0, RearLoadN = 0;
+    double RollingResistanceN = 0;
+    void Add(const FWheelStepOutput& Step);
+    void Divide(int Steps); ///< the sums of Steps steps into their means
+};
+
+/// The set pull: the driveline at full throttle in a gear pulls DrawbarN until the speed is steady (the means of the
+/// last 2 s).
+struct FSetPullResult : FWheelSums
+{
+    double SpeedMS = 0, EngineSpeedRadS = 0, NetTractionRatio = 0;
     bool bSteady = false;
 };
 FSetPullResult RunSetPull(const FVehicleConfig& Config, const FSoilCondition& Soil, double DrawbarN, int Gear,

@@ -25,10 +25,9 @@ struct FState
     int Passes = 0;
 };
 
-struct FResult
+struct FResult : Bench::FWheelSums
 {
-    double RearSlip = 0, FrontSlip = 0, RearSinkageM = 0, FrontSinkageM = 0, RollingN = 0, FrontLoadN = 0,
-           RearLoadN = 0, SpeedMS = 0;
+    double SpeedMS = 0;
 };
 
 struct FRow
@@ -86,20 +85,11 @@ FResult RunGame(const FVehicleConfig& Config, const FMapFiles& Map, FAcresFarmRu
         if (H.TimeS < DurationS - 13.0)
             continue;
         ++N;
-        R.RearSlip += 0.5 * (H.Last.Forces[RL].SlipValue + H.Last.Forces[RR].SlipValue);
-        R.FrontSlip += 0.5 * (H.Last.Forces[FL].SlipValue + H.Last.Forces[FR].SlipValue);
         R.SpeedMS += H.U;
-        for (int I = 0; I < WheelCount; ++I)
-        {
-            const FPreparedWheel& P = H.Last.Prepared[I];
-            (IsFrontWheel(I) ? R.FrontSinkageM : R.RearSinkageM) += 0.5 * P.WheelDepthM;
-            (IsFrontWheel(I) ? R.FrontLoadN : R.RearLoadN) += P.LoadN;
-            R.RollingN += H.Last.Forces[I].EffectiveResistanceN + H.Last.Forces[I].RollingTorqueNm / P.RadiusM;
-        }
+        R.Add(H.Last);
     }
-    for (double* V : {&R.RearSlip, &R.FrontSlip, &R.SpeedMS, &R.FrontSinkageM, &R.RearSinkageM, &R.FrontLoadN,
-                      &R.RearLoadN, &R.RollingN})
-        *V /= std::max(1, N);
+    R.Divide(std::max(1, N));
+    R.SpeedMS /= std::max(1, N);
     return R;
 }
 
@@ -160,8 +150,8 @@ int RunCalibrate(const std::string& OutDir, const FEngineOptions& Engine)
             O.bRuts = true;
             O.InitialRutM = Rut;
             const Bench::FSetPullResult B = Bench::RunSetPull(Config, C, Pull, Gear, O, 25.0);
-            R.Stand = {B.RearSlip, B.FrontSlip, B.RearSinkageM, B.FrontSinkageM, B.RollingResistanceN, B.FrontLoadN,
-                       B.RearLoadN, B.SpeedMS};
+            static_cast<Bench::FWheelSums&>(R.Stand) = B;
+            R.Stand.SpeedMS = B.SpeedMS;
             const FSoilState U = C.Undisturbed();
             R.BrixiusSlip = SlipFor([&](double Sl) {
                 return BrixiusVehicleRatio(Config.Vehicle, U.ConeIndexPa, B.FrontLoadN, B.RearLoadN, Sl);
@@ -182,7 +172,7 @@ int RunCalibrate(const std::string& OutDir, const FEngineOptions& Engine)
         for (const FRow& R : Rows)
             Csv.print("{},{},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f},{:.1f},{:.1f},{:.1f},{:.1f},{:.4f},{:.6f}\n",
                       R.State, R.PullN, R.Game.RearSlip, R.Stand.RearSlip, R.Game.FrontSlip, R.Stand.FrontSlip,
-                      R.Game.RearSinkageM, R.Stand.RearSinkageM, R.Game.RollingN, R.Stand.RollingN, R.Game.RearLoadN,
+                      R.Game.RearSinkageM, R.Stand.RearSinkageM, R.Game.RollingResistanceN, R.Stand.RollingResistanceN, R.Game.RearLoadN,
                       R.Stand.RearLoadN, R.PullN / Config.Vehicle.WeightN(), R.BrixiusSlip);
     }
     // Plots: slip against pull, game and stand; model and Brixius.
@@ -276,7 +266,7 @@ int RunCalibrate(const std::string& OutDir, const FEngineOptions& Engine)
             Md.print("| {} | {:.2f} | {:.2f} | {:+.2f} | {:.2f} / {:.2f} | {:.2f} / {:.2f} | {:.0f} / {:.0f} | {:.2f} | {:.2f} |\n",
                      R.State, 100 * R.Game.RearSlip, 100 * R.Stand.RearSlip, 100 * (R.Game.RearSlip - R.Stand.RearSlip),
                      100 * R.Game.FrontSlip, 100 * R.Stand.FrontSlip, 100 * R.Game.RearSinkageM, 100 * R.Stand.RearSinkageM,
-                     R.Game.RollingN, R.Stand.RollingN, 100 * R.BrixiusSlip, R.Stand.RearSlip / R.BrixiusSlip);
+                     R.Game.RollingResistanceN, R.Stand.RollingResistanceN, 100 * R.BrixiusSlip, R.Stand.RearSlip / R.BrixiusSlip);
     Md.print("\nOver all {} runs (six states, pulls of 4, 8, 12 and 16 kN) the largest difference of the rear slip between "
              "the game path and the stand is **{:.3f} percentage points** (spec: agree to 0.3). Every run: "
              "`soil_weather_results.csv`.\n\n", Rows.size(), 100 * MaxDiff);

@@ -378,7 +378,8 @@ TEST(AcreMap, ShippedContentIsTheGeneratorOutput)
         Seen.insert(P.Class);
     EXPECT_EQ(Seen.size(), static_cast<size_t>(SurfaceClassCount));
     EXPECT_LT(Acre().Polygons.MemoryBytes(), 40u << 20);
-    EXPECT_FALSE(FSurfaceMap::CheckBuckets(Acre().Polygons.Polygons()).has_value()); // well inside the limits
+    FSurfaceMap Rebuilt;
+    EXPECT_TRUE(Rebuilt.Build(Acre().Polygons.Polygons())); // well inside the limits
 }
 
 TEST(EngineBoundary, RoundTripAndAxes)

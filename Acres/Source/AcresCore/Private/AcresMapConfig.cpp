@@ -117,12 +117,12 @@ bool FSurfaceMap::Parse(const std::string& Text, const std::string& FileName, st
     }
     if (Errors.size() != Before)
         return false;
-    if (const auto Error = CheckBuckets(Polygons))
+    std::string Error;
+    if (!Build(std::move(Polygons), &Error))
     {
-        Errors.push_back(FileName + ": polygons: " + *Error);
+        Errors.push_back(FileName + ": polygons: " + Error);
         return false;
     }
-    Build(std::move(Polygons));
     return true;
 }
 

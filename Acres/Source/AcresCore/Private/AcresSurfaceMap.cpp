@@ -105,44 +105,21 @@ bool FSurfaceMap::Load(const std::string& Path, std::vector<std::string>& Errors
     return Parse(*Text, Path, Errors);
 }
 
-std::optional<std::string> FSurfaceMap::CheckBuckets(const std::vector<FSurfacePolygon>& Polygons)
+FSurfaceMap::FSpan FSurfaceMap::SpanOf(const FSurfacePolygon& P) const
 {
-    // The same bucket arithmetic as Build, in doubles (points are within 10^7 m, so nothing overflows).
-    double MinX = INFINITY, MinY = INFINITY, MaxX = -INFINITY, MaxY = -INFINITY;
-    std::vector<std::array<double, 4>> Boxes;
-    Boxes.reserve(Polygons.size());
-    for (const FSurfacePolygon& P : Polygons)
-    {
-        std::array<double, 4> B{INFINITY, INFINITY, -INFINITY, -INFINITY};
-        for (const FPoint2& Q : P.Points)
-            B = {std::min(B[0], Q.X), std::min(B[1], Q.Y), std::max(B[2], Q.X), std::max(B[3], Q.Y)};
-        MinX = std::min(MinX, B[0]), MinY = std::min(MinY, B[1]), MaxX = std::max(MaxX, B[2]), MaxY = std::max(MaxY, B[3]);
-        Boxes.push_back(B);
-    }
-    if (Boxes.empty())
-        return std::nullopt;
-    const double OriginX = std::floor(MinX / BucketM) * BucketM, OriginY = std::floor(MinY / BucketM) * BucketM;
-    const double Columns = std::floor((MaxX - OriginX) / BucketM) + 1.0, Rows = std::floor((MaxY - OriginY) / BucketM) + 1.0;
-    if (!(Columns * Rows <= MaxBuckets))
-        return "the polygons span " + std::to_string(static_cast<int64_t>(MaxX - MinX)) + " m x " +
-               std::to_string(static_cast<int64_t>(MaxY - MinY)) + " m: the map must fit in 4,194,304 buckets of 2 m " +
-               "(for example 4096 m x 4096 m)";
-    double Entries = 0.0;
-    for (const std::array<double, 4>& B : Boxes)
-        Entries += (std::floor((B[2] - OriginX) / BucketM) - std::floor((B[0] - OriginX) / BucketM) + 1.0) *
-                   (std::floor((B[3] - OriginY) / BucketM) - std::floor((B[1] - OriginY) / BucketM) + 1.0);
-    if (!(Entries <= MaxBucketEntries))
-        return "the polygons' boxes cover " + std::to_string(static_cast<int64_t>(Entries)) +
-               " buckets of 2 m in all (overlaps counted): at most 16,777,216";
-    return std::nullopt;
+    return {static_cast<int64_t>(std::floor((P.MinX - OriginX) / BucketM)),
+            static_cast<int64_t>(std::floor((P.MaxX - OriginX) / BucketM)),
+            static_cast<int64_t>(std::floor((P.MinY - OriginY) / BucketM)),
+            static_cast<int64_t>(std::floor((P.MaxY - OriginY) / BucketM))};
 }
 
-void FSurfaceMap::Build(std::vector<FSurfacePolygon> Polygons)
+bool FSurfaceMap::Build(std::vector<FSurfacePolygon> Polygons, std::string* Error)
 {
     Items = std::move(Polygons);
     All = Fields = FBucketTable{};
+    Columns = Rows = 0;
     if (Items.empty())
-        return;
+        return true;
     double MinX = INFINITY, MinY = INFINITY, MaxX = -INFINITY, MaxY = -INFINITY;
     for (FSurfacePolygon& P : Items)
     {
@@ -158,8 +135,32 @@ void FSurfaceMap::Build(std::vector<FSurfacePolygon> Polygons)
     }
     OriginX = std::floor(MinX / BucketM) * BucketM;
     OriginY = std::floor(MinY / BucketM) * BucketM;
-    Columns = static_cast<int64_t>(std::floor((MaxX - OriginX) / BucketM)) + 1;
-    Rows = static_cast<int64_t>(std::floor((MaxY - OriginY) / BucketM)) + 1;
+    // The limits before any allocation, in doubles (points are within 10^7 m: nothing overflows).
+    const double ColumnCount = std::floor((MaxX - OriginX) / BucketM) + 1.0;
+    const double RowCount = std::floor((MaxY - OriginY) / BucketM) + 1.0;
+    double Entries = 0.0;
+    for (const FSurfacePolygon& P : Items)
+    {
+        const FSpan S = SpanOf(P);
+        Entries += static_cast<double>(S.C1 - S.C0 + 1) * static_cast<double>(S.R1 - S.R0 + 1);
+    }
+    std::string Why;
+    if (!(ColumnCount * RowCount <= MaxBuckets))
+        Why = "the polygons span " + std::to_string(static_cast<int64_t>(MaxX - MinX)) + " m x " +
+              std::to_string(static_cast<int64_t>(MaxY - MinY)) + " m: the map must fit in 4,194,304 buckets of 2 m " +
+              "(for example 4096 m x 4096 m)";
+    else if (!(Entries <= MaxBucketEntries))
+        Why = "the polygons' boxes cover " + std::to_string(static_cast<int64_t>(Entries)) +
+              " buckets of 2 m in all (overlaps counted): at most 16,777,216";
+    if (!Why.empty())
+    {
+        Items.clear();
+        if (Error)
+            *Error = Why;
+        return false;
+    }
+    Columns = static_cast<int64_t>(ColumnCount);
+    Rows = static_cast<int64_t>(RowCount);
     // Precedence: higher priority first; equal priority, the later polygon in the file first.
     std::vector<uint32_t> Order(Items.size());
     for (uint32_t I = 0; I < Order.size(); ++I)
@@ -169,6 +170,7 @@ void FSurfaceMap::Build(std::vector<FSurfacePolygon> Polygons)
     });
     BuildTable(All, Order, false);
     BuildTable(Fields, Order, true);
+    return true;
 }
 
 void FSurfaceMap::BuildTable(FBucketTable& Table, const std::vector<uint32_t>& Order, bool bFieldsOnly)
@@ -191,12 +193,9 @@ void FSurfaceMap::BuildTable(FBucketTable& Table, const std::vector<uint32_t>& O
             const FSurfacePolygon& P = Items[I];
             if (bFieldsOnly && P.Class != ESurfaceClass::Field)
                 continue;
-            const int64_t C0 = static_cast<int64_t>(std::floor((P.MinX - OriginX) / BucketM));
-            const int64_t C1 = static_cast<int64_t>(std::floor((P.MaxX - OriginX) / BucketM));
-            const int64_t R0 = static_cast<int64_t>(std::floor((P.MinY - OriginY) / BucketM));
-            const int64_t R1 = static_cast<int64_t>(std::floor((P.MaxY - OriginY) / BucketM));
-            for (int64_t R = R0; R <= R1; ++R)
-                for (int64_t C = C0; C <= C1; ++C)
+            const FSpan S = SpanOf(P);
+            for (int64_t R = S.R0; R <= S.R1; ++R)
+                for (int64_t C = S.C0; C <= S.C1; ++C)
                 {
                     const size_t B = static_cast<size_t>(R * Columns + C);
                     if (Pass == 0)

@@ -74,15 +74,14 @@ public:
     /// Parses surface_polygons.json; false with every error ("FILE: polygons[i].key ...").
     bool Parse(const std::string& Text, const std::string& FileName, std::vector<std::string>& Errors);
     bool Load(const std::string& Path, std::vector<std::string>& Errors);
-    /// Builds the buckets from polygons given directly (tests, generator); the caller checks CheckBuckets first.
-    void Build(std::vector<FSurfacePolygon> Polygons);
     /// The limits of the bucket table, so that a map file cannot ask for more memory than a farm needs: the map's
     /// extent in 2 m buckets (4096 m x 4096 m; ACRE is about 2.4 km square) and the bucket entries of all polygons'
     /// boxes, overlaps counted (ACRE has about 1.6 million).
     static constexpr double MaxBuckets = 4194304.0;
     static constexpr double MaxBucketEntries = 16777216.0;
-    /// Why the polygons cannot be bucketed within those limits, or nullopt. Parse checks it before Build.
-    static std::optional<std::string> CheckBuckets(const std::vector<FSurfacePolygon>& Polygons);
+    /// Builds the buckets from polygons (Parse, tests, generator). Beyond the limits above it allocates nothing,
+    /// leaves the map empty and returns false with the reason in Error.
+    bool Build(std::vector<FSurfacePolygon> Polygons, std::string* Error = nullptr);
 
     FMapHit HitAt(double X, double Y) const;
     ESurfaceClass ClassAt(double X, double Y) const { return HitAt(X, Y).Class; }
@@ -112,6 +111,12 @@ private:
     double OriginX = 0, OriginY = 0;
     int64_t Columns = 0, Rows = 0;
     int64_t BucketIndex(double X, double Y) const;
+    /// The buckets a polygon's box touches: columns C0 .. C1, rows R0 .. R1.
+    struct FSpan
+    {
+        int64_t C0, C1, R0, R1;
+    };
+    FSpan SpanOf(const FSurfacePolygon& P) const;
     void BuildTable(FBucketTable& Table, const std::vector<uint32_t>& Order, bool bFieldsOnly);
 };
 

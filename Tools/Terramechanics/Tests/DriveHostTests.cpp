@@ -451,3 +451,24 @@ TEST(Optimisations, KnownFlatSinkageChangesNoBit)
     }
     EXPECT_GT(Flexible, 1000); // the known value was used
 }
+
+TEST(Optimisations, SaturatingTanhIsTanh)
+{
+    // SaturatingTanh answers |x| >= 19.5 with +-1 instead of calling std::tanh: the same bits as std::tanh at every
+    // double of [19.5 - 2^-28, 19.5 + 2^-28] (2 million), on a sweep of 2 million from 0 to 40, at both
+    // signs, at the infinities and NaN.
+    const auto Same = [](double X) {
+        const double A = SaturatingTanh(X), B = std::tanh(X);
+        return std::memcmp(&A, &B, sizeof A) == 0;
+    };
+    int Saturated = 0;
+    for (double X = 19.5 - 0x1p-28; X <= 19.5 + 0x1p-28; X = std::nextafter(X, 40.0))
+    {
+        ASSERT_TRUE(Same(X) && Same(-X)) << X;
+        Saturated += std::abs(X) >= 19.5;
+    }
+    for (int I = 0; I <= 2000000; ++I)
+        ASSERT_TRUE(Same(I * 2e-5) && Same(-I * 2e-5)) << I * 2e-5;
+    ASSERT_TRUE(Same(INFINITY) && Same(-INFINITY) && std::isnan(SaturatingTanh(NAN)));
+    EXPECT_GT(Saturated, 1000000); // the shortcut's side was covered
+}

@@ -635,7 +635,7 @@ double LegacyHardWetFactor(double Wetness) { return 1.0 - 0.35 * std::clamp(Wetn
 
 double HardSurfaceForce(double Friction, double LoadN, double SlipT, double SlipStiffness)
 {
-    return Friction * std::max(0.0, LoadN) * std::tanh(SlipStiffness * SlipT);
+    return Friction * std::max(0.0, LoadN) * SaturatingTanh(SlipStiffness * SlipT);
 }
 
 // ---- Brixius ----------------------------------------------------------------------------------------------

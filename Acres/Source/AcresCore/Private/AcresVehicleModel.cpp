@@ -28,7 +28,7 @@ double TyreForce(const FTyreForceInput& In)
 {
     const double Fs = In.Law == EContactLaw::Soil
                           ? JanosiForce(In.GripForceN, In.SlipT, In.ContactLengthM, In.ShearModulusM)
-                          : In.GripForceN * std::tanh(In.SlipStiffness * In.SlipT);
+                          : In.GripForceN * SaturatingTanh(In.SlipStiffness * In.SlipT);
     const double Limit = std::max(0.0, In.LimitN);
     return std::clamp(Fs, -Limit, Limit);
 }
@@ -36,7 +36,7 @@ double TyreForce(const FTyreForceInput& In)
 double EffectiveResistance(double ResistanceN, double VxMS, double StaticLoadN, double DtS)
 {
     const double Limit = StaticLoadN * std::abs(VxMS) / (GravityMS2 * DtS);
-    return std::clamp(ResistanceN * std::tanh(VxMS / 0.1), -Limit, Limit);
+    return std::clamp(ResistanceN * SaturatingTanh(VxMS / 0.1), -Limit, Limit);
 }
 
 double LagSlip(double SlipLag, double SlipValue, double ContactLengthM, double VxMS, double DtS)
@@ -191,12 +191,15 @@ struct FLoadSearch
     const FWheelKinematics* Motion;
     double SlipLag;
     double FlatDepth = 0.0, Threshold = INFINITY;
+    double FlatLoad = 0.0; // SuspensionLoad at the constant depth: the same for every trial load above N*
     double Lo = 0.0, Hi = 0.0;
     bool bOnGround = false;
 
     double Residual(double N) const
     {
-        const double Depth = N > Threshold ? FlatDepth : WheelDepthAtLoad(*Ground, Wheel->Tyre, N, SlipLag);
+        if (N > Threshold)
+            return FlatLoad - N;
+        const double Depth = WheelDepthAtLoad(*Ground, Wheel->Tyre, N, SlipLag);
         return SuspensionLoad(Wheel->Suspension, Motion->CompressionM - Depth, Motion->CompressionRateMS) - N;
     }
 
@@ -228,6 +231,7 @@ struct FLoadSearch
             }
             const double ZMax = std::isfinite(Ground->MaxSinkageM) ? std::max(0.0, Ground->MaxSinkageM) : 0.0;
             FlatDepth = std::max(Ground->RutDepthM, std::min(LyaskoSlipSinkageM(Zf, SlipLag), ZMax));
+            FlatLoad = SuspensionLoad(Wheel->Suspension, Motion->CompressionM - FlatDepth, Motion->CompressionRateMS);
         }
         bOnGround = Residual(0.0) > 0.0;
         Lo = 0.0;
@@ -419,7 +423,7 @@ FValueSlope ShearForceAndSlope(const FPreparedWheel& W, const FWheelState& State
     }
     else
     {
-        const double Th = std::tanh(W.SlipStiffness * St);
+        const double Th = SaturatingTanh(W.SlipStiffness * St);
         F = W.GripForceN * Th;
         DFDs = W.GripForceN * W.SlipStiffness * (1.0 - Th * Th);
     }
@@ -440,7 +444,7 @@ FValueSlope WheelTorque(const FPreparedWheel& W, const FWheelState& State, doubl
     if (!W.bContact)
         return Q;
     const FValueSlope F = ShearForceAndSlope(W, State, Speed, Dt, nullptr);
-    const double Th = W.RollingTorqueNm(), Smooth = std::tanh(Speed * W.RadiusM / 0.1);
+    const double Th = W.RollingTorqueNm(), Smooth = SaturatingTanh(Speed * W.RadiusM / 0.1);
     Q.Value += W.RadiusM * F.Value + Th * Smooth;
     Q.Slope += W.RadiusM * F.Slope + Th * (1.0 - Smooth * Smooth) * W.RadiusM / 0.1;
     return Q;
@@ -749,7 +753,7 @@ void SettleWheels(std::span<const FPreparedWheel, WheelCount> Wheels, std::span<
         F.EffectiveResistanceN = EffectiveResistance(W.ResistanceN, W.VxMS, W.StaticLoadN, DtS);
         F.LongitudinalForceN = F.ShearForceN - F.EffectiveResistanceN;
         F.LateralForceN = W.LateralForceN;
-        F.RollingTorqueNm = W.RollingTorqueNm() * std::tanh(Tread / 0.1);
+        F.RollingTorqueNm = W.RollingTorqueNm() * SaturatingTanh(Tread / 0.1);
         F.DriveTorqueNm = W.RadiusM * F.ShearForceN + F.RollingTorqueNm;
         S.ShearDisplacementM = J;
         S.SlipLag = LagSlip(S.SlipLag, F.SlipValue, W.ContactLengthM, W.VxMS, DtS);

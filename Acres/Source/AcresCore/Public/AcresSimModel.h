@@ -81,6 +81,12 @@ private:
     bool bValid = false;
 };
 
+/// std::tanh(x) without the call where it is +-1 exactly: tanh x = 1 - 2 / (e^(2x) + 1), and 2 / (e^39 + 1) = 2.3e-17
+/// is below half an ulp of 1 (5.6e-17), so |x| >= 19.5 rounds to +-1 (glibc computes that expression up to 22 and
+/// returns 1 beyond). The rolling torque's smoothing tanh(w r / 0.1) is there at every speed over 1.95 m/s. The same
+/// bits as std::tanh for every x (test Optimisations.SaturatingTanhIsTanh); NaN goes to std::tanh.
+inline double SaturatingTanh(double X) { return std::abs(X) >= 19.5 ? std::copysign(1.0, X) : std::tanh(X); }
+
 /// floor(x) as an integer for finite |x| < 2^62, without a call into libm (the cell look-ups of every step).
 inline int64_t FloorToInt(double X)
 {

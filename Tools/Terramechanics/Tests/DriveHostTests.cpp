@@ -472,3 +472,32 @@ TEST(Optimisations, SaturatingTanhIsTanh)
     ASSERT_TRUE(Same(INFINITY) && Same(-INFINITY) && std::isnan(SaturatingTanh(NAN)));
     EXPECT_GT(Saturated, 1000000); // the shortcut's side was covered
 }
+
+TEST(Optimisations, FootprintCellsAreFloorToInt)
+{
+    // PressFootprint takes both cells of a point in one SSE2 truncation (int32 lanes) where the footprint lies within
+    // 10^8 m of the origin: the same cells, in the same order, as FloorToInt of each coordinate, over random
+    // footprints at random and axis-aligned headings, on cell edges and an ulp beside them, at negative
+    // coordinates, and beyond 10^8 m (where the walk is the scalar one).
+    std::mt19937_64 Rng(23);
+    std::uniform_real_distribution<double> U(0.0, 1.0);
+    std::vector<std::pair<int64_t, int64_t>> Vector, Scalar;
+    size_t Cells = 0;
+    for (int I = 0; I < 100000; ++I)
+    {
+        double X = (U(Rng) - 0.5) * 1e4, Y = (U(Rng) - 0.5) * 1e4;
+        if (I % 4 == 1) // on a cell edge, or an ulp beside it
+            X = std::nextafter(std::floor(X * 4.0) * 0.25, U(Rng) < 0.5 ? -INFINITY : INFINITY),
+            Y = std::floor(Y * 4.0) * 0.25;
+        if (I % 50 == 7)
+            X *= 3e5; // beyond 10^8 m
+        const double Heading = I % 3 == 0 ? std::round(U(Rng) * 4.0) * (Pi / 2.0) : U(Rng) * 2.0 * Pi;
+        const double Back = U(Rng) * 0.6, Ahead = U(Rng) * 0.6, Width = 0.1 + U(Rng) * 0.9;
+        const FSinCos Trig = FSinCos::Of(Heading);
+        FRutMap::FootprintCells(X, Y, Trig, Back, Ahead, Width, true, Vector);
+        FRutMap::FootprintCells(X, Y, Trig, Back, Ahead, Width, false, Scalar);
+        ASSERT_EQ(Vector, Scalar) << I << " at " << X << ", " << Y;
+        Cells += Vector.size();
+    }
+    EXPECT_GT(Cells, 500000u); // about 10 cells per footprint
+}

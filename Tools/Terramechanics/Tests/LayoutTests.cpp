@@ -1,4 +1,5 @@
-// The layout rules: the core includes no engine header, and only the loaders include nlohmann-json.
+// The layout rules: the core includes no engine header (only its own, the standard library's, POSIX's and the
+// compiler's SSE2 intrinsics), and only the loaders include nlohmann-json.
 #include "TestSupport.h"
 
 #include <filesystem>
@@ -46,7 +47,8 @@ TEST(EngineFree, NoEngineHeader)
             const bool bStandard = H.find('.') == std::string::npos && H.find('/') == std::string::npos;
             const bool bPosix = H == "fcntl.h" || H == "unistd.h" || H == "sys/stat.h";
             const bool bJson = H == "nlohmann/json.hpp";
-            EXPECT_TRUE(bProject || bStandard || bPosix || bJson) << Entry.path() << " includes " << H;
+            const bool bIntrinsics = H == "emmintrin.h"; // the compiler's SSE2 intrinsics (the rut footprint)
+            EXPECT_TRUE(bProject || bStandard || bPosix || bJson || bIntrinsics) << Entry.path() << " includes " << H;
             if (bJson)
             {
                 EXPECT_NE(Entry.path().filename().string().find("Config"), std::string::npos)

@@ -5,13 +5,103 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#if defined(__SSE2__) || defined(_M_X64)
+#include <emmintrin.h>
+#define ACRES_FOOTPRINT_SSE2 1
+#else
+#define ACRES_FOOTPRINT_SSE2 0
+#endif
+#if defined(__GNUC__) || defined(__clang__)
+#define ACRES_INLINE __attribute__((always_inline))
+#else
+#define ACRES_INLINE
+#endif
 
 namespace Acres
 {
 namespace
 {
 int64_t FloorDiv(int64_t A, int64_t B) { return (A >= 0) ? A / B : -((-A + B - 1) / B); }
+
+// The footprint walk of PressFootprint: along the heading from BackM behind (x, y) to AheadM ahead, across the width,
+// in steps of 0.125 m; calls Visit(CellX, CellY) for each point whose cell differs from the point before's. Cells are
+// FloorToInt(4 (B + A)) with B the row's point and A the offset across. With SSE2, and while the footprint lies
+// within 10^8 m of the origin (int32 cells), both coordinates of a point take one vector sum, product and
+// truncation: the same operations, so the same cells (test Optimisations.FootprintCellsAreFloorToInt).
+template <typename TVisit>
+void ForEachFootprintCell(double XM, double YM, const FSinCos& Heading, double BackM, double AheadM, double WidthM,
+                          bool bVector, const TVisit& Visit)
+{
+    const double Cx = Heading.Cos, Cy = Heading.Sin;
+    const int Along = std::max(0, static_cast<int>(std::ceil((BackM + AheadM) / FootprintStepM)));
+    const int Across = std::max(0, static_cast<int>(std::ceil(WidthM / FootprintStepM)));
+    alignas(16) double Offsets[2 * 81]; // x, y of the offsets across the width (at most 10 m / 0.125 m + 1)
+    for (int K = 0; K <= Across; ++K)
+    {
+        const double T = -0.5 * WidthM + std::min(WidthM, K * FootprintStepM);
+        Offsets[2 * K] = -T * Cy;
+        Offsets[2 * K + 1] = T * Cx;
+    }
+    const double Reach = BackM + AheadM + WidthM;
+    if (ACRES_FOOTPRINT_SSE2 && bVector && std::abs(XM) + Reach < 1e8 && std::abs(YM) + Reach < 1e8)
+    {
+#if ACRES_FOOTPRINT_SSE2
+        // floor = truncation, minus one where the truncation lies above the value (FloorToInt's rule); the two
+        // int32 cells of a point packed in 64 bits (x low), so the test against the point before is one compare.
+        const __m128d Quarter = _mm_set1_pd(1.0 / RutCellM);
+        uint64_t Last = 0x8000000080000000ull; // cells of -2^31: beyond 10^8 m, never a point's
+        for (int I = 0; I <= Along; ++I)
+        {
+            const double S = -BackM + std::min(BackM + AheadM, I * FootprintStepM);
+            const __m128d B = _mm_set_pd(YM + S * Cy, XM + S * Cx);
+            for (int K = 0; K <= Across; ++K)
+            {
+                const __m128d V = _mm_mul_pd(_mm_add_pd(B, _mm_load_pd(Offsets + 2 * K)), Quarter);
+                const __m128i T = _mm_cvttpd_epi32(V);
+                const __m128i Above = _mm_shuffle_epi32(_mm_castpd_si128(_mm_cmplt_pd(V, _mm_cvtepi32_pd(T))), 0x08);
+                const uint64_t Cells = static_cast<uint64_t>(_mm_cvtsi128_si64(_mm_add_epi32(T, Above)));
+                if (Cells == Last)
+                    continue;
+                Last = Cells;
+                Visit(static_cast<int64_t>(static_cast<int32_t>(static_cast<uint32_t>(Cells))),
+                      static_cast<int64_t>(static_cast<int32_t>(static_cast<uint32_t>(Cells >> 32))));
+            }
+        }
+#endif
+        return;
+    }
+    int64_t LastCellX = INT64_MIN, LastCellY = INT64_MIN;
+    for (int I = 0; I <= Along; ++I)
+    {
+        const double S = -BackM + std::min(BackM + AheadM, I * FootprintStepM);
+        const double Bx = XM + S * Cx, By = YM + S * Cy;
+        for (int K = 0; K <= Across; ++K)
+        {
+            const int64_t CellX = FloorToInt((Bx + Offsets[2 * K]) * (1.0 / RutCellM));
+            const int64_t CellY = FloorToInt((By + Offsets[2 * K + 1]) * (1.0 / RutCellM));
+            if (CellX == LastCellX && CellY == LastCellY)
+                continue;
+            LastCellX = CellX, LastCellY = CellY;
+            Visit(CellX, CellY);
+        }
+    }
+}
+
+bool FootprintInRange(double XM, double YM, const FSinCos& Heading, double BackM, double AheadM, double WidthM)
+{
+    return std::abs(XM) < 1e12 && std::abs(YM) < 1e12 && BackM + AheadM <= 1e4 && WidthM < 10.0 &&
+           std::abs(Heading.Cos) <= 1.0 && std::abs(Heading.Sin) <= 1.0;
+}
 } // namespace
+
+void FRutMap::FootprintCells(double XM, double YM, const FSinCos& Heading, double BackM, double AheadM,
+                             double WidthM, bool bVector, std::vector<std::pair<int64_t, int64_t>>& Cells)
+{
+    Cells.clear();
+    if (FootprintInRange(XM, YM, Heading, BackM, AheadM, WidthM))
+        ForEachFootprintCell(XM, YM, Heading, BackM, AheadM, WidthM, bVector,
+                             [&](int64_t X, int64_t Y) { Cells.emplace_back(X, Y); });
+}
 
 int64_t FRutMap::CellOf(double M)
 {
@@ -171,12 +261,8 @@ void FRutMap::PressFootprint(double XM, double YM, double HeadingRad, double Bac
 void FRutMap::PressFootprint(double XM, double YM, const FSinCos& Heading, double BackM, double AheadM, double WidthM,
                              double WheelDepthM, FHint* Hint)
 {
-    if (!(WheelDepthM > 0.0) || !(std::abs(XM) < 1e12 && std::abs(YM) < 1e12) || !(BackM + AheadM <= 1e4) ||
-        !(WidthM < 10.0))
+    if (!(WheelDepthM > 0.0) || !FootprintInRange(XM, YM, Heading, BackM, AheadM, WidthM))
         return;
-    const double Cx = Heading.Cos, Cy = Heading.Sin;
-    const int Along = std::max(0, static_cast<int>(std::ceil((BackM + AheadM) / FootprintStepM)));
-    const int Across = std::max(0, static_cast<int>(std::ceil(WidthM / FootprintStepM)));
     // The target depth is the same for the whole footprint: max(z_rut, q) with q the quantized min(0.35, 0.65 z_w)
     // (RutAfterPass), so each point compares integers. The points fall into one or two chunks: keep the last one
     // instead of a hash look-up per point. Cells are floor(x / 0.25) = floor(4 x), chunks are cells >> 4.
@@ -184,49 +270,32 @@ void FRutMap::PressFootprint(double XM, double YM, const FSinCos& Heading, doubl
     if (Target == 0)
         return;
     static_assert(ChunkCells == 16, "the shifts below assume 16 cells per chunk");
-    double AcrossX[81], AcrossY[81]; // the offsets across the width (at most 10 m / 0.125 m + 1)
-    for (int K = 0; K <= Across; ++K)
-    {
-        const double T = -0.5 * WidthM + std::min(WidthM, K * FootprintStepM);
-        AcrossX[K] = -T * Cy;
-        AcrossY[K] = T * Cx;
-    }
     uint64_t LastKey = ~0ull;
-    int64_t LastCellX = INT64_MIN, LastCellY = INT64_MIN;
     FChunk* Chunk = nullptr;
-    for (int I = 0; I <= Along; ++I)
-    {
-        const double S = -BackM + std::min(BackM + AheadM, I * FootprintStepM);
-        const double Bx = XM + S * Cx, By = YM + S * Cy;
-        for (int K = 0; K <= Across; ++K)
+    // A point in the cell of the point before is not visited: already pressed.
+    const auto Press = [&](int64_t CellX, int64_t CellY) ACRES_INLINE {
+        const uint64_t Key = ChunkKey(CellX >> 4, CellY >> 4);
+        const int Index = static_cast<int>(((CellY & 15) << 4) | (CellX & 15));
+        if (Key != LastKey)
         {
-            const int64_t CellX = FloorToInt((Bx + AcrossX[K]) * (1.0 / RutCellM));
-            const int64_t CellY = FloorToInt((By + AcrossY[K]) * (1.0 / RutCellM));
-            if (CellX == LastCellX && CellY == LastCellY)
-                continue; // the same cell as the point before: already pressed
-            LastCellX = CellX, LastCellY = CellY;
-            const uint64_t Key = ChunkKey(CellX >> 4, CellY >> 4);
-            const int Index = static_cast<int>(((CellY & 15) << 4) | (CellX & 15));
-            if (Key != LastKey)
+            if (const FChunk* Hinted = HintedChunk(Hint, Key))
+                Chunk = const_cast<FChunk*>(Hinted); // the map owns it; the hint only remembers it
+            else
             {
-                if (const FChunk* Hinted = HintedChunk(Hint, Key))
-                    Chunk = const_cast<FChunk*>(Hinted); // the map owns it; the hint only remembers it
-                else
-                {
-                    const auto It = Chunks.find(Key);
-                    Chunk = It == Chunks.end() ? nullptr : &It->second;
-                }
-                LastKey = Key;
+                const auto It = Chunks.find(Key);
+                Chunk = It == Chunks.end() ? nullptr : &It->second;
             }
-            if (Chunk && Chunk->Depth[Index] >= Target)
-                continue;
-            if (!Chunk)
-                Chunk = &Chunks[Key]; // made only when a cell deepens
-            SetChunkDepth(*Chunk, Index, Target);
-            if (Hint)
-                *Hint = {Key, Chunk, Generation};
+            LastKey = Key;
         }
-    }
+        if (Chunk && Chunk->Depth[Index] >= Target)
+            return;
+        if (!Chunk)
+            Chunk = &Chunks[Key]; // made only when a cell deepens
+        SetChunkDepth(*Chunk, Index, Target);
+        if (Hint)
+            *Hint = {Key, Chunk, Generation};
+    };
+    ForEachFootprintCell(XM, YM, Heading, BackM, AheadM, WidthM, true, Press);
 }
 
 size_t FRutMap::CellCountDriven() const

@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <string>
 #include <unordered_map>
+#include <utility>
 #include <vector>
 
 namespace Acres
@@ -106,6 +107,10 @@ public:
     static uint64_t ChunkKey(int64_t ChunkX, int64_t ChunkY);
     static void ChunkCoords(uint64_t Key, int64_t& ChunkX, int64_t& ChunkY);
     static int64_t CellOf(double M);
+    /// The cells PressFootprint visits, in order (a point in the cell of the point before is skipped): with
+    /// bVector, as PressFootprint walks them (SSE2 where there is SSE2), else one coordinate at a time.
+    static void FootprintCells(double XM, double YM, const FSinCos& Heading, double BackM, double AheadM,
+                               double WidthM, bool bVector, std::vector<std::pair<int64_t, int64_t>>& Cells);
 
 private:
     const FChunk* Find(int64_t CellX, int64_t CellY, int& Index) const;

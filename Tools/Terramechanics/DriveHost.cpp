@@ -203,20 +203,22 @@ void FDriveFleet::Step(const FDriveControls& Controls, double SteerRad, double D
     }
 }
 
-void FDriveFleet::StepBatched(const FDriveControls& Controls, double SteerRad, double DrawbarN)
+void FDriveFleet::StepBatched(const FDriveControls& Controls, double SteerRad, double DrawbarN, size_t BlockVehicles)
 {
-    Items.clear();
-    for (size_t I = 0; I < Hosts.size(); ++I)
+    const size_t Block = std::max<size_t>(1, BlockVehicles);
+    for (size_t First = 0; First < Hosts.size(); First += Block)
     {
-        Prefetch(I, true);
-        Hosts[I]->BeginStep(Controls, SteerRad, DrawbarN);
-        Items.push_back(Hosts[I]->BatchItem());
-    }
-    StepWheelsBatch(Items);
-    for (size_t I = 0; I < Hosts.size(); ++I)
-    {
-        Prefetch(I, false); // EndStep reads no ground: only the rut chunks it presses
-        Hosts[I]->EndStep();
+        const size_t End = std::min(Hosts.size(), First + Block);
+        Items.clear();
+        for (size_t I = First; I < End; ++I)
+        {
+            Prefetch(I, true);
+            Hosts[I]->BeginStep(Controls, SteerRad, DrawbarN);
+            Items.push_back(Hosts[I]->BatchItem());
+        }
+        StepWheelsBatch(Items);
+        for (size_t I = First; I < End; ++I)
+            Hosts[I]->EndStep(); // the block's hosts and rut chunks are in the cache since BeginStep
     }
 }
 

@@ -110,9 +110,9 @@ struct FFleet
         Wrap();
     }
     // The same step with the wheels of all vehicles in one batch (StepWheelsBatch).
-    void StepBatched()
+    void StepBatched(size_t BlockVehicles)
     {
-        Vehicles.StepBatched(Controls(), 0.0);
+        Vehicles.StepBatched(Controls(), 0.0, 0.0, BlockVehicles);
         Wrap();
     }
 };
@@ -195,15 +195,16 @@ static void BM_WheelStep(benchmark::State& State)
 }
 BENCHMARK(BM_WheelStep)->Unit(benchmark::kNanosecond)->ComputeStatistics("min", MinOf);
 
-// The whole step of many vehicles, one by one or with their wheels batched (StepWheelsBatch): per wheel and per
-// vehicle.
+// The whole step of many vehicles, one by one or with their wheels batched (StepWheelsBatch, in blocks of the second
+// argument's vehicles): per wheel and per vehicle.
 static void VehicleStep(benchmark::State& State, bool bBatched)
 {
     FFleet Fleet(static_cast<int>(State.range(0)));
+    const size_t Block = bBatched ? static_cast<size_t>(State.range(1)) : 0;
     for (int I = 0; I < 120; ++I)
-        bBatched ? Fleet.StepBatched() : Fleet.Step();
+        bBatched ? Fleet.StepBatched(Block) : Fleet.Step();
     for (auto _ : State)
-        bBatched ? Fleet.StepBatched() : Fleet.Step();
+        bBatched ? Fleet.StepBatched(Block) : Fleet.Step();
     const double Vehicles = static_cast<double>(State.range(0));
     SetCounters(State, Vehicles * WheelCount, Vehicles);
 }
@@ -216,8 +217,9 @@ BENCHMARK(BM_VehicleStep)
     ->Unit(benchmark::kMicrosecond)
     ->ComputeStatistics("min", MinOf);
 BENCHMARK(BM_VehicleStepBatched)
-    ->Arg(100)
-    ->Arg(1000)
+    ->Args({100, 16})
+    ->Args({1000, 16})
+    ->Args({1000, 1000})
     ->Unit(benchmark::kMicrosecond)
     ->ComputeStatistics("min", MinOf);
 

@@ -6,6 +6,7 @@
 #include "VehicleBench.h"
 #include "TestSupport.h"
 
+#include <bit>
 #include <cstring>
 #include <gtest/gtest.h>
 #include <memory>
@@ -500,4 +501,61 @@ TEST(Optimisations, FootprintCellsAreFloorToInt)
         Cells += Vector.size();
     }
     EXPECT_GT(Cells, 500000u); // about 10 cells per footprint
+}
+
+TEST(Optimisations, SettleReusesTheSolvesShear)
+{
+    // SettleWheels takes F_s and j from the driveline solve's last trial when it was at the solved speed (FShearMemo)
+    // instead of computing them again: the same forces and states, bit for bit, as with the memo cleared, over
+    // random soils, loads, speeds, gears, throttles, brakes and differential locks.
+    std::mt19937_64 Rng(29);
+    std::uniform_real_distribution<double> U(0.0, 1.0);
+    FVehicleParameters Vp = Tractor().Vehicle;
+    const double Dt = DefaultStepS;
+    int Reused = 0;
+    for (int I = 0; I < 4000; ++I)
+    {
+        Vp.Driveline.bFrontDriveEngaged = U(Rng) < 0.8;
+        Vp.Driveline.bRearDiffLocked = U(Rng) < 0.3;
+        Vp.Driveline.bFrontDiffLocked = U(Rng) < 0.3;
+        FVehicleWheels Wheels = MakeVehicleWheels(Vp);
+        std::array<FPreparedWheel, WheelCount> P;
+        const double Vx = (U(Rng) - 0.2) * 5.0;
+        for (int W = 0; W < WheelCount; ++W)
+        {
+            const FSoilClass& C = SoilClassAt(static_cast<int>(U(Rng) * 7));
+            FGroundSample G;
+            G.Model = U(Rng) < 0.2 ? EGroundModel::Hard : EGroundModel::SoilLibrary;
+            G.Soil = SoilStateAt(C, C.ThetaResidual + U(Rng) * 0.4, C.LooseDensityKgM3 + U(Rng) * 500.0);
+            G.MaxSinkageM = 0.35;
+            FWheelKinematics K;
+            K.CompressionM = StaticCompressionM(Wheels.Params[W]) * (0.3 + U(Rng));
+            K.VxMS = Vx;
+            K.VyMS = (U(Rng) - 0.5) * 1.0;
+            FWheelState& S = Wheels.States[W];
+            S.SpeedRadS = Vx / Wheels.Params[W].Tyre.RadiusM * (0.8 + 0.5 * U(Rng));
+            S.ShearDisplacementM = (U(Rng) - 0.3) * 0.05;
+            S.SlipLag = U(Rng) * 0.4;
+            P[W] = PrepareWheel(Wheels.Params[W], G, K, S, Dt);
+        }
+        FDriveControls Controls;
+        Controls.Gear = static_cast<int>(U(Rng) * 6.0) - 1;
+        Controls.Throttle = U(Rng);
+        Controls.Brake = U(Rng) < 0.3 ? U(Rng) : 0.0;
+        SolveDriveline(Vp.Driveline, Controls, P, Wheels.States, Wheels.Driveline, Dt);
+        std::array<FWheelState, WheelCount> Plain = Wheels.States;
+        for (FWheelState& S : Plain)
+            S.ShearMemo = {};
+        std::array<FWheelForces, WheelCount> A, B;
+        for (const FWheelState& S : Wheels.States)
+            Reused += S.ShearMemo.bValid && S.ShearMemo.SpeedBits == std::bit_cast<uint64_t>(S.SpeedRadS);
+        SettleWheels(P, Wheels.States, A, Dt);
+        SettleWheels(P, Plain, B, Dt);
+        ASSERT_EQ(std::memcmp(A.data(), B.data(), sizeof A), 0) << I;
+        for (int W = 0; W < WheelCount; ++W)
+            for (auto Field : {&FWheelState::SpeedRadS, &FWheelState::ShearDisplacementM, &FWheelState::SlipLag,
+                               &FWheelState::LateralForceN})
+                ASSERT_EQ(std::memcmp(&(Wheels.States[W].*Field), &(Plain[W].*Field), sizeof(double)), 0) << I;
+    }
+    EXPECT_GT(Reused, 8000); // most wheels took the memo
 }

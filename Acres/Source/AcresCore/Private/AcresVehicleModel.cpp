@@ -5,6 +5,7 @@
 #include "AcresSoilModel.h"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 
 namespace Acres
@@ -297,6 +298,7 @@ FPreparedWheel PrepareWheel(const FWheelParams& Wheel, const FGroundSample& Grou
 FPreparedWheel PrepareWheelWithLoad(const FWheelParams& Wheel, const FGroundSample& Ground,
                                     const FWheelKinematics& Motion, FWheelState& State, double DtS, double N)
 {
+    State.ShearMemo = {}; // a new prepared wheel: the last step's trials are not of it
     FPreparedWheel P;
     P.Model = Ground.Model;
     P.RadiusM = Wheel.Tyre.RadiusM;
@@ -436,14 +438,20 @@ FValueSlope ShearForceAndSlope(const FPreparedWheel& W, const FWheelState& State
     return {F, DFDs * DStDw};
 }
 
-// The resisting torque of a wheel at an end-of-step speed, brakes aside, and its slope.
-FValueSlope WheelTorque(const FPreparedWheel& W, const FWheelState& State, double Speed, double Dt)
+// The resisting torque of a wheel at an end-of-step speed, brakes aside, and its slope; with a memo, the shear force
+// of this trial is kept for SettleWheels.
+FValueSlope WheelTorque(const FPreparedWheel& W, const FWheelState& State, double Speed, double Dt,
+                        FShearMemo* Memo = nullptr)
 {
     const double Inertial = W.InertiaKgM2 / Dt;
     FValueSlope Q{Inertial * (Speed - State.SpeedRadS), Inertial};
     if (!W.bContact)
         return Q;
-    const FValueSlope F = ShearForceAndSlope(W, State, Speed, Dt, nullptr);
+    double J = 0.0;
+    const FValueSlope F = ShearForceAndSlope(W, State, Speed, Dt, Memo ? &J : nullptr);
+    if (Memo)
+        *Memo = {std::bit_cast<uint64_t>(Speed), std::bit_cast<uint64_t>(State.ShearDisplacementM),
+                 std::bit_cast<uint64_t>(Dt), true, F.Value, J};
     const double Th = W.RollingTorqueNm(), Smooth = SaturatingTanh(Speed * W.RadiusM / 0.1);
     Q.Value += W.RadiusM * F.Value + Th * Smooth;
     Q.Slope += W.RadiusM * F.Slope + Th * (1.0 - Smooth * Smooth) * W.RadiusM / 0.1;
@@ -496,7 +504,7 @@ struct FSystem
 
     FValueSlope Side(int I, double Speed, double Brake) const
     {
-        FValueSlope Q = WheelTorque(Wheels[I], States[I], Speed, DtS);
+        FValueSlope Q = WheelTorque(Wheels[I], States[I], Speed, DtS, &States[I].ShearMemo);
         Q.Value += Brake * SignOf(Speed);
         return Q;
     }
@@ -748,7 +756,12 @@ void SettleWheels(std::span<const FPreparedWheel, WheelCount> Wheels, std::span<
             continue;
         }
         double J = 0.0;
-        F.ShearForceN = ShearForceAtSpeed(W, S, S.SpeedRadS, DtS, &J);
+        const FShearMemo& M = S.ShearMemo;
+        if (M.bValid && M.SpeedBits == std::bit_cast<uint64_t>(S.SpeedRadS) &&
+            M.ShearBits == std::bit_cast<uint64_t>(S.ShearDisplacementM) && M.DtBits == std::bit_cast<uint64_t>(DtS))
+            F.ShearForceN = M.ForceN, J = M.ShearDisplacementM; // the solve's last trial was at this speed
+        else
+            F.ShearForceN = ShearForceAtSpeed(W, S, S.SpeedRadS, DtS, &J);
         F.SlipT = W.bSteadySlip ? F.SlipValue : J / W.RelaxationLengthM;
         F.EffectiveResistanceN = EffectiveResistance(W.ResistanceN, W.VxMS, W.StaticLoadN, DtS);
         F.LongitudinalForceN = F.ShearForceN - F.EffectiveResistanceN;

@@ -185,6 +185,16 @@ struct FSinkageCache
     }
 };
 
+/// The shear force and displacement of the driveline solve's last trial of a wheel, for SettleWheels, which needs
+/// them at the solved speed: the same inputs, so the same bits (test Optimisations.SettleReusesTheSolvesShear).
+/// Not state: PrepareWheel clears it, so it only ever holds a trial of this step's prepared wheel.
+struct FShearMemo
+{
+    uint64_t SpeedBits = 0, ShearBits = 0, DtBits = 0;
+    bool bValid = false;
+    double ForceN = 0.0, ShearDisplacementM = 0.0;
+};
+
 /// The state a wheel keeps from step to step.
 struct FWheelState
 {
@@ -193,6 +203,7 @@ struct FWheelState
     double SlipLag = 0.0;               ///< [-] s~
     double LateralForceN = 0.0;         ///< [N] F_y (to the wheel's right, as v_y)
     FSinkageCache SinkageCache;         ///< not state: a cache of PrepareWheel, rebuilt when an input changes
+    FShearMemo ShearMemo;               ///< not state: the driveline solve's last trial, for SettleWheels
 };
 
 /// The motion of the wheel's contact point and its suspension in this step.

@@ -40,12 +40,6 @@ void FDriveHost::PrefetchGround() const
         PrefetchGroundUnderWheel(Context, ContactPoints[I].X, ContactPoints[I].Y, SoilInputs[I]);
 }
 
-void FDriveHost::PrefetchRuts() const
-{
-    for (int I = 0; I < WheelCount; ++I)
-        PrefetchRutsUnderWheel(Context, ContactPoints[I].X, ContactPoints[I].Y, SoilInputs[I]);
-}
-
 FWheelBatchItem FDriveHost::BatchItem() { return {&VehicleConfig.Vehicle, &Wheels, &In, &Last}; }
 
 void FDriveHost::BeginStep(const FDriveControls& Controls, double SteerRad, double DrawbarN)
@@ -185,20 +179,20 @@ FDriveHost& FDriveFleet::Add(std::unique_ptr<FDriveHost> Host)
     return *Hosts.back();
 }
 
-void FDriveFleet::Prefetch(size_t I, bool bWholeGround) const
+void FDriveFleet::Prefetch(size_t I) const
 {
     // Two deep: the state of the vehicle after next, and the ground of the next one (its state is in the cache).
     if (I + 2 < Hosts.size())
         PrefetchBytes(Hosts[I + 2].get(), sizeof(FDriveHost));
     if (I + 1 < Hosts.size())
-        bWholeGround ? Hosts[I + 1]->PrefetchGround() : Hosts[I + 1]->PrefetchRuts();
+        Hosts[I + 1]->PrefetchGround();
 }
 
 void FDriveFleet::Step(const FDriveControls& Controls, double SteerRad, double DrawbarN)
 {
     for (size_t I = 0; I < Hosts.size(); ++I)
     {
-        Prefetch(I, true);
+        Prefetch(I);
         Hosts[I]->Step(Controls, SteerRad, DrawbarN);
     }
 }
@@ -212,7 +206,7 @@ void FDriveFleet::StepBatched(const FDriveControls& Controls, double SteerRad, d
         Items.clear();
         for (size_t I = First; I < End; ++I)
         {
-            Prefetch(I, true);
+            Prefetch(I);
             Hosts[I]->BeginStep(Controls, SteerRad, DrawbarN);
             Items.push_back(Hosts[I]->BatchItem());
         }

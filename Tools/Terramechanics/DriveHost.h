@@ -45,8 +45,6 @@ public:
     void EndStep();
     /// Asks the cache for the ground the next BeginStep reads (at the last contact points; PrefetchGroundUnderWheel).
     void PrefetchGround() const;
-    /// Only the rut cells the footprint of EndStep writes (PrefetchRutsUnderWheel).
-    void PrefetchRuts() const;
     /// Clears the vehicle's own rut map (a reset of the game without a farm).
     void ResetOwnRuts() { OwnRuts.Clear(); }
 
@@ -105,8 +103,7 @@ public:
                      size_t BlockVehicles = 16);
 
 private:
-    /// Before BeginStep the whole ground of the next vehicle, before EndStep only its rut cells.
-    void Prefetch(size_t I, bool bWholeGround) const;
+    void Prefetch(size_t I) const;
     std::vector<std::unique_ptr<FDriveHost>> Hosts;
     std::vector<FWheelBatchItem> Items;
 };

@@ -193,8 +193,8 @@ TEST(Calibration, GameAndStandRearSlipAgreeWithinPointThreePercent)
 
 TEST(Batch, StepWheelsBatchIsBitIdenticalToStepWheels)
 {
-    // Twelve Maxxums on different fields, stepped one by one, in one batch, and as an FDriveFleet (one by one and
-    // batched, the next host prefetched): the same bits after 300 steps. The farm's water step belongs to its owner
+    // Twelve Maxxums on different fields, stepped one by one, in one batch, and as an FDriveFleet (one by one, batched,
+    // and batched in blocks of 5, the next host prefetched): the same bits after 300 steps. The farm's water step belongs to its owner
     // here (stepping it inside each vehicle would order it between them).
     auto Add = [](FAcresFarmRuntime& Farm, auto&& Push) {
         FHostOptions O;
@@ -207,13 +207,14 @@ TEST(Batch, StepWheelsBatchIsBitIdenticalToStepWheels)
             Push(std::move(H));
         }
     };
-    FAcresFarmRuntime FarmA = F21Farm(), FarmB = F21Farm(), FarmC = F21Farm(), FarmD = F21Farm();
+    FAcresFarmRuntime FarmA = F21Farm(), FarmB = F21Farm(), FarmC = F21Farm(), FarmD = F21Farm(), FarmE = F21Farm();
     std::vector<std::unique_ptr<FDriveHost>> A, B;
     Add(FarmA, [&](std::unique_ptr<FDriveHost> H) { A.push_back(std::move(H)); });
     Add(FarmB, [&](std::unique_ptr<FDriveHost> H) { B.push_back(std::move(H)); });
-    FDriveFleet C, D;
+    FDriveFleet C, D, E;
     Add(FarmC, [&](std::unique_ptr<FDriveHost> H) { C.Add(std::move(H)); });
     Add(FarmD, [&](std::unique_ptr<FDriveHost> H) { D.Add(std::move(H)); });
+    Add(FarmE, [&](std::unique_ptr<FDriveHost> H) { E.Add(std::move(H)); });
     FDriveControls Controls;
     Controls.Gear = 3;
     Controls.Throttle = 0.8;
@@ -233,6 +234,7 @@ TEST(Batch, StepWheelsBatchIsBitIdenticalToStepWheels)
             H->EndStep();
         C.Step(Controls, 0.05, 3000.0);
         D.StepBatched(Controls, 0.05, 3000.0);
+        E.StepBatched(Controls, 0.05, 3000.0, 5);
     }
     ASSERT_EQ(C.Size(), A.size());
     for (size_t I = 0; I < A.size(); ++I)
@@ -240,10 +242,12 @@ TEST(Batch, StepWheelsBatchIsBitIdenticalToStepWheels)
         EXPECT_EQ(A[I]->StateHash(), B[I]->StateHash()) << I;
         EXPECT_EQ(A[I]->StateHash(), C[I].StateHash()) << I;
         EXPECT_EQ(A[I]->StateHash(), D[I].StateHash()) << I;
+        EXPECT_EQ(A[I]->StateHash(), E[I].StateHash()) << I;
     }
     EXPECT_EQ(FarmA.Hash(), FarmB.Hash());
     EXPECT_EQ(FarmA.Hash(), FarmC.Hash());
     EXPECT_EQ(FarmA.Hash(), FarmD.Hash());
+    EXPECT_EQ(FarmA.Hash(), FarmE.Hash());
     EXPECT_NE(A[0]->StateHash(), A[1]->StateHash()); // the vehicles differ: the comparison is not of twelve copies
 }
 

@@ -216,11 +216,6 @@ void PrefetchGroundUnderWheel(const FGroundContext& Ctx, double X, double Y, con
         Ctx.Farm->Prefetch(X, Y);
     // The rut cell of the contact in the chunk of the last look-up (the read point lies a few cells ahead, mostly in
     // the same row of the same chunk).
-    PrefetchRutsUnderWheel(Ctx, X, Y, Inputs);
-}
-
-void PrefetchRutsUnderWheel(const FGroundContext& Ctx, double X, double Y, const FSoilInputs& Inputs)
-{
     if (const FRutMap* Ruts = Ctx.Farm ? &Ctx.Farm->Ruts() : Ctx.VehicleRuts)
         Ruts->PrefetchCell(Inputs.ContactHint, X, Y);
 }

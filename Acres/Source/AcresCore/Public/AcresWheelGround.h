@@ -95,8 +95,6 @@ struct FSoilInputs
 /// the farm's cells, the wheel's rut chunks. A loop over many vehicles calls it for the next vehicle at its last
 /// contact points while it steps this one (a hint; no effect on any result).
 void PrefetchGroundUnderWheel(const FGroundContext& Context, double X, double Y, const FSoilInputs& Inputs);
-/// Only the rut cell of the contact in the wheel's chunk: what the footprint at the end of the step writes.
-void PrefetchRutsUnderWheel(const FGroundContext& Context, double X, double Y, const FSoilInputs& Inputs);
 
 /// The ground at the contact point (X, Y); the rut is read at (RutX, RutY), ahead of the contact.
 FWheelGround GroundUnderWheel(const FGroundContext& Context, double X, double Y, double RutX, double RutY,

@@ -483,7 +483,7 @@ TEST(Optimisations, FootprintCellsAreFloorToInt)
     // PressFootprint takes both cells of a point in one SSE2 truncation (int32 lanes) where the footprint lies within
     // 10^8 m of the origin: the same cells, in the same order, as FloorToInt of each coordinate, over random
     // footprints at random and axis-aligned headings, on cell edges and an ulp beside them, at negative
-    // coordinates, and beyond 10^8 m (where the walk is the scalar one).
+    // coordinates, and beyond 10^8 m (where the walk is the scalar one), also for points far from (x, y).
     std::mt19937_64 Rng(23);
     std::uniform_real_distribution<double> U(0.0, 1.0);
     std::vector<std::pair<int64_t, int64_t>> Vector, Scalar;
@@ -497,7 +497,10 @@ TEST(Optimisations, FootprintCellsAreFloorToInt)
         if (I % 50 == 7)
             X *= 3e5; // beyond 10^8 m
         const double Heading = I % 3 == 0 ? std::round(U(Rng) * 4.0) * (Pi / 2.0) : U(Rng) * 2.0 * Pi;
-        const double Back = U(Rng) * 0.6, Ahead = U(Rng) * 0.6, Width = 0.1 + U(Rng) * 0.9;
+        double Back = U(Rng) * 0.6, Ahead = U(Rng) * 0.6;
+        const double Width = 0.1 + U(Rng) * 0.9;
+        if (I % 50 == 9) // a start 10 km behind the point (the farthest allowed): Back + Ahead small
+            Back = -1e4, Ahead = 1e4 + 0.5;
         const FSinCos Trig = FSinCos::Of(Heading);
         FRutMap::FootprintCells(X, Y, Trig, Back, Ahead, Width, true, Vector);
         FRutMap::FootprintCells(X, Y, Trig, Back, Ahead, Width, false, Scalar);
@@ -505,6 +508,9 @@ TEST(Optimisations, FootprintCellsAreFloorToInt)
         Cells += Vector.size();
     }
     EXPECT_GT(Cells, 500000u); // about 10 cells per footprint
+    // Beyond 10 km from the point, no walk (the cells would leave int32 and FloorToInt's range).
+    FRutMap::FootprintCells(10.0, 10.0, FSinCos::Of(0.3), -6e8, 6e8 + 0.5, 0.6, true, Vector);
+    EXPECT_TRUE(Vector.empty());
 }
 
 TEST(Optimisations, SettleReusesTheSolvesShear)

@@ -42,7 +42,7 @@ void ForEachFootprintCell(double XM, double YM, const FSinCos& Heading, double B
         Offsets[2 * K] = -T * Cy;
         Offsets[2 * K + 1] = T * Cx;
     }
-    const double Reach = BackM + AheadM + WidthM;
+    const double Reach = std::abs(BackM) + std::abs(AheadM) + WidthM; // no point lies farther from (x, y)
     if (ACRES_FOOTPRINT_SSE2 && bVector && std::abs(XM) + Reach < 1e8 && std::abs(YM) + Reach < 1e8)
     {
 #if ACRES_FOOTPRINT_SSE2
@@ -89,8 +89,9 @@ void ForEachFootprintCell(double XM, double YM, const FSinCos& Heading, double B
 
 bool FootprintInRange(double XM, double YM, const FSinCos& Heading, double BackM, double AheadM, double WidthM)
 {
-    return std::abs(XM) < 1e12 && std::abs(YM) < 1e12 && BackM + AheadM <= 1e4 && WidthM < 10.0 &&
-           std::abs(Heading.Cos) <= 1.0 && std::abs(Heading.Sin) <= 1.0;
+    // Within 10 km of the point (a wheel's footprint is under a metre): every point's cell fits FloorToInt.
+    return std::abs(XM) < 1e12 && std::abs(YM) < 1e12 && std::abs(BackM) <= 1e4 && std::abs(AheadM) <= 1e4 &&
+           WidthM < 10.0 && std::abs(Heading.Cos) <= 1.0 && std::abs(Heading.Sin) <= 1.0;
 }
 } // namespace
 

@@ -569,3 +569,64 @@ TEST(Optimisations, SettleReusesTheSolvesShear)
     }
     EXPECT_GT(Reused, 8000); // most wheels took the memo
 }
+
+TEST(Optimisations, FourEqualCellsAreTheBlend)
+{
+    // BlendTheta answers four soil cells of one water content with that value before the weighted sum: the farm's
+    // water content at random points of the ACRE map (fields, roads, the map's edges) against the sum itself, with
+    // random water contents over random rectangles (equal and unequal neighbours), bit for bit.
+    FAcresFarmRuntime Farm = F21Farm();
+    std::mt19937_64 Rng(31);
+    std::uniform_real_distribution<double> U(0.0, 1.0);
+    const double W = Farm.Width() * WaterCellM, H = Farm.Height() * WaterCellM;
+    for (int K = 0; K < 300; ++K)
+    {
+        const double X = Farm.OriginXM() + U(Rng) * W, Y = Farm.OriginYM() + U(Rng) * H;
+        Farm.SetTheta(X, Y, X + U(Rng) * 200.0, Y + U(Rng) * 200.0, 0.1 + 0.3 * U(Rng));
+    }
+    auto Reference = [&](double X, double Y) {
+        const double Uc = (X - Farm.OriginXM()) / WaterCellM - 0.5, Vc = (Y - Farm.OriginYM()) / WaterCellM - 0.5;
+        const double U0 = std::floor(Uc), V0 = std::floor(Vc), Fu = Uc - U0, Fv = Vc - V0;
+        double Sum = 0.0, Weight = 0.0;
+        float First = NAN;
+        bool bAllEqual = true;
+        for (int Dv = 0; Dv <= 1; ++Dv)
+            for (int Du = 0; Du <= 1; ++Du)
+            {
+                const int64_t Ci = std::clamp<int64_t>(static_cast<int64_t>(U0) + Du, 0, Farm.Width() - 1);
+                const int64_t Ri = std::clamp<int64_t>(static_cast<int64_t>(V0) + Dv, 0, Farm.Height() - 1);
+                const auto C = static_cast<uint32_t>(Ci), R = static_cast<uint32_t>(Ri);
+                if (!Farm.CellClass(C, R))
+                    continue;
+                const float T = static_cast<float>(Farm.CellTheta(C, R));
+                const double Wt = (Du ? Fu : 1.0 - Fu) * (Dv ? Fv : 1.0 - Fv);
+                Sum += Wt * T;
+                Weight += Wt;
+                if (std::isnan(First))
+                    First = T;
+                bAllEqual = bAllEqual && T == First;
+            }
+        if (bAllEqual && !std::isnan(First))
+            return static_cast<double>(First);
+        return Weight > 0.0 ? Sum / Weight : 0.2;
+    };
+    const FSoilClass& Loam = *FindSoilClass("silt_loam");
+    int Equal = 0, Blended = 0;
+    for (int I = 0; I < 200000; ++I)
+    {
+        const double X = Farm.OriginXM() + (U(Rng) * 1.02 - 0.01) * W;
+        const double Y = Farm.OriginYM() + (U(Rng) * 1.02 - 0.01) * H;
+        const FFarmSample S = Farm.Sample(X, Y, &Loam, 1400.0);
+        if (!S.bOnFarm)
+            continue;
+        const auto C = static_cast<uint32_t>((X - Farm.OriginXM()) / WaterCellM);
+        const auto R = static_cast<uint32_t>((Y - Farm.OriginYM()) / WaterCellM);
+        if (!Farm.CellClass(std::min(C, Farm.Width() - 1), std::min(R, Farm.Height() - 1)))
+            continue; // a hard cell: no soil water
+        const double Expected = Reference(X, Y);
+        ASSERT_EQ(std::memcmp(&S.Theta, &Expected, sizeof Expected), 0) << I << " at " << X << ", " << Y;
+        (Expected == static_cast<float>(Expected) ? Equal : Blended) += 1; // a blend is rarely a float
+    }
+    EXPECT_GT(Equal, 10000);
+    EXPECT_GT(Blended, 1000);
+}

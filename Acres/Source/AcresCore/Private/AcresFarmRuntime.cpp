@@ -133,15 +133,27 @@ double FAcresFarmRuntime::BlendTheta(double X, double Y) const
         return 0.2;
     const double U0 = static_cast<double>(FloorToInt(U)), V0 = static_cast<double>(FloorToInt(V));
     const double Fu = U - U0, Fv = V - V0;
+    // The four cells, clamped at the grid's edges, in the order of the sum: (0, 0), (1, 0), (0, 1), (1, 1).
+    size_t Cells[4];
+    for (int Dv = 0; Dv <= 1; ++Dv)
+        for (int Du = 0; Du <= 1; ++Du)
+        {
+            const int64_t C = std::clamp<int64_t>(static_cast<int64_t>(U0) + Du, 0, GridWidth - 1);
+            const int64_t R = std::clamp<int64_t>(static_cast<int64_t>(V0) + Dv, 0, GridHeight - 1);
+            Cells[2 * Dv + Du] = Index(static_cast<uint32_t>(C), static_cast<uint32_t>(R));
+        }
+    // Four soil cells of one water content (a field between rains): the value the sum below returns for them.
+    const float T0 = Theta[Cells[0]];
+    if (Classes[Cells[0]] && Classes[Cells[1]] && Classes[Cells[2]] && Classes[Cells[3]] && T0 == Theta[Cells[1]] &&
+        T0 == Theta[Cells[2]] && T0 == Theta[Cells[3]])
+        return T0;
     double Sum = 0.0, Weight = 0.0;
     float First = NAN;
     bool bAllEqual = true;
     for (int Dv = 0; Dv <= 1; ++Dv)
         for (int Du = 0; Du <= 1; ++Du)
         {
-            const int64_t C = std::clamp<int64_t>(static_cast<int64_t>(U0) + Du, 0, GridWidth - 1);
-            const int64_t R = std::clamp<int64_t>(static_cast<int64_t>(V0) + Dv, 0, GridHeight - 1);
-            const size_t I = Index(static_cast<uint32_t>(C), static_cast<uint32_t>(R));
+            const size_t I = Cells[2 * Dv + Du];
             if (!Classes[I])
                 continue;
             const double W = (Du ? Fu : 1.0 - Fu) * (Dv ? Fv : 1.0 - Fv);

@@ -97,6 +97,10 @@ public:
     uint32_t Height() const { return GridHeight; }
     double CellTheta(uint32_t C, uint32_t R) const { return Theta[Index(C, R)]; }
     double CellPondM3(uint32_t C, uint32_t R) const { return Pond[Index(C, R)]; }
+    /// The soil class of a cell; nullptr for a hard cell (its water content is its soil neighbours').
+    const FSoilClass* CellClass(uint32_t C, uint32_t R) const { return Classes[Index(C, R)]; }
+    double OriginXM() const { return OriginX; }
+    double OriginYM() const { return OriginY; }
 
     /// The saved state: versioned binary with a checksum (Docs/SoilWater.md, "Saves").
     std::string Serialize() const;

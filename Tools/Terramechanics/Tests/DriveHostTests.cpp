@@ -86,6 +86,19 @@ FRunResult Drive(FAcresFarmRuntime* Farm, const FHostOptions& O, double Seconds 
     return R;
 }
 
+// A random ground for the solver tests: one of the seven classes at a random water content and density, on soil
+// or (one in five) on a hard surface.
+FGroundSample RandomGround(std::mt19937_64& Rng)
+{
+    std::uniform_real_distribution<double> U(0.0, 1.0);
+    const FSoilClass& C = SoilClassAt(static_cast<int>(U(Rng) * 7));
+    FGroundSample G;
+    G.Model = U(Rng) < 0.2 ? EGroundModel::Hard : EGroundModel::SoilLibrary;
+    G.Soil = SoilStateAt(C, C.ThetaResidual + U(Rng) * 0.4, C.LooseDensityKgM3 + U(Rng) * 500.0);
+    G.MaxSinkageM = 0.35;
+    return G;
+}
+
 FAcresFarmRuntime F21Farm()
 {
     FAcresFarmRuntime Farm;
@@ -388,11 +401,7 @@ TEST(Optimisations, WheelSpeedSolveIsTheBisectionRoot)
     int Held = 0, Clamped = 0;
     for (int I = 0; I < 5000; ++I)
     {
-        const FSoilClass& C = SoilClassAt(static_cast<int>(U(Rng) * 7));
-        FGroundSample G;
-        G.Model = U(Rng) < 0.2 ? EGroundModel::Hard : EGroundModel::SoilLibrary;
-        G.Soil = SoilStateAt(C, C.ThetaResidual + U(Rng) * 0.4, C.LooseDensityKgM3 + U(Rng) * 500.0);
-        G.MaxSinkageM = 0.35;
+        const FGroundSample G = RandomGround(Rng);
         FWheelKinematics K;
         K.CompressionM = StaticCompressionM(W) * (0.5 + U(Rng));
         K.VxMS = (U(Rng) - 0.3) * 6.0;
@@ -533,11 +542,7 @@ TEST(Optimisations, SettleReusesTheSolvesShear)
         const double Vx = (U(Rng) - 0.2) * 5.0;
         for (int W = 0; W < WheelCount; ++W)
         {
-            const FSoilClass& C = SoilClassAt(static_cast<int>(U(Rng) * 7));
-            FGroundSample G;
-            G.Model = U(Rng) < 0.2 ? EGroundModel::Hard : EGroundModel::SoilLibrary;
-            G.Soil = SoilStateAt(C, C.ThetaResidual + U(Rng) * 0.4, C.LooseDensityKgM3 + U(Rng) * 500.0);
-            G.MaxSinkageM = 0.35;
+            const FGroundSample G = RandomGround(Rng);
             FWheelKinematics K;
             K.CompressionM = StaticCompressionM(Wheels.Params[W]) * (0.3 + U(Rng));
             K.VxMS = Vx;

@@ -109,7 +109,7 @@ struct FFleet
         Vehicles.Step(Controls(), 0.0);
         Wrap();
     }
-    // The same step with the wheels of all vehicles in one batch (StepWheelsBatch).
+    // The same step with the wheels batched (StepWheelsBatch) in blocks of BlockVehicles vehicles.
     void StepBatched(size_t BlockVehicles)
     {
         Vehicles.StepBatched(Controls(), 0.0, 0.0, BlockVehicles);

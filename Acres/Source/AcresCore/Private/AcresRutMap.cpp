@@ -42,10 +42,10 @@ void ForEachFootprintCell(double XM, double YM, const FSinCos& Heading, double B
         Offsets[2 * K] = -T * Cy;
         Offsets[2 * K + 1] = T * Cx;
     }
-    const double Reach = std::abs(BackM) + std::abs(AheadM) + WidthM; // no point lies farther from (x, y)
-    if (ACRES_FOOTPRINT_SSE2 && bVector && std::abs(XM) + Reach < 1e8 && std::abs(YM) + Reach < 1e8)
-    {
 #if ACRES_FOOTPRINT_SSE2
+    const double Reach = std::abs(BackM) + std::abs(AheadM) + WidthM; // no point lies farther from (x, y)
+    if (bVector && std::abs(XM) + Reach < 1e8 && std::abs(YM) + Reach < 1e8)
+    {
         // floor = truncation, minus one where the truncation lies above the value (FloorToInt's rule); the two
         // int32 cells of a point packed in 64 bits (x low), so the test against the point before is one compare.
         const __m128d Quarter = _mm_set1_pd(1.0 / RutCellM);
@@ -67,9 +67,11 @@ void ForEachFootprintCell(double XM, double YM, const FSinCos& Heading, double B
                       static_cast<int64_t>(static_cast<int32_t>(static_cast<uint32_t>(Cells >> 32))));
             }
         }
-#endif
         return;
     }
+#else
+    static_cast<void>(bVector);
+#endif
     int64_t LastCellX = INT64_MIN, LastCellY = INT64_MIN;
     for (int I = 0; I <= Along; ++I)
     {

@@ -149,7 +149,7 @@ const FRutMap::FChunk* FRutMap::FindHinted(int64_t CellX, int64_t CellY, int& In
     const auto It = Chunks.find(Key);
     if (It == Chunks.end())
         return nullptr;
-    Hint = {Key, &It->second, Generation};
+    Hint.Remember(Key, &It->second, Generation);
     return &It->second;
 }
 
@@ -287,16 +287,20 @@ void FRutMap::PressFootprint(double XM, double YM, const FSinCos& Heading, doubl
             {
                 const auto It = Chunks.find(Key);
                 Chunk = It == Chunks.end() ? nullptr : &It->second;
+                if (Chunk && Hint)
+                    Hint->Remember(Key, Chunk, Generation);
             }
             LastKey = Key;
         }
         if (Chunk && Chunk->Depth[Index] >= Target)
             return;
         if (!Chunk)
+        {
             Chunk = &Chunks[Key]; // made only when a cell deepens
+            if (Hint)
+                Hint->Remember(Key, Chunk, Generation);
+        }
         SetChunkDepth(*Chunk, Index, Target);
-        if (Hint)
-            *Hint = {Key, Chunk, Generation};
     };
     ForEachFootprintCell(XM, YM, Heading, BackM, AheadM, WidthM, true, Press);
 }

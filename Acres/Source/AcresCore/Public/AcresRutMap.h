@@ -51,15 +51,28 @@ public:
         double ChunkVolumeM3 = 0.0;
     };
     FCellView CellAt(double XM, double YM) const;
-    /// A wheel's memory of the chunk it read last: a look-up in the same chunk skips the hash table. Only chunks
-    /// that exist are remembered (a chunk made later is found by the next full look-up); chunks are never removed
-    /// but by Clear, which changes the map's generation and so forgets every hint.
+    /// A wheel's memory of the two chunks it used last: a look-up in one of them skips the hash table (a footprint
+    /// on a chunk edge goes back and forth between two). Only chunks that exist are remembered (a chunk made later is
+    /// found by the next full look-up); chunks are never removed but by Clear, which changes the map's generation
+    /// and so forgets every hint.
     struct FChunk;
     struct FHint
     {
-        uint64_t Key = ~0ull;
-        const FChunk* Chunk = nullptr;
+        uint64_t Key[2] = {~0ull, ~0ull};
+        const FChunk* Chunk[2] = {nullptr, nullptr};
         uint64_t Generation = 0;
+        /// Remembers a chunk the map holds, in front of the one used before it.
+        void Remember(uint64_t InKey, const FChunk* InChunk, uint64_t InGeneration)
+        {
+            if (Generation != InGeneration)
+                *this = FHint{};
+            if (Key[0] != InKey)
+            {
+                Key[1] = Key[0], Chunk[1] = Chunk[0];
+                Key[0] = InKey, Chunk[0] = InChunk;
+            }
+            Generation = InGeneration;
+        }
     };
     double DepthAt(double XM, double YM, FHint& Hint) const;
     /// Asks the cache for the cell of a point and for its chunk's tillage bits and rut volume, when the point lies in
@@ -118,7 +131,9 @@ private:
     /// The hint's chunk when it remembers this key of this generation of the map, else nullptr.
     const FChunk* HintedChunk(const FHint* Hint, uint64_t Key) const
     {
-        return Hint && Hint->Key == Key && Hint->Generation == Generation ? Hint->Chunk : nullptr;
+        if (!Hint || Hint->Generation != Generation)
+            return nullptr;
+        return Hint->Key[0] == Key ? Hint->Chunk[0] : (Hint->Key[1] == Key ? Hint->Chunk[1] : nullptr);
     }
     FChunk& Get(int64_t CellX, int64_t CellY, int& Index);
     static uint64_t NextGeneration();

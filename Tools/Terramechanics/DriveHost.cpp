@@ -51,6 +51,7 @@ void FDriveHost::BeginStep(const FDriveControls& Controls, double SteerRad, doub
     Drawbar = DrawbarN;
     In.Controls = Controls;
     In.DtS = Dt;
+    const double SinPitch = std::sin(Pitch), CosPitch = std::cos(Pitch); // once for the four wheels
     for (int I = 0; I < WheelCount; ++I)
     {
         const double Xi = WheelX(I), Yi = WheelY(I);
@@ -64,8 +65,8 @@ void FDriveHost::BeginStep(const FDriveControls& Controls, double SteerRad, doub
         FWheelKinematics& K = In.Motion[I];
         K.VxMS = Vcx * Cs + Vcy * Ss;
         K.VyMS = -(-Vcx * Ss + Vcy * Cs);
-        K.CompressionM = StaticCompression[I] - Z - Xi * std::sin(Pitch);
-        K.CompressionRateMS = -(W + Xi * Q * std::cos(Pitch));
+        K.CompressionM = StaticCompression[I] - Z - Xi * SinPitch;
+        K.CompressionRateMS = -(W + Xi * Q * CosPitch);
         const FPoint2 Read = RutReadPoint(ContactPoints[I].X, ContactPoints[I].Y, ReadMemo[I].Of(Heading),
                                           WheelFootprint(Last.Prepared[I], 0.0));
         UpdateGroundUnderWheel(Context, ContactPoints[I].X, ContactPoints[I].Y, Read.X, Read.Y,

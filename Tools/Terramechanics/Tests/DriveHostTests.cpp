@@ -466,6 +466,48 @@ TEST(Optimisations, KnownFlatSinkageChangesNoBit)
     EXPECT_GT(Flexible, 1000); // the known value was used
 }
 
+TEST(Optimisations, CompactionMemoChangesNoBit)
+{
+    // TyreOnSoil with a wheel's FCompactionMemo (the powers z_s^(n+1) and z_r^(n+1) kept while their inputs keep
+    // their bits) against TyreOnSoil without one: every output the same, over a sequence that draws soils and ruts
+    // from small pools (so the memo is mostly reused) and loads at random; FPowMemo against std::pow, NaN included.
+    std::mt19937_64 Rng(29);
+    std::uniform_real_distribution<double> U(0.0, 1.0);
+    const FTyreParams T = MakeVehicleWheels(Tractor().Vehicle).Params[RL].Tyre;
+    std::vector<FSoilState> Soils;
+    for (int I = 0; I < 4; ++I)
+    {
+        const FSoilClass& C = SoilClassAt(static_cast<int>(U(Rng) * 7));
+        Soils.push_back(SoilStateAt(C, C.ThetaResidual + U(Rng) * 0.4, C.LooseDensityKgM3 + U(Rng) * 500.0));
+    }
+    const double Ruts[] = {0.0, 0.012, 0.03, 0.2};
+    FCompactionMemo Memo;
+    int Flexible = 0, Worked = 0;
+    for (int I = 0; I < 40000; ++I)
+    {
+        const FSoilState& S = Soils[static_cast<size_t>(I / 97) % Soils.size()];
+        const double Rut = Ruts[static_cast<size_t>(I / 13) % 4], N = 40000.0 * U(Rng), Lag = U(Rng) * 0.9;
+        const double ZMax = I % 7 == 0 ? 0.05 : 0.35;
+        const FTyreContact A = TyreOnSoil(S, T, N, Lag, Rut, ZMax), B = TyreOnSoil(S, T, N, Lag, Rut, ZMax, NAN, &Memo);
+        ASSERT_EQ(A.Mode, B.Mode) << I;
+        for (auto Field : {&FTyreContact::SinkageNoSlipM, &FTyreContact::WheelDepthM, &FTyreContact::ContactLengthM,
+                           &FTyreContact::CompactionResistanceN, &FTyreContact::BulldozingResistanceN,
+                           &FTyreContact::ShearCapacityN})
+            ASSERT_EQ(std::memcmp(&(A.*Field), &(B.*Field), sizeof(double)), 0) << I;
+        Flexible += A.Mode == ETyreMode::Flexible;
+        Worked += A.CompactionResistanceN > 0.0;
+    }
+    EXPECT_GT(Flexible, 5000);
+    EXPECT_GT(Worked, 20000);
+    FPowMemo P;
+    for (double Base : {double(NAN), 1.0, 0.0, 0.3, 0.3, -0.0, double(INFINITY), 0.3})
+        for (double Exponent : {double(NAN), 2.0, 1.25, 1.25, 0.0})
+        {
+            const double A = P.Of(Base, Exponent), B = std::pow(Base, Exponent);
+            ASSERT_EQ(std::memcmp(&A, &B, sizeof A), 0) << Base << " " << Exponent;
+        }
+}
+
 TEST(Optimisations, SaturatingTanhIsTanh)
 {
     // SaturatingTanh answers |x| >= 19.5 with +-1 instead of calling std::tanh: the same bits as std::tanh at every

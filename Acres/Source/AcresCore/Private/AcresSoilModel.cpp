@@ -509,10 +509,13 @@ double LyaskoSlipSinkageM(double SinkageM, double SlipLag)
     return SinkageM * (1.0 + S) / (1.0 - 0.5 * S);
 }
 
-double BekkerCompactionWorkN(double WidthM, double BekkerKPaM, double N, double SinkageM, double RutDepthM)
+double BekkerCompactionWorkN(double WidthM, double BekkerKPaM, double N, double SinkageM, double RutDepthM,
+                             FCompactionMemo* Memo)
 {
     const double Zr = std::clamp(RutDepthM, 0.0, SinkageM);
-    return WidthM * BekkerKPaM * (std::pow(SinkageM, N + 1.0) - std::pow(Zr, N + 1.0)) / (N + 1.0);
+    const double PowS = Memo ? Memo->Sinkage.Of(SinkageM, N + 1.0) : std::pow(SinkageM, N + 1.0);
+    const double PowR = Memo ? Memo->Rut.Of(Zr, N + 1.0) : std::pow(Zr, N + 1.0);
+    return WidthM * BekkerKPaM * (PowS - PowR) / (N + 1.0);
 }
 
 FTyreSinkage TyreSinkage(const FSoilState& Soil, const FTyreParams& Tyre, double LoadN, double SlipLag,
@@ -548,7 +551,7 @@ FTyreSinkage TyreSinkage(const FSoilState& Soil, const FTyreParams& Tyre, double
 }
 
 FTyreContact TyreOnSoil(const FSoilState& Soil, const FTyreParams& Tyre, double LoadN, double SlipLag,
-                        double RutDepthM, double MaxSinkageM, double FlatSinkageM)
+                        double RutDepthM, double MaxSinkageM, double FlatSinkageM, FCompactionMemo* Memo)
 {
     FTyreContact C;
     const double R = Tyre.RadiusM, B = Tyre.WidthM;
@@ -587,7 +590,7 @@ FTyreContact TyreOnSoil(const FSoilState& Soil, const FTyreParams& Tyre, double 
 
     // Compaction resistance (Bekker), the slip sinkage only in the entry-angle factor sqrt(z_j / z_s).
     const double Zs = C.SinkageNoSlipM;
-    C.CompactionResistanceN = Zs > 0.0 ? BekkerCompactionWorkN(B, K, Nb, Zs, Rut) * std::sqrt(C.SlipSinkageM / Zs) : 0.0;
+    C.CompactionResistanceN = Zs > 0.0 ? BekkerCompactionWorkN(B, K, Nb, Zs, Rut, Memo) * std::sqrt(C.SlipSinkageM / Zs) : 0.0;
 
     // Bulldozing on the new sinkage, with Terzaghi's local shear 2/3 c and tan phi* = 2/3 tan phi (clarification 10).
     const double Zf = std::max(0.0, C.SlipSinkageM - Rut);

@@ -325,7 +325,8 @@ FPreparedWheel PrepareWheelWithLoad(const FWheelParams& Wheel, const FGroundSamp
         // z_f from the bisection's cache when it holds this soil and tyre (the same bits as computing it again).
         P.Contact = TyreOnSoil(Ground.Soil, Wheel.Tyre, N, State.SlipLag, Ground.RutDepthM, Ground.MaxSinkageM,
                                State.SinkageCache.Matches(Ground.Soil, Wheel.Tyre) ? State.SinkageCache.FlatSinkageM
-                                                                                  : NAN);
+                                                                                  : NAN,
+                               &State.CompactionMemo);
         P.WheelDepthM = P.Contact.WheelDepthM;
         P.GripForceN = P.Contact.ShearCapacityN;
         P.ResistanceN = P.Contact.ResistanceN();

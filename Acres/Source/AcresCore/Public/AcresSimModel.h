@@ -87,6 +87,22 @@ private:
 /// bits as std::tanh for every x (test Optimisations.SaturatingTanhIsTanh); NaN goes to std::tanh.
 inline double SaturatingTanh(double X) { return std::abs(X) >= 19.5 ? std::copysign(1.0, X) : std::tanh(X); }
 
+/// std::pow(Base, Exponent), computed again only when either changes in any bit: the same bits as std::pow. It starts
+/// on (NaN, NaN), whose power is NaN, so a first call with those bits also gets pow's answer.
+class FPowMemo
+{
+public:
+    double Of(double Base, double Exponent)
+    {
+        if (std::memcmp(&Base, &BaseBits, sizeof Base) != 0 || std::memcmp(&Exponent, &ExponentBits, sizeof Base) != 0)
+            Value = std::pow(Base, Exponent), BaseBits = Base, ExponentBits = Exponent;
+        return Value;
+    }
+
+private:
+    double BaseBits = NAN, ExponentBits = NAN, Value = NAN;
+};
+
 /// floor(x) as an integer for finite |x| < 2^62, without a call into libm (the cell look-ups of every step).
 inline int64_t FloorToInt(double X)
 {

@@ -11,6 +11,8 @@
 // Validated against: every value of the spec's Example States and Worked Example (physics_tests).
 #pragma once
 
+#include "AcresSimModel.h"
+
 #include <cmath>
 #include <optional>
 #include <span>
@@ -298,19 +300,28 @@ struct FTyreSinkage
 FTyreSinkage TyreSinkage(const FSoilState& Soil, const FTyreParams& Tyre, double LoadN, double SlipLag,
                          double MaxSinkageM, double FlatSinkageM = NAN);
 
+/// The powers z_s^(n+1) and z_r^(n+1) of a wheel's last compaction work. In the flexible mode z_s is the constant
+/// (p_g / k)^(1/n), and z_r changes only with the rut cell, so a wheel mostly reuses both (the same bits).
+struct FCompactionMemo
+{
+    FPowMemo Sinkage, Rut;
+};
+
 /// Puts a tyre on a soil state (function TyreOnSoil of the spec). SlipLag is s~, clamped to 0 .. 0.9;
 /// RutDepthM is the rut before the pass (the caller gives the state at the compacted density);
 /// MaxSinkageM is z_max (soil.max_sinkage_m). A load of zero or less gives Mode None and no force.
-/// FlatSinkageM as for TyreSinkage.
+/// FlatSinkageM as for TyreSinkage; Memo, when given, keeps the compaction work's powers (no change in any bit).
 FTyreContact TyreOnSoil(const FSoilState& Soil, const FTyreParams& Tyre, double LoadN, double SlipLag = 0.0,
-                        double RutDepthM = 0.0, double MaxSinkageM = 0.35, double FlatSinkageM = NAN);
+                        double RutDepthM = 0.0, double MaxSinkageM = 0.35, double FlatSinkageM = NAN,
+                        FCompactionMemo* Memo = nullptr);
 
 /// Bekker (1960): sinkage z_0 of a rigid wheel, [3 N / ((3 - n)(k_c + b k_phi) sqrt(2 r))]^(2 / (2 n + 1)).
 double BekkerRigidSinkageM(double LoadN, double Kc, double Kphi, double N, double WidthM, double RadiusM);
 /// Lyasko (2010): slip sinkage z (1 + s~) / (1 - 0.5 s~), s~ in 0 .. 0.9.
 double LyaskoSlipSinkageM(double SinkageM, double SlipLag);
 /// Bekker compaction work per metre: b k (z_s^(n+1) - z_r^(n+1)) / (n + 1) [N], before the entry-angle factor.
-double BekkerCompactionWorkN(double WidthM, double BekkerKPaM, double N, double SinkageM, double RutDepthM);
+double BekkerCompactionWorkN(double WidthM, double BekkerKPaM, double N, double SinkageM, double RutDepthM,
+                             FCompactionMemo* Memo = nullptr);
 
 // ---- Hard surfaces (spec, "Hard Surfaces") ----------------------------------------------------------------
 

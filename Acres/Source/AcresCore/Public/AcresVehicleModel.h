@@ -204,6 +204,7 @@ struct FWheelState
     double LateralForceN = 0.0;         ///< [N] F_y (to the wheel's right, as v_y)
     FSinkageCache SinkageCache;         ///< not state: a cache of PrepareWheel, rebuilt when an input changes
     FShearMemo ShearMemo;               ///< not state: the driveline solve's last trial, for SettleWheels
+    FCompactionMemo CompactionMemo;     ///< not state: TyreOnSoil's last compaction powers
 };
 
 /// The motion of the wheel's contact point and its suspension in this step.

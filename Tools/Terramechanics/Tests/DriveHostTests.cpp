@@ -433,6 +433,14 @@ TEST(Optimisations, WheelSpeedSolveIsTheBisectionRoot)
         ASSERT_NEAR(Solved, Reference, 1e-12 * std::max(1.0, std::abs(Reference))) << I;
         Held += Solved == 0.0;
         Clamped += P.bContact && std::abs(ShearForceAtSpeed(P, S, Solved, Dt)) >= P.LimitN;
+        // The force's j+ is ShearDisplacement's, bit for bit (the solve computes it inline).
+        double J = NAN;
+        ShearForceAtSpeed(P, S, Solved, Dt, &J);
+        if (P.bContact && !P.bSteadySlip)
+        {
+            ASSERT_EQ(std::bit_cast<uint64_t>(J), std::bit_cast<uint64_t>(ShearDisplacement(
+                          S.ShearDisplacementM, Solved * P.RadiusM, P.VxMS, P.RelaxationLengthM, Dt))) << I;
+        }
     }
     EXPECT_GT(Held, 100);    // brakes that hold the wheel (the root at the jump)
     EXPECT_GT(Clamped, 10);  // roots on the friction-circle limit (a kink)

@@ -404,7 +404,7 @@ FValueSlope ShearForceAndSlope(const FPreparedWheel& W, const FWheelState& State
         const double Hr = std::max(0.05, W.RelaxationLengthM);
         const double Rate = std::max({std::abs(Tread), std::abs(W.VxMS), SlipSpeedFloorMS});
         const double Num = State.ShearDisplacementM + Dt * (Tread - W.VxMS), Den = 1.0 + Dt * Rate / Hr;
-        const double J = ShearDisplacement(State.ShearDisplacementM, Tread, W.VxMS, W.RelaxationLengthM, Dt);
+        const double J = std::clamp(Num / Den, -Hr, Hr); // ShearDisplacement: the same expressions
         if (std::abs(Num / Den) < Hr)
         {
             const double DRate = std::abs(Tread) >= std::max(std::abs(W.VxMS), SlipSpeedFloorMS) ? R * SignOf(Tread) : 0.0;

@@ -29,8 +29,8 @@ int64_t FloorDiv(int64_t A, int64_t B) { return (A >= 0) ? A / B : -((-A + B - 1
 // within 10^8 m of the origin (int32 cells), both coordinates of a point take one vector sum, product and
 // truncation: the same operations, so the same cells (test Optimisations.FootprintCellsAreFloorToInt).
 template <typename TVisit>
-void ForEachFootprintCell(double XM, double YM, const FSinCos& Heading, double BackM, double AheadM, double WidthM,
-                          bool bVector, const TVisit& Visit)
+ACRES_INLINE inline void ForEachFootprintCell(double XM, double YM, const FSinCos& Heading, double BackM, double AheadM,
+                                              double WidthM, bool bVector, const TVisit& Visit)
 {
     const double Cx = Heading.Cos, Cy = Heading.Sin;
     const int Along = std::max(0, static_cast<int>(std::ceil((BackM + AheadM) / FootprintStepM)));

@@ -298,8 +298,16 @@ FPreparedWheel PrepareWheel(const FWheelParams& Wheel, const FGroundSample& Grou
 FPreparedWheel PrepareWheelWithLoad(const FWheelParams& Wheel, const FGroundSample& Ground,
                                     const FWheelKinematics& Motion, FWheelState& State, double DtS, double N)
 {
-    State.ShearMemo = {}; // a new prepared wheel: the last step's trials are not of it
     FPreparedWheel P;
+    PrepareWheelWithLoad(Wheel, Ground, Motion, State, DtS, N, P);
+    return P;
+}
+
+void PrepareWheelWithLoad(const FWheelParams& Wheel, const FGroundSample& Ground, const FWheelKinematics& Motion,
+                          FWheelState& State, double DtS, double N, FPreparedWheel& P)
+{
+    State.ShearMemo = {}; // a new prepared wheel: the last step's trials are not of it
+    P = FPreparedWheel{};
     P.Model = Ground.Model;
     P.RadiusM = Wheel.Tyre.RadiusM;
     P.StaticLoadN = Wheel.StaticLoadN;
@@ -312,7 +320,7 @@ FPreparedWheel PrepareWheelWithLoad(const FWheelParams& Wheel, const FGroundSamp
     if (!(N > 0.0))
     {
         State.LateralForceN = 0.0;
-        return P; // off the ground
+        return; // off the ground
     }
     P.bContact = true;
     P.LoadN = N;
@@ -365,7 +373,6 @@ FPreparedWheel PrepareWheelWithLoad(const FWheelParams& Wheel, const FGroundSamp
     P.LimitN = FrictionCircleLimit(P.GripForceN, P.LateralForceN);
     P.WaterDragN = WaterDrag({Motion.VxMS, Motion.VyMS}, Wheel.Tyre.WidthM, Wheel.Tyre.RadiusM, Ground.WaterDepthM,
                              Wheel.WaterDragCd);
-    return P;
 }
 
 FPreparedWheel PrepareUtvWheel(const FWheelParams& Wheel, const FGroundSample& Ground, const FWheelKinematics& Motion,

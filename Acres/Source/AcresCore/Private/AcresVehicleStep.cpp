@@ -93,8 +93,8 @@ void StepWheelsBatch(std::span<const FWheelBatchItem> Items)
             PrefetchBytes(Items[V + 1].Output, sizeof(FWheelStepOutput));
         }
         for (int I = 0; I < WheelCount; ++I)
-            B.Output->Prepared[I] = PrepareWheelWithLoad(B.Wheels->Params[I], *B.Input->Ground[I], B.Input->Motion[I],
-                                                         B.Wheels->States[I], B.Input->DtS, Loads[V * WheelCount + I]);
+            PrepareWheelWithLoad(B.Wheels->Params[I], *B.Input->Ground[I], B.Input->Motion[I], B.Wheels->States[I],
+                                 B.Input->DtS, Loads[V * WheelCount + I], B.Output->Prepared[I]);
         FinishStep(*B.Vehicle, *B.Wheels, *B.Input, *B.Output);
     }
 }

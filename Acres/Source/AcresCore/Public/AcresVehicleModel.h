@@ -271,6 +271,9 @@ FPreparedWheel PrepareWheel(const FWheelParams& Wheel, const FGroundSample& Grou
 /// PrepareWheel after its bisection: the contact, the lateral force and the friction circle at the load N.
 FPreparedWheel PrepareWheelWithLoad(const FWheelParams& Wheel, const FGroundSample& Ground,
                                     const FWheelKinematics& Motion, FWheelState& State, double DtS, double LoadN);
+/// The same, written in place (a vehicle step's output, without a copy of the prepared wheel).
+void PrepareWheelWithLoad(const FWheelParams& Wheel, const FGroundSample& Ground, const FWheelKinematics& Motion,
+                          FWheelState& State, double DtS, double LoadN, FPreparedWheel& Out);
 /// The Polaris calls the same function with the wheel parameters of polaris.json (spec, "Shared Use by the Polaris").
 FPreparedWheel PrepareUtvWheel(const FWheelParams& Wheel, const FGroundSample& Ground, const FWheelKinematics& Motion,
                                FWheelState& State, double DtS);

@@ -554,6 +554,14 @@ FTyreContact TyreOnSoil(const FSoilState& Soil, const FTyreParams& Tyre, double 
                         double RutDepthM, double MaxSinkageM, double FlatSinkageM, FCompactionMemo* Memo)
 {
     FTyreContact C;
+    TyreOnSoil(Soil, Tyre, LoadN, SlipLag, RutDepthM, MaxSinkageM, FlatSinkageM, Memo, C);
+    return C;
+}
+
+void TyreOnSoil(const FSoilState& Soil, const FTyreParams& Tyre, double LoadN, double SlipLag, double RutDepthM,
+                double MaxSinkageM, double FlatSinkageM, FCompactionMemo* Memo, FTyreContact& C)
+{
+    C = FTyreContact{};
     const double R = Tyre.RadiusM, B = Tyre.WidthM;
     const double Rut = std::isfinite(RutDepthM) ? std::max(0.0, RutDepthM) : 0.0;
     C.RutDepthM = Rut;
@@ -562,7 +570,7 @@ FTyreContact TyreOnSoil(const FSoilState& Soil, const FTyreParams& Tyre, double 
     if (!(LoadN > 0.0) || !std::isfinite(LoadN))
     {
         C.RelaxationLengthM = 0.05;
-        return C; // off the ground: no contact, no force
+        return; // off the ground: no contact, no force
     }
     const double N = LoadN;
     const double Nb = Soil.BekkerN;
@@ -624,7 +632,6 @@ FTyreContact TyreOnSoil(const FSoilState& Soil, const FTyreParams& Tyre, double 
     C.InterfaceShare = 1.0 - (1.0 - Tyre.LugAreaRatio) * C.LugEmbedding * (1.0 - Soil.UndrainedShare);
     C.ShearCapacityN = C.SoilCapacityN - C.InterfaceShare * std::max(0.0, C.SoilCapacityN - C.InterfaceCapacityN);
     C.GripRatio = C.ShearCapacityN / N;
-    return C;
 }
 
 // ---- Hard surfaces ----------------------------------------------------------------------------------------

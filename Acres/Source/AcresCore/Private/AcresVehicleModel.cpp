@@ -331,10 +331,9 @@ void PrepareWheelWithLoad(const FWheelParams& Wheel, const FGroundSample& Ground
     {
     case EGroundModel::SoilLibrary:
         // z_f from the bisection's cache when it holds this soil and tyre (the same bits as computing it again).
-        P.Contact = TyreOnSoil(Ground.Soil, Wheel.Tyre, N, State.SlipLag, Ground.RutDepthM, Ground.MaxSinkageM,
-                               State.SinkageCache.Matches(Ground.Soil, Wheel.Tyre) ? State.SinkageCache.FlatSinkageM
-                                                                                  : NAN,
-                               &State.CompactionMemo);
+        TyreOnSoil(Ground.Soil, Wheel.Tyre, N, State.SlipLag, Ground.RutDepthM, Ground.MaxSinkageM,
+                   State.SinkageCache.Matches(Ground.Soil, Wheel.Tyre) ? State.SinkageCache.FlatSinkageM : NAN,
+                   &State.CompactionMemo, P.Contact);
         P.WheelDepthM = P.Contact.WheelDepthM;
         P.GripForceN = P.Contact.ShearCapacityN;
         P.ResistanceN = P.Contact.ResistanceN();

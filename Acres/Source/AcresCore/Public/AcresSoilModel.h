@@ -314,6 +314,9 @@ struct FCompactionMemo
 FTyreContact TyreOnSoil(const FSoilState& Soil, const FTyreParams& Tyre, double LoadN, double SlipLag = 0.0,
                         double RutDepthM = 0.0, double MaxSinkageM = 0.35, double FlatSinkageM = NAN,
                         FCompactionMemo* Memo = nullptr);
+/// The same, written in place (PrepareWheel's contact, without a copy).
+void TyreOnSoil(const FSoilState& Soil, const FTyreParams& Tyre, double LoadN, double SlipLag, double RutDepthM,
+                double MaxSinkageM, double FlatSinkageM, FCompactionMemo* Memo, FTyreContact& Out);
 
 /// Bekker (1960): sinkage z_0 of a rigid wheel, [3 N / ((3 - n)(k_c + b k_phi) sqrt(2 r))]^(2 / (2 n + 1)).
 double BekkerRigidSinkageM(double LoadN, double Kc, double Kphi, double N, double WidthM, double RadiusM);

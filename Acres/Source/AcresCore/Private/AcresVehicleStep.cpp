@@ -83,12 +83,14 @@ void StepWheelsBatch(std::span<const FWheelBatchItem> Items)
             States[W] = &Items[V].Wheels->States[I];
         }
     WheelLoadBisectionBatch(Params, Grounds, Motions, States, Loads);
+    // A batch of a few vehicles (the fleet's blocks of 16) is still in the cache from their BeginStep; a long one is
+    // not, and fetches the next vehicle's wheels and output while this one steps (a hint: the bits do not change).
+    const bool bPrefetch = Items.size() > 32;
     for (size_t V = 0; V < Items.size(); ++V)
     {
         const FWheelBatchItem& B = Items[V];
-        if (V + 1 < Items.size())
+        if (bPrefetch && V + 1 < Items.size())
         {
-            // The next vehicle's wheels and output, fetched while this one steps (a hint: the bits do not change).
             PrefetchBytes(Items[V + 1].Wheels, sizeof(FVehicleWheels));
             PrefetchBytes(Items[V + 1].Output, sizeof(FWheelStepOutput));
         }

@@ -540,9 +540,30 @@ TEST(Optimisations, SaturatingTanhIsTanh)
 TEST(Optimisations, FootprintCellsAreFloorToInt)
 {
     // PressFootprint takes both cells of a point in one SSE2 truncation (int32 lanes) where the footprint lies within
-    // 10^8 m of the origin: the same cells, in the same order, as FloorToInt of each coordinate, over random
-    // footprints at random and axis-aligned headings, on cell edges and an ulp beside them, at negative
-    // coordinates, and beyond 10^8 m (where the walk is the scalar one), also for points far from (x, y).
+    // 10^8 m of the origin, and FloorToInt(4 B + 4 A) for FloorToInt((B + A) * 4): the same cells, in the same
+    // order, as the plain walk below, over random footprints at random and axis-aligned headings, on cell edges and
+    // an ulp beside them, at negative coordinates, and beyond 10^8 m (where the walk is the scalar one), also for
+    // points far from (x, y).
+    const auto Plain = [](double X, double Y, const FSinCos& H, double Back, double Ahead, double Width) {
+        std::vector<std::pair<int64_t, int64_t>> Out;
+        if (!(std::abs(Back) <= 1e4 && std::abs(Ahead) <= 1e4)) // beyond 10 km: no walk (Docs/Ruts.md)
+            return Out;
+        const int Along = std::max(0, static_cast<int>(std::ceil((Back + Ahead) / FootprintStepM)));
+        const int Across = std::max(0, static_cast<int>(std::ceil(Width / FootprintStepM)));
+        for (int I = 0; I <= Along; ++I)
+        {
+            const double S = -Back + std::min(Back + Ahead, I * FootprintStepM);
+            for (int K = 0; K <= Across; ++K)
+            {
+                const double T = -0.5 * Width + std::min(Width, K * FootprintStepM);
+                const std::pair<int64_t, int64_t> Cell{FloorToInt((X + S * H.Cos + -T * H.Sin) * (1.0 / RutCellM)),
+                                                       FloorToInt((Y + S * H.Sin + T * H.Cos) * (1.0 / RutCellM))};
+                if (Out.empty() || Out.back() != Cell)
+                    Out.push_back(Cell);
+            }
+        }
+        return Out;
+    };
     std::mt19937_64 Rng(23);
     std::uniform_real_distribution<double> U(0.0, 1.0);
     std::vector<std::pair<int64_t, int64_t>> Vector, Scalar;
@@ -564,6 +585,7 @@ TEST(Optimisations, FootprintCellsAreFloorToInt)
         FRutMap::FootprintCells(X, Y, Trig, Back, Ahead, Width, true, Vector);
         FRutMap::FootprintCells(X, Y, Trig, Back, Ahead, Width, false, Scalar);
         ASSERT_EQ(Vector, Scalar) << I << " at " << X << ", " << Y;
+        ASSERT_EQ(Vector, Plain(X, Y, Trig, Back, Ahead, Width)) << I << " at " << X << ", " << Y;
         Cells += Vector.size();
     }
     EXPECT_GT(Cells, 500000u); // about 10 cells per footprint

@@ -25,9 +25,10 @@ int64_t FloorDiv(int64_t A, int64_t B) { return (A >= 0) ? A / B : -((-A + B - 1
 
 // The footprint walk of PressFootprint: along the heading from BackM behind (x, y) to AheadM ahead, across the width,
 // in steps of 0.125 m; calls Visit(CellX, CellY) for each point whose cell differs from the point before's. Cells are
-// FloorToInt(4 (B + A)) with B the row's point and A the offset across. With SSE2, and while the footprint lies
-// within 10^8 m of the origin (int32 cells), both coordinates of a point take one vector sum, product and
-// truncation: the same operations, so the same cells (test Optimisations.FootprintCellsAreFloorToInt).
+// FloorToInt(4 (B + A)) with B the row's point and A the offset across, taken as FloorToInt(4 B + 4 A): a product by
+// 4 is exact, so 4 B + 4 A rounds to 4 fl(B + A) (a sum in the subnormal range is exact), and the walk saves a
+// product per point. With SSE2, and while the footprint lies within 10^8 m of the origin (int32 cells), both
+// coordinates of a point take one vector sum and truncation: the same cells (test FootprintCellsAreFloorToInt).
 template <typename TVisit>
 ACRES_INLINE inline void ForEachFootprintCell(double XM, double YM, const FSinCos& Heading, double BackM, double AheadM,
                                               double WidthM, bool bVector, const TVisit& Visit)
@@ -35,12 +36,13 @@ ACRES_INLINE inline void ForEachFootprintCell(double XM, double YM, const FSinCo
     const double Cx = Heading.Cos, Cy = Heading.Sin;
     const int Along = std::max(0, static_cast<int>(std::ceil((BackM + AheadM) / FootprintStepM)));
     const int Across = std::max(0, static_cast<int>(std::ceil(WidthM / FootprintStepM)));
-    alignas(16) double Offsets[2 * 81]; // x, y of the offsets across the width (at most 10 m / 0.125 m + 1)
+    constexpr double Scale = 1.0 / RutCellM; // 4: cells per metre
+    alignas(16) double Offsets[2 * 81]; // 4 x, 4 y of the offsets across the width (at most 10 m / 0.125 m + 1)
     for (int K = 0; K <= Across; ++K)
     {
         const double T = -0.5 * WidthM + std::min(WidthM, K * FootprintStepM);
-        Offsets[2 * K] = -T * Cy;
-        Offsets[2 * K + 1] = T * Cx;
+        Offsets[2 * K] = -T * Cy * Scale;
+        Offsets[2 * K + 1] = T * Cx * Scale;
     }
 #if ACRES_FOOTPRINT_SSE2
     const double Reach = std::abs(BackM) + std::abs(AheadM) + WidthM; // no point lies farther from (x, y)
@@ -48,15 +50,15 @@ ACRES_INLINE inline void ForEachFootprintCell(double XM, double YM, const FSinCo
     {
         // floor = truncation, minus one where the truncation lies above the value (FloorToInt's rule); the two
         // int32 cells of a point packed in 64 bits (x low), so the test against the point before is one compare.
-        const __m128d Quarter = _mm_set1_pd(1.0 / RutCellM);
+        const __m128d Four = _mm_set1_pd(Scale);
         uint64_t Last = 0x8000000080000000ull; // cells of -2^31: beyond 10^8 m, never a point's
         for (int I = 0; I <= Along; ++I)
         {
             const double S = -BackM + std::min(BackM + AheadM, I * FootprintStepM);
-            const __m128d B = _mm_set_pd(YM + S * Cy, XM + S * Cx);
+            const __m128d B = _mm_mul_pd(_mm_set_pd(YM + S * Cy, XM + S * Cx), Four);
             for (int K = 0; K <= Across; ++K)
             {
-                const __m128d V = _mm_mul_pd(_mm_add_pd(B, _mm_load_pd(Offsets + 2 * K)), Quarter);
+                const __m128d V = _mm_add_pd(B, _mm_load_pd(Offsets + 2 * K));
                 const __m128i T = _mm_cvttpd_epi32(V);
                 const __m128i Above = _mm_shuffle_epi32(_mm_castpd_si128(_mm_cmplt_pd(V, _mm_cvtepi32_pd(T))), 0x08);
                 const uint64_t Cells = static_cast<uint64_t>(_mm_cvtsi128_si64(_mm_add_epi32(T, Above)));
@@ -76,11 +78,11 @@ ACRES_INLINE inline void ForEachFootprintCell(double XM, double YM, const FSinCo
     for (int I = 0; I <= Along; ++I)
     {
         const double S = -BackM + std::min(BackM + AheadM, I * FootprintStepM);
-        const double Bx = XM + S * Cx, By = YM + S * Cy;
+        const double Bx = (XM + S * Cx) * Scale, By = (YM + S * Cy) * Scale;
         for (int K = 0; K <= Across; ++K)
         {
-            const int64_t CellX = FloorToInt((Bx + Offsets[2 * K]) * (1.0 / RutCellM));
-            const int64_t CellY = FloorToInt((By + Offsets[2 * K + 1]) * (1.0 / RutCellM));
+            const int64_t CellX = FloorToInt(Bx + Offsets[2 * K]);
+            const int64_t CellY = FloorToInt(By + Offsets[2 * K + 1]);
             if (CellX == LastCellX && CellY == LastCellY)
                 continue;
             LastCellX = CellX, LastCellY = CellY;

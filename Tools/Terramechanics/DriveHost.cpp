@@ -34,6 +34,12 @@ void FDriveHost::Step(const FDriveControls& Controls, double SteerRad, double Dr
     EndStep();
 }
 
+void FDriveHost::PrefetchGround() const
+{
+    for (int I = 0; I < WheelCount; ++I)
+        PrefetchGroundUnderWheel(Context, ContactPoints[I].X, ContactPoints[I].Y, SoilInputs[I]);
+}
+
 FWheelBatchItem FDriveHost::BatchItem() { return {&VehicleConfig.Vehicle, &Wheels, &In, &Last}; }
 
 void FDriveHost::BeginStep(const FDriveControls& Controls, double SteerRad, double DrawbarN)
@@ -176,10 +182,11 @@ FDriveHost& FDriveFleet::Add(std::unique_ptr<FDriveHost> Host)
 
 void FDriveFleet::Prefetch(size_t I) const
 {
-    // The state of the vehicle after next (its map cells come from the shared cache fast enough: a prefetch of the
-    // next vehicle's ground cost 4 % of the instructions and gained nothing measurable, 2026-12-16).
+    // Two deep: the state of the vehicle after next, and the ground of the next one (its state is in the cache).
     if (I + 2 < Hosts.size())
         PrefetchBytes(Hosts[I + 2].get(), sizeof(FDriveHost));
+    if (I + 1 < Hosts.size())
+        Hosts[I + 1]->PrefetchGround();
 }
 
 void FDriveFleet::Step(const FDriveControls& Controls, double SteerRad, double DrawbarN)

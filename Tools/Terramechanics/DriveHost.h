@@ -43,6 +43,8 @@ public:
     void BeginStep(const FDriveControls& Controls, double SteerRad, double DrawbarN = 0.0);
     FWheelBatchItem BatchItem();
     void EndStep();
+    /// Asks the cache for the ground the next BeginStep reads (at the last contact points; PrefetchGroundUnderWheel).
+    void PrefetchGround() const;
     /// Clears the vehicle's own rut map (a reset of the game without a farm).
     void ResetOwnRuts() { OwnRuts.Clear(); }
 
@@ -80,9 +82,10 @@ private:
 };
 
 /// Many vehicles stepped in order, the way a game steps its fleet. While one vehicle steps, the state of the vehicle
-/// after next (7 KB) is fetched into the cache (PrefetchBytes): at 1,000 vehicles the fleet no longer fits the cache,
-/// and each vehicle would otherwise wait for each of its lines. The order and so the results are those of stepping
-/// each host in turn, bit for bit.
+/// after next (6 KB) and the ground of the next one (its surface bucket, farm cells and rut chunks) are fetched into
+/// the cache (PrefetchBytes, FDriveHost::PrefetchGround): at 1,000 vehicles the fleet and the ground it stands on no
+/// longer fit the cache, and each vehicle would otherwise wait for each of its lines. The order and so the results are those of stepping each host
+/// in turn, bit for bit.
 class FDriveFleet
 {
 public:

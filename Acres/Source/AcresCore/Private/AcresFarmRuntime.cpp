@@ -110,6 +110,21 @@ bool FAcresFarmRuntime::CellOf(double X, double Y, uint32_t& C, uint32_t& R) con
     return true;
 }
 
+void FAcresFarmRuntime::Prefetch(double X, double Y) const
+{
+    uint32_t C = 0, R = 0;
+    if (!CellOf(X, Y, C, R))
+        return;
+    const size_t I = Index(C, R);
+    PrefetchBytes(&Pond[I], sizeof(float));
+    PrefetchBytes(&Film[I], sizeof(float));
+    for (uint32_t Row = R > 0 ? R - 1 : 0; Row <= std::min(R + 1, GridHeight - 1); ++Row)
+    {
+        PrefetchBytes(&Theta[Index(C, Row)], sizeof(float));
+        PrefetchBytes(&Classes[Index(C, Row)], sizeof(const FSoilClass*));
+    }
+}
+
 double FAcresFarmRuntime::BlendTheta(double X, double Y) const
 {
     // Bilinear between the centres of the four nearest cells; hard cells take their soil neighbours' value.

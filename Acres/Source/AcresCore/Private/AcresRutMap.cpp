@@ -155,6 +155,18 @@ const FRutMap::FChunk* FRutMap::FindHinted(int64_t CellX, int64_t CellY, int& In
     return &It->second;
 }
 
+void FRutMap::PrefetchCell(const FHint& Hint, double XM, double YM) const
+{
+    if (!(std::abs(XM) < 1e12 && std::abs(YM) < 1e12))
+        return;
+    const int64_t CellX = CellOf(XM), CellY = CellOf(YM);
+    const FChunk* C = HintedChunk(&Hint, ChunkKey(CellX >> 4, CellY >> 4));
+    if (!C)
+        return;
+    PrefetchBytes(&C->Depth[((CellY & 15) << 4) | (CellX & 15)], sizeof(uint16_t));
+    PrefetchBytes(&C->Tilled[0], sizeof(C->Tilled) + sizeof(float));
+}
+
 double FRutMap::DepthAt(double XM, double YM, FHint& Hint) const
 {
     int Index = 0;

@@ -237,6 +237,13 @@ int64_t FSurfaceMap::BucketIndex(double X, double Y) const
     return FloorToInt(V) * Columns + FloorToInt(U);
 }
 
+void FSurfaceMap::Prefetch(double X, double Y) const
+{
+    const int64_t B = BucketIndex(X, Y);
+    if (B >= 0)
+        PrefetchBytes(&All.Uniform[B], sizeof(int32_t));
+}
+
 FMapHit FSurfaceMap::HitAt(double X, double Y) const
 {
     FMapHit Hit;
@@ -378,6 +385,12 @@ std::optional<uint8_t> FU8Grid::ValueAt(double X, double Y) const
 {
     const std::optional<size_t> I = CellIndex(X, Y);
     return I ? std::optional<uint8_t>(Cells[*I]) : std::nullopt;
+}
+
+void FU8Grid::Prefetch(double X, double Y) const
+{
+    if (const std::optional<size_t> I = CellIndex(X, Y))
+        PrefetchBytes(&Cells[*I], 1);
 }
 
 // ---- Selection -------------------------------------------------------------------------------------------------

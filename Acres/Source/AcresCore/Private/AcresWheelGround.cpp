@@ -206,6 +206,20 @@ void FillGround(const FGroundContext& Ctx, double X, double Y, double RutX, doub
 }
 } // namespace
 
+void PrefetchGroundUnderWheel(const FGroundContext& Ctx, double X, double Y, const FSoilInputs& Inputs)
+{
+    if (Ctx.Source.Polygons)
+        Ctx.Source.Polygons->Prefetch(X, Y);
+    if (Ctx.Soil.Units)
+        Ctx.Soil.Units->Grid.Prefetch(X, Y);
+    if (Ctx.Farm)
+        Ctx.Farm->Prefetch(X, Y);
+    // The rut cell of the contact in the chunk of the last look-up (the read point lies a few cells ahead, mostly in
+    // the same row of the same chunk).
+    if (const FRutMap* Ruts = Ctx.Farm ? &Ctx.Farm->Ruts() : Ctx.VehicleRuts)
+        Ruts->PrefetchCell(Inputs.ContactHint, X, Y);
+}
+
 FWheelGround GroundUnderWheel(const FGroundContext& Ctx, double X, double Y, double RutX, double RutY,
                               double MaxSinkageM)
 {

@@ -67,6 +67,9 @@ public:
     FFarmSample Sample(double X, double Y, const FSoilClass* Class, double DensityKgM3,
                        const FRutMap::FCellView& Cell) const;
 
+    /// Asks the cache for the cells Sample reads at a point: its cell and the rows above and below (a hint; no
+    /// effect on any result).
+    void Prefetch(double X, double Y) const;
 
     /// A wheel pass: presses the footprint (BackM behind to AheadM ahead of the point, over the width) with the
     /// wheel depth z_w, by the rut rule.

@@ -75,6 +75,9 @@ public:
         }
     };
     double DepthAt(double XM, double YM, FHint& Hint) const;
+    /// Asks the cache for the cell of a point and for its chunk's tillage bits and rut volume, when the point lies in
+    /// the hint's chunk (a hint ahead of CellAt; nothing for a hint of another generation, whose chunk may be gone).
+    void PrefetchCell(const FHint& Hint, double XM, double YM) const;
     FCellView CellAt(double XM, double YM, FHint& Hint) const;
     void Clear() { Chunks.clear(); Generation = NextGeneration(); }
     FRutMap() : Generation(NextGeneration()) {}

@@ -88,6 +88,9 @@ public:
     /// The id of the field polygon (class field) at the point, or empty.
     const std::string* FieldAt(double X, double Y) const;
 
+    /// Asks the cache for the bucket of a point (a hint ahead of HitAt; no effect on any result).
+    void Prefetch(double X, double Y) const;
+
     const std::vector<FSurfacePolygon>& Polygons() const { return Items; }
     bool Empty() const { return Items.empty(); }
     size_t MemoryBytes() const;
@@ -128,6 +131,7 @@ public:
     void Reset(uint32_t Width, uint32_t Height, double CellM, double OriginXM, double OriginYM, uint8_t Fill);
 
     std::optional<uint8_t> ValueAt(double X, double Y) const;
+    void Prefetch(double X, double Y) const; ///< the cell of a point into the cache (a hint)
     uint8_t& At(uint32_t Column, uint32_t Row) { return Cells[static_cast<size_t>(Row) * Width + Column]; }
     uint8_t At(uint32_t Column, uint32_t Row) const { return Cells[static_cast<size_t>(Row) * Width + Column]; }
     uint32_t Width = 0, Height = 0;

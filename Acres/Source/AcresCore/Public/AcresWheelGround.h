@@ -91,6 +91,11 @@ struct FSoilInputs
     FRutMap::FHint ReadHint, ContactHint; ///< the wheel's last rut chunks (the read point, the contact)
 };
 
+/// Asks the cache for what UpdateGroundUnderWheel will read near (X, Y): the surface bucket, the soil-unit cell,
+/// the farm's cells, the wheel's rut chunks. A loop over many vehicles calls it for the next vehicle at its last
+/// contact points while it steps this one (a hint; no effect on any result).
+void PrefetchGroundUnderWheel(const FGroundContext& Context, double X, double Y, const FSoilInputs& Inputs);
+
 /// The ground at the contact point (X, Y); the rut is read at (RutX, RutY), ahead of the contact.
 FWheelGround GroundUnderWheel(const FGroundContext& Context, double X, double Y, double RutX, double RutY,
                               double MaxSinkageM);

@@ -692,7 +692,9 @@ void SolveDriveline(const FDrivelineParameters& P, const FDriveControls& Control
         const FValueSlope E = GovernedTorque(P, Dir * G * X, Controls.Throttle);
         return FValueSlope{Dir * P.Efficiency * G * E.Value, P.Efficiency * G * G * E.Slope};
     };
-    const std::array<FWheelState, WheelCount> Start{States[0], States[1], States[2], States[3]};
+    // The solve writes only the wheel speeds (and the shear memos, which are keyed by their inputs and stay valid).
+    const std::array<double, WheelCount> StartSpeeds{States[0].SpeedRadS, States[1].SpeedRadS, States[2].SpeedRadS,
+                                                     States[3].SpeedRadS};
     const double XLocked = SolveCoupled(Sys, DrivenSpan, FreeSpan, X0, P.EngineInertiaKgM2 * G * G, Locked);
     if (Dir * G * XLocked >= Launch)
     {
@@ -702,7 +704,7 @@ void SolveDriveline(const FDrivelineParameters& P, const FDriveControls& Control
         return;
     }
     for (int I = 0; I < WheelCount; ++I)
-        States[I] = Start[I]; // the locked trial wrote its speeds: start again from the step's state
+        States[I].SpeedRadS = StartSpeeds[I]; // the locked trial wrote its speeds: start again from the step's
     const double Slipping = Dir * P.Efficiency * G * GovernedTorque(P, Launch, Controls.Throttle).Value;
     SolveCoupled(Sys, DrivenSpan, FreeSpan, X0, 0.0, [&](double) { return FValueSlope{Slipping, 0.0}; });
     Driveline.bClutchLocked = false;

@@ -550,18 +550,12 @@ FTyreSinkage TyreSinkage(const FSoilState& Soil, const FTyreParams& Tyre, double
     return Z;
 }
 
-FTyreContact TyreOnSoil(const FSoilState& Soil, const FTyreParams& Tyre, double LoadN, double SlipLag,
-                        double RutDepthM, double MaxSinkageM, double FlatSinkageM, FCompactionMemo* Memo)
+namespace
 {
-    FTyreContact C;
-    TyreOnSoil(Soil, Tyre, LoadN, SlipLag, RutDepthM, MaxSinkageM, FlatSinkageM, Memo, C);
-    return C;
-}
-
-void TyreOnSoil(const FSoilState& Soil, const FTyreParams& Tyre, double LoadN, double SlipLag, double RutDepthM,
-                double MaxSinkageM, double FlatSinkageM, FCompactionMemo* Memo, FTyreContact& C)
+// TyreOnSoil into a contact that holds its defaults.
+void FillTyreContact(const FSoilState& Soil, const FTyreParams& Tyre, double LoadN, double SlipLag, double RutDepthM,
+                     double MaxSinkageM, double FlatSinkageM, FCompactionMemo* Memo, FTyreContact& C)
 {
-    C = FTyreContact{};
     const double R = Tyre.RadiusM, B = Tyre.WidthM;
     const double Rut = std::isfinite(RutDepthM) ? std::max(0.0, RutDepthM) : 0.0;
     C.RutDepthM = Rut;
@@ -632,6 +626,22 @@ void TyreOnSoil(const FSoilState& Soil, const FTyreParams& Tyre, double LoadN, d
     C.InterfaceShare = 1.0 - (1.0 - Tyre.LugAreaRatio) * C.LugEmbedding * (1.0 - Soil.UndrainedShare);
     C.ShearCapacityN = C.SoilCapacityN - C.InterfaceShare * std::max(0.0, C.SoilCapacityN - C.InterfaceCapacityN);
     C.GripRatio = C.ShearCapacityN / N;
+}
+} // namespace
+
+FTyreContact TyreOnSoil(const FSoilState& Soil, const FTyreParams& Tyre, double LoadN, double SlipLag,
+                        double RutDepthM, double MaxSinkageM, double FlatSinkageM, FCompactionMemo* Memo)
+{
+    FTyreContact C;
+    FillTyreContact(Soil, Tyre, LoadN, SlipLag, RutDepthM, MaxSinkageM, FlatSinkageM, Memo, C);
+    return C;
+}
+
+void TyreOnSoil(const FSoilState& Soil, const FTyreParams& Tyre, double LoadN, double SlipLag, double RutDepthM,
+                double MaxSinkageM, double FlatSinkageM, FCompactionMemo* Memo, FTyreContact& C)
+{
+    C = FTyreContact{};
+    FillTyreContact(Soil, Tyre, LoadN, SlipLag, RutDepthM, MaxSinkageM, FlatSinkageM, Memo, C);
 }
 
 // ---- Hard surfaces ----------------------------------------------------------------------------------------

@@ -295,19 +295,13 @@ FPreparedWheel PrepareWheel(const FWheelParams& Wheel, const FGroundSample& Grou
     return PrepareWheelWithLoad(Wheel, Ground, Motion, State, DtS, N);
 }
 
-FPreparedWheel PrepareWheelWithLoad(const FWheelParams& Wheel, const FGroundSample& Ground,
-                                    const FWheelKinematics& Motion, FWheelState& State, double DtS, double N)
+namespace
 {
-    FPreparedWheel P;
-    PrepareWheelWithLoad(Wheel, Ground, Motion, State, DtS, N, P);
-    return P;
-}
-
-void PrepareWheelWithLoad(const FWheelParams& Wheel, const FGroundSample& Ground, const FWheelKinematics& Motion,
-                          FWheelState& State, double DtS, double N, FPreparedWheel& P)
+// PrepareWheelWithLoad into a prepared wheel that holds its defaults.
+void FillPreparedWheel(const FWheelParams& Wheel, const FGroundSample& Ground, const FWheelKinematics& Motion,
+                       FWheelState& State, double DtS, double N, FPreparedWheel& P)
 {
     State.ShearMemo = {}; // a new prepared wheel: the last step's trials are not of it
-    P = FPreparedWheel{};
     P.Model = Ground.Model;
     P.RadiusM = Wheel.Tyre.RadiusM;
     P.StaticLoadN = Wheel.StaticLoadN;
@@ -372,6 +366,22 @@ void PrepareWheelWithLoad(const FWheelParams& Wheel, const FGroundSample& Ground
     P.LimitN = FrictionCircleLimit(P.GripForceN, P.LateralForceN);
     P.WaterDragN = WaterDrag({Motion.VxMS, Motion.VyMS}, Wheel.Tyre.WidthM, Wheel.Tyre.RadiusM, Ground.WaterDepthM,
                              Wheel.WaterDragCd);
+}
+} // namespace
+
+FPreparedWheel PrepareWheelWithLoad(const FWheelParams& Wheel, const FGroundSample& Ground,
+                                    const FWheelKinematics& Motion, FWheelState& State, double DtS, double N)
+{
+    FPreparedWheel P;
+    FillPreparedWheel(Wheel, Ground, Motion, State, DtS, N, P);
+    return P;
+}
+
+void PrepareWheelWithLoad(const FWheelParams& Wheel, const FGroundSample& Ground, const FWheelKinematics& Motion,
+                          FWheelState& State, double DtS, double N, FPreparedWheel& P)
+{
+    P = FPreparedWheel{};
+    FillPreparedWheel(Wheel, Ground, Motion, State, DtS, N, P);
 }
 
 FPreparedWheel PrepareUtvWheel(const FWheelParams& Wheel, const FGroundSample& Ground, const FWheelKinematics& Motion,

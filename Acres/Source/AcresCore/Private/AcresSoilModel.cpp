@@ -592,7 +592,8 @@ void FillTyreContact(const FSoilState& Soil, const FTyreParams& Tyre, double Loa
 
     // Compaction resistance (Bekker), the slip sinkage only in the entry-angle factor sqrt(z_j / z_s).
     const double Zs = C.SinkageNoSlipM;
-    C.CompactionResistanceN = Zs > 0.0 ? BekkerCompactionWorkN(B, K, Nb, Zs, Rut, Memo) * std::sqrt(C.SlipSinkageM / Zs) : 0.0;
+    C.CompactionResistanceN =
+        Zs > 0.0 ? BekkerCompactionWorkN(B, K, Nb, Zs, Rut, Memo) * std::sqrt(C.SlipSinkageM / Zs) : 0.0;
 
     // Bulldozing on the new sinkage, with Terzaghi's local shear 2/3 c and tan phi* = 2/3 tan phi (clarification 10).
     const double Zf = std::max(0.0, C.SlipSinkageM - Rut);

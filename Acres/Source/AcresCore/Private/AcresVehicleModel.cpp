@@ -714,7 +714,7 @@ void SolveDriveline(const FDrivelineParameters& P, const FDriveControls& Control
         return;
     }
     for (int I = 0; I < WheelCount; ++I)
-        States[I].SpeedRadS = StartSpeeds[I]; // the locked trial wrote its speeds: start again from the step's
+        States[I].SpeedRadS = StartSpeeds[I]; // the locked trial wrote its speeds: back to the step's own
     const double Slipping = Dir * P.Efficiency * G * GovernedTorque(P, Launch, Controls.Throttle).Value;
     SolveCoupled(Sys, DrivenSpan, FreeSpan, X0, 0.0, [&](double) { return FValueSlope{Slipping, 0.0}; });
     Driveline.bClutchLocked = false;

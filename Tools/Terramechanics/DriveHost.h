@@ -96,7 +96,7 @@ public:
     /// One step of every vehicle with the same controls and steering: FDriveHost::Step of each in turn.
     void Step(const FDriveControls& Controls, double SteerRad, double DrawbarN = 0.0);
     /// The same with the wheels of the vehicles in batches of StepWheelsBatch: for each block of BlockVehicles,
-    /// BeginStep of each, the batch, EndStep of each. A block's hosts (16 x 6.4 KB) stay in the cache from BeginStep
+    /// BeginStep of each, the batch, EndStep of each. A block's hosts (16 x 7 KB) stay in the cache from BeginStep
     /// to EndStep. Vehicles of one block do not see each other's ruts of this step (those of earlier blocks they do);
     /// vehicles apart give the bits of Step.
     void StepBatched(const FDriveControls& Controls, double SteerRad, double DrawbarN = 0.0,

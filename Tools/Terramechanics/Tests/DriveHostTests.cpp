@@ -635,7 +635,7 @@ TEST(Optimisations, SettleReusesTheSolvesShear)
             S.ShearMemo = {};
         std::array<FWheelForces, WheelCount> A, B;
         for (const FWheelState& S : Wheels.States)
-            Reused += S.ShearMemo.bValid && S.ShearMemo.SpeedBits == std::bit_cast<uint64_t>(S.SpeedRadS);
+            Reused += S.ShearMemo.Holds(S.SpeedRadS, S.ShearDisplacementM, Dt);
         SettleWheels(P, Wheels.States, A, Dt);
         SettleWheels(P, Plain, B, Dt);
         ASSERT_EQ(std::memcmp(A.data(), B.data(), sizeof A), 0) << I;

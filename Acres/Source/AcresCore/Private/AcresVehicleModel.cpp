@@ -5,7 +5,6 @@
 #include "AcresSoilModel.h"
 
 #include <algorithm>
-#include <bit>
 #include <cmath>
 
 namespace Acres
@@ -420,8 +419,8 @@ FValueSlope ShearForceAndSlope(const FPreparedWheel& W, const FWheelState& State
         const double Hr = std::max(0.05, W.RelaxationLengthM);
         const double Rate = std::max({std::abs(Tread), std::abs(W.VxMS), SlipSpeedFloorMS});
         const double Num = State.ShearDisplacementM + Dt * (Tread - W.VxMS), Den = 1.0 + Dt * Rate / Hr;
-        const double J = std::clamp(Num / Den, -Hr, Hr); // ShearDisplacement: the same expressions
-        if (std::abs(Num / Den) < Hr)
+        const double Free = Num / Den, J = std::clamp(Free, -Hr, Hr); // ShearDisplacement's expressions
+        if (std::abs(Free) < Hr)
         {
             const double DRate = std::abs(Tread) >= std::max(std::abs(W.VxMS), SlipSpeedFloorMS) ? R * SignOf(Tread) : 0.0;
             DStDw = (Dt * R * Den - Num * Dt * DRate / Hr) / (Den * Den) / Hr;
@@ -467,8 +466,7 @@ FValueSlope WheelTorque(const FPreparedWheel& W, const FWheelState& State, doubl
     double J = 0.0;
     const FValueSlope F = ShearForceAndSlope(W, State, Speed, Dt, Memo ? &J : nullptr);
     if (Memo)
-        *Memo = {std::bit_cast<uint64_t>(Speed), std::bit_cast<uint64_t>(State.ShearDisplacementM),
-                 std::bit_cast<uint64_t>(Dt), true, F.Value, J};
+        Memo->Keep(Speed, State.ShearDisplacementM, Dt, F.Value, J);
     const double Th = W.RollingTorqueNm(), Smooth = SaturatingTanh(Speed * W.RadiusM / 0.1);
     Q.Value += W.RadiusM * F.Value + Th * Smooth;
     Q.Slope += W.RadiusM * F.Slope + Th * (1.0 - Smooth * Smooth) * W.RadiusM / 0.1;
@@ -775,10 +773,8 @@ void SettleWheels(std::span<const FPreparedWheel, WheelCount> Wheels, std::span<
             continue;
         }
         double J = 0.0;
-        const FShearMemo& M = S.ShearMemo;
-        if (M.bValid && M.SpeedBits == std::bit_cast<uint64_t>(S.SpeedRadS) &&
-            M.ShearBits == std::bit_cast<uint64_t>(S.ShearDisplacementM) && M.DtBits == std::bit_cast<uint64_t>(DtS))
-            F.ShearForceN = M.ForceN, J = M.ShearDisplacementM; // the solve's last trial was at this speed
+        if (S.ShearMemo.Holds(S.SpeedRadS, S.ShearDisplacementM, DtS))
+            F.ShearForceN = S.ShearMemo.ForceN, J = S.ShearMemo.ShearDisplacementM; // the solve's last trial
         else
             F.ShearForceN = ShearForceAtSpeed(W, S, S.SpeedRadS, DtS, &J);
         F.SlipT = W.bSteadySlip ? F.SlipValue : J / W.RelaxationLengthM;

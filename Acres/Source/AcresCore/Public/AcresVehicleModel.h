@@ -9,6 +9,7 @@
 #include "AcresSoilModel.h"
 
 #include <array>
+#include <bit>
 #include <cmath>
 #include <optional>
 #include <span>
@@ -193,6 +194,18 @@ struct FShearMemo
     uint64_t SpeedBits = 0, ShearBits = 0, DtBits = 0;
     bool bValid = false;
     double ForceN = 0.0, ShearDisplacementM = 0.0;
+
+    void Keep(double SpeedRadS, double ShearBeforeM, double DtS, double InForceN, double InShearDisplacementM)
+    {
+        *this = {std::bit_cast<uint64_t>(SpeedRadS), std::bit_cast<uint64_t>(ShearBeforeM), std::bit_cast<uint64_t>(DtS),
+                 true, InForceN, InShearDisplacementM};
+    }
+    /// It holds the trial at this speed, from this shear displacement, with this step (every bit).
+    bool Holds(double SpeedRadS, double ShearBeforeM, double DtS) const
+    {
+        return bValid && SpeedBits == std::bit_cast<uint64_t>(SpeedRadS) &&
+               ShearBits == std::bit_cast<uint64_t>(ShearBeforeM) && DtBits == std::bit_cast<uint64_t>(DtS);
+    }
 };
 
 /// The state a wheel keeps from step to step.

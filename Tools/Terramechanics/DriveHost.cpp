@@ -37,7 +37,7 @@ void FDriveHost::Step(const FDriveControls& Controls, double SteerRad, double Dr
 void FDriveHost::PrefetchGround() const
 {
     for (int I = 0; I < WheelCount; ++I)
-        PrefetchGroundUnderWheel(Context, ContactPoints[I].X, ContactPoints[I].Y, SoilInputs[I]);
+        PrefetchGroundUnderWheel(Context, SoilInputs[I]);
 }
 
 FWheelBatchItem FDriveHost::BatchItem() { return {&VehicleConfig.Vehicle, &Wheels, &In, &Last}; }

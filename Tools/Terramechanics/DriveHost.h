@@ -43,7 +43,7 @@ public:
     void BeginStep(const FDriveControls& Controls, double SteerRad, double DrawbarN = 0.0);
     FWheelBatchItem BatchItem();
     void EndStep();
-    /// Asks the cache for the ground the next BeginStep reads (at the last contact points; PrefetchGroundUnderWheel).
+    /// Asks the cache for the ground the next BeginStep reads (where the last one read; PrefetchGroundUnderWheel).
     void PrefetchGround() const;
     /// Clears the vehicle's own rut map (a reset of the game without a farm).
     void ResetOwnRuts() { OwnRuts.Clear(); }

@@ -297,7 +297,8 @@ TEST(Optimisations, GroundUpdateIsAFreshLookUp)
 {
     // UpdateGroundUnderWheel keeps the soil state while its inputs keep their bits, and remembers the wheel's rut
     // chunks; it must give what a fresh GroundUnderWheel gives, bit for bit, while the wheel crosses F21 and the
-    // ground beside it, while ruts are pressed ahead of it, stripes are tilled and the water changes.
+    // ground beside it, while ruts are pressed ahead of it, stripes are tilled and the water changes. The cells the
+    // update hands back for the next step's prefetch (PrefetchGroundUnderWheel) are those of the point.
     FAcresFarmRuntime Farm = F21Farm();
     const FGroundContext Ctx = MakeGroundContext(Tractor(), Acre(), &Farm, nullptr, FGroundOptions{});
     const AcreMap::FBox F21 = AcreMap::FieldBox(2, 1);
@@ -333,8 +334,18 @@ TEST(Optimisations, GroundUpdateIsAFreshLookUp)
         ASSERT_EQ(Kept.Class, Fresh.Class) << Step;
         ASSERT_EQ(Kept.bTilled, Fresh.bTilled) << Step;
         ASSERT_EQ(Kept.UndisturbedDensityKgM3, Fresh.UndisturbedDensityKgM3) << Step;
+        const auto Column = static_cast<int64_t>(std::floor((X - Farm.OriginXM()) / WaterCellM));
+        const auto Row = static_cast<int64_t>(std::floor((Y - Farm.OriginYM()) / WaterCellM));
+        const bool bOnFarm = Column >= 0 && Column < Farm.Width() && Row >= 0 && Row < Farm.Height();
+        ASSERT_EQ(Inputs.FarmCell, bOnFarm ? Row * Farm.Width() + Column : -1) << Step;
+        ASSERT_TRUE(Kept.Surface.MapPolygon < 0 || Inputs.SurfaceBucket >= 0) << Step;
+        ASSERT_TRUE(Kept.Rule == ESoilRule::SoilUnit ? Inputs.UnitCell >= 0
+                                                     : A.Model == EGroundModel::SoilLibrary || Inputs.UnitCell < 0)
+            << Step;
+        const FRutMap::FHint& Hint = Inputs.ContactHint;
         if (A.Model == EGroundModel::SoilLibrary)
         {
+            ASSERT_EQ(Hint.Read ? Hint.Read->IsTilled(Hint.ReadIndex) : false, Kept.bTilled) << Step;
             ASSERT_EQ(std::memcmp(&A.Soil, &B.Soil, sizeof(FSoilState)), 0) << Step; // every field, every bit
             ++Soil;
             Tilled += Kept.bTilled;

@@ -113,16 +113,25 @@ bool FAcresFarmRuntime::CellOf(double X, double Y, uint32_t& C, uint32_t& R) con
 void FAcresFarmRuntime::Prefetch(double X, double Y) const
 {
     uint32_t C = 0, R = 0;
-    if (!CellOf(X, Y, C, R))
+    if (CellOf(X, Y, C, R))
+        PrefetchCell(static_cast<int64_t>(Index(C, R)));
+}
+
+void FAcresFarmRuntime::PrefetchCell(int64_t Cell) const
+{
+    if (Cell < 0 || static_cast<size_t>(Cell) >= Theta.size())
         return;
-    const size_t I = Index(C, R);
+    // The cell's pond and film, and the rows above and below for the blend of BlendTheta.
+    const size_t I = static_cast<size_t>(Cell), Row = GridWidth;
+    const size_t Below = I >= Row ? I - Row : I, Above = I + Row < Theta.size() ? I + Row : I;
     PrefetchBytes(&Pond[I], sizeof(float));
     PrefetchBytes(&Film[I], sizeof(float));
-    for (uint32_t Row = R > 0 ? R - 1 : 0; Row <= std::min(R + 1, GridHeight - 1); ++Row)
-    {
-        PrefetchBytes(&Theta[Index(C, Row)], sizeof(float));
-        PrefetchBytes(&Classes[Index(C, Row)], sizeof(const FSoilClass*));
-    }
+    PrefetchBytes(&Theta[Below], sizeof(float));
+    PrefetchBytes(&Theta[I], sizeof(float));
+    PrefetchBytes(&Theta[Above], sizeof(float));
+    PrefetchBytes(&Classes[Below], sizeof(const FSoilClass*));
+    PrefetchBytes(&Classes[I], sizeof(const FSoilClass*));
+    PrefetchBytes(&Classes[Above], sizeof(const FSoilClass*));
 }
 
 double FAcresFarmRuntime::BlendTheta(double X, double Y) const
@@ -190,6 +199,7 @@ FFarmSample FAcresFarmRuntime::Sample(double X, double Y, const FSoilClass* Clas
         return S; // outside the farm: the template's values stay with the caller
     S.bOnFarm = true;
     const size_t I = Index(C, R);
+    S.Cell = static_cast<int64_t>(I);
     // Standing water fills the ruts first, then covers the cell.
     const double RutVolume = Cell.ChunkVolumeM3;
     const double Fill = RutVolume > 0.0 ? std::min(1.0, Pond[I] / RutVolume) : 0.0;

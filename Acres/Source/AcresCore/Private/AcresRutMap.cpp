@@ -11,11 +11,6 @@
 #else
 #define ACRES_FOOTPRINT_SSE2 0
 #endif
-#if defined(__GNUC__) || defined(__clang__)
-#define ACRES_INLINE __attribute__((always_inline))
-#else
-#define ACRES_INLINE
-#endif
 
 namespace Acres
 {
@@ -146,25 +141,28 @@ const FRutMap::FChunk* FRutMap::FindHinted(int64_t CellX, int64_t CellY, int& In
 {
     const uint64_t Key = ChunkKey(CellX >> 4, CellY >> 4);
     Index = static_cast<int>(((CellY & 15) << 4) | (CellX & 15));
-    if (const FChunk* C = HintedChunk(&Hint, Key))
-        return C;
-    const auto It = Chunks.find(Key);
-    if (It == Chunks.end())
-        return nullptr;
-    Hint.Remember(Key, &It->second, Generation);
-    return &It->second;
+    const FChunk* C = HintedChunk(&Hint, Key);
+    if (!C)
+    {
+        const auto It = Chunks.find(Key);
+        if (It == Chunks.end())
+        {
+            Hint.Read = nullptr;
+            return nullptr;
+        }
+        C = &It->second;
+        Hint.Remember(Key, C, Generation);
+    }
+    Hint.Read = C, Hint.ReadIndex = Index;
+    return C;
 }
 
-void FRutMap::PrefetchCell(const FHint& Hint, double XM, double YM) const
+void FRutMap::PrefetchRead(const FHint& Hint) const
 {
-    if (!(std::abs(XM) < 1e12 && std::abs(YM) < 1e12))
+    if (!Hint.Read || Hint.Generation != Generation)
         return;
-    const int64_t CellX = CellOf(XM), CellY = CellOf(YM);
-    const FChunk* C = HintedChunk(&Hint, ChunkKey(CellX >> 4, CellY >> 4));
-    if (!C)
-        return;
-    PrefetchBytes(&C->Depth[((CellY & 15) << 4) | (CellX & 15)], sizeof(uint16_t));
-    PrefetchBytes(&C->Tilled[0], sizeof(C->Tilled) + sizeof(float));
+    PrefetchBytes(&Hint.Read->Depth[Hint.ReadIndex], sizeof(uint16_t));
+    PrefetchBytes(&Hint.Read->Tilled[0], sizeof(Hint.Read->Tilled) + sizeof(float));
 }
 
 double FRutMap::DepthAt(double XM, double YM, FHint& Hint) const

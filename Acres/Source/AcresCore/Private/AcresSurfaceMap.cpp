@@ -237,10 +237,11 @@ int64_t FSurfaceMap::BucketIndex(double X, double Y) const
     return FloorToInt(V) * Columns + FloorToInt(U);
 }
 
-void FSurfaceMap::Prefetch(double X, double Y) const
+void FSurfaceMap::Prefetch(double X, double Y) const { PrefetchBucket(BucketIndex(X, Y)); }
+
+void FSurfaceMap::PrefetchBucket(int64_t B) const
 {
-    const int64_t B = BucketIndex(X, Y);
-    if (B >= 0)
+    if (B >= 0 && static_cast<size_t>(B) < All.Uniform.size())
         PrefetchBytes(&All.Uniform[B], sizeof(int32_t));
 }
 
@@ -248,6 +249,7 @@ FMapHit FSurfaceMap::HitAt(double X, double Y) const
 {
     FMapHit Hit;
     const int64_t B = BucketIndex(X, Y);
+    Hit.Bucket = B;
     if (B < 0 || All.Uniform[B] == -1)
         return Hit;
     if (All.Uniform[B] >= 0)
@@ -387,6 +389,19 @@ std::optional<uint8_t> FU8Grid::ValueAt(double X, double Y) const
     return I ? std::optional<uint8_t>(Cells[*I]) : std::nullopt;
 }
 
+std::optional<uint8_t> FU8Grid::ValueAt(double X, double Y, int64_t& Cell) const
+{
+    const std::optional<size_t> I = CellIndex(X, Y);
+    Cell = I ? static_cast<int64_t>(*I) : -1;
+    return I ? std::optional<uint8_t>(Cells[*I]) : std::nullopt;
+}
+
+void FU8Grid::PrefetchCell(int64_t Cell) const
+{
+    if (Cell >= 0 && static_cast<size_t>(Cell) < Cells.size())
+        PrefetchBytes(&Cells[static_cast<size_t>(Cell)], 1);
+}
+
 void FU8Grid::Prefetch(double X, double Y) const
 {
     if (const std::optional<size_t> I = CellIndex(X, Y))
@@ -467,6 +482,7 @@ FSurfaceSelection SampleSurface(const FVehicleConfig& Config, const FClassTempla
         const FMapHit Hit = Source.Polygons->HitAt(X, Y);
         S.MapClass = Hit.Class;
         S.MapPolygon = Hit.Polygon;
+        S.MapBucket = Hit.Bucket;
     }
     else
         S.MapClass = Source.ClassAt(X, Y);
@@ -480,9 +496,12 @@ FSurfaceSelection SampleSurface(const FVehicleConfig& Config, const FSurfaceChoi
     return SampleSurface(Config, MappedTemplates(Config), Choice, Source, X, Y);
 }
 
-const FSoilUnit* FSoilUnits::UnitAt(double X, double Y) const
+const FSoilUnit* FSoilUnits::UnitAt(double X, double Y, int64_t* Cell) const
 {
-    const auto V = Grid.ValueAt(X, Y);
+    int64_t Read = -1;
+    const auto V = Grid.ValueAt(X, Y, Read);
+    if (Cell)
+        *Cell = Read;
     if (!V || *V == 255)
         return nullptr;
     for (const FSoilUnit& U : Units)
@@ -542,10 +561,10 @@ FSoilClassAt SoilLibraryClassAt(const FSoilSelectionContext& Ctx, double X, doub
         return {&SoilClassFromTexture(T), ESoilRule::CustomSoil, T};
     }
     // 4 to 6. The soil unit of the survey cell.
-    if (const FSoilUnit* U = Ctx.Units ? Ctx.Units->UnitAt(X, Y) : nullptr)
+    if (const FSoilUnit* U = Ctx.Units ? Ctx.Units->UnitAt(X, Y, &R.UnitCell) : nullptr)
     {
         const ESoilTexture T = SoilTextureFromWiltingPoint(U->WiltingTheta);
-        return {&SoilClassFromTexture(T), ESoilRule::SoilUnit, T};
+        return {&SoilClassFromTexture(T), ESoilRule::SoilUnit, T, R.UnitCell};
     }
     // 7. Outside the soil grid.
     R.Class = &SoilClassFromTexture(ESoilTexture::Medium); // silt loam

@@ -394,7 +394,8 @@ FPreparedWheel PrepareUtvWheel(const FWheelParams& Wheel, const FGroundSample& G
 namespace
 {
 // The shear force at an end-of-step wheel speed and its slope dF_s/dw.
-FValueSlope ShearForceAndSlope(const FPreparedWheel& W, const FWheelState& State, double Speed, double Dt, double* JOut)
+ACRES_INLINE inline FValueSlope ShearForceAndSlope(const FPreparedWheel& W, const FWheelState& State, double Speed, double Dt,
+                                                   double* JOut)
 {
     if (!W.bContact)
     {
@@ -456,8 +457,8 @@ FValueSlope ShearForceAndSlope(const FPreparedWheel& W, const FWheelState& State
 
 // The resisting torque of a wheel at an end-of-step speed, brakes aside, and its slope; with a memo, the shear force
 // of this trial is kept for SettleWheels.
-FValueSlope WheelTorque(const FPreparedWheel& W, const FWheelState& State, double Speed, double Dt,
-                        FShearMemo* Memo = nullptr)
+ACRES_INLINE inline FValueSlope WheelTorque(const FPreparedWheel& W, const FWheelState& State, double Speed, double Dt,
+                                            FShearMemo* Memo = nullptr)
 {
     const double Inertial = W.InertiaKgM2 / Dt;
     FValueSlope Q{Inertial * (Speed - State.SpeedRadS), Inertial};

@@ -120,6 +120,8 @@ void FillGround(const FGroundContext& Ctx, double X, double Y, double RutX, doub
     const FVehicleConfig& Config = *Ctx.Config;
     G.Surface = Ctx.Templates[0] ? SampleSurface(Config, Ctx.Templates, Ctx.Choice, Ctx.Source, X, Y)
                                  : SampleSurface(Config, Ctx.Choice, Ctx.Source, X, Y);
+    if (Inputs)
+        Inputs->SurfaceBucket = G.Surface.MapBucket, Inputs->UnitCell = -1, Inputs->FarmCell = -1;
     const FSurfaceTemplate& T = *G.Surface.Template;
     S.SurfaceIndex = T.Index;
     S.MaxSinkageM = MaxSinkageM;
@@ -135,6 +137,8 @@ void FillGround(const FGroundContext& Ctx, double X, double Y, double RutX, doub
         if (bFarm)
         {
             const FFarmSample F = Ctx.Farm->Sample(X, Y, nullptr, 0.0);
+            if (Inputs)
+                Inputs->FarmCell = F.Cell;
             if (F.bOnFarm)
             {
                 Wetness = F.Wetness;
@@ -163,6 +167,8 @@ void FillGround(const FGroundContext& Ctx, double X, double Y, double RutX, doub
         if (bFarm)
         {
             const FFarmSample F = Ctx.Farm->Sample(X, Y, &SoilClassFromTexture(ESoilTexture::Medium), 0.0); // silt loam
+            if (Inputs)
+                Inputs->FarmCell = F.Cell;
             if (F.bOnFarm)
                 S.Theta = F.Theta;
         }
@@ -171,6 +177,8 @@ void FillGround(const FGroundContext& Ctx, double X, double Y, double RutX, doub
         return;
     }
     const FSoilClassAt C = SoilLibraryClassAt(Ctx.Soil, X, Y);
+    if (Inputs)
+        Inputs->UnitCell = C.UnitCell;
     G.Class = C.Class;
     G.Rule = C.Rule;
     // The farm's water needs the density, the density needs the tillage: read the cell once, the water after.
@@ -185,6 +193,8 @@ void FillGround(const FGroundContext& Ctx, double X, double Y, double RutX, doub
     if (bFarm)
     {
         const FFarmSample F = Ctx.Farm->Sample(X, Y, C.Class, Rho, Cell);
+        if (Inputs)
+            Inputs->FarmCell = F.Cell;
         if (F.bOnFarm)
         {
             S.Theta = F.Theta;
@@ -206,18 +216,18 @@ void FillGround(const FGroundContext& Ctx, double X, double Y, double RutX, doub
 }
 } // namespace
 
-void PrefetchGroundUnderWheel(const FGroundContext& Ctx, double X, double Y, const FSoilInputs& Inputs)
+void PrefetchGroundUnderWheel(const FGroundContext& Ctx, const FSoilInputs& Inputs)
 {
+    // The indices the look-ups handed back, not the point again: the same lines for a tenth of the work.
     if (Ctx.Source.Polygons)
-        Ctx.Source.Polygons->Prefetch(X, Y);
+        Ctx.Source.Polygons->PrefetchBucket(Inputs.SurfaceBucket);
     if (Ctx.Soil.Units)
-        Ctx.Soil.Units->Grid.Prefetch(X, Y);
+        Ctx.Soil.Units->Grid.PrefetchCell(Inputs.UnitCell);
     if (Ctx.Farm)
-        Ctx.Farm->Prefetch(X, Y);
-    // The rut cell of the contact in the chunk of the last look-up (the read point lies a few cells ahead, mostly in
-    // the same row of the same chunk).
+        Ctx.Farm->PrefetchCell(Inputs.FarmCell);
+    // The rut cell of the contact (the read point lies a few cells ahead, mostly in the same row of the same chunk).
     if (const FRutMap* Ruts = Ctx.Farm ? &Ctx.Farm->Ruts() : Ctx.VehicleRuts)
-        Ruts->PrefetchCell(Inputs.ContactHint, X, Y);
+        Ruts->PrefetchRead(Inputs.ContactHint);
 }
 
 FWheelGround GroundUnderWheel(const FGroundContext& Ctx, double X, double Y, double RutX, double RutY,

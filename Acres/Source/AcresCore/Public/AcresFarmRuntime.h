@@ -34,6 +34,7 @@ struct FFarmSample
     bool bTilled = false;
     bool bOnFarm = false;           ///< false outside the water grid: the caller keeps the template's values
     double LayerWetting = 0.0, RainFilm = 0.0; ///< [-] the parts of the wetness on soil
+    int64_t Cell = -1;              ///< the water cell read (for PrefetchCell), -1 outside the farm
 };
 
 /// Constants of the farm runtime.
@@ -70,6 +71,8 @@ public:
     /// Asks the cache for the cells Sample reads at a point: its cell and the rows above and below (a hint; no
     /// effect on any result).
     void Prefetch(double X, double Y) const;
+    /// The same for the water cell a sample read (FFarmSample::Cell; -1: nothing).
+    void PrefetchCell(int64_t Cell) const;
 
     /// A wheel pass: presses the footprint (BackM behind to AheadM ahead of the point, over the width) with the
     /// wheel depth z_w, by the rut rule.

@@ -61,6 +61,8 @@ public:
         uint64_t Key[2] = {~0ull, ~0ull};
         const FChunk* Chunk[2] = {nullptr, nullptr};
         uint64_t Generation = 0;
+        const FChunk* Read = nullptr; ///< the chunk and cell the last hinted look-up read (PrefetchRead)
+        int ReadIndex = 0;
         /// Remembers a chunk the map holds, in front of the one used before it.
         void Remember(uint64_t InKey, const FChunk* InChunk, uint64_t InGeneration)
         {
@@ -75,9 +77,9 @@ public:
         }
     };
     double DepthAt(double XM, double YM, FHint& Hint) const;
-    /// Asks the cache for the cell of a point and for its chunk's tillage bits and rut volume, when the point lies in
-    /// the hint's chunk (a hint ahead of CellAt; nothing for a hint of another generation, whose chunk may be gone).
-    void PrefetchCell(const FHint& Hint, double XM, double YM) const;
+    /// Asks the cache for the cell the hint's last look-up read and for its chunk's tillage bits and rut volume (a
+    /// hint ahead of CellAt at the same place; nothing for a hint of another generation, whose chunk may be gone).
+    void PrefetchRead(const FHint& Hint) const;
     FCellView CellAt(double XM, double YM, FHint& Hint) const;
     void Clear() { Chunks.clear(); Generation = NextGeneration(); }
     FRutMap() : Generation(NextGeneration()) {}

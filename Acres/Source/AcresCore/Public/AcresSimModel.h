@@ -9,6 +9,13 @@
 #include <cstdint>
 #include <cstring>
 
+/// Forces a small function inline where the call itself would cost as much as its body (the hot loops of a step).
+#if defined(__GNUC__) || defined(__clang__)
+#define ACRES_INLINE __attribute__((always_inline))
+#else
+#define ACRES_INLINE
+#endif
+
 namespace Acres
 {
 inline constexpr double Pi = 3.14159265358979323846;
@@ -46,9 +53,18 @@ inline void PrefetchBytes(const void* Data, size_t Size)
 {
 #if defined(__GNUC__) || defined(__clang__)
     // Every 64-byte line the range touches: one every 64 bytes from the first, and the line of the last byte (a
-    // range that does not start on a line). With a constant size the loop unrolls to the prefetches alone.
+    // range that does not start on a line). Four lines per turn for a vehicle's state (110 lines); with a small
+    // constant size the loops unroll to the prefetches alone.
     const char* P = static_cast<const char*>(Data);
-    for (size_t Offset = 0; Offset < Size; Offset += 64)
+    size_t Offset = 0;
+    for (; Offset + 256 <= Size; Offset += 256)
+    {
+        __builtin_prefetch(P + Offset, 1, 3);
+        __builtin_prefetch(P + Offset + 64, 1, 3);
+        __builtin_prefetch(P + Offset + 128, 1, 3);
+        __builtin_prefetch(P + Offset + 192, 1, 3);
+    }
+    for (; Offset < Size; Offset += 64)
         __builtin_prefetch(P + Offset, 1, 3);
     if (Size > 0)
         __builtin_prefetch(P + Size - 1, 1, 3);

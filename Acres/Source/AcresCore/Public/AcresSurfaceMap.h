@@ -64,6 +64,7 @@ struct FMapHit
 {
     ESurfaceClass Class = ESurfaceClass::Field;
     int Polygon = -1;               ///< index in the file, -1 for no polygon (field soil)
+    int64_t Bucket = -1;            ///< the bucket looked in, -1 outside the map (for PrefetchBucket)
 };
 
 class FSurfaceMap
@@ -88,8 +89,10 @@ public:
     /// The id of the field polygon (class field) at the point, or empty.
     const std::string* FieldAt(double X, double Y) const;
 
-    /// Asks the cache for the bucket of a point (a hint ahead of HitAt; no effect on any result).
+    /// Asks the cache for the bucket of a point, or for a bucket a hit named (a hint ahead of HitAt; no effect on
+    /// any result).
     void Prefetch(double X, double Y) const;
+    void PrefetchBucket(int64_t Bucket) const;
 
     const std::vector<FSurfacePolygon>& Polygons() const { return Items; }
     bool Empty() const { return Items.empty(); }
@@ -131,7 +134,10 @@ public:
     void Reset(uint32_t Width, uint32_t Height, double CellM, double OriginXM, double OriginYM, uint8_t Fill);
 
     std::optional<uint8_t> ValueAt(double X, double Y) const;
+    /// The same with the index of the cell read (-1 outside the grid), for PrefetchCell.
+    std::optional<uint8_t> ValueAt(double X, double Y, int64_t& Cell) const;
     void Prefetch(double X, double Y) const; ///< the cell of a point into the cache (a hint)
+    void PrefetchCell(int64_t Cell) const;   ///< a cell ValueAt named into the cache (a hint; -1: nothing)
     uint8_t& At(uint32_t Column, uint32_t Row) { return Cells[static_cast<size_t>(Row) * Width + Column]; }
     uint8_t At(uint32_t Column, uint32_t Row) const { return Cells[static_cast<size_t>(Row) * Width + Column]; }
     uint32_t Width = 0, Height = 0;
@@ -174,6 +180,7 @@ struct FSurfaceSelection
     bool bMapped = true;                    ///< the farm state applies (water, ruts, tillage)
     ESurfaceClass MapClass = ESurfaceClass::Field;
     int MapPolygon = -1;
+    int64_t MapBucket = -1;                 ///< the polygon bucket looked in (FMapHit::Bucket)
     int SelectionIndex() const { return bMapped ? MappedSurfaceIndex : Template->Index; }
 };
 /// The template of each map class in a configuration (dry_soil, or the first template, where one is missing).
@@ -199,7 +206,7 @@ struct FSoilUnits
 {
     std::vector<FSoilUnit> Units;   ///< by id
     FU8Grid Grid;                   ///< soil_units.u8: unit id per cell, 255 outside the survey
-    const FSoilUnit* UnitAt(double X, double Y) const;
+    const FSoilUnit* UnitAt(double X, double Y, int64_t* Cell = nullptr) const; ///< Cell: the grid cell read
     bool Parse(const std::string& Json, const std::string& FileName, std::vector<std::string>& Errors);
 };
 
@@ -235,6 +242,7 @@ struct FSoilClassAt
     const FSoilClass* Class = nullptr;
     ESoilRule Rule = ESoilRule::OutsideGrid;
     std::optional<ESoilTexture> Texture;
+    int64_t UnitCell = -1;          ///< the soil-unit grid cell read (rules 4 to 7), -1 for none
 };
 /// The texture group at a point by the rules that give one (option, custom soil, soil unit); nullopt otherwise.
 std::optional<ESoilTexture> SoilTextureAt(const FSoilSelectionContext& Context, double X, double Y);

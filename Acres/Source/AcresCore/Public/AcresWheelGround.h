@@ -89,12 +89,14 @@ struct FSoilInputs
     const FSoilClass* Class = nullptr;
     double Theta = NAN, DensityKgM3 = NAN, Wetness = NAN, RootCohesionPa = NAN;
     FRutMap::FHint ReadHint, ContactHint; ///< the wheel's last rut chunks (the read point, the contact)
+    /// Where the last look-ups read, -1 for none: the polygon bucket, the soil-unit cell, the farm's water cell.
+    int64_t SurfaceBucket = -1, UnitCell = -1, FarmCell = -1;
 };
 
-/// Asks the cache for what UpdateGroundUnderWheel will read near (X, Y): the surface bucket, the soil-unit cell,
-/// the farm's cells, the wheel's rut chunks. A loop over many vehicles calls it for the next vehicle at its last
-/// contact points while it steps this one (a hint; no effect on any result).
-void PrefetchGroundUnderWheel(const FGroundContext& Context, double X, double Y, const FSoilInputs& Inputs);
+/// Asks the cache for what the wheel's last UpdateGroundUnderWheel read, which the next one reads again unless the
+/// wheel moved to another cell: the surface bucket, the soil-unit cell, the farm's cells, the rut cell at the contact.
+/// A loop over many vehicles calls it for the next vehicle while it steps this one (a hint; no effect on any result).
+void PrefetchGroundUnderWheel(const FGroundContext& Context, const FSoilInputs& Inputs);
 
 /// The ground at the contact point (X, Y); the rut is read at (RutX, RutY), ahead of the contact.
 FWheelGround GroundUnderWheel(const FGroundContext& Context, double X, double Y, double RutX, double RutY,

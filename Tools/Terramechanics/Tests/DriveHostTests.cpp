@@ -527,6 +527,58 @@ TEST(Optimisations, CompactionMemoChangesNoBit)
         }
 }
 
+TEST(Optimisations, KnownFlexibleModeChangesNoOtherBit)
+{
+    // TyreOnSoil told the load above which the mode is flexible (the N* PrepareWheel's bisection keeps in the wheel's
+    // sinkage cache) skips z_0 and p_gcr there (NaN); every other output is that of the plain call, bit for bit, for
+    // random soils, both Maxxum tyres, loads from 0.5 N* to 2 N*, and at N* itself and the next double above it.
+    std::mt19937_64 Rng(31);
+    std::uniform_real_distribution<double> U(0.0, 1.0);
+    const FVehicleWheels Wheels = MakeVehicleWheels(Tractor().Vehicle);
+    const double FTyreContact::*Fields[] = {
+        &FTyreContact::LoadN, &FTyreContact::BekkerKPaM, &FTyreContact::SinkageM, &FTyreContact::SinkageNoSlipM,
+        &FTyreContact::SlipSinkageM, &FTyreContact::WheelDepthM, &FTyreContact::RutDepthM, &FTyreContact::FlatLengthM,
+        &FTyreContact::DeflectionM, &FTyreContact::ContactLengthM, &FTyreContact::ContactAreaM2,
+        &FTyreContact::PressurePa, &FTyreContact::CompactionResistanceN, &FTyreContact::BulldozingResistanceN,
+        &FTyreContact::LugEmbedding, &FTyreContact::LugRatio, &FTyreContact::SoilCapacityN,
+        &FTyreContact::InterfaceCapacityN, &FTyreContact::InterfaceShare, &FTyreContact::ShearCapacityN,
+        &FTyreContact::GripRatio, &FTyreContact::ShearModulusM, &FTyreContact::RelaxationLengthM};
+    int Skipped = 0, Computed = 0;
+    for (int I = 0; I < 3000; ++I)
+    {
+        const FWheelParams& W = Wheels.Params[I % 2 ? RL : FL];
+        const FSoilClass& C = SoilClassAt(static_cast<int>(U(Rng) * 7));
+        FGroundSample G;
+        G.Model = EGroundModel::SoilLibrary;
+        G.Soil = SoilStateAt(C, C.ThetaResidual + U(Rng) * 0.4, C.LooseDensityKgM3 + U(Rng) * 500.0);
+        G.RutDepthM = I % 3 == 0 ? 0.02 * U(Rng) : 0.0;
+        FWheelKinematics K;
+        K.CompressionM = StaticCompressionM(W);
+        FWheelState S;
+        PrepareWheel(W, G, K, S, DefaultStepS); // fills the sinkage cache: z_f and N*
+        ASSERT_TRUE(S.SinkageCache.Matches(G.Soil, W.Tyre)) << I;
+        const double Star = S.SinkageCache.ThresholdN, Flat = S.SinkageCache.FlatSinkageM;
+        const double Lag = 0.9 * U(Rng), ZMax = I % 5 == 0 ? 0.02 : 0.35;
+        for (double N : {Star * (0.5 + 1.5 * U(Rng)), Star, std::nextafter(Star, INFINITY)})
+        {
+            const FTyreContact A = TyreOnSoil(G.Soil, W.Tyre, N, Lag, G.RutDepthM, ZMax, Flat);
+            FTyreContact B;
+            TyreOnSoil(G.Soil, W.Tyre, N, Lag, G.RutDepthM, ZMax, Flat, Star, nullptr, B);
+            ASSERT_EQ(A.Mode, B.Mode) << I;
+            for (const auto Field : Fields)
+                ASSERT_EQ(std::memcmp(&(A.*Field), &(B.*Field), sizeof(double)), 0) << I << " " << N;
+            const bool bSkipped = N > Star;
+            ASSERT_EQ(std::isnan(B.RigidSinkageM), bSkipped) << I;
+            ASSERT_EQ(std::isnan(B.RigidPressurePa), bSkipped) << I;
+            ASSERT_TRUE(bSkipped || std::memcmp(&A.RigidPressurePa, &B.RigidPressurePa, sizeof(double)) == 0) << I;
+            Skipped += bSkipped;
+            Computed += !bSkipped;
+        }
+    }
+    EXPECT_GT(Skipped, 2500);
+    EXPECT_GT(Computed, 3000);
+}
+
 TEST(Optimisations, SaturatingTanhIsTanh)
 {
     // SaturatingTanh answers |x| >= 19.5 with +-1 instead of calling std::tanh: the same bits as std::tanh at every

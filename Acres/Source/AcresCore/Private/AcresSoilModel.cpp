@@ -519,7 +519,7 @@ double BekkerCompactionWorkN(double WidthM, double BekkerKPaM, double N, double 
 }
 
 FTyreSinkage TyreSinkage(const FSoilState& Soil, const FTyreParams& Tyre, double LoadN, double SlipLag,
-                         double MaxSinkageM, double FlatSinkageM)
+                         double MaxSinkageM, double FlatSinkageM, double FlexibleAboveN)
 {
     FTyreSinkage Z;
     if (!(LoadN > 0.0) || !std::isfinite(LoadN))
@@ -528,11 +528,13 @@ FTyreSinkage TyreSinkage(const FSoilState& Soil, const FTyreParams& Tyre, double
     const double ZMax = std::isfinite(MaxSinkageM) ? std::max(0.0, MaxSinkageM) : 0.0;
     const double Kc = Soil.BekkerKc, Kphi = Soil.BekkerKphi, Nb = Soil.BekkerN;
     const double K = Kc / B + Kphi;
-    // Rigid wheel first (Bekker); clarification 2: (k_c + b k_phi).
-    Z.RigidSinkageM = BekkerRigidSinkageM(N, Kc, Kphi, Nb, B, R);
-    Z.RigidPressurePa = K * std::pow(Z.RigidSinkageM, Nb);
     const double Pg = Tyre.GroundPressurePa();
-    if (Tyre.InflationPa > 0.0 && Pg < Z.RigidPressurePa)
+    // Above the caller's N* the mode is flexible: p_gcr(N) > p_g by far more than its rounding (FLoadSearch::Start).
+    const bool bKnownFlexible = Tyre.InflationPa > 0.0 && N > FlexibleAboveN && !std::isnan(FlatSinkageM);
+    // Rigid wheel first (Bekker); clarification 2: (k_c + b k_phi).
+    Z.RigidSinkageM = bKnownFlexible ? NAN : BekkerRigidSinkageM(N, Kc, Kphi, Nb, B, R);
+    Z.RigidPressurePa = bKnownFlexible ? NAN : K * std::pow(Z.RigidSinkageM, Nb);
+    if (bKnownFlexible || (Tyre.InflationPa > 0.0 && Pg < Z.RigidPressurePa))
     {
         // Flexible (Wong 2008): the flat bottom carries p_g.
         Z.Mode = ETyreMode::Flexible;
@@ -554,7 +556,8 @@ namespace
 {
 // TyreOnSoil into a contact that holds its defaults.
 void FillTyreContact(const FSoilState& Soil, const FTyreParams& Tyre, double LoadN, double SlipLag, double RutDepthM,
-                     double MaxSinkageM, double FlatSinkageM, FCompactionMemo* Memo, FTyreContact& C)
+                     double MaxSinkageM, double FlatSinkageM, double FlexibleAboveN, FCompactionMemo* Memo,
+                     FTyreContact& C)
 {
     const double R = Tyre.RadiusM, B = Tyre.WidthM;
     const double Rut = std::isfinite(RutDepthM) ? std::max(0.0, RutDepthM) : 0.0;
@@ -571,7 +574,7 @@ void FillTyreContact(const FSoilState& Soil, const FTyreParams& Tyre, double Loa
     const double K = Soil.BekkerKc / B + Soil.BekkerKphi;
     C.LoadN = N;
     C.BekkerKPaM = K;
-    const FTyreSinkage Z = TyreSinkage(Soil, Tyre, N, SlipLag, MaxSinkageM, FlatSinkageM);
+    const FTyreSinkage Z = TyreSinkage(Soil, Tyre, N, SlipLag, MaxSinkageM, FlatSinkageM, FlexibleAboveN);
     C.Mode = Z.Mode;
     C.RigidSinkageM = Z.RigidSinkageM;
     C.RigidPressurePa = Z.RigidPressurePa;
@@ -634,15 +637,16 @@ FTyreContact TyreOnSoil(const FSoilState& Soil, const FTyreParams& Tyre, double 
                         double RutDepthM, double MaxSinkageM, double FlatSinkageM, FCompactionMemo* Memo)
 {
     FTyreContact C;
-    FillTyreContact(Soil, Tyre, LoadN, SlipLag, RutDepthM, MaxSinkageM, FlatSinkageM, Memo, C);
+    FillTyreContact(Soil, Tyre, LoadN, SlipLag, RutDepthM, MaxSinkageM, FlatSinkageM, INFINITY, Memo, C);
     return C;
 }
 
 void TyreOnSoil(const FSoilState& Soil, const FTyreParams& Tyre, double LoadN, double SlipLag, double RutDepthM,
-                double MaxSinkageM, double FlatSinkageM, FCompactionMemo* Memo, FTyreContact& C)
+                double MaxSinkageM, double FlatSinkageM, double FlexibleAboveN, FCompactionMemo* Memo,
+                FTyreContact& C)
 {
     C = FTyreContact{};
-    FillTyreContact(Soil, Tyre, LoadN, SlipLag, RutDepthM, MaxSinkageM, FlatSinkageM, Memo, C);
+    FillTyreContact(Soil, Tyre, LoadN, SlipLag, RutDepthM, MaxSinkageM, FlatSinkageM, FlexibleAboveN, Memo, C);
 }
 
 // ---- Hard surfaces ----------------------------------------------------------------------------------------

@@ -323,9 +323,12 @@ void FillPreparedWheel(const FWheelParams& Wheel, const FGroundSample& Ground, c
     switch (Ground.Model)
     {
     case EGroundModel::SoilLibrary:
-        // z_f from the bisection's cache when it holds this soil and tyre (the same bits as computing it again).
+    {
+        // z_f and N* from the bisection's cache when it holds this soil and tyre (the same bits as computing z_f
+        // again; above N*, z_0 and p_gcr are not computed).
+        const bool bCached = State.SinkageCache.Matches(Ground.Soil, Wheel.Tyre);
         TyreOnSoil(Ground.Soil, Wheel.Tyre, N, State.SlipLag, Ground.RutDepthM, Ground.MaxSinkageM,
-                   State.SinkageCache.Matches(Ground.Soil, Wheel.Tyre) ? State.SinkageCache.FlatSinkageM : NAN,
+                   bCached ? State.SinkageCache.FlatSinkageM : NAN, bCached ? State.SinkageCache.ThresholdN : INFINITY,
                    &State.CompactionMemo, P.Contact);
         P.WheelDepthM = P.Contact.WheelDepthM;
         P.GripForceN = P.Contact.ShearCapacityN;
@@ -335,6 +338,7 @@ void FillPreparedWheel(const FWheelParams& Wheel, const FGroundSample& Ground, c
         P.RelaxationLengthM = P.Contact.RelaxationLengthM;
         P.ShearModulusM = P.Contact.ShearModulusM;
         break;
+    }
     case EGroundModel::LegacySoil:
         if (Ground.Legacy)
         {

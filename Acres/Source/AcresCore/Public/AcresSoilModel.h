@@ -256,8 +256,8 @@ struct FTyreContact
     ETyreMode Mode = ETyreMode::None;
     double LoadN = 0;                   ///< [N] N
     double BekkerKPaM = 0;              ///< [Pa/m^n] k = k_c / b + k_phi
-    double RigidSinkageM = 0;           ///< [m] z_0 (Bekker)
-    double RigidPressurePa = 0;         ///< [Pa] p_gcr = k z_0^n
+    double RigidSinkageM = 0;           ///< [m] z_0 (Bekker); NaN where the mode was known (FlexibleAboveN)
+    double RigidPressurePa = 0;         ///< [Pa] p_gcr = k z_0^n; NaN where the mode was known
     double SinkageM = 0;                ///< [m] z of the mode, before the limit
     double SinkageNoSlipM = 0;          ///< [m] z_s = min(z, z_max)
     double SlipSinkageM = 0;            ///< [m] z_j (Lyasko), at the slip lag
@@ -296,9 +296,12 @@ struct FTyreSinkage
     double DeflectionM = 0;     ///< [m] delta on soil
 };
 /// FlatSinkageM: z_f = (p_g / k)^(1/n) of the flexible mode when the caller holds it (PrepareWheel's sinkage cache,
-/// the same expression and so the same bits); NaN: computed here.
+/// the same expression and so the same bits); NaN: computed here. FlexibleAboveN: a load above which the caller
+/// knows the mode is flexible (the cache's N*, with its 1e-9 margin, FSinkageCache::ThresholdN; used only with
+/// FlatSinkageM). Above it z_0 and p_gcr, which then decide nothing, are not computed and are NaN: two pow fewer
+/// per wheel step, every other output the same (test Optimisations.KnownFlexibleModeChangesNoOtherBit).
 FTyreSinkage TyreSinkage(const FSoilState& Soil, const FTyreParams& Tyre, double LoadN, double SlipLag,
-                         double MaxSinkageM, double FlatSinkageM = NAN);
+                         double MaxSinkageM, double FlatSinkageM = NAN, double FlexibleAboveN = INFINITY);
 
 /// The powers z_s^(n+1) and z_r^(n+1) of a wheel's last compaction work. In the flexible mode z_s is the constant
 /// (p_g / k)^(1/n), and z_r changes only with the rut cell, so a wheel mostly reuses both (the same bits).
@@ -314,9 +317,10 @@ struct FCompactionMemo
 FTyreContact TyreOnSoil(const FSoilState& Soil, const FTyreParams& Tyre, double LoadN, double SlipLag = 0.0,
                         double RutDepthM = 0.0, double MaxSinkageM = 0.35, double FlatSinkageM = NAN,
                         FCompactionMemo* Memo = nullptr);
-/// The same, written in place (PrepareWheel's contact, without a copy).
+/// The same, written in place (PrepareWheel's contact, without a copy), with TyreSinkage's FlexibleAboveN.
 void TyreOnSoil(const FSoilState& Soil, const FTyreParams& Tyre, double LoadN, double SlipLag, double RutDepthM,
-                double MaxSinkageM, double FlatSinkageM, FCompactionMemo* Memo, FTyreContact& Out);
+                double MaxSinkageM, double FlatSinkageM, double FlexibleAboveN, FCompactionMemo* Memo,
+                FTyreContact& Out);
 
 /// Bekker (1960): sinkage z_0 of a rigid wheel, [3 N / ((3 - n)(k_c + b k_phi) sqrt(2 r))]^(2 / (2 n + 1)).
 double BekkerRigidSinkageM(double LoadN, double Kc, double Kphi, double N, double WidthM, double RadiusM);

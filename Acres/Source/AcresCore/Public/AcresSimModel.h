@@ -56,15 +56,7 @@ inline void PrefetchBytes(const void* Data, size_t Size)
     // range that does not start on a line). Four lines per turn for a vehicle's state (110 lines); with a small
     // constant size the loops unroll to the prefetches alone.
     const char* P = static_cast<const char*>(Data);
-    size_t Offset = 0;
-    for (; Offset + 256 <= Size; Offset += 256)
-    {
-        __builtin_prefetch(P + Offset, 1, 3);
-        __builtin_prefetch(P + Offset + 64, 1, 3);
-        __builtin_prefetch(P + Offset + 128, 1, 3);
-        __builtin_prefetch(P + Offset + 192, 1, 3);
-    }
-    for (; Offset < Size; Offset += 64)
+    for (size_t Offset = 0; Offset < Size; Offset += 64)
         __builtin_prefetch(P + Offset, 1, 3);
     if (Size > 0)
         __builtin_prefetch(P + Size - 1, 1, 3);

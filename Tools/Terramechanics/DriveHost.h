@@ -82,10 +82,10 @@ private:
 };
 
 /// Many vehicles stepped in order, the way a game steps its fleet. While one vehicle steps, the state of the vehicle
-/// after next (6 KB) and the ground of the next one (its surface bucket, farm cells and rut chunks) are fetched into
-/// the cache (PrefetchBytes, FDriveHost::PrefetchGround): at 1,000 vehicles the fleet and the ground it stands on no
-/// longer fit the cache, and each vehicle would otherwise wait for each of its lines. The order and so the results are those of stepping each host
-/// in turn, bit for bit.
+/// after next (7.3 KB) and the ground of the next one (its surface bucket, farm cells and rut chunks) are fetched
+/// into the cache (PrefetchBytes, FDriveHost::PrefetchGround): at 1,000 vehicles the fleet and the ground it stands
+/// on no longer fit the cache, and each vehicle would otherwise wait for each of its lines. The order and so the
+/// results are those of stepping each host in turn, bit for bit.
 class FDriveFleet
 {
 public:
@@ -96,7 +96,7 @@ public:
     /// One step of every vehicle with the same controls and steering: FDriveHost::Step of each in turn.
     void Step(const FDriveControls& Controls, double SteerRad, double DrawbarN = 0.0);
     /// The same with the wheels of the vehicles in batches of StepWheelsBatch: for each block of BlockVehicles,
-    /// BeginStep of each, the batch, EndStep of each. A block's hosts (16 x 7 KB) stay in the cache from BeginStep
+    /// BeginStep of each, the batch, EndStep of each. A block's hosts (16 x 7.3 KB) stay in the cache from BeginStep
     /// to EndStep. Vehicles of one block do not see each other's ruts of this step (those of earlier blocks they do);
     /// vehicles apart give the bits of Step.
     void StepBatched(const FDriveControls& Controls, double SteerRad, double DrawbarN = 0.0,

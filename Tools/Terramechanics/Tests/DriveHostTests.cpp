@@ -530,7 +530,7 @@ TEST(Optimisations, CompactionMemoChangesNoBit)
 TEST(Optimisations, KnownFlexibleModeChangesNoOtherBit)
 {
     // TyreOnSoil told the load above which the mode is flexible (the N* PrepareWheel's bisection keeps in the wheel's
-    // sinkage cache) skips z_0 and p_gcr there (NaN); every other output is that of the plain call, bit for bit, for
+    // sinkage cache) skips z_0 and p_gcr there (left 0); every other output is that of the plain call, bit for bit, for
     // random soils, both Maxxum tyres, loads from 0.5 N* to 2 N*, and at N* itself and the next double above it.
     std::mt19937_64 Rng(31);
     std::uniform_real_distribution<double> U(0.0, 1.0);
@@ -568,9 +568,11 @@ TEST(Optimisations, KnownFlexibleModeChangesNoOtherBit)
             for (const auto Field : Fields)
                 ASSERT_EQ(std::memcmp(&(A.*Field), &(B.*Field), sizeof(double)), 0) << I << " " << N;
             const bool bSkipped = N > Star;
-            ASSERT_EQ(std::isnan(B.RigidSinkageM), bSkipped) << I;
-            ASSERT_EQ(std::isnan(B.RigidPressurePa), bSkipped) << I;
-            ASSERT_TRUE(bSkipped || std::memcmp(&A.RigidPressurePa, &B.RigidPressurePa, sizeof(double)) == 0) << I;
+            ASSERT_TRUE(A.bRigidComputed) << I;
+            ASSERT_EQ(B.bRigidComputed, !bSkipped) << I;
+            ASSERT_EQ(B.RigidSinkageM, bSkipped ? 0.0 : A.RigidSinkageM) << I;
+            ASSERT_EQ(B.RigidPressurePa, bSkipped ? 0.0 : A.RigidPressurePa) << I;
+            ASSERT_GT(A.RigidPressurePa, bSkipped ? W.Tyre.GroundPressurePa() : 0.0) << I; // flexible there, indeed
             Skipped += bSkipped;
             Computed += !bSkipped;
         }

@@ -532,8 +532,12 @@ FTyreSinkage TyreSinkage(const FSoilState& Soil, const FTyreParams& Tyre, double
     // Above the caller's N* the mode is flexible: p_gcr(N) > p_g by far more than its rounding (FLoadSearch::Start).
     const bool bKnownFlexible = Tyre.InflationPa > 0.0 && N > FlexibleAboveN && !std::isnan(FlatSinkageM);
     // Rigid wheel first (Bekker); clarification 2: (k_c + b k_phi).
-    Z.RigidSinkageM = bKnownFlexible ? NAN : BekkerRigidSinkageM(N, Kc, Kphi, Nb, B, R);
-    Z.RigidPressurePa = bKnownFlexible ? NAN : K * std::pow(Z.RigidSinkageM, Nb);
+    Z.bRigidComputed = !bKnownFlexible;
+    if (Z.bRigidComputed)
+    {
+        Z.RigidSinkageM = BekkerRigidSinkageM(N, Kc, Kphi, Nb, B, R);
+        Z.RigidPressurePa = K * std::pow(Z.RigidSinkageM, Nb);
+    }
     if (bKnownFlexible || (Tyre.InflationPa > 0.0 && Pg < Z.RigidPressurePa))
     {
         // Flexible (Wong 2008): the flat bottom carries p_g.
@@ -576,6 +580,7 @@ void FillTyreContact(const FSoilState& Soil, const FTyreParams& Tyre, double Loa
     C.BekkerKPaM = K;
     const FTyreSinkage Z = TyreSinkage(Soil, Tyre, N, SlipLag, MaxSinkageM, FlatSinkageM, FlexibleAboveN);
     C.Mode = Z.Mode;
+    C.bRigidComputed = Z.bRigidComputed;
     C.RigidSinkageM = Z.RigidSinkageM;
     C.RigidPressurePa = Z.RigidPressurePa;
     C.SinkageM = Z.SinkageM;

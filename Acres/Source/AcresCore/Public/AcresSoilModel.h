@@ -254,10 +254,11 @@ enum class ETyreMode : int
 struct FTyreContact
 {
     ETyreMode Mode = ETyreMode::None;
+    bool bRigidComputed = true;         ///< false: the mode was known (FlexibleAboveN), z_0 and p_gcr are left 0
     double LoadN = 0;                   ///< [N] N
     double BekkerKPaM = 0;              ///< [Pa/m^n] k = k_c / b + k_phi
-    double RigidSinkageM = 0;           ///< [m] z_0 (Bekker); NaN where the mode was known (FlexibleAboveN)
-    double RigidPressurePa = 0;         ///< [Pa] p_gcr = k z_0^n; NaN where the mode was known
+    double RigidSinkageM = 0;           ///< [m] z_0 (Bekker)
+    double RigidPressurePa = 0;         ///< [Pa] p_gcr = k z_0^n
     double SinkageM = 0;                ///< [m] z of the mode, before the limit
     double SinkageNoSlipM = 0;          ///< [m] z_s = min(z, z_max)
     double SlipSinkageM = 0;            ///< [m] z_j (Lyasko), at the slip lag
@@ -287,6 +288,7 @@ struct FTyreContact
 struct FTyreSinkage
 {
     ETyreMode Mode = ETyreMode::None;
+    bool bRigidComputed = true; ///< false: the mode was known, z_0 and p_gcr are left 0
     double RigidSinkageM = 0;   ///< [m] z_0
     double RigidPressurePa = 0; ///< [Pa] p_gcr
     double SinkageM = 0;        ///< [m] z
@@ -298,8 +300,9 @@ struct FTyreSinkage
 /// FlatSinkageM: z_f = (p_g / k)^(1/n) of the flexible mode when the caller holds it (PrepareWheel's sinkage cache,
 /// the same expression and so the same bits); NaN: computed here. FlexibleAboveN: a load above which the caller
 /// knows the mode is flexible (the cache's N*, with its 1e-9 margin, FSinkageCache::ThresholdN; used only with
-/// FlatSinkageM). Above it z_0 and p_gcr, which then decide nothing, are not computed and are NaN: two pow fewer
-/// per wheel step, every other output the same (test Optimisations.KnownFlexibleModeChangesNoOtherBit).
+/// FlatSinkageM). Above it z_0 and p_gcr, which then decide nothing, are not computed (left 0, bRigidComputed
+/// false): two pow fewer per wheel step, every other output the same (test
+/// Optimisations.KnownFlexibleModeChangesNoOtherBit).
 FTyreSinkage TyreSinkage(const FSoilState& Soil, const FTyreParams& Tyre, double LoadN, double SlipLag,
                          double MaxSinkageM, double FlatSinkageM = NAN, double FlexibleAboveN = INFINITY);
 

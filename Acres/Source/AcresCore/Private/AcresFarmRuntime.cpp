@@ -110,13 +110,6 @@ bool FAcresFarmRuntime::CellOf(double X, double Y, uint32_t& C, uint32_t& R) con
     return true;
 }
 
-void FAcresFarmRuntime::Prefetch(double X, double Y) const
-{
-    uint32_t C = 0, R = 0;
-    if (CellOf(X, Y, C, R))
-        PrefetchCell(static_cast<int64_t>(Index(C, R)));
-}
-
 void FAcresFarmRuntime::PrefetchCell(int64_t Cell) const
 {
     if (Cell < 0 || static_cast<size_t>(Cell) >= Theta.size())

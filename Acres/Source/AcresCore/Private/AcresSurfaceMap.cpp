@@ -237,8 +237,6 @@ int64_t FSurfaceMap::BucketIndex(double X, double Y) const
     return FloorToInt(V) * Columns + FloorToInt(U);
 }
 
-void FSurfaceMap::Prefetch(double X, double Y) const { PrefetchBucket(BucketIndex(X, Y)); }
-
 void FSurfaceMap::PrefetchBucket(int64_t B) const
 {
     if (B >= 0 && static_cast<size_t>(B) < All.Uniform.size())
@@ -400,12 +398,6 @@ void FU8Grid::PrefetchCell(int64_t Cell) const
 {
     if (Cell >= 0 && static_cast<size_t>(Cell) < Cells.size())
         PrefetchBytes(&Cells[static_cast<size_t>(Cell)], 1);
-}
-
-void FU8Grid::Prefetch(double X, double Y) const
-{
-    if (const std::optional<size_t> I = CellIndex(X, Y))
-        PrefetchBytes(&Cells[*I], 1);
 }
 
 // ---- Selection -------------------------------------------------------------------------------------------------

@@ -398,8 +398,8 @@ FPreparedWheel PrepareUtvWheel(const FWheelParams& Wheel, const FGroundSample& G
 namespace
 {
 // The shear force at an end-of-step wheel speed and its slope dF_s/dw.
-ACRES_INLINE inline FValueSlope ShearForceAndSlope(const FPreparedWheel& W, const FWheelState& State, double Speed, double Dt,
-                                                   double* JOut)
+ACRES_INLINE inline FValueSlope ShearForceAndSlope(const FPreparedWheel& W, const FWheelState& State, double Speed,
+                                                   double Dt, double* JOut)
 {
     if (!W.bContact)
     {

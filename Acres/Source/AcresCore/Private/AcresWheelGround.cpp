@@ -218,7 +218,7 @@ void FillGround(const FGroundContext& Ctx, double X, double Y, double RutX, doub
 
 void PrefetchGroundUnderWheel(const FGroundContext& Ctx, const FSoilInputs& Inputs)
 {
-    // The indices the look-ups handed back, not the point again: the same lines for a tenth of the work.
+    // The cells the look-ups handed back, not the point again: the same lines for a third of the work.
     if (Ctx.Source.Polygons)
         Ctx.Source.Polygons->PrefetchBucket(Inputs.SurfaceBucket);
     if (Ctx.Soil.Units)

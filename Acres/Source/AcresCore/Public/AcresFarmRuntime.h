@@ -68,10 +68,8 @@ public:
     FFarmSample Sample(double X, double Y, const FSoilClass* Class, double DensityKgM3,
                        const FRutMap::FCellView& Cell) const;
 
-    /// Asks the cache for the cells Sample reads at a point: its cell and the rows above and below (a hint; no
-    /// effect on any result).
-    void Prefetch(double X, double Y) const;
-    /// The same for the water cell a sample read (FFarmSample::Cell; -1: nothing).
+    /// Asks the cache for the cells Sample reads around the water cell a sample read (FFarmSample::Cell; -1:
+    /// nothing): the cell and the rows above and below (a hint; no effect on any result).
     void PrefetchCell(int64_t Cell) const;
 
     /// A wheel pass: presses the footprint (BackM behind to AheadM ahead of the point, over the width) with the

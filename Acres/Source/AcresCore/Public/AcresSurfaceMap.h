@@ -89,9 +89,7 @@ public:
     /// The id of the field polygon (class field) at the point, or empty.
     const std::string* FieldAt(double X, double Y) const;
 
-    /// Asks the cache for the bucket of a point, or for a bucket a hit named (a hint ahead of HitAt; no effect on
-    /// any result).
-    void Prefetch(double X, double Y) const;
+    /// Asks the cache for the bucket a hit named (FMapHit::Bucket; a hint ahead of HitAt; no effect on any result).
     void PrefetchBucket(int64_t Bucket) const;
 
     const std::vector<FSurfacePolygon>& Polygons() const { return Items; }
@@ -136,8 +134,7 @@ public:
     std::optional<uint8_t> ValueAt(double X, double Y) const;
     /// The same with the index of the cell read (-1 outside the grid), for PrefetchCell.
     std::optional<uint8_t> ValueAt(double X, double Y, int64_t& Cell) const;
-    void Prefetch(double X, double Y) const; ///< the cell of a point into the cache (a hint)
-    void PrefetchCell(int64_t Cell) const;   ///< a cell ValueAt named into the cache (a hint; -1: nothing)
+    void PrefetchCell(int64_t Cell) const; ///< a cell ValueAt named into the cache (a hint; -1: nothing)
     uint8_t& At(uint32_t Column, uint32_t Row) { return Cells[static_cast<size_t>(Row) * Width + Column]; }
     uint8_t At(uint32_t Column, uint32_t Row) const { return Cells[static_cast<size_t>(Row) * Width + Column]; }
     uint32_t Width = 0, Height = 0;

@@ -291,6 +291,61 @@ TEST(Batch, FastBisectionIsTheReferenceBisection)
     EXPECT_GT(Flexible, 1000); // the shortcut was exercised
 }
 
+TEST(Batch, BatchBisectionIsTheReferenceBisection)
+{
+    // WheelLoadBisectionBatch (rounds of full steps, then the steps above N* two wheels at a time) against the plain
+    // bisection of each wheel: the same load, bit for bit, for batches of 1 to 200 wheels (pairs, odd counts, more
+    // than one block of 64) of both tyres on random soils, ruts, compressions (off the ground too), hard and legacy
+    // ground, with the sinkage caches cold and warm.
+    std::mt19937_64 Rng(37);
+    std::uniform_real_distribution<double> U(0.0, 1.0);
+    const FVehicleWheels Params = MakeVehicleWheels(Tractor().Vehicle);
+    static const FLegacySoilParams Legacy;
+    int Flat = 0, Off = 0;
+    for (size_t Size : {1, 2, 3, 7, 63, 64, 65, 200})
+    {
+        std::vector<const FWheelParams*> Wheels;
+        std::vector<FGroundSample> Grounds(Size);
+        std::vector<FWheelKinematics> Motions(Size);
+        std::vector<FWheelState> States(Size);
+        for (size_t I = 0; I < Size; ++I)
+        {
+            Wheels.push_back(&Params.Params[I % 2 ? RL : FL]);
+            const FSoilClass& C = SoilClassAt(static_cast<int>(U(Rng) * 7));
+            FGroundSample& G = Grounds[I];
+            G.Model = U(Rng) < 0.8 ? EGroundModel::SoilLibrary : (U(Rng) < 0.5 ? EGroundModel::Hard : EGroundModel::LegacySoil);
+            G.Soil = SoilStateAt(C, C.ThetaResidual + U(Rng) * 0.4, C.LooseDensityKgM3 + U(Rng) * 500.0);
+            G.Legacy = &Legacy;
+            G.Theta = 0.1 + 0.3 * U(Rng);
+            G.RutDepthM = U(Rng) < 0.5 ? 0.0 : 0.05 * U(Rng);
+            G.MaxSinkageM = U(Rng) < 0.2 ? 0.02 : 0.35;
+            Motions[I].CompressionM = StaticCompressionM(*Wheels[I]) * (U(Rng) < 0.1 ? -0.5 : 0.3 + 1.4 * U(Rng));
+            Motions[I].CompressionRateMS = (U(Rng) - 0.5) * 0.2;
+            States[I].SlipLag = U(Rng) * 0.9;
+        }
+        std::vector<const FGroundSample*> GroundPtrs;
+        std::vector<const FWheelKinematics*> MotionPtrs;
+        std::vector<FWheelState*> StatePtrs;
+        for (size_t I = 0; I < Size; ++I)
+            GroundPtrs.push_back(&Grounds[I]), MotionPtrs.push_back(&Motions[I]), StatePtrs.push_back(&States[I]);
+        for (int Pass = 0; Pass < 2; ++Pass) // cold caches, then warm ones
+        {
+            std::vector<double> Loads(Size, -1.0);
+            WheelLoadBisectionBatch(Wheels, GroundPtrs, MotionPtrs, StatePtrs, Loads);
+            for (size_t I = 0; I < Size; ++I)
+            {
+                const double Plain = WheelLoadBisection(*Wheels[I], Grounds[I], Motions[I], States[I].SlipLag, false);
+                ASSERT_EQ(std::memcmp(&Loads[I], &Plain, sizeof(double)), 0) << Size << " " << I << " " << Pass;
+                Off += Plain == 0.0;
+                Flat += Grounds[I].Model == EGroundModel::SoilLibrary && Plain > States[I].SinkageCache.ThresholdN &&
+                        States[I].SinkageCache.Matches(Grounds[I].Soil, Wheels[I]->Tyre);
+            }
+        }
+    }
+    EXPECT_GT(Flat, 200); // the steps above N* were taken
+    EXPECT_GT(Off, 10);   // and wheels off the ground
+}
+
 // ---- Each cache and shortcut of the step against the straightforward computation (Docs/Performance.md) -----------
 
 TEST(Optimisations, GroundUpdateIsAFreshLookUp)

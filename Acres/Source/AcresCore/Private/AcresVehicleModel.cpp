@@ -6,6 +6,12 @@
 
 #include <algorithm>
 #include <cmath>
+#if defined(__SSE2__) || defined(_M_X64)
+#include <emmintrin.h>
+#define ACRES_BISECTION_SSE2 1
+#else
+#define ACRES_BISECTION_SSE2 0
+#endif
 
 namespace Acres
 {
@@ -243,9 +249,42 @@ struct FLoadSearch
         const double Mid = 0.5 * (Lo + Hi);
         (Residual(Mid) > 0.0 ? Lo : Hi) = Mid;
     }
+    /// Every later trial lies above N*: Residual is FlatLoad - N there, so a step is Mid < FlatLoad.
+    bool InFlatPart() const { return Lo > Threshold; }
 
     double Load() const { return bOnGround ? 0.5 * (Lo + Hi) : 0.0; }
 };
+
+// Steps of the flat part: the decision of Step, FlatLoad - Mid > 0, is Mid < FlatLoad (also for NaN: both false).
+void FlatSteps(FLoadSearch& S, int Count)
+{
+    for (int K = 0; K < Count; ++K)
+    {
+        const double Mid = 0.5 * (S.Lo + S.Hi);
+        (Mid < S.FlatLoad ? S.Lo : S.Hi) = Mid;
+    }
+}
+
+// The same for two wheels at once, in the lanes of SSE2 registers (the same operations, so the same bits).
+void FlatSteps(FLoadSearch& A, FLoadSearch& B, int Count)
+{
+#if ACRES_BISECTION_SSE2
+    __m128d Lo = _mm_set_pd(B.Lo, A.Lo), Hi = _mm_set_pd(B.Hi, A.Hi);
+    const __m128d Flat = _mm_set_pd(B.FlatLoad, A.FlatLoad), Half = _mm_set1_pd(0.5);
+    for (int K = 0; K < Count; ++K)
+    {
+        const __m128d Mid = _mm_mul_pd(Half, _mm_add_pd(Lo, Hi));
+        const __m128d Below = _mm_cmplt_pd(Mid, Flat); // all ones where Mid < FlatLoad: Lo = Mid, else Hi = Mid
+        Lo = _mm_or_pd(_mm_and_pd(Below, Mid), _mm_andnot_pd(Below, Lo));
+        Hi = _mm_or_pd(_mm_andnot_pd(Below, Mid), _mm_and_pd(Below, Hi));
+    }
+    A.Lo = _mm_cvtsd_f64(Lo), B.Lo = _mm_cvtsd_f64(_mm_unpackhi_pd(Lo, Lo));
+    A.Hi = _mm_cvtsd_f64(Hi), B.Hi = _mm_cvtsd_f64(_mm_unpackhi_pd(Hi, Hi));
+#else
+    FlatSteps(A, Count);
+    FlatSteps(B, Count);
+#endif
+}
 } // namespace
 
 double WheelLoadBisection(const FWheelParams& Wheel, const FGroundSample& Ground, const FWheelKinematics& Motion,
@@ -265,22 +304,59 @@ void WheelLoadBisectionBatch(std::span<const FWheelParams* const> Wheels, std::s
                              std::span<double> LoadsN)
 {
     // The 18 steps of every wheel, interleaved: the steps of different wheels are independent, so their latencies
-    // overlap. Each wheel makes exactly the decisions of WheelLoadBisection (test Batch.*).
+    // overlap. A wheel whose interval lies above N* leaves the rounds: its remaining steps compare with FlatLoad
+    // alone, two wheels at a time (FlatSteps). Each wheel makes exactly the decisions of WheelLoadBisection (test
+    // Batch.BatchBisectionIsTheReferenceBisection).
     constexpr size_t Block = 64;
     FLoadSearch Search[Block] = {};
+    int Taken[Block] = {};
+    size_t Active[Block] = {}; // the wheels still in the full rounds
     for (size_t First = 0; First < Wheels.size(); First += Block)
     {
         const size_t Count = std::min(Block, Wheels.size() - First);
+        size_t ActiveCount = 0;
         for (size_t I = 0; I < Count; ++I)
         {
             const size_t W = First + I;
             Search[I] = FLoadSearch{Wheels[W], Grounds[W], Motions[W], States[W]->SlipLag};
             Search[I].Start(true, &States[W]->SinkageCache);
+            Taken[I] = Search[I].bOnGround ? 0 : PrepareBisectionSteps;
+            if (Search[I].bOnGround)
+                Active[ActiveCount++] = I;
         }
-        for (int Step = 0; Step < PrepareBisectionSteps; ++Step)
-            for (size_t I = 0; I < Count; ++I)
-                if (Search[I].bOnGround)
-                    Search[I].Step();
+        for (int Step = 0; Step < PrepareBisectionSteps && ActiveCount > 0; ++Step)
+        {
+            size_t Kept = 0;
+            for (size_t K = 0; K < ActiveCount; ++K)
+            {
+                const size_t I = Active[K];
+                if (Search[I].InFlatPart())
+                    continue; // leaves the rounds after Step steps
+                Search[I].Step();
+                Taken[I] = Step + 1;
+                Active[Kept++] = I;
+            }
+            ActiveCount = Kept;
+        }
+        // The flat parts, paired: the steps both still take together, the rest alone.
+        size_t Waiting = Block; // a wheel with flat steps left and no partner yet
+        for (size_t I = 0; I < Count; ++I)
+        {
+            if (Taken[I] == PrepareBisectionSteps)
+                continue;
+            if (Waiting == Block)
+            {
+                Waiting = I;
+                continue;
+            }
+            const int Both = PrepareBisectionSteps - std::max(Taken[I], Taken[Waiting]);
+            FlatSteps(Search[Waiting], Search[I], Both);
+            FlatSteps(Search[Waiting], PrepareBisectionSteps - Taken[Waiting] - Both);
+            FlatSteps(Search[I], PrepareBisectionSteps - Taken[I] - Both);
+            Waiting = Block;
+        }
+        if (Waiting != Block)
+            FlatSteps(Search[Waiting], PrepareBisectionSteps - Taken[Waiting]);
         for (size_t I = 0; I < Count; ++I)
             LoadsN[First + I] = Search[I].Load();
     }

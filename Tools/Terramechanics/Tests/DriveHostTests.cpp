@@ -598,7 +598,7 @@ TEST(Optimisations, KnownFlexibleModeChangesNoOtherBit)
         &FTyreContact::LugEmbedding, &FTyreContact::LugRatio, &FTyreContact::SoilCapacityN,
         &FTyreContact::InterfaceCapacityN, &FTyreContact::InterfaceShare, &FTyreContact::ShearCapacityN,
         &FTyreContact::GripRatio, &FTyreContact::ShearModulusM, &FTyreContact::RelaxationLengthM};
-    int Skipped = 0, Computed = 0;
+    int Skipped = 0, Computed = 0; // of the random loads
     for (int I = 0; I < 3000; ++I)
     {
         const FWheelParams& W = Wheels.Params[I % 2 ? RL : FL];
@@ -614,7 +614,8 @@ TEST(Optimisations, KnownFlexibleModeChangesNoOtherBit)
         ASSERT_TRUE(S.SinkageCache.Matches(G.Soil, W.Tyre)) << I;
         const double Star = S.SinkageCache.ThresholdN, Flat = S.SinkageCache.FlatSinkageM;
         const double Lag = 0.9 * U(Rng), ZMax = I % 5 == 0 ? 0.02 : 0.35;
-        for (double N : {Star * (0.5 + 1.5 * U(Rng)), Star, std::nextafter(Star, INFINITY)})
+        const double Random = Star * (0.5 + 1.5 * U(Rng));
+        for (double N : {Random, Star, std::nextafter(Star, INFINITY)})
         {
             const FTyreContact A = TyreOnSoil(G.Soil, W.Tyre, N, Lag, G.RutDepthM, ZMax, Flat);
             FTyreContact B;
@@ -628,12 +629,13 @@ TEST(Optimisations, KnownFlexibleModeChangesNoOtherBit)
             ASSERT_EQ(B.RigidSinkageM, bSkipped ? 0.0 : A.RigidSinkageM) << I;
             ASSERT_EQ(B.RigidPressurePa, bSkipped ? 0.0 : A.RigidPressurePa) << I;
             ASSERT_GT(A.RigidPressurePa, bSkipped ? W.Tyre.GroundPressurePa() : 0.0) << I; // flexible there, indeed
-            Skipped += bSkipped;
-            Computed += !bSkipped;
+            Skipped += N == Random && bSkipped;
+            Computed += N == Random && !bSkipped;
         }
     }
-    EXPECT_GT(Skipped, 2500);
-    EXPECT_GT(Computed, 3000);
+    // Both sides of N* were drawn (the random loads lie above it with odds 2 in 3).
+    EXPECT_GT(Skipped, 1500);
+    EXPECT_GT(Computed, 500);
 }
 
 TEST(Optimisations, SaturatingTanhIsTanh)

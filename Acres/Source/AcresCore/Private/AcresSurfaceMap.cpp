@@ -383,8 +383,8 @@ std::optional<size_t> FU8Grid::CellIndex(double X, double Y) const
 
 std::optional<uint8_t> FU8Grid::ValueAt(double X, double Y) const
 {
-    const std::optional<size_t> I = CellIndex(X, Y);
-    return I ? std::optional<uint8_t>(Cells[*I]) : std::nullopt;
+    int64_t Cell = -1;
+    return ValueAt(X, Y, Cell);
 }
 
 std::optional<uint8_t> FU8Grid::ValueAt(double X, double Y, int64_t& Cell) const
@@ -490,10 +490,8 @@ FSurfaceSelection SampleSurface(const FVehicleConfig& Config, const FSurfaceChoi
 
 const FSoilUnit* FSoilUnits::UnitAt(double X, double Y, int64_t* Cell) const
 {
-    int64_t Read = -1;
-    const auto V = Grid.ValueAt(X, Y, Read);
-    if (Cell)
-        *Cell = Read;
+    int64_t Unused = -1;
+    const auto V = Grid.ValueAt(X, Y, Cell ? *Cell : Unused);
     if (!V || *V == 255)
         return nullptr;
     for (const FSoilUnit& U : Units)

@@ -53,8 +53,8 @@ inline void PrefetchBytes(const void* Data, size_t Size)
 {
 #if defined(__GNUC__) || defined(__clang__)
     // Every 64-byte line the range touches: one every 64 bytes from the first, and the line of the last byte (a
-    // range that does not start on a line). Four lines per turn for a vehicle's state (110 lines); with a small
-    // constant size the loops unroll to the prefetches alone.
+    // range that does not start on a line). With a small constant size the loop unrolls to the prefetches alone; a
+    // vehicle's state (115 lines) is fetched a line per turn, spread out (Docs/Performance.md, "Tried and not kept").
     const char* P = static_cast<const char*>(Data);
     for (size_t Offset = 0; Offset < Size; Offset += 64)
         __builtin_prefetch(P + Offset, 1, 3);

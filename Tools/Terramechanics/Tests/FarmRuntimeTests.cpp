@@ -363,14 +363,6 @@ TEST(LargePages, BlocksAreAlignedUsableAndChecked)
     EXPECT_EQ(reinterpret_cast<uintptr_t>(Big.data()) % LargePageBytes, 0u);
     EXPECT_EQ(std::accumulate(Big.begin(), Big.end(), 0.0), static_cast<double>(Big.size()));
     EXPECT_EQ(std::accumulate(Small.begin(), Small.end(), 0.0), 200.0);
-    // Rut chunks in pooled nodes: a copy holds the same chunks and stays apart from the original.
-    FRutMap Ruts;
-    for (int I = 0; I < 3000; ++I)
-        Ruts.Press(0.25 * (I % 400), 4.0 * (I / 400), 0.1);
-    FRutMap Copy = Ruts;
-    Ruts.Press(1000.0, 1000.0, 0.1);
-    EXPECT_EQ(Copy.ChunkCount() + 1, Ruts.ChunkCount());
-    EXPECT_DOUBLE_EQ(Copy.DepthAt(0.25 * 17, 4.0), RutAfterPass(0.0, 0.1));
 }
 
 TEST(LargePages, TheKernelGivesLargePagesWhereItOffersThem)

@@ -1,7 +1,7 @@
-// AcresLargePages.h: memory for what a fleet reads all over the map each step (the farm's per-cell grids, the rut
-// chunks, the hosts), in 2 MiB pages where the OS offers them. At 1,000 vehicles the ground they stand on and their
-// states span some 15,000 pages of 4 KiB, more than the TLB holds, so each look-up would first walk the page table
-// (Docs/Performance.md, "Large pages"). Only where the memory lies changes; no result depends on it.
+// AcresLargePages.h: memory for what a fleet reads all over the map each step (the farm's per-cell grids, the
+// vehicles' hosts), in 2 MiB pages where the OS offers them. 1,000 vehicles read five grid cells each in as many
+// 4 KiB pages and 7 KB of state in two more, more pages than the TLB holds, so each read would first walk the page
+// table (Docs/Performance.md, "Large pages"). Only where the memory lies changes; no result depends on it.
 #pragma once
 
 #include <cstddef>
@@ -21,7 +21,7 @@ inline constexpr size_t LargePageMinBytes = size_t{1} << 20;
 void* AllocateLargePages(size_t Bytes);
 void FreeLargePages(void* Data) noexcept;
 
-/// The process's large-page memory: pools of blocks up to 8 KiB (a rut chunk, a vehicle host) whose chunks grow
+/// The process's large-page memory: pools of blocks up to 8 KiB (a vehicle's host) whose chunks grow
 /// into large pages, and larger requests in large pages of their own (std::pmr::synchronized_pool_resource over
 /// AllocateLargePages). Thread-safe; never destroyed, so a static container may free into it at exit.
 std::pmr::memory_resource& LargePageMemory();

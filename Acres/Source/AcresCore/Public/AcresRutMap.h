@@ -2,7 +2,6 @@
 // driven, not with the map. Used by the farm runtime and, without a farm, by each vehicle.
 #pragma once
 
-#include "AcresLargePages.h"
 #include "AcresSimModel.h"
 
 #include <algorithm>
@@ -117,12 +116,9 @@ public:
         float VolumeM3 = 0.0f; ///< rut volume of the chunk: sum of depth x cell area
         bool IsTilled(int Index) const { return (Tilled[Index >> 3] >> (Index & 7)) & 1; }
     };
-    /// The chunks by key, for saving; the key packs the chunk coordinates (ChunkKey). The nodes lie in large pages
-    /// (AcresLargePages.h): a fleet's wheels read chunks all over the map.
-    using FChunkMap = std::unordered_map<uint64_t, FChunk, std::hash<uint64_t>, std::equal_to<uint64_t>,
-                                         TLargePageAllocator<std::pair<const uint64_t, FChunk>>>;
-    const FChunkMap& AllChunks() const { return Chunks; }
-    FChunkMap& AllChunks() { return Chunks; }
+    /// The chunks by key, for saving; the key packs the chunk coordinates (ChunkKey).
+    const std::unordered_map<uint64_t, FChunk>& AllChunks() const { return Chunks; }
+    std::unordered_map<uint64_t, FChunk>& AllChunks() { return Chunks; }
     static uint64_t ChunkKey(int64_t ChunkX, int64_t ChunkY);
     static void ChunkCoords(uint64_t Key, int64_t& ChunkX, int64_t& ChunkY);
     static int64_t CellOf(double M);
@@ -143,7 +139,7 @@ private:
     }
     FChunk& Get(int64_t CellX, int64_t CellY, int& Index);
     static uint64_t NextGeneration();
-    FChunkMap Chunks;
+    std::unordered_map<uint64_t, FChunk> Chunks;
     uint64_t Generation;
 };
 } // namespace Acres

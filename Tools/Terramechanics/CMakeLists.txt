@@ -5,6 +5,7 @@ find_package(CLI11 REQUIRED)
 # Shared by the tools and the tests: JSON writers of the model outputs, the soil library copy.
 add_library(TerramechanicsTooling STATIC
   DriveHost.cpp
+  LargePages.cpp
   Plot.cpp
   SoilLibraryFile.cpp
   ToolConfig.cpp

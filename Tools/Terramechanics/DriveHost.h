@@ -6,9 +6,9 @@
 #pragma once
 
 #include "AcresFarmRuntime.h"
-#include "AcresLargePages.h"
 #include "AcresVehicleStep.h"
 #include "AcresWheelGround.h"
+#include "LargePages.h"
 
 #include <array>
 #include <memory>
@@ -35,9 +35,12 @@ public:
     /// vehicle keeps its own ruts); a fleet shares one configuration.
     FDriveHost(const FVehicleConfig& Config, const FMapFiles& Map, FAcresFarmRuntime* Farm, const FHostOptions& Options,
                double X, double Y, double YawRad);
-    /// Hosts live in large pages (AcresLargePages.h): a fleet of 1,000 is 7 MB read in every step.
+    /// Hosts live in large pages (LargePages.h): a fleet of 1,000 is 7.3 MB read in every step.
     static void* operator new(size_t Bytes) { return LargePageMemory().allocate(Bytes, alignof(FDriveHost)); }
-    static void operator delete(void* Data, size_t Bytes) { LargePageMemory().deallocate(Data, Bytes, alignof(FDriveHost)); }
+    static void operator delete(void* Data, size_t Bytes)
+    {
+        LargePageMemory().deallocate(Data, Bytes, alignof(FDriveHost));
+    }
 
     /// One physics step with the driver's controls, the front wheels' steering angle [rad, + left] and the pull
     /// of an implement at the hitch [N, backwards along the heading].

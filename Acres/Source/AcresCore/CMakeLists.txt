@@ -5,7 +5,6 @@ add_library(AcresCore STATIC
   Private/AcresEngineBoundary.cpp
   Private/AcresFarmRuntime.cpp
   Private/AcresFileIO.cpp
-  Private/AcresLargePages.cpp
   Private/AcresMapConfig.cpp
   Private/AcresRutMap.cpp
   Private/AcresSimModel.cpp

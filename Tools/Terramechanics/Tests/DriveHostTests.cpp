@@ -7,9 +7,12 @@
 #include "TestSupport.h"
 
 #include <bit>
+#include <cstdio>
 #include <cstring>
+#include <fstream>
 #include <gtest/gtest.h>
 #include <memory>
+#include <numeric>
 #include <random>
 
 using namespace Acres;
@@ -828,4 +831,93 @@ TEST(Optimisations, FourEqualCellsAreTheBlend)
     }
     EXPECT_GT(Equal, 10000);
     EXPECT_GT(Blended, 1000);
+}
+
+// ---- Large pages (LargePages.h): where the hosts lie ------------------------------------------------------------
+
+namespace
+{
+#if defined(__SANITIZE_ADDRESS__)
+constexpr bool bSanitized = true;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+constexpr bool bSanitized = true;
+#else
+constexpr bool bSanitized = false;
+#endif
+#else
+constexpr bool bSanitized = false;
+#endif
+
+// [kB] AnonHugePages of the mapping of /proc/self/smaps that holds Address; -1 where there is no smaps.
+long HugePagesKbAt(const void* Address)
+{
+    std::ifstream In("/proc/self/smaps");
+    if (!In)
+        return -1;
+    const auto A = reinterpret_cast<uintptr_t>(Address);
+    bool bInside = false;
+    std::string Line;
+    while (std::getline(In, Line))
+    {
+        unsigned long Lo = 0, Hi = 0;
+        if (std::sscanf(Line.c_str(), "%lx-%lx ", &Lo, &Hi) == 2 && Line.find(':') > Line.find('-'))
+            bInside = Lo <= A && A < Hi;
+        else if (bInside && Line.rfind("AnonHugePages:", 0) == 0)
+            return std::stol(Line.substr(14));
+    }
+    return 0;
+}
+// The kernel's THP setting: "always", "madvise", "never", or "" where there is none.
+std::string TransparentHugePages()
+{
+    std::ifstream In("/sys/kernel/mm/transparent_hugepage/enabled");
+    std::string Line;
+    std::getline(In, Line);
+    const size_t Open = Line.find('['), Close = Line.find(']');
+    return Open == std::string::npos || Close == std::string::npos ? "" : Line.substr(Open + 1, Close - Open - 1);
+}
+} // namespace
+
+TEST(LargePages, BlocksAreAlignedUsableAndChecked)
+{
+    // Whole aligned pages for every size, zero included; sizes that cannot be met throw instead of wrapping around.
+    for (size_t Bytes : {size_t{0}, size_t{1}, LargePageBytes, LargePageBytes + 1})
+    {
+        void* P = AllocateLargePages(Bytes);
+        EXPECT_EQ(reinterpret_cast<uintptr_t>(P) % LargePageBytes, 0u) << Bytes;
+        std::memset(P, 0xab, std::max<size_t>(Bytes, 1));
+        FreeLargePages(P);
+    }
+    EXPECT_THROW(AllocateLargePages(static_cast<size_t>(-1)), std::bad_alloc);
+    // The pool: a large request lies in pages of its own, a host-sized one in a pool block; both keep what was put in.
+    std::pmr::memory_resource& M = LargePageMemory();
+    auto* Big = static_cast<unsigned char*>(M.allocate(LargePageMinBytes, 64));
+    auto* Small = static_cast<unsigned char*>(M.allocate(sizeof(FDriveHost), alignof(FDriveHost)));
+    EXPECT_EQ(reinterpret_cast<uintptr_t>(Big) % LargePageBytes, 0u);
+    EXPECT_EQ(reinterpret_cast<uintptr_t>(Small) % alignof(FDriveHost), 0u);
+    std::memset(Big, 1, LargePageMinBytes);
+    std::memset(Small, 2, sizeof(FDriveHost));
+    EXPECT_EQ(std::accumulate(Big, Big + LargePageMinBytes, size_t{0}), LargePageMinBytes);
+    EXPECT_EQ(std::accumulate(Small, Small + sizeof(FDriveHost), size_t{0}), 2 * sizeof(FDriveHost));
+    M.deallocate(Small, sizeof(FDriveHost), alignof(FDriveHost));
+    M.deallocate(Big, LargePageMinBytes, 64);
+}
+
+TEST(LargePages, TheKernelGivesLargePagesWhereItOffersThem)
+{
+    // The point of the large pages: where the kernel offers them on request (madvise) or always, a block of the
+    // pool's chunk size is backed by 2 MiB pages once touched. 6 MiB: at least two whole pages whatever touched the
+    // first.
+    const std::string Mode = TransparentHugePages();
+    const size_t Bytes = 3 * LargePageBytes;
+    auto* P = static_cast<char*>(LargePageMemory().allocate(Bytes, 64));
+    for (size_t I = 0; I < Bytes; I += 4096)
+        P[I] = 1;
+    const long Kb = HugePagesKbAt(P + LargePageBytes);
+    LargePageMemory().deallocate(P, Bytes, 64);
+    if ((Mode == "always" || Mode == "madvise") && !bSanitized)
+        EXPECT_GE(Kb, 2048) << "THP is " << Mode;
+    else
+        EXPECT_GE(Kb, 0) << "THP is '" << Mode << "'"; // no THP, or the sanitizer's own allocator: aligned only
 }

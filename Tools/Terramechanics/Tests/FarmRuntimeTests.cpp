@@ -2,16 +2,11 @@
 // saves (round trip, truncated, corrupt, a crash in the middle of a save).
 #include "AcresFarmRuntime.h"
 #include "AcresFileIO.h"
-#include "AcresLargePages.h"
 #include "AcresRutMap.h"
 #include "TestSupport.h"
 
 #include <cmath>
 #include <csignal>
-#include <cstdio>
-#include <cstring>
-#include <fstream>
-#include <numeric>
 #include <filesystem>
 #include <gtest/gtest.h>
 #include <sys/wait.h>
@@ -298,86 +293,4 @@ TEST(FarmLayout, BadLayoutsAndAFullSizeFarm)
     Big.Width = Big.Height = 595;
     ASSERT_TRUE(F.Init(Big, Error));
     EXPECT_LT(F.MemoryBytes(), 10u << 20);
-}
-
-// ---- Large pages (AcresLargePages.h): where the farm's grids, the rut chunks and the hosts lie ----------------------
-
-namespace
-{
-#if defined(__SANITIZE_ADDRESS__)
-constexpr bool bSanitized = true;
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer)
-constexpr bool bSanitized = true;
-#else
-constexpr bool bSanitized = false;
-#endif
-#else
-constexpr bool bSanitized = false;
-#endif
-
-// [kB] AnonHugePages of the mapping of /proc/self/smaps that holds Address; -1 where there is no smaps.
-long HugePagesKbAt(const void* Address)
-{
-    std::ifstream In("/proc/self/smaps");
-    if (!In)
-        return -1;
-    const auto A = reinterpret_cast<uintptr_t>(Address);
-    bool bInside = false;
-    std::string Line;
-    while (std::getline(In, Line))
-    {
-        unsigned long Lo = 0, Hi = 0;
-        if (std::sscanf(Line.c_str(), "%lx-%lx ", &Lo, &Hi) == 2 && Line.find(':') > Line.find('-'))
-            bInside = Lo <= A && A < Hi;
-        else if (bInside && Line.rfind("AnonHugePages:", 0) == 0)
-            return std::stol(Line.substr(14));
-    }
-    return 0;
-}
-// The kernel's THP setting: "always", "madvise", "never", or "" where there is none.
-std::string TransparentHugePages()
-{
-    std::ifstream In("/sys/kernel/mm/transparent_hugepage/enabled");
-    std::string Line;
-    std::getline(In, Line);
-    const size_t Open = Line.find('['), Close = Line.find(']');
-    return Open == std::string::npos || Close == std::string::npos ? "" : Line.substr(Open + 1, Close - Open - 1);
-}
-} // namespace
-
-TEST(LargePages, BlocksAreAlignedUsableAndChecked)
-{
-    // Whole aligned pages for every size, zero included; sizes that cannot be met throw instead of wrapping around.
-    for (size_t Bytes : {size_t{0}, size_t{1}, LargePageBytes, LargePageBytes + 1})
-    {
-        void* P = AllocateLargePages(Bytes);
-        EXPECT_EQ(reinterpret_cast<uintptr_t>(P) % LargePageBytes, 0u) << Bytes;
-        std::memset(P, 0xab, std::max<size_t>(Bytes, 1));
-        FreeLargePages(P);
-    }
-    EXPECT_THROW(AllocateLargePages(static_cast<size_t>(-1)), std::bad_alloc);
-    EXPECT_THROW(TLargePageAllocator<double>().allocate(static_cast<size_t>(-1) / 4), std::bad_array_new_length);
-    // A farm-sized grid lies in pages of its own; a small one comes from a pool. Both hold what was put in.
-    TLargePageVector<float> Big(LargePageMinBytes / sizeof(float) + 7, 1.0f), Small(100, 2.0f);
-    EXPECT_EQ(reinterpret_cast<uintptr_t>(Big.data()) % LargePageBytes, 0u);
-    EXPECT_EQ(std::accumulate(Big.begin(), Big.end(), 0.0), static_cast<double>(Big.size()));
-    EXPECT_EQ(std::accumulate(Small.begin(), Small.end(), 0.0), 200.0);
-}
-
-TEST(LargePages, TheKernelGivesLargePagesWhereItOffersThem)
-{
-    // The point of the large pages: where the kernel offers them on request (madvise) or always, a block the farm
-    // would use is backed by 2 MiB pages once touched. 6 MiB: at least two whole pages whatever touched the first.
-    const std::string Mode = TransparentHugePages();
-    const size_t Bytes = 3 * LargePageBytes;
-    char* P = static_cast<char*>(AllocateLargePages(Bytes));
-    for (size_t I = 0; I < Bytes; I += 4096)
-        P[I] = 1;
-    const long Kb = HugePagesKbAt(P + LargePageBytes);
-    FreeLargePages(P);
-    if ((Mode == "always" || Mode == "madvise") && !bSanitized)
-        EXPECT_GE(Kb, 2048) << "THP is " << Mode;
-    else
-        EXPECT_GE(Kb, 0) << "THP is '" << Mode << "'"; // no THP (or the sanitizer's own allocator): aligned only
 }

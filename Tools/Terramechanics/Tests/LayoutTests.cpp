@@ -45,7 +45,7 @@ TEST(EngineFree, NoEngineHeader)
         {
             const bool bProject = H.rfind("Acres", 0) == 0;
             const bool bStandard = H.find('.') == std::string::npos && H.find('/') == std::string::npos;
-            const bool bPosix = H == "fcntl.h" || H == "unistd.h" || H == "sys/stat.h" || H == "sys/mman.h";
+            const bool bPosix = H == "fcntl.h" || H == "unistd.h" || H == "sys/stat.h";
             const bool bJson = H == "nlohmann/json.hpp";
             const bool bIntrinsics = H == "emmintrin.h"; // the compiler's SSE2 intrinsics (the rut footprint)
             EXPECT_TRUE(bProject || bStandard || bPosix || bJson || bIntrinsics) << Entry.path() << " includes " << H;

@@ -340,7 +340,7 @@ std::string FAcresFarmRuntime::Serialize() const
     Put(P, GridWidth);
     Put(P, GridHeight);
     Put(P, LayoutHash);
-    for (const TLargePageVector<float>* V : {&Theta, &Pond, &Film})
+    for (const std::vector<float>* V : {&Theta, &Pond, &Film})
         P.append(reinterpret_cast<const char*>(V->data()), V->size() * sizeof(float));
     // Chunks in key order, so the same state gives the same bytes.
     std::vector<uint64_t> Keys;
@@ -414,7 +414,7 @@ bool FAcresFarmRuntime::Deserialize(const std::string& Bytes, const std::string&
                 std::to_string(Ht) + ", this map " + std::to_string(GridWidth) + " x " + std::to_string(GridHeight) + ")";
         return false;
     }
-    for (TLargePageVector<float>* V : {&Next.Theta, &Next.Pond, &Next.Film})
+    for (std::vector<float>* V : {&Next.Theta, &Next.Pond, &Next.Film})
         R.Bytes(V->data(), V->size() * sizeof(float));
     const uint64_t Chunks = R.Get<uint64_t>();
     if (!R.bGood || Chunks > (Bytes.size() - R.At) / (sizeof(uint64_t) + sizeof(FRutMap::FChunk::Depth)))
@@ -460,7 +460,7 @@ bool FAcresFarmRuntime::Deserialize(const std::string& Bytes, const std::string&
             Error = FileName + ": a water content outside 0 .. 1";
             return false;
         }
-    for (const TLargePageVector<float>* V : {&Next.Pond, &Next.Film})
+    for (const std::vector<float>* V : {&Next.Pond, &Next.Film})
         for (float X : *V)
             if (!std::isfinite(X) || X < 0.0f || X > 1e6f)
             {

@@ -7,7 +7,6 @@
 // The water model is this project's design (the page Soil Water is not available): Docs/SoilWater.md.
 #pragma once
 
-#include "AcresLargePages.h"
 #include "AcresRutMap.h"
 #include "AcresSoilModel.h"
 
@@ -123,15 +122,15 @@ private:
 
     double OriginX = 0, OriginY = 0, Time = 0;
     uint32_t GridWidth = 0, GridHeight = 0;
-    TLargePageVector<float> Theta, Pond, Film;           // per cell: water content, ponded volume [m^3], rain film [m]
-    TLargePageVector<const FSoilClass*> Classes;         // per cell, nullptr for hard
+    std::vector<float> Theta, Pond, Film;           // per cell: water content, ponded volume [m^3], rain film [m]
+    std::vector<const FSoilClass*> Classes;         // per cell, nullptr for hard
     // Per library class, the constants of the water model (theta_s at rho_f, field capacity, wilting point).
     struct FClassWater
     {
         double ThetaS = 0, ThetaFc = 0, ThetaWp = 0;
     };
     std::vector<FClassWater> ClassWater;
-    TLargePageVector<float> Compaction;                  // per cell, traffic compaction of the template
+    std::vector<float> Compaction;                  // per cell, traffic compaction of the template
     uint64_t LayoutHash = 0;                        // classes and compaction, checked on load
     FRutMap RutMap;
 };

@@ -1,4 +1,4 @@
-#include "AcresLargePages.h"
+#include "LargePages.h"
 
 #include <algorithm>
 #include <cstdlib>
@@ -7,7 +7,7 @@
 #include <sys/mman.h>
 #endif
 
-namespace Acres
+namespace Acres::Host
 {
 void* AllocateLargePages(size_t Bytes)
 {
@@ -33,7 +33,9 @@ class FLargePageResource final : public std::pmr::memory_resource
 {
     void* do_allocate(size_t Bytes, size_t Alignment) override
     {
-        return Bytes >= LargePageMinBytes ? AllocateLargePages(Bytes) : ::operator new(Bytes, std::align_val_t{Alignment});
+        if (Bytes >= LargePageMinBytes)
+            return AllocateLargePages(Bytes);
+        return ::operator new(Bytes, std::align_val_t{Alignment});
     }
     void do_deallocate(void* Data, size_t Bytes, size_t Alignment) override
     {
@@ -45,7 +47,7 @@ class FLargePageResource final : public std::pmr::memory_resource
     bool do_is_equal(const std::pmr::memory_resource& Other) const noexcept override { return this == &Other; }
 };
 #if defined(__SANITIZE_ADDRESS__)
-constexpr bool bPooled = false; // AddressSanitizer sees each block on its own, so an overrun is caught
+constexpr bool bPooled = false;
 #elif defined(__has_feature)
 #if __has_feature(address_sanitizer)
 constexpr bool bPooled = false;
@@ -67,4 +69,4 @@ std::pmr::memory_resource& LargePageMemory()
         new std::pmr::synchronized_pool_resource(std::pmr::pool_options{4096, 8192}, Upstream);
     return *Pool;
 }
-} // namespace Acres
+} // namespace Acres::Host

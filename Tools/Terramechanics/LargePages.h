@@ -1,0 +1,28 @@
+// LargePages.h: the headless host's memory for the vehicles' states, in 2 MiB pages where the OS offers them. A fleet
+// of 1,000 reads 7.3 MB of host state in every step, one vehicle after the other: in 4 KiB pages that is 1,800 pages,
+// which with the ground the wheels stand on is more than the TLB holds, so reads would wait for page walks
+// (Docs/Performance.md, "Large pages"). Only where the memory lies changes; no result depends on it. The game's pawn
+// has the engine's allocator instead.
+#pragma once
+
+#include <cstddef>
+#include <memory_resource>
+
+namespace Acres::Host
+{
+inline constexpr size_t LargePageBytes = size_t{2} << 20; ///< [B] a transparent huge page on x86-64 Linux
+/// Requests from this size on go whole into large pages; smaller ones come from pools carved out of them.
+inline constexpr size_t LargePageMinBytes = size_t{1} << 20;
+
+/// At least Bytes, rounded up to whole large pages and aligned to one, advised for transparent huge pages on Linux
+/// (madvise before the first touch; elsewhere, or where the kernel refuses, plain aligned memory). Throws
+/// std::bad_alloc. Freed by FreeLargePages.
+void* AllocateLargePages(size_t Bytes);
+void FreeLargePages(void* Data) noexcept;
+
+/// The host's large-page memory: pools of blocks up to 8 KiB (a host is 7.3 KB) whose chunks grow into large pages,
+/// larger requests in large pages of their own (std::pmr::synchronized_pool_resource over AllocateLargePages).
+/// Thread-safe; never destroyed, so a static object may free into it at exit. Under AddressSanitizer every block
+/// is allocated on its own, so that an overrun is caught.
+std::pmr::memory_resource& LargePageMemory();
+} // namespace Acres::Host

@@ -14,11 +14,11 @@ inline constexpr size_t LargePageBytes = size_t{2} << 20; ///< [B] a transparent
 /// Requests from this size on go whole into large pages; smaller ones come from pools carved out of them.
 inline constexpr size_t LargePageMinBytes = size_t{1} << 20;
 
-/// At least Bytes, rounded up to whole large pages and aligned to one, advised for transparent huge pages on Linux
-/// (madvise before the first touch; elsewhere, or where the kernel refuses, plain aligned memory). Throws
-/// std::bad_alloc. Freed by FreeLargePages.
+/// At least Bytes, rounded up to whole large pages and aligned to one: on Linux a fresh mapping advised for
+/// transparent huge pages before its first touch (where the kernel refuses, plain pages); elsewhere aligned memory.
+/// Throws std::bad_alloc. Freed by FreeLargePages with the same Bytes.
 void* AllocateLargePages(size_t Bytes);
-void FreeLargePages(void* Data) noexcept;
+void FreeLargePages(void* Data, size_t Bytes) noexcept;
 
 /// The host's large-page memory: pools of blocks up to 8 KiB (a host is 7.3 KB) whose chunks grow into large pages,
 /// larger requests in large pages of their own (std::pmr::synchronized_pool_resource over AllocateLargePages).

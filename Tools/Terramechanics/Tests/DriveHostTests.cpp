@@ -887,7 +887,7 @@ TEST(LargePages, BlocksAreAlignedUsableAndChecked)
         void* P = AllocateLargePages(Bytes);
         EXPECT_EQ(reinterpret_cast<uintptr_t>(P) % LargePageBytes, 0u) << Bytes;
         std::memset(P, 0xab, std::max<size_t>(Bytes, 1));
-        FreeLargePages(P);
+        FreeLargePages(P, Bytes);
     }
     EXPECT_THROW(AllocateLargePages(static_cast<size_t>(-1)), std::bad_alloc);
     // The pool: a large request lies in pages of its own, a host-sized one in a pool block; both keep what was put in.

@@ -149,10 +149,10 @@ void FDriveHost::EndStep()
         const double Width = Wheels.Params[I].Tyre.WidthM;
         if (Farm)
             Farm->Wheel(ContactPoints[I].X, ContactPoints[I].Y, Heading, F.BackM, F.AheadM, Width, P.WheelDepthM,
-                        &PressHints[I]);
+                        &PressHints[I], &PressMemos[I]);
         else
             OwnRuts.PressFootprint(ContactPoints[I].X, ContactPoints[I].Y, Heading, F.BackM, F.AheadM, Width,
-                                   P.WheelDepthM, &PressHints[I]);
+                                   P.WheelDepthM, &PressHints[I], &PressMemos[I]);
     }
     FarmClock += Dt;
     if (Farm && Options.bAdvanceFarm && FarmClock >= Options.FarmStepS)

@@ -63,6 +63,7 @@ public:
     std::array<FPoint2, WheelCount> ContactPoints;
     std::array<FSoilInputs, WheelCount> SoilInputs;
     std::array<FRutMap::FHint, WheelCount> PressHints;
+    std::array<FRutMap::FPressMemo, WheelCount> PressMemos; ///< skips a press that changes no cell
     FRutMap OwnRuts;
     FWheelStepInput In;
     const FVehicleConfig& Config() const { return VehicleConfig; }

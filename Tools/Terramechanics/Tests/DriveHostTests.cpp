@@ -14,6 +14,7 @@
 #include <memory>
 #include <numeric>
 #include <random>
+#include <utility>
 
 using namespace Acres;
 using namespace Acres::Host;
@@ -454,6 +455,75 @@ TEST(Optimisations, RutHintsChangeNothing)
         const auto It = Hinted.AllChunks().find(Key);
         ASSERT_NE(It, Hinted.AllChunks().end());
         EXPECT_EQ(std::memcmp(&It->second, &Chunk, sizeof(FRutMap::FChunk)), 0);
+    }
+}
+
+TEST(Optimisations, PressMemoSkipsOnlyPressesThatChangeNothing)
+{
+    // A wheel's press memo (FRutMap::FPressMemo) against the plain walk: the same map, byte for byte, after every
+    // step of drives along the axes, at 45 degrees, turning, creeping, reversing, on a cell edge, with the depth
+    // and the contact's back and front varying, tillage under the wheel and a Clear. The memo must also skip: two in
+    // three presses driving along an axis here, a few at 45 degrees (more distinct cell edges), none while turning
+    // (the heading changes every step).
+    struct FCase
+    {
+        const char* Name;
+        double HeadingRad, TurnRadPerStep, SpeedMS, X, Y;
+        double MinSkipShare, MaxSkipShare;
+    };
+    const FCase Cases[] = {
+        {"east", 0.0, 0.0, 2.0, 3.1, 7.3, 0.5, 1.0},
+        {"north on a cell edge", Pi / 2, 0.0, 2.0, 10.0, -3.0, 0.5, 1.0},
+        {"north-east", Pi / 4, 0.0, 2.0, -4.2, 1.9, 0.02, 1.0},
+        {"reversing", Pi, 0.0, -1.5, 0.7, 0.2, 0.5, 1.0},
+        {"creeping", 0.1, 0.0, 1e-4, 5.0, 5.0, 0.3, 1.0},
+        {"turning", 0.0, 0.004, 2.0, 0.0, 0.0, 0.0, 0.0},
+    };
+    for (const FCase& C : Cases)
+    {
+        SCOPED_TRACE(C.Name);
+        FRutMap Memoed, Plain;
+        FRutMap::FHint Hint;
+        FRutMap::FPressMemo Memo;
+        std::mt19937_64 Rng(11);
+        std::uniform_real_distribution<double> U(0.0, 1.0);
+        constexpr double Dt = 1.0 / 120.0;
+        double X = C.X, Y = C.Y, Heading = C.HeadingRad;
+        int Skipped = 0, Pressed = 0;
+        for (int Step = 0; Step < 6000; ++Step)
+        {
+            Heading += C.TurnRadPerStep;
+            const FSinCos H = FSinCos::Of(Heading);
+            const double Travel = C.SpeedMS * Dt * (1.0 + 0.2 * (U(Rng) - 0.5));
+            X += Travel * H.Cos, Y += Travel * H.Sin;
+            const double Back = 0.15 + 0.004 * (U(Rng) - 0.5), Ahead = 0.2 + 0.002 * U(Rng) + std::abs(Travel);
+            // Mostly a steady depth with noise; now and then deeper, shallower or none.
+            const double R = U(Rng);
+            const double Depth = R < 0.02 ? 0.0 : (R < 0.05 ? 0.09 : (R < 0.08 ? 0.005 : 0.03 + 0.004 * U(Rng)));
+            Memoed.PressFootprint(X, Y, H, Back, Ahead, 0.65, Depth, &Hint, &Memo);
+            Plain.PressFootprint(X, Y, H, Back, Ahead, 0.65, Depth);
+            if (Depth > 0.0)
+                (Memo.XM == X && Memo.YM == Y ? Pressed : Skipped) += 1;
+            if (Step % 301 == 300) // tillage under the wheel: the cells the memo vouches for become shallower
+                Memoed.Till(X, Y), Plain.Till(X, Y), Memoed.Till(X - 0.2 * H.Cos, Y - 0.2 * H.Sin),
+                    Plain.Till(X - 0.2 * H.Cos, Y - 0.2 * H.Sin);
+            if (Step == 4000)
+                Memoed.Clear(), Plain.Clear();
+            if (Step % 10 != 0 && Step != 5999)
+                continue;
+            const FRutMap& M = Memoed; // read-only access, which keeps the memo
+            ASSERT_EQ(M.ChunkCount(), Plain.ChunkCount()) << Step;
+            for (const auto& [Key, Chunk] : std::as_const(Plain).AllChunks())
+            {
+                const auto It = M.AllChunks().find(Key);
+                ASSERT_NE(It, M.AllChunks().end()) << Step;
+                ASSERT_EQ(std::memcmp(&It->second, &Chunk, sizeof(FRutMap::FChunk)), 0) << Step;
+            }
+        }
+        EXPECT_GT(std::as_const(Plain).AllChunks().size(), 0u);
+        const double Share = static_cast<double>(Skipped) / (Skipped + Pressed);
+        EXPECT_GE(Share, C.MinSkipShare) << Skipped << " of " << Skipped + Pressed;
+        EXPECT_LE(Share, C.MaxSkipShare) << Skipped << " of " << Skipped + Pressed;
     }
 }
 

@@ -224,9 +224,9 @@ void FAcresFarmRuntime::Wheel(double X, double Y, double HeadingRad, double Back
 }
 
 void FAcresFarmRuntime::Wheel(double X, double Y, const FSinCos& Heading, double BackM, double AheadM, double WidthM,
-                              double WheelDepthM, FRutMap::FHint* Hint)
+                              double WheelDepthM, FRutMap::FHint* Hint, FRutMap::FPressMemo* Memo)
 {
-    RutMap.PressFootprint(X, Y, Heading, BackM, AheadM, WidthM, WheelDepthM, Hint);
+    RutMap.PressFootprint(X, Y, Heading, BackM, AheadM, WidthM, WheelDepthM, Hint, Memo);
 }
 
 void FAcresFarmRuntime::Till(double X, double Y, double HeadingRad, double WidthM, double LengthM)

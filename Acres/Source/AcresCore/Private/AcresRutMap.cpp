@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <bit>
 #include <cmath>
 #if defined(__SSE2__) || defined(_M_X64)
 #include <emmintrin.h>
@@ -17,6 +18,8 @@ namespace Acres
 namespace
 {
 int64_t FloorDiv(int64_t A, int64_t B) { return (A >= 0) ? A / B : -((-A + B - 1) / B); }
+/// The last index of the walk's points over a length: ceil(L / 0.125), at least 0.
+int FootprintPoints(double LengthM) { return std::max(0, static_cast<int>(std::ceil(LengthM / FootprintStepM))); }
 
 // The footprint walk of PressFootprint: along the heading from BackM behind (x, y) to AheadM ahead, across the width,
 // in steps of 0.125 m; calls Visit(CellX, CellY) for each point whose cell differs from the point before's. Cells are
@@ -24,13 +27,16 @@ int64_t FloorDiv(int64_t A, int64_t B) { return (A >= 0) ? A / B : -((-A + B - 1
 // 4 is exact, so 4 B + 4 A rounds to 4 fl(B + A) (a sum in the subnormal range is exact), and the walk saves a
 // product per point. With SSE2, and while the footprint lies within 10^8 m of the origin (int32 cells), both
 // coordinates of a point take one vector sum and truncation: the same cells (test FootprintCellsAreFloorToInt).
+// Margins, where given (SSE2 path only; false where the walk took the scalar path): the least distance of any point
+// to the lower and the upper edge of its cell, {down x, down y, up x, up y} [cells] (FPressMemo).
 template <typename TVisit>
-ACRES_INLINE inline void ForEachFootprintCell(double XM, double YM, const FSinCos& Heading, double BackM, double AheadM,
-                                              double WidthM, bool bVector, const TVisit& Visit)
+ACRES_INLINE inline bool ForEachFootprintCell(double XM, double YM, const FSinCos& Heading, double BackM, double AheadM,
+                                              double WidthM, bool bVector, const TVisit& Visit,
+                                              double* Margins = nullptr)
 {
     const double Cx = Heading.Cos, Cy = Heading.Sin;
-    const int Along = std::max(0, static_cast<int>(std::ceil((BackM + AheadM) / FootprintStepM)));
-    const int Across = std::max(0, static_cast<int>(std::ceil(WidthM / FootprintStepM)));
+    const int Along = FootprintPoints(BackM + AheadM);
+    const int Across = FootprintPoints(WidthM);
     constexpr double Scale = 1.0 / RutCellM; // 4: cells per metre
     alignas(16) double Offsets[2 * 81]; // 4 x, 4 y of the offsets across the width (at most 10 m / 0.125 m + 1)
     for (int K = 0; K <= Across; ++K)
@@ -45,7 +51,8 @@ ACRES_INLINE inline void ForEachFootprintCell(double XM, double YM, const FSinCo
     {
         // floor = truncation, minus one where the truncation lies above the value (FloorToInt's rule); the two
         // int32 cells of a point packed in 64 bits (x low), so the test against the point before is one compare.
-        const __m128d Four = _mm_set1_pd(Scale);
+        const __m128d Four = _mm_set1_pd(Scale), One = _mm_set1_pd(1.0);
+        __m128d Down = One, Up = One;
         uint64_t Last = 0x8000000080000000ull; // cells of -2^31: beyond 10^8 m, never a point's
         for (int I = 0; I <= Along; ++I)
         {
@@ -56,7 +63,14 @@ ACRES_INLINE inline void ForEachFootprintCell(double XM, double YM, const FSinCo
                 const __m128d V = _mm_add_pd(B, _mm_load_pd(Offsets + 2 * K));
                 const __m128i T = _mm_cvttpd_epi32(V);
                 const __m128i Above = _mm_shuffle_epi32(_mm_castpd_si128(_mm_cmplt_pd(V, _mm_cvtepi32_pd(T))), 0x08);
-                const uint64_t Cells = static_cast<uint64_t>(_mm_cvtsi128_si64(_mm_add_epi32(T, Above)));
+                const __m128i Floor = _mm_add_epi32(T, Above);
+                if (Margins)
+                {
+                    const __m128d Frac = _mm_sub_pd(V, _mm_cvtepi32_pd(Floor)); // in [0, 1)
+                    Down = _mm_min_pd(Down, Frac);
+                    Up = _mm_min_pd(Up, _mm_sub_pd(One, Frac));
+                }
+                const uint64_t Cells = static_cast<uint64_t>(_mm_cvtsi128_si64(Floor));
                 if (Cells == Last)
                     continue;
                 Last = Cells;
@@ -64,7 +78,12 @@ ACRES_INLINE inline void ForEachFootprintCell(double XM, double YM, const FSinCo
                       static_cast<int64_t>(static_cast<int32_t>(static_cast<uint32_t>(Cells >> 32))));
             }
         }
-        return;
+        if (Margins)
+        {
+            _mm_storeu_pd(Margins, Down);
+            _mm_storeu_pd(Margins + 2, Up);
+        }
+        return true;
     }
 #else
     static_cast<void>(bVector);
@@ -84,6 +103,7 @@ ACRES_INLINE inline void ForEachFootprintCell(double XM, double YM, const FSinCo
             Visit(CellX, CellY);
         }
     }
+    return false;
 }
 
 bool FootprintInRange(double XM, double YM, const FSinCos& Heading, double BackM, double AheadM, double WidthM)
@@ -233,6 +253,7 @@ void FRutMap::Press(double XM, double YM, double WheelDepthM)
 
 void FRutMap::Till(double XM, double YM)
 {
+    ++Lowerings;
     int Index = 0;
     FChunk& C = Get(CellOf(XM), CellOf(YM), Index);
     SetChunkDepth(C, Index, 0);
@@ -261,8 +282,31 @@ void FRutMap::PressFootprint(double XM, double YM, double HeadingRad, double Bac
     PressFootprint(XM, YM, FSinCos::Of(HeadingRad), BackM, AheadM, WidthM, WheelDepthM, Hint);
 }
 
+namespace
+{
+bool SameBits(double A, double B) { return std::bit_cast<uint64_t>(A) == std::bit_cast<uint64_t>(B); }
+} // namespace
+
+bool FRutMap::PressChangesNothing(double XM, double YM, const FSinCos& Heading, double BackM, double AheadM,
+                                  double WidthM, uint16_t Target, const FPressMemo& M) const
+{
+    if (!M.bValid || M.Generation != Generation || M.Lowerings != Lowerings || Target > M.Target ||
+        !SameBits(M.Cos, Heading.Cos) || !SameBits(M.Sin, Heading.Sin) || !SameBits(M.WidthM, WidthM) ||
+        M.Along != FootprintPoints(BackM + AheadM)) // the same width: the same points across
+        return false;
+    // Point (I, K) is 4 (x + S_I c) + O_K with O_K the same as in the walk and S_I = -b + I 0.125 or -b + (b + a):
+    // it moved by 4 dx + 4 dS c, |dS| <= |db| + |d(b + a)|, plus the rounding of both computations, far below Eps.
+    const double Ds = std::abs(BackM - M.BackM) + std::abs((BackM + AheadM) - (M.BackM + M.AheadM));
+    const double Reach = std::abs(BackM) + std::abs(AheadM) + WidthM;
+    const double Eps = 1e-12 * (std::abs(XM) + std::abs(YM) + Reach + 1.0);
+    constexpr double Scale = 1.0 / RutCellM; // 4: cells per metre
+    const double Dx = (XM - M.XM) * Scale, Dy = (YM - M.YM) * Scale;
+    const double Sx = Ds * std::abs(Heading.Cos) * Scale + Eps, Sy = Ds * std::abs(Heading.Sin) * Scale + Eps;
+    return Dx + Sx < M.UpX && Sx - Dx < M.DownX && Dy + Sy < M.UpY && Sy - Dy < M.DownY;
+}
+
 void FRutMap::PressFootprint(double XM, double YM, const FSinCos& Heading, double BackM, double AheadM, double WidthM,
-                             double WheelDepthM, FHint* Hint)
+                             double WheelDepthM, FHint* Hint, FPressMemo* Memo)
 {
     if (!(WheelDepthM > 0.0) || !FootprintInRange(XM, YM, Heading, BackM, AheadM, WidthM))
         return;
@@ -272,9 +316,12 @@ void FRutMap::PressFootprint(double XM, double YM, const FSinCos& Heading, doubl
     const uint16_t Target = Quantize(RutAfterPass(0.0, WheelDepthM));
     if (Target == 0)
         return;
+    if (Memo && PressChangesNothing(XM, YM, Heading, BackM, AheadM, WidthM, Target, *Memo))
+        return; // every cell the walk would visit holds at least the target already
     static_assert(ChunkCells == 16, "the shifts below assume 16 cells per chunk");
     uint64_t LastKey = ~0ull;
     FChunk* Chunk = nullptr;
+    uint16_t Least = UINT16_MAX; // the shallowest cell of the walk, after it (for the memo)
     // A point in the cell of the point before is not visited: already pressed.
     const auto Press = [&](int64_t CellX, int64_t CellY) ACRES_INLINE {
         const uint64_t Key = ChunkKey(CellX >> 4, CellY >> 4);
@@ -293,7 +340,10 @@ void FRutMap::PressFootprint(double XM, double YM, const FSinCos& Heading, doubl
             LastKey = Key;
         }
         if (Chunk && Chunk->Depth[Index] >= Target)
+        {
+            Least = std::min(Least, Chunk->Depth[Index]);
             return;
+        }
         if (!Chunk)
         {
             Chunk = &Chunks[Key]; // made only when a cell deepens
@@ -301,8 +351,19 @@ void FRutMap::PressFootprint(double XM, double YM, const FSinCos& Heading, doubl
                 Hint->Remember(Key, Chunk, Generation);
         }
         SetChunkDepth(*Chunk, Index, Target);
+        Least = Target;
     };
-    ForEachFootprintCell(XM, YM, Heading, BackM, AheadM, WidthM, true, Press);
+    if (!Memo)
+    {
+        ForEachFootprintCell(XM, YM, Heading, BackM, AheadM, WidthM, true, Press);
+        return;
+    }
+    double Margins[4];
+    const bool bMargins = ForEachFootprintCell(XM, YM, Heading, BackM, AheadM, WidthM, true, Press, Margins);
+    // Every cell the walk visited holds at least Least now. Lowerings is read after the walk: a walk only deepens.
+    *Memo = FPressMemo{bMargins, Least, FootprintPoints(BackM + AheadM), Generation,
+                       Lowerings, XM, YM, BackM, AheadM, WidthM, Heading.Cos, Heading.Sin,
+                       Margins[0], Margins[1], Margins[2], Margins[3]};
 }
 
 size_t FRutMap::CellCountDriven() const

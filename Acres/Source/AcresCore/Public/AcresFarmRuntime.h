@@ -77,7 +77,7 @@ public:
     void Wheel(double X, double Y, double HeadingRad, double BackM, double AheadM, double WidthM, double WheelDepthM,
                FRutMap::FHint* Hint = nullptr);
     void Wheel(double X, double Y, const FSinCos& Heading, double BackM, double AheadM, double WidthM,
-               double WheelDepthM, FRutMap::FHint* Hint = nullptr);
+               double WheelDepthM, FRutMap::FHint* Hint = nullptr, FRutMap::FPressMemo* Memo = nullptr);
 
     /// Tillage over a rectangle of the implement (centre, heading, working width, length): removes the ruts of the
     /// worked cells and marks them tilled.

@@ -94,13 +94,27 @@ public:
         return *this;
     }
 
+    /// A wheel's last walked footprint, so that the next press can be skipped where it provably changes no cell:
+    /// every point of the walk stays in its cell (the footprint moved less than the points' distance to their cell
+    /// edges, with the same heading, width and point count), the target depth is not deeper than the shallowest cell
+    /// the walk left, and no cell of the map was made shallower since (Till, Clear, a load). Then every cell the walk
+    /// would visit already holds at least the target, and the press would write nothing: the map keeps its bits.
+    struct FPressMemo
+    {
+        bool bValid = false;
+        uint16_t Target = 0;                ///< [10 um] every cell the walk visited holds at least this
+        int Along = 0;                      ///< the walk's last point index along the heading
+        uint64_t Generation = 0, Lowerings = 0;
+        double XM = 0, YM = 0, BackM = 0, AheadM = 0, WidthM = 0, Cos = 0, Sin = 0;
+        double DownX = 0, DownY = 0, UpX = 0, UpY = 0; ///< [cells] least distance of a point to its cell's edges
+    };
     /// Walks the footprint of a tyre: along the heading from BackM behind the point to AheadM ahead of it, and
     /// across the width, in steps of 0.125 m, pressing every cell it touches with the wheel depth.
     void PressFootprint(double XM, double YM, double HeadingRad, double BackM, double AheadM, double WidthM,
                         double WheelDepthM, FHint* Hint = nullptr);
-    /// The same with the heading's cosine and sine.
+    /// The same with the heading's cosine and sine; with a memo, a press that provably changes nothing is skipped.
     void PressFootprint(double XM, double YM, const FSinCos& Heading, double BackM, double AheadM, double WidthM,
-                        double WheelDepthM, FHint* Hint = nullptr);
+                        double WheelDepthM, FHint* Hint = nullptr, FPressMemo* Memo = nullptr);
 
     size_t ChunkCount() const { return Chunks.size(); }
     size_t CellCountDriven() const;
@@ -118,7 +132,12 @@ public:
     };
     /// The chunks by key, for saving; the key packs the chunk coordinates (ChunkKey).
     const std::unordered_map<uint64_t, FChunk>& AllChunks() const { return Chunks; }
-    std::unordered_map<uint64_t, FChunk>& AllChunks() { return Chunks; }
+    /// Write access may make cells shallower: it forgets every press memo.
+    std::unordered_map<uint64_t, FChunk>& AllChunks()
+    {
+        ++Lowerings;
+        return Chunks;
+    }
     static uint64_t ChunkKey(int64_t ChunkX, int64_t ChunkY);
     static void ChunkCoords(uint64_t Key, int64_t& ChunkX, int64_t& ChunkY);
     static int64_t CellOf(double M);
@@ -138,8 +157,12 @@ private:
         return Hint->Key[0] == Key ? Hint->Chunk[0] : (Hint->Key[1] == Key ? Hint->Chunk[1] : nullptr);
     }
     FChunk& Get(int64_t CellX, int64_t CellY, int& Index);
+    /// The memo proves that this press changes no cell (FPressMemo).
+    bool PressChangesNothing(double XM, double YM, const FSinCos& Heading, double BackM, double AheadM, double WidthM,
+                             uint16_t Target, const FPressMemo& Memo) const;
     static uint64_t NextGeneration();
     std::unordered_map<uint64_t, FChunk> Chunks;
     uint64_t Generation;
+    uint64_t Lowerings = 0; ///< changes whenever a cell may have become shallower (FPressMemo)
 };
 } // namespace Acres

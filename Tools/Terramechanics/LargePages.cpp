@@ -78,24 +78,13 @@ class FLargePageResource final : public std::pmr::memory_resource
     }
     bool do_is_equal(const std::pmr::memory_resource& Other) const noexcept override { return this == &Other; }
 };
-#if defined(__SANITIZE_ADDRESS__)
-constexpr bool bPooled = false;
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer)
-constexpr bool bPooled = false;
-#else
-constexpr bool bPooled = true;
-#endif
-#else
-constexpr bool bPooled = true;
-#endif
 } // namespace
 
 std::pmr::memory_resource& LargePageMemory()
 {
     // Leaked on purpose: static containers destroyed after it would free into a destroyed pool.
     static FLargePageResource* const Upstream = new FLargePageResource;
-    if constexpr (!bPooled)
+    if constexpr (bAddressSanitizer)
         return *Upstream;
     static std::pmr::synchronized_pool_resource* const Pool =
         new std::pmr::synchronized_pool_resource(std::pmr::pool_options{4096, 8192}, Upstream);

@@ -14,6 +14,19 @@ inline constexpr size_t LargePageBytes = size_t{2} << 20; ///< [B] a transparent
 /// Requests from this size on go whole into large pages; smaller ones come from pools carved out of them.
 inline constexpr size_t LargePageMinBytes = size_t{1} << 20;
 
+/// Built with AddressSanitizer: LargePageMemory then allocates each block on its own, so that an overrun is caught.
+#if defined(__SANITIZE_ADDRESS__)
+inline constexpr bool bAddressSanitizer = true;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+inline constexpr bool bAddressSanitizer = true;
+#else
+inline constexpr bool bAddressSanitizer = false;
+#endif
+#else
+inline constexpr bool bAddressSanitizer = false;
+#endif
+
 /// At least Bytes, rounded up to whole large pages and aligned to one: on Linux a fresh mapping advised for
 /// transparent huge pages before its first touch (where the kernel refuses, plain pages); elsewhere aligned memory.
 /// Throws std::bad_alloc. Freed by FreeLargePages with the same Bytes.

@@ -907,18 +907,6 @@ TEST(Optimisations, FourEqualCellsAreTheBlend)
 
 namespace
 {
-#if defined(__SANITIZE_ADDRESS__)
-constexpr bool bSanitized = true;
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer)
-constexpr bool bSanitized = true;
-#else
-constexpr bool bSanitized = false;
-#endif
-#else
-constexpr bool bSanitized = false;
-#endif
-
 // [kB] AnonHugePages of the mapping of /proc/self/smaps that holds Address; -1 where there is no smaps.
 long HugePagesKbAt(const void* Address)
 {
@@ -986,8 +974,8 @@ TEST(LargePages, TheKernelGivesLargePagesWhereItOffersThem)
         P[I] = 1;
     const long Kb = HugePagesKbAt(P + LargePageBytes);
     LargePageMemory().deallocate(P, Bytes, 64);
-    if ((Mode == "always" || Mode == "madvise") && !bSanitized)
+    if ((Mode == "always" || Mode == "madvise") && !bAddressSanitizer)
         EXPECT_GE(Kb, 2048) << "THP is " << Mode;
     else
-        EXPECT_GE(Kb, 0) << "THP is '" << Mode << "'"; // no THP, or the sanitizer's own allocator: aligned only
+        EXPECT_GE(Kb, 0) << "THP is '" << Mode << "'"; // no THP (or a sanitizer build): aligned only
 }

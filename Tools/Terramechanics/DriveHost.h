@@ -35,7 +35,7 @@ public:
     /// vehicle keeps its own ruts); a fleet shares one configuration.
     FDriveHost(const FVehicleConfig& Config, const FMapFiles& Map, FAcresFarmRuntime* Farm, const FHostOptions& Options,
                double X, double Y, double YawRad);
-    /// Hosts live in large pages (LargePages.h): a fleet of 1,000 is 7.3 MB read in every step.
+    /// Hosts live in large pages (LargePages.h): a fleet of 1,000 is 7.8 MB read in every step.
     static void* operator new(size_t Bytes) { return LargePageMemory().allocate(Bytes, alignof(FDriveHost)); }
     static void operator delete(void* Data, size_t Bytes)
     {
@@ -90,7 +90,7 @@ private:
 };
 
 /// Many vehicles stepped in order, the way a game steps its fleet. While one vehicle steps, the state of the vehicle
-/// after next (7.3 KB) and the ground of the next one (its surface bucket, farm cells and rut chunks) are fetched
+/// after next (7.8 KB) and the ground of the next one (its surface bucket, farm cells and rut chunks) are fetched
 /// into the cache (PrefetchBytes, FDriveHost::PrefetchGround): at 1,000 vehicles the fleet and the ground it stands
 /// on no longer fit the cache, and each vehicle would otherwise wait for each of its lines. The order and so the
 /// results are those of stepping each host in turn, bit for bit.
@@ -104,7 +104,7 @@ public:
     /// One step of every vehicle with the same controls and steering: FDriveHost::Step of each in turn.
     void Step(const FDriveControls& Controls, double SteerRad, double DrawbarN = 0.0);
     /// The same with the wheels of the vehicles in batches of StepWheelsBatch: for each block of BlockVehicles,
-    /// BeginStep of each, the batch, EndStep of each. A block's hosts (16 x 7.3 KB) stay in the cache from BeginStep
+    /// BeginStep of each, the batch, EndStep of each. A block's hosts (16 x 7.8 KB) stay in the cache from BeginStep
     /// to EndStep. Vehicles of one block do not see each other's ruts of this step (those of earlier blocks they do);
     /// vehicles apart give the bits of Step.
     void StepBatched(const FDriveControls& Controls, double SteerRad, double DrawbarN = 0.0,

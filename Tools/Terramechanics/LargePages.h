@@ -1,5 +1,5 @@
 // LargePages.h: the headless host's memory for the vehicles' states, in 2 MiB pages where the OS offers them. A fleet
-// of 1,000 reads 7.3 MB of host state in every step, one vehicle after the other: in 4 KiB pages that is 1,800 pages,
+// of 1,000 reads 7.8 MB of host state in every step, one vehicle after the other: in 4 KiB pages that is 1,900 pages,
 // which with the ground the wheels stand on is more than the TLB holds, so reads would wait for page walks
 // (Docs/Performance.md, "Large pages"). Only where the memory lies changes; no result depends on it. The game's pawn
 // has the engine's allocator instead.
@@ -33,7 +33,7 @@ inline constexpr bool bAddressSanitizer = false;
 void* AllocateLargePages(size_t Bytes);
 void FreeLargePages(void* Data, size_t Bytes) noexcept;
 
-/// The host's large-page memory: pools of blocks up to 8 KiB (a host is 7.3 KB) whose chunks grow into large pages,
+/// The host's large-page memory: pools of blocks up to 8 KiB (a host is 7.8 KB) whose chunks grow into large pages,
 /// larger requests in large pages of their own (std::pmr::synchronized_pool_resource over AllocateLargePages).
 /// Thread-safe; never destroyed, so a static object may free into it at exit. Under AddressSanitizer every block
 /// is allocated on its own, so that an overrun is caught.

@@ -97,8 +97,9 @@ public:
     /// A wheel's last walked footprint, so that the next press can be skipped where it provably changes no cell:
     /// every point of the walk stays in its cell (the footprint moved less than the points' distance to their cell
     /// edges, with the same heading, width and point count), the target depth is not deeper than the shallowest cell
-    /// the walk left, and no cell of the map was made shallower since (Till, Clear, a load). Then every cell the walk
-    /// would visit already holds at least the target, and the press would write nothing: the map keeps its bits.
+    /// the walk left, and no cell was made shallower since (Till, Clear, a load, write access to the chunks). Then
+    /// every cell the walk would visit holds at least the target, and the press would write nothing: the map keeps
+    /// its bits.
     struct FPressMemo
     {
         bool bValid = false;

@@ -74,7 +74,7 @@ class FLargePageResource final : public std::pmr::memory_resource
         if (Bytes >= LargePageMinBytes)
             FreeLargePages(Data, Bytes);
         else
-            ::operator delete(Data, Bytes, std::align_val_t{Alignment});
+            ::operator delete(Data, std::align_val_t{Alignment}); // unsized: clang 14 has no sized delete by default
     }
     bool do_is_equal(const std::pmr::memory_resource& Other) const noexcept override { return this == &Other; }
 };

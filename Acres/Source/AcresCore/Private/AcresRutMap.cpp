@@ -288,11 +288,11 @@ bool SameBits(double A, double B) { return std::bit_cast<uint64_t>(A) == std::bi
 } // namespace
 
 bool FRutMap::PressChangesNothing(double XM, double YM, const FSinCos& Heading, double BackM, double AheadM,
-                                  double WidthM, uint16_t Target, const FPressMemo& M) const
+                                  double WidthM, uint16_t Target, int Along, const FPressMemo& M) const
 {
     if (!M.bValid || M.Generation != Generation || M.Lowerings != Lowerings || Target > M.Target ||
         !SameBits(M.Cos, Heading.Cos) || !SameBits(M.Sin, Heading.Sin) || !SameBits(M.WidthM, WidthM) ||
-        M.Along != FootprintPoints(BackM + AheadM)) // the same width: the same points across
+        M.Along != Along) // the same width: the same points across
         return false;
     // Point (I, K) is 4 (x + S_I c) + O_K with O_K the same as in the walk and S_I = -b + I 0.125 or -b + (b + a):
     // it moved by 4 dx + 4 dS c, |dS| <= |db| + |d(b + a)|, plus the rounding of both computations, far below Eps.
@@ -316,7 +316,8 @@ void FRutMap::PressFootprint(double XM, double YM, const FSinCos& Heading, doubl
     const uint16_t Target = Quantize(RutAfterPass(0.0, WheelDepthM));
     if (Target == 0)
         return;
-    if (Memo && PressChangesNothing(XM, YM, Heading, BackM, AheadM, WidthM, Target, *Memo))
+    const int Along = Memo ? FootprintPoints(BackM + AheadM) : 0; // once for the memo's check and its update
+    if (Memo && PressChangesNothing(XM, YM, Heading, BackM, AheadM, WidthM, Target, Along, *Memo))
         return; // every cell the walk would visit holds at least the target already
     static_assert(ChunkCells == 16, "the shifts below assume 16 cells per chunk");
     uint64_t LastKey = ~0ull;
@@ -361,7 +362,7 @@ void FRutMap::PressFootprint(double XM, double YM, const FSinCos& Heading, doubl
     double Margins[4];
     const bool bMargins = ForEachFootprintCell(XM, YM, Heading, BackM, AheadM, WidthM, true, Press, Margins);
     // Every cell the walk visited holds at least Least now. Lowerings is read after the walk: a walk only deepens.
-    *Memo = FPressMemo{bMargins, Least, FootprintPoints(BackM + AheadM), Generation,
+    *Memo = FPressMemo{bMargins, Least, Along, Generation,
                        Lowerings, XM, YM, BackM, AheadM, WidthM, Heading.Cos, Heading.Sin,
                        Margins[0], Margins[1], Margins[2], Margins[3]};
 }

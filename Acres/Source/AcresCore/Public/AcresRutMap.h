@@ -160,7 +160,7 @@ private:
     FChunk& Get(int64_t CellX, int64_t CellY, int& Index);
     /// The memo proves that this press changes no cell (FPressMemo).
     bool PressChangesNothing(double XM, double YM, const FSinCos& Heading, double BackM, double AheadM, double WidthM,
-                             uint16_t Target, const FPressMemo& Memo) const;
+                             uint16_t Target, int Along, const FPressMemo& Memo) const;
     static uint64_t NextGeneration();
     std::unordered_map<uint64_t, FChunk> Chunks;
     uint64_t Generation;

@@ -1,6 +1,6 @@
 # Acres terramechanics: the engine-free core (AcresCore) and the tools that test and drive it.
 cmake_minimum_required(VERSION 3.20)
-project(Acres LANGUAGES CXX)
+project(Acres VERSION 0.13.0 LANGUAGES CXX)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)

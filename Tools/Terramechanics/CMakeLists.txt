@@ -2,24 +2,36 @@
 # Every binary links the same AcresCore as the game.
 find_package(CLI11 REQUIRED)
 
+# The git commit of the checkout, written at every build (touched only when it changes): --version, CSV metadata.
+add_custom_target(acres_git_commit
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DOUT=${CMAKE_CURRENT_BINARY_DIR}/GitCommit.cpp
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/GitCommit.cmake
+  BYPRODUCTS ${CMAKE_CURRENT_BINARY_DIR}/GitCommit.cpp
+  COMMENT "git commit for --version")
+
 # Shared by the tools and the tests: JSON writers of the model outputs, the soil library copy.
 add_library(TerramechanicsTooling STATIC
+  ${CMAKE_CURRENT_BINARY_DIR}/GitCommit.cpp
   DriveHost.cpp
   LargePages.cpp
   Plot.cpp
   SoilLibraryFile.cpp
   ToolConfig.cpp
   VehicleBench.cpp
+  Version.cpp
 )
+add_dependencies(TerramechanicsTooling acres_git_commit)
 target_include_directories(TerramechanicsTooling PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(TerramechanicsTooling PUBLIC AcresCore AcreMap nlohmann_json::nlohmann_json fmt::fmt PRIVATE acres_warnings)
-target_compile_definitions(TerramechanicsTooling PUBLIC ACRES_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_compile_definitions(TerramechanicsTooling PUBLIC ACRES_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  PRIVATE ACRES_VERSION="${PROJECT_VERSION}")
 
 if(ACRES_BUILD_TESTS)
   find_package(GTest REQUIRED)
   add_executable(physics_tests
     physics_tests.cpp
     Tests/CliTests.cpp
+    Tests/CliOptionTests.cpp
     Tests/DeterminismTests.cpp
     Tests/LayoutTests.cpp
     Tests/ConfigTests.cpp
@@ -42,6 +54,7 @@ if(ACRES_BUILD_TOOLS)
   add_executable(terramechanics
     terramechanics.cpp
     Commands/CalibrateCommand.cpp
+    Commands/EngineOptions.cpp
     Commands/DrawbarCommand.cpp
     Commands/DriveCommand.cpp
     Commands/SoilCommands.cpp

@@ -31,7 +31,10 @@ bool RenderPlot(const FPlot& Plot, const std::string& PngPath, std::string& Erro
         for (size_t I = 0; I < Plot.Series.size(); ++I)
         {
             const FPlotSeries& P = Plot.Series[I];
-            S << (I ? ", " : "") << "'" << Plot.DataPath << "' using ";
+            S << (I ? ", " : "") << "'" << Plot.DataPath << "'";
+            if (P.Index >= 0)
+                S << " index " << P.Index;
+            S << " using ";
             if (P.Using.empty())
                 S << P.XColumn << ":" << P.YColumn;
             else

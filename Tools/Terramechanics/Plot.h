@@ -13,6 +13,7 @@ struct FPlotSeries
     std::string Style = "linespoints";
     std::string Axis = "x1y1";
     std::string Using;              ///< a using clause instead of X:Y (e.g. "1:2:3" for an image)
+    int Index = -1;                 ///< the data block of the file (gnuplot's index; blocks two blank lines apart), -1 all
 };
 
 struct FPlot

@@ -1,6 +1,9 @@
 #include "ToolConfig.h"
 
+#include "AcresFileIO.h"
+
 #include <filesystem>
+#include <nlohmann/json.hpp>
 
 namespace Acres::Tools
 {
@@ -12,20 +15,65 @@ std::string ContentPath(const std::string& Relative)
     return std::filesystem::exists(InCheckout) ? InCheckout : Relative;
 }
 
-FVehicleConfig LoadToolVehicle(const std::string& Vehicle, const std::string& TractorPath)
+namespace
 {
-    const std::string Tractor = ContentPath(TractorPath.empty() ? "Content/Simulation/tractor.json" : TractorPath);
-    FConfigResult Base = LoadVehicleConfig(Tractor);
-    if (!Base.Config)
-        throw FConfigError(Base.ErrorText());
+FVehicleConfig Require(const FConfigResult& R)
+{
+    if (!R.Config)
+        throw FConfigError(R.ErrorText());
+    return *R.Config;
+}
+
+// A file with the shared blocks (soil, surfaces) is a tractor.json; a Polaris file has neither.
+bool HasSharedBlocks(const std::string& Path)
+{
+    std::string Error;
+    const std::optional<std::string> Text = ReadWholeFile(Path, Error);
+    if (!Text)
+        return false; // the loader reports the file
+    // Only the top-level keys are kept (the loader checks the rest, nesting included).
+    const nlohmann::json J = nlohmann::json::parse(
+        *Text, [](int Depth, nlohmann::json::parse_event_t, nlohmann::json&) { return Depth <= 1; }, false);
+    return J.is_object() && (J.contains("soil") || J.contains("surfaces"));
+}
+
+std::string Beside(const std::string& Path, const char* Name)
+{
+    return (std::filesystem::absolute(Path).parent_path() / Name).lexically_normal().string();
+}
+} // namespace
+
+FVehicleConfig LoadToolVehicle(const std::string& Vehicle, const std::string& ConfigPath)
+{
+    const std::string ShippedTractor = ContentPath("Content/Simulation/tractor.json");
     if (Vehicle == "maxxum")
-        return *Base.Config;
+        return Require(LoadVehicleConfig(ConfigPath.empty() ? ShippedTractor : ContentPath(ConfigPath)));
     if (Vehicle != "polaris")
         throw FConfigError("unknown vehicle '" + Vehicle + "': valid vehicles: maxxum, polaris");
-    const std::filesystem::path Polaris = std::filesystem::path(Tractor).parent_path() / "polaris.json";
-    FConfigResult P = LoadVehicleConfig(Polaris.string(), &*Base.Config);
-    if (!P.Config)
-        throw FConfigError(P.ErrorText());
-    return *P.Config;
+
+    // The Polaris takes the soil and the surfaces of a tractor.json (spec, "Shared Use by the Polaris").
+    std::string Tractor = ShippedTractor, Polaris = ContentPath("Content/Simulation/polaris.json");
+    if (!ConfigPath.empty())
+    {
+        const std::string Given = ContentPath(ConfigPath);
+        if (HasSharedBlocks(Given))
+        {
+            Tractor = Given; // a tractor.json: the Polaris file beside it
+            Polaris = Beside(Given, "polaris.json");
+            if (!std::filesystem::exists(Polaris))
+                throw FConfigError(Polaris + ": cannot open: -VehicleConfig=" + ConfigPath +
+                                   " is a tractor.json (it has soil and surfaces), and --vehicle polaris reads the "
+                                   "polaris.json beside it; or give the Polaris file itself as -VehicleConfig=\n");
+        }
+        else
+        {
+            Polaris = Given; // a polaris.json: the tractor.json beside it, else the shipped one
+            const std::string Near = Beside(Given, "tractor.json");
+            if (std::filesystem::exists(Near))
+                Tractor = Near;
+        }
+    }
+    const FVehicleConfig Base = Require(LoadVehicleConfig(Tractor));
+    return Require(LoadVehicleConfig(Polaris, &Base));
 }
 } // namespace Acres::Tools

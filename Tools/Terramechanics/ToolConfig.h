@@ -17,7 +17,8 @@ struct FConfigError : std::runtime_error
     using std::runtime_error::runtime_error;
 };
 
-/// tractor.json (or TractorPath) for "maxxum"; polaris.json beside it, sharing its soil and surfaces, for "polaris".
+/// tractor.json (or ConfigPath) for "maxxum". For "polaris": ConfigPath is a polaris.json (with the soil and surfaces
+/// of the tractor.json beside it, else of the shipped one), or a tractor.json with a polaris.json beside it.
 /// Throws FConfigError with every message of the loader.
-FVehicleConfig LoadToolVehicle(const std::string& Vehicle, const std::string& TractorPath = "");
+FVehicleConfig LoadToolVehicle(const std::string& Vehicle, const std::string& ConfigPath = "");
 } // namespace Acres::Tools

@@ -3,6 +3,7 @@
 // Exit status: 0 success, 1 failure while running, 2 bad input (with a message that names it).
 #include "Commands/Commands.h"
 #include "ToolConfig.h"
+#include "Version.h"
 
 #include <algorithm>
 #include <cstdio>
@@ -32,19 +33,28 @@ int main(int Argc, char** Argv)
     CLI::App App{"Acres terramechanics: the tyre and soil model of the Acres vehicles, engine-free"};
     App.require_subcommand(1);
     App.fallthrough();
+    App.set_version_flag("--version", Acres::Tools::VersionLine(), "print the version and the git commit, then exit");
     static FEngineOptions Engine;
     App.add_option("--VehicleConfig", Engine.VehicleConfig, "vehicle configuration (-VehicleConfig=PATH)");
     App.add_option("--VehicleSoilClass", Engine.VehicleSoilClass, "soil class id or auto (-VehicleSoilClass=)");
     App.add_option("--VehicleSurface", Engine.VehicleSurface, "surface template or mapped (-VehicleSurface=)");
     App.add_option("--VehicleSoilTexture", Engine.VehicleSoilTexture, "fine, medium or coarse (-VehicleSoilTexture=)");
     std::vector<FCommand> Commands;
-    AddSoilCommands(App, Commands);
+    AddSoilCommands(App, Commands, Engine);
     AddTyreCommands(App, Commands, Engine);
     AddDrawbarCommand(App, Commands, Engine);
     AddDriveCommand(App, Commands, Engine);
     AddCalibrateCommand(App, Commands, Engine);
 
+    for (const FCommand& C : Commands)
+        DescribeEngineOptions(C);
+
     std::vector<std::string> Args = NormaliseArguments(Argc, Argv);
+    {
+        std::vector<std::string> Typed(Argv, Argv + Argc);
+        Typed[0] = "terramechanics";
+        Acres::Tools::SetCommandLine(Typed);
+    }
     std::reverse(Args.begin(), Args.end()); // CLI11 takes the vector in reverse order
     try
     {
@@ -58,6 +68,10 @@ int main(int Argc, char** Argv)
     {
         return App.exit(E);
     }
+    catch (const CLI::CallForVersion& E)
+    {
+        return App.exit(E);
+    }
     catch (const CLI::ParseError& E)
     {
         App.exit(E);
@@ -67,7 +81,10 @@ int main(int Argc, char** Argv)
     {
         for (const FCommand& C : Commands)
             if (C.App->parsed())
+            {
+                CheckEngineOptions(C, Engine);
                 return C.Run();
+            }
     }
     catch (const Acres::Tools::FConfigError& E)
     {

@@ -25,13 +25,35 @@ struct FEngineOptions
     std::string VehicleSoilTexture; ///< -VehicleSoilTexture=
 };
 
+/// What a subcommand does with each engine option: the text its --help shows. An option a subcommand gives no use
+/// (an empty text) is refused with a message, never ignored.
+struct FEngineUse
+{
+    std::string VehicleConfig;      ///< e.g. "reads the Maxxum's tractor.json (default Content/Simulation/tractor.json)"
+    std::string VehicleSoilClass;
+    std::string VehicleSurface;
+    std::string VehicleSoilTexture;
+};
+
 struct FCommand
 {
     CLI::App* App;
     std::function<int()> Run;
+    FEngineUse Uses{};
 };
 
-void AddSoilCommands(CLI::App& App, std::vector<FCommand>& Commands);
+/// The help text of -VehicleConfig= for the subcommands that load a vehicle (with --vehicle maxxum|polaris).
+std::string VehicleConfigUse();
+
+/// The soil class of a subcommand from --class, -VehicleSoilClass= or -VehicleSoilTexture= (the spec's engine
+/// options, which name the class for every wheel). Refuses none, "auto", an unknown id, or two that disagree.
+std::string ResolveClassId(const std::string& ClassOption, const FEngineOptions& Engine, const char* Subcommand);
+
+/// Refuses an engine option that the parsed subcommand does not use; adds each subcommand's uses to its --help.
+void CheckEngineOptions(const FCommand& Command, const FEngineOptions& Engine);
+void DescribeEngineOptions(const FCommand& Command);
+
+void AddSoilCommands(CLI::App& App, std::vector<FCommand>& Commands, const FEngineOptions& Engine);
 void AddDrawbarCommand(CLI::App& App, std::vector<FCommand>& Commands, const FEngineOptions& Engine);
 void AddDriveCommand(CLI::App& App, std::vector<FCommand>& Commands, const FEngineOptions& Engine);
 void AddCalibrateCommand(CLI::App& App, std::vector<FCommand>& Commands, const FEngineOptions& Engine);

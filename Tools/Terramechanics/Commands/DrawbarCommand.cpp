@@ -182,6 +182,7 @@ void AddDrawbarCommand(CLI::App& App, std::vector<FCommand>& Commands, const FEn
     D->add_flag("--ruts", A.bRuts, "with the vehicle's rut map: the rears run in the front ruts (off for Brixius)");
     D->add_option("--dt", A.DtS, "physics step [s] (1/120)");
     D->add_option("--speed", A.SpeedMS, "travel speed [m/s] (2)");
-    Commands.push_back({D, [&Engine] { return RunDrawbar(A, Engine); }});
+    Commands.push_back({D, [&Engine] { return RunDrawbar(A, Engine); },
+                        {VehicleConfigUse(), "the soil class of the stand (as --class)", "", ""}});
 }
 } // namespace Acres::Cli

@@ -257,6 +257,9 @@ void AddDriveCommand(CLI::App& App, std::vector<FCommand>& Commands, const FEngi
     D->add_option("--rain-mm-h", A.RainMmH, "rain during the drive [mm/h]");
     D->add_option("--max-time", A.MaxTimeS, "stop after this time [s] (600)");
     D->add_flag("--no-farm", A.bNoFarm, "without the farm runtime: the vehicle keeps its own rut map");
-    Commands.push_back({D, [&Engine] { return RunDrive(A, Engine); }});
+    Commands.push_back({D, [&Engine] { return RunDrive(A, Engine); },
+                        {VehicleConfigUse(), "the soil class of every wheel, or auto (the mapped soil unit)",
+                         "the surface template of every wheel, or mapped (as --surface)",
+                         "the class of the texture group fine, medium or coarse for every wheel"}});
 }
 } // namespace Acres::Cli

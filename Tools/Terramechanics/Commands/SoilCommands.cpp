@@ -11,12 +11,12 @@ namespace Acres::Cli
 {
 namespace
 {
-const FSoilClass& RequireClass(const std::string& Id)
+const FEngineOptions* EngineOptions = nullptr;
+
+// --class, or the class of -VehicleSoilClass= / -VehicleSoilTexture=.
+const FSoilClass& RequireClass(const std::string& Id, const char* Subcommand)
 {
-    const FSoilClass* C = FindSoilClass(Id);
-    if (!C)
-        throw FUsageError(fmt::format("unknown soil class '{}'; valid classes: {}", Id, SoilClassIdList()));
-    return *C;
+    return *FindSoilClass(ResolveClassId(Id, *EngineOptions, Subcommand));
 }
 
 struct FSoilArgs
@@ -30,7 +30,7 @@ struct FSoilArgs
 
 void AddSoilOptions(CLI::App* Sub, FSoilArgs& A, bool bWithWater)
 {
-    Sub->add_option("--class", A.ClassId, "soil class id (sand ... clay)")->required();
+    Sub->add_option("--class", A.ClassId, "soil class id (sand ... clay); or -VehicleSoilClass= / -VehicleSoilTexture=");
     if (bWithWater)
     {
         auto* Theta = Sub->add_option("--theta", A.Theta, "volumetric water content [m^3/m^3]");
@@ -46,7 +46,7 @@ void AddSoilOptions(CLI::App* Sub, FSoilArgs& A, bool bWithWater)
 
 int RunSoilState(const FSoilArgs& A)
 {
-    const FSoilClass& C = RequireClass(A.ClassId);
+    const FSoilClass& C = RequireClass(A.ClassId, "soil-state");
     if (!A.Theta && !A.Se)
         throw FUsageError("soil-state needs --theta X or --se X");
     const double Rho = A.DensityMgM3 ? *A.DensityMgM3 * 1000.0 : C.FirmDensityKgM3;
@@ -102,7 +102,7 @@ int RunSoilState(const FSoilArgs& A)
 
 int RunSoilTable(const FSoilArgs& A, int Steps)
 {
-    const FSoilClass& C = RequireClass(A.ClassId);
+    const FSoilClass& C = RequireClass(A.ClassId, "soil-table");
     const double Rho = A.DensityMgM3 ? *A.DensityMgM3 * 1000.0 : C.FirmDensityKgM3;
     if (auto Error = CheckSoilInputs(0.2, Rho, 0.0, 0.0))
         throw FUsageError(*Error);
@@ -127,17 +127,20 @@ int RunSoilTable(const FSoilArgs& A, int Steps)
 }
 } // namespace
 
-void AddSoilCommands(CLI::App& App, std::vector<FCommand>& Commands)
+void AddSoilCommands(CLI::App& App, std::vector<FCommand>& Commands, const FEngineOptions& Engine)
 {
+    EngineOptions = &Engine;
+    const FEngineUse Uses{"", "the soil class (as --class; auto has no meaning here)", "",
+                          "the class of the texture group fine, medium or coarse (as --class)"};
     static FSoilArgs StateArgs, TableArgs;
     static int Steps = 12;
     CLI::App* State = App.add_subcommand("soil-state", "a soil class at one water content, density and wetness");
     AddSoilOptions(State, StateArgs, true);
-    Commands.push_back({State, [] { return RunSoilState(StateArgs); }});
+    Commands.push_back({State, [] { return RunSoilState(StateArgs); }, Uses});
 
     CLI::App* Table = App.add_subcommand("soil-table", "a soil class across water contents, wilting point to saturation");
     AddSoilOptions(Table, TableArgs, false);
     Table->add_option("--steps", Steps, "rows after the first (default 12)");
-    Commands.push_back({Table, [] { return RunSoilTable(TableArgs, Steps); }});
+    Commands.push_back({Table, [] { return RunSoilTable(TableArgs, Steps); }, Uses});
 }
 } // namespace Acres::Cli

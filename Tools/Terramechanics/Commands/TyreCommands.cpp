@@ -40,9 +40,7 @@ double RequireFinite(const char* Name, double V, double Min, double Max, const c
 
 int RunTyre(const FTyreArgs& A, const FEngineOptions& Engine)
 {
-    const FSoilClass* C = FindSoilClass(A.ClassId);
-    if (!C)
-        throw FUsageError(fmt::format("unknown soil class '{}'; valid classes: {}", A.ClassId, SoilClassIdList()));
+    const FSoilClass* C = FindSoilClass(ResolveClassId(A.ClassId, Engine, "tyre"));
     if (!A.Theta)
         throw FUsageError("tyre needs --theta X");
     if (!A.LoadN)
@@ -62,6 +60,8 @@ int RunTyre(const FTyreArgs& A, const FEngineOptions& Engine)
         MaxSinkage = Config.MaxSinkageM();
         CompactionLayer = Config.Soil.CompactionLayerM;
     }
+    else if (!Engine.VehicleConfig.empty())
+        throw FUsageError("tyre: -VehicleConfig= is read only with --vehicle maxxum|polaris (the tyre of that vehicle)");
     else if (!A.RadiusM || !A.WidthM || !A.InflationKpa)
         throw FUsageError("tyre needs --radius-m, --width-m and --inflation-kpa, or --vehicle maxxum|polaris --axle front|rear");
     if (A.RadiusM) T.RadiusM = *A.RadiusM;
@@ -172,8 +172,15 @@ int RunTyre(const FTyreArgs& A, const FEngineOptions& Engine)
     return 0;
 }
 
-int RunHard(const FHardArgs& A, const FEngineOptions& Engine)
+int RunHard(FHardArgs A, const FEngineOptions& Engine)
 {
+    if (!Engine.VehicleSurface.empty())
+    {
+        if (!A.Surface.empty() && A.Surface != Engine.VehicleSurface)
+            throw FUsageError(fmt::format("hard: --surface {} and -VehicleSurface={} disagree: give one", A.Surface,
+                                          Engine.VehicleSurface));
+        A.Surface = Engine.VehicleSurface;
+    }
     if (A.Surface != "asphalt" && A.Surface != "concrete" && A.Surface != "gravel")
         throw FUsageError(fmt::format("--surface = {}: must be asphalt, concrete or gravel", A.Surface));
     RequireFinite("--wetness", A.Wetness, 0.0, 1.0, "");
@@ -215,7 +222,7 @@ void AddTyreCommands(CLI::App& App, std::vector<FCommand>& Commands, const FEngi
 {
     static FTyreArgs TA;
     CLI::App* Tyre = App.add_subcommand("tyre", "one tyre on a soil state: sinkage, resistance, capacity, traction");
-    Tyre->add_option("--class", TA.ClassId, "soil class id")->required();
+    Tyre->add_option("--class", TA.ClassId, "soil class id; or -VehicleSoilClass= / -VehicleSoilTexture=");
     Tyre->add_option("--theta", TA.Theta, "water content [m^3/m^3]");
     Tyre->add_option("--density", TA.DensityMgM3, "undisturbed dry density [Mg/m^3]; default firm");
     Tyre->add_option("--load-n", TA.LoadN, "wheel load [N]");
@@ -236,14 +243,18 @@ void AddTyreCommands(CLI::App& App, std::vector<FCommand>& Commands, const FEngi
     Tyre->add_option("--wetness", TA.Wetness, "surface wetness [0 .. 1]");
     Tyre->add_option("--root-cohesion-pa", TA.RootCohesionPa, "root cohesion [Pa]");
     Tyre->add_flag("--json", TA.bJson, "one JSON object in SI");
-    Commands.push_back({Tyre, [&Engine] { return RunTyre(TA, Engine); }});
+    Commands.push_back({Tyre, [&Engine] { return RunTyre(TA, Engine); },
+                        {"with --vehicle: " + VehicleConfigUse(), "the soil class (as --class; auto has no meaning here)",
+                         "", "the class of the texture group fine, medium or coarse (as --class)"}});
 
     static FHardArgs HA;
     CLI::App* Hard = App.add_subcommand("hard", "the friction and force curve of a hard surface");
-    Hard->add_option("--surface", HA.Surface, "asphalt, concrete or gravel")->required();
+    Hard->add_option("--surface", HA.Surface, "asphalt, concrete or gravel (or -VehicleSurface=)");
     Hard->add_option("--wetness", HA.Wetness, "surface wetness [0 .. 1]");
     Hard->add_option("--load-n", HA.LoadN, "wheel load [N] (10000)");
     Hard->add_flag("--json", HA.bJson, "one JSON object");
-    Commands.push_back({Hard, [&Engine] { return RunHard(HA, Engine); }});
+    Commands.push_back({Hard, [&Engine] { return RunHard(HA, Engine); },
+                        {"the surface templates of tractor.json (default Content/Simulation/tractor.json)", "",
+                         "the hard surface template (as --surface)", ""}});
 }
 } // namespace Acres::Cli

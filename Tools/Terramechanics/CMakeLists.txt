@@ -6,6 +6,7 @@ find_package(CLI11 REQUIRED)
 add_library(TerramechanicsTooling STATIC
   DriveHost.cpp
   LargePages.cpp
+  OptionChecks.cpp
   Plot.cpp
   SoilLibraryFile.cpp
   ToolConfig.cpp
@@ -25,6 +26,7 @@ if(ACRES_BUILD_TESTS)
     Tests/ConfigTests.cpp
     Tests/DriveHostTests.cpp
     Tests/FarmRuntimeTests.cpp
+    Tests/HostileInputTests.cpp
     Tests/SoilModelTests.cpp
     Tests/SurfaceMapTests.cpp
     Tests/TyreModelTests.cpp

@@ -232,7 +232,7 @@ bool MakeFarm(const FVehicleConfig& Config, const FMapFiles& Map, const FSoilSel
         Error = "the map has no surface polygons and no survey grid: no farm";
         return false;
     }
-    if (!(MaxX / WaterCellM < 1e6 && MaxY / WaterCellM < 1e6))
+    if (!(MaxX > 0.0 && MaxY > 0.0 && MaxX / WaterCellM < 1e6 && MaxY / WaterCellM < 1e6))
     {
         // Beyond what a uint32 cell count holds; FAcresFarmRuntime::Init limits the grid to 50 million cells anyway.
         Error = "the map spans " + std::to_string(MaxX) + " m x " + std::to_string(MaxY) +
@@ -243,6 +243,8 @@ bool MakeFarm(const FVehicleConfig& Config, const FMapFiles& Map, const FSoilSel
     FFarmLayout L;
     L.Width = static_cast<uint32_t>(std::ceil(MaxX / WaterCellM));
     L.Height = static_cast<uint32_t>(std::ceil(MaxY / WaterCellM));
+    // The deepest rut a vehicle sharing this soil block can make: min(0.35, 0.65 z_max) (the loader's check).
+    L.MaxRutDepthM = std::max(RutAfterPass(0.0, std::max(Config.Vehicle.MaxSinkageM, Config.Soil.MaxSinkageM)), 1e-3);
     L.ClassAt = [&](double X, double Y) -> const FSoilClass* {
         const FSurfaceSelection S = SampleSurface(Config, FSurfaceChoice{}, Source, X, Y);
         if (!S.Template || !S.Template->bDeformable)

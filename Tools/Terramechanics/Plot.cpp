@@ -1,59 +1,215 @@
 #include "Plot.h"
 
+#include <cerrno>
 #include <cstdio>
 #include <cstdlib>
-#include <filesystem>
+#include <cstring>
+#include <fcntl.h>
 #include <fstream>
+#include <spawn.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+extern char** environ;
 
 namespace Acres::Tools
 {
-bool HaveGnuplot() { return std::system("command -v gnuplot >/dev/null 2>&1") == 0; }
+namespace
+{
+bool HasControlCharacter(const std::string& S)
+{
+    for (unsigned char C : S)
+        if (C < 0x20 || C == 0x7f)
+            return true;
+    return false;
+}
+
+std::string SingleQuoted(const std::string& S)
+{
+    std::string Out = "'";
+    for (char C : S)
+    {
+        Out += C;
+        if (C == '\'')
+            Out += '\''; // '' is a ' inside a single-quoted gnuplot string
+    }
+    return Out + "'";
+}
+
+// A whole PNG: the 8-byte signature at the start and the IEND chunk (length 0, "IEND", CRC AE 42 60 82) at the end.
+bool IsWholePng(const std::string& Path, std::string& Why)
+{
+    struct stat St{};
+    if (::stat(Path.c_str(), &St) != 0)
+    {
+        Why = "not written";
+        return false;
+    }
+    if (!S_ISREG(St.st_mode))
+    {
+        Why = "not a regular file (a device or a FIFO cannot hold a plot)";
+        return false;
+    }
+    std::ifstream In(Path, std::ios::binary);
+    char Head[8] = {}, Tail[12] = {};
+    static const unsigned char Signature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+    static const unsigned char End[12] = {0, 0, 0, 0, 'I', 'E', 'N', 'D', 0xae, 0x42, 0x60, 0x82};
+    if (St.st_size < 20 || !In.read(Head, 8) || !In.seekg(-12, std::ios::end) || !In.read(Tail, 12) ||
+        std::memcmp(Head, Signature, 8) != 0 || std::memcmp(Tail, End, 12) != 0)
+    {
+        Why = "cut short or not a PNG (" + std::to_string(St.st_size) + " bytes; is the disk full?)";
+        return false;
+    }
+    return true;
+}
+
+// The gnuplot executable on the PATH, or empty.
+std::string FindGnuplot()
+{
+    const char* Path = std::getenv("PATH");
+    std::string Dirs = Path ? Path : "/usr/local/bin:/usr/bin:/bin";
+    size_t Start = 0;
+    while (Start <= Dirs.size())
+    {
+        const size_t Colon = std::min(Dirs.find(':', Start), Dirs.size());
+        std::string Dir = Dirs.substr(Start, Colon - Start);
+        if (Dir.empty())
+            Dir = ".";
+        const std::string Candidate = Dir + "/gnuplot";
+        struct stat St{};
+        if (::stat(Candidate.c_str(), &St) == 0 && S_ISREG(St.st_mode) && ::access(Candidate.c_str(), X_OK) == 0)
+            return Candidate;
+        Start = Colon + 1;
+    }
+    return {};
+}
+
+// Runs gnuplot on a script file with an argument vector (no shell); stdout and stderr into Output. The exit status,
+// or -1 when gnuplot could not be started.
+int RunGnuplot(const std::string& Program, const std::string& Script, std::string& Output)
+{
+    int Pipe[2];
+    if (::pipe2(Pipe, O_CLOEXEC) != 0)
+        return -1;
+    posix_spawn_file_actions_t Actions;
+    posix_spawn_file_actions_init(&Actions);
+    posix_spawn_file_actions_addopen(&Actions, 0, "/dev/null", O_RDONLY, 0);
+    posix_spawn_file_actions_adddup2(&Actions, Pipe[1], 1);
+    posix_spawn_file_actions_adddup2(&Actions, Pipe[1], 2);
+    std::string Arg0 = "gnuplot", Arg1 = Script;
+    char* Argv[] = {Arg0.data(), Arg1.data(), nullptr};
+    pid_t Child = -1;
+    const int Spawned = ::posix_spawn(&Child, Program.c_str(), &Actions, nullptr, Argv, environ);
+    posix_spawn_file_actions_destroy(&Actions);
+    ::close(Pipe[1]);
+    if (Spawned != 0)
+    {
+        ::close(Pipe[0]);
+        Output = std::string("cannot start gnuplot: ") + std::strerror(Spawned);
+        return -1;
+    }
+    char Buffer[512];
+    for (;;)
+    {
+        const ssize_t N = ::read(Pipe[0], Buffer, sizeof Buffer);
+        if (N > 0)
+            Output.append(Buffer, static_cast<size_t>(N));
+        else if (N == 0 || errno != EINTR)
+            break;
+    }
+    ::close(Pipe[0]);
+    int Status = 0;
+    while (::waitpid(Child, &Status, 0) < 0)
+        if (errno != EINTR)
+            return -1;
+    return WIFEXITED(Status) ? WEXITSTATUS(Status) : -1;
+}
+} // namespace
+
+std::optional<std::string> GnuplotQuote(const std::string& Path)
+{
+    if (Path.empty() || HasControlCharacter(Path))
+        return std::nullopt;
+    return SingleQuoted(Path);
+}
+
+std::string GnuplotQuoteText(const std::string& Text)
+{
+    std::string Clean = Text;
+    for (char& C : Clean)
+        if (static_cast<unsigned char>(C) < 0x20 || C == 0x7f)
+            C = ' ';
+    return SingleQuoted(Clean);
+}
+
+std::optional<std::string> CheckPlotPath(const std::string& Path)
+{
+    if (Path.empty())
+        return "an empty path";
+    if (HasControlCharacter(Path))
+        return "a control character (a newline, a tab, ...) in the path: gnuplot cannot be given it safely";
+    return std::nullopt;
+}
+
+bool HaveGnuplot() { return !FindGnuplot().empty(); }
 
 bool RenderPlot(const FPlot& Plot, const std::string& PngPath, std::string& Error)
 {
-    if (!HaveGnuplot())
+    // gnuplot takes an argument that starts with '-' as an option ("-e COMMANDS"): such a script path gets "./".
+    const std::string Script = (PngPath.rfind('-', 0) == 0 ? "./" : "") + PngPath + ".gp";
+    for (const std::string* P : {&PngPath, &Plot.DataPath})
+        if (P == &PngPath || !Plot.Series.empty())
+            if (const auto Why = CheckPlotPath(*P))
+            {
+                Error = "plot path refused: " + *Why;
+                return false;
+            }
+    const std::string Gnuplot = FindGnuplot();
+    if (Gnuplot.empty())
     {
-        Error = "gnuplot not found (install the Debian package gnuplot-nox)";
+        Error = "gnuplot not found on the PATH (install the Debian package gnuplot-nox)";
         return false;
     }
-    const std::string Script = PngPath + ".gp";
     {
         std::ofstream S(Script);
         S << "set terminal pngcairo size " << Plot.WidthPx << "," << Plot.HeightPx << " noenhanced font 'DejaVu Sans,11'\n";
-        S << "set output '" << PngPath << "'\n";
-        S << "set title '" << Plot.Title << "'\n";
-        S << "set xlabel '" << Plot.XLabel << "'\nset ylabel '" << Plot.YLabel << "'\n";
+        S << "set output " << *GnuplotQuote(PngPath) << "\n";
+        S << "set title " << GnuplotQuoteText(Plot.Title) << "\n";
+        S << "set xlabel " << GnuplotQuoteText(Plot.XLabel) << "\nset ylabel " << GnuplotQuoteText(Plot.YLabel) << "\n";
         if (!Plot.Y2Label.empty())
-            S << "set y2label '" << Plot.Y2Label << "'\nset y2tics\nset ytics nomirror\n";
+            S << "set y2label " << GnuplotQuoteText(Plot.Y2Label) << "\nset y2tics\nset ytics nomirror\n";
         S << "set grid\nset key left top\n" << Plot.Extra << "\n";
         if (!Plot.Series.empty())
             S << "plot ";
         for (size_t I = 0; I < Plot.Series.size(); ++I)
         {
             const FPlotSeries& P = Plot.Series[I];
-            S << (I ? ", " : "") << "'" << Plot.DataPath << "' using ";
+            S << (I ? ", " : "") << *GnuplotQuote(Plot.DataPath) << " using ";
             if (P.Using.empty())
                 S << P.XColumn << ":" << P.YColumn;
             else
                 S << P.Using;
-            S << " with "
-              << P.Style << " axes " << P.Axis << " title '" << P.Title << "'";
+            S << " with " << P.Style << " axes " << P.Axis << " title " << GnuplotQuoteText(P.Title);
         }
         S << "\n";
+        if (!S.flush())
+        {
+            Error = Script + ": cannot write the gnuplot script";
+            return false;
+        }
     }
-    const std::string Command = "gnuplot '" + Script + "' 2>&1";
-    FILE* Pipe = ::popen(Command.c_str(), "r");
     std::string Output;
-    if (Pipe)
+    const int Status = RunGnuplot(Gnuplot, Script, Output);
+    std::string Why;
+    if (Status != 0)
     {
-        char Buffer[512];
-        while (std::fgets(Buffer, sizeof Buffer, Pipe))
-            Output += Buffer;
+        Error = "gnuplot failed on " + Script + " (status " + std::to_string(Status) + "): " + Output;
+        return false;
     }
-    const int Status = Pipe ? ::pclose(Pipe) : -1;
-    if (Status != 0 || !std::filesystem::exists(PngPath))
+    if (!IsWholePng(PngPath, Why))
     {
-        Error = "gnuplot failed on " + Script + ": " + Output;
+        Error = PngPath + ": " + Why + (Output.empty() ? "" : "; gnuplot said: " + Output);
         return false;
     }
     return true;

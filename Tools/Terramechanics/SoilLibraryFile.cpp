@@ -1,5 +1,7 @@
 #include "SoilLibraryFile.h"
 
+#include "AcresJson.h"
+
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -140,13 +142,10 @@ std::vector<std::string> CompareSoilLibrary(const std::string& Text, const std::
 {
     std::vector<std::string> Diffs;
     nlohmann::json File;
-    try
+    std::string Error;
+    if (!ParseJsonStrict(Text, FileName, File, Error)) // depth, duplicate keys, trailing bytes (AcresJson.h)
     {
-        File = nlohmann::json::parse(Text);
-    }
-    catch (const nlohmann::json::exception& E)
-    {
-        Diffs.push_back(FileName + ": not valid JSON: " + E.what());
+        Diffs.push_back(Error);
         return Diffs;
     }
     const nlohmann::json Source = SoilLibraryJson();
@@ -189,15 +188,15 @@ std::vector<std::string> CompareSoilLibrary(const std::string& Text, const std::
             const double W = Want.get<double>();
             if (!Have.is_number())
             {
-                Diffs.push_back(FileName + ": " + Path + ": must be a number (source " + Want.dump() + ")");
+                Diffs.push_back(FileName + ": " + Path + ": must be a number (source " + ShortJson(Want) + ")");
                 return;
             }
             const double H = Have.get<double>();
             if (!(std::abs(H - W) <= 1e-9 * std::max(1.0, std::abs(W))))
-                Diffs.push_back(FileName + ": " + Path + " = " + Have.dump() + ": source table has " + Want.dump());
+                Diffs.push_back(FileName + ": " + Path + " = " + ShortJson(Have) + ": source table has " + ShortJson(Want));
         }
         else if (Want != Have)
-            Diffs.push_back(FileName + ": " + Path + " = " + Have.dump() + ": source table has " + Want.dump());
+            Diffs.push_back(FileName + ": " + Path + " = " + ShortJson(Have) + ": source table has " + ShortJson(Want));
     };
     Walk(Walk, Source, File, "");
     return Diffs;

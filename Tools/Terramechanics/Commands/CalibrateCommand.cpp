@@ -5,6 +5,7 @@
 #include "AcreMap.h"
 #include "Commands.h"
 #include "DriveHost.h"
+#include "OutputFile.h"
 #include "Plot.h"
 #include "ToolConfig.h"
 #include "VehicleBench.h"
@@ -116,6 +117,8 @@ int RunCalibrate(const std::string& OutDir, const FEngineOptions& Engine)
         {"compacted after passes", "field capacity, three earlier passes at 20 kN in the same track",
          FieldCapacityTheta(Silt), false, 3},
     };
+    if (const auto Why = Tools::CheckPlotPath(OutDir + "/x.png")) // before the long run, not after it
+        throw FUsageError("--out " + OutDir + ": " + *Why);
     std::filesystem::create_directories(OutDir);
     std::vector<FRow> Rows;
     struct FStateInfo { double Se, Density, Ci, Rut; };
@@ -165,7 +168,7 @@ int RunCalibrate(const std::string& OutDir, const FEngineOptions& Engine)
 
     // CSV
     {
-        auto Csv = fmt::output_file(OutDir + "/soil_weather_results.csv");
+        auto Csv = Tools::OutputFile(OutDir + "/soil_weather_results.csv");
         Csv.print("state,pull_n,game_rear_slip,stand_rear_slip,game_front_slip,stand_front_slip,game_rear_sinkage_m,"
                   "stand_rear_sinkage_m,game_rolling_resistance_n,stand_rolling_resistance_n,game_rear_load_n,"
                   "stand_rear_load_n,net_traction_ratio,brixius_rear_slip\n");
@@ -174,11 +177,12 @@ int RunCalibrate(const std::string& OutDir, const FEngineOptions& Engine)
                       R.State, R.PullN, R.Game.RearSlip, R.Stand.RearSlip, R.Game.FrontSlip, R.Stand.FrontSlip,
                       R.Game.RearSinkageM, R.Stand.RearSinkageM, R.Game.RollingResistanceN, R.Stand.RollingResistanceN, R.Game.RearLoadN,
                       R.Stand.RearLoadN, R.PullN / Config.Vehicle.WeightN(), R.BrixiusSlip);
+        Csv.close(); // a failed write is an error (exit 1), not an abort
     }
     // Plots: slip against pull, game and stand; model and Brixius.
     const std::string Dat = OutDir + "/soil_weather_slips.dat";
     {
-        auto D = fmt::output_file(Dat);
+        auto D = Tools::OutputFile(Dat);
         for (size_t S = 0; S < States.size(); ++S)
         {
             D.print("# {}\n# pull_kn game_slip_pct stand_slip_pct brixius_slip_pct\n", States[S].Name);
@@ -188,6 +192,7 @@ int RunCalibrate(const std::string& OutDir, const FEngineOptions& Engine)
                             100 * R.BrixiusSlip);
             D.print("\n\n");
         }
+        D.close();
     }
     auto MakePlot = [&](const std::string& Png, const std::string& Title, int ColumnA, const char* NameA, int ColumnB,
                         const char* NameB) {
@@ -196,12 +201,16 @@ int RunCalibrate(const std::string& OutDir, const FEngineOptions& Engine)
         P.XLabel = "drawbar pull [kN]";
         P.YLabel = "rear wheel slip [%]";
         P.DataPath = Dat;
+        const auto QuotedDat = Tools::GnuplotQuote(Dat); // no shell, no gnuplot injection (Plot.h)
+        if (!QuotedDat)
+            throw FUsageError("--out " + OutDir + ": " + Tools::CheckPlotPath(Dat).value_or("unusable for a plot"));
         std::string Plot = "set key outside right\nset xrange [0:18]\nplot ";
         for (size_t S = 0; S < States.size(); ++S)
-            Plot += fmt::format("{}'{}' index {} using 1:{} with linespoints lw 2 pt 7 lc {} title '{}: {}', '{}' "
-                                "index {} using 1:{} with linespoints lw 2 pt 6 dt 2 lc {} title '{}: {}'",
-                                S ? ", " : "", Dat, S, ColumnA, S + 1, States[S].Name, NameA, Dat, S, ColumnB, S + 1,
-                                States[S].Name, NameB);
+            Plot += fmt::format("{}{} index {} using 1:{} with linespoints lw 2 pt 7 lc {} title {}, {} "
+                                "index {} using 1:{} with linespoints lw 2 pt 6 dt 2 lc {} title {}",
+                                S ? ", " : "", *QuotedDat, S, ColumnA, S + 1,
+                                Tools::GnuplotQuoteText(States[S].Name + ": " + NameA), *QuotedDat, S, ColumnB, S + 1,
+                                Tools::GnuplotQuoteText(States[S].Name + ": " + NameB));
         P.Extra = Plot;
         P.WidthPx = 1200;
         P.HeightPx = 650;
@@ -237,7 +246,7 @@ int RunCalibrate(const std::string& OutDir, const FEngineOptions& Engine)
         }
 
     // The report.
-    auto Md = fmt::output_file(OutDir + "/soil_weather_results.md");
+    auto Md = Tools::OutputFile(OutDir + "/soil_weather_results.md");
     Md.print("# Soil and weather on F21: the game path against the test stand\n\n");
     Md.print("Produced by `Calibration/Tractor/run_study.sh` (`terramechanics calibrate`); do not edit by hand.\n\n");
     Md.print("## Question\n\nDoes the game path (the headless host doing what the pawn does, on field F21 of the ACRE map "
@@ -295,6 +304,7 @@ int RunCalibrate(const std::string& OutDir, const FEngineOptions& Engine)
              "integrates yaw and lateral motion. Both call the same StepWheels, GroundUnderWheel-equivalent soil states, "
              "rut rule and standstill hold; the remaining difference is the chassis, which is why the slips agree "
              "closely.\n");
+    Md.close();
     fmt::print("wrote {}/soil_weather_results.md, .csv and two plots; max rear slip difference {:.3f} pp\n", OutDir,
                100 * MaxDiff);
     return 0;

@@ -1,5 +1,7 @@
 // drawbar: the test stand at set slips against Brixius (ASABE D497.7). The README's main job.
 #include "Commands.h"
+#include "OptionChecks.h"
+#include "OutputFile.h"
 #include "Plot.h"
 #include "ToolConfig.h"
 #include "VehicleBench.h"
@@ -86,6 +88,9 @@ int RunDrawbar(const FDrawbarArgs& A, const FEngineOptions& Engine)
             throw FUsageError(*E);
         Soil->DensityKgM3 = *A.DensityMgM3 * 1000.0;
     }
+    if (A.Theta)
+        CheckTheta("--theta", *A.Theta, *C, Soil->DensityKgM3); // plausibility (OptionChecks.h)
+    CheckOption("--speed", A.SpeedMS, 0.05, 15.0, "m/s", "the stand's travel speed", 0.02);
     if (!(A.DtS >= 1.0 / 2000.0 && A.DtS <= 0.05))
         throw FUsageError(fmt::format("--dt = {}: must be in 0.0005 .. 0.05 s", A.DtS));
     const std::vector<double> Slips = ParseSlips(A.Slips);
@@ -121,7 +126,7 @@ int RunDrawbar(const FDrawbarArgs& A, const FEngineOptions& Engine)
     if (const auto Dir = std::filesystem::path(Csv).parent_path(); !Dir.empty())
         std::filesystem::create_directories(Dir);
     {
-        auto Out = fmt::output_file(Csv);
+        auto Out = Tools::OutputFile(Csv);
         Out.print("slip,pull_n,net_traction_ratio,tractive_efficiency,brixius_net_traction_ratio,front_load_n,"
                   "rear_load_n,front_sinkage_m,rear_sinkage_m,front_slip,rear_slip,distance,cone_index_pa,"
                   "rolling_resistance_n,front_rut_m,rear_rut_m\n");
@@ -130,19 +135,28 @@ int RunDrawbar(const FDrawbarArgs& A, const FEngineOptions& Engine)
                       P.TractiveEfficiency, P.BrixiusNetTractionRatio, P.FrontLoadN, P.RearLoadN, P.FrontSinkageM,
                       P.RearSinkageM, P.FrontSlip, P.Slip, P.Distance, P.ConeIndexPa, P.RollingResistanceN, P.FrontRutM,
                       P.RearRutM);
+        Out.close(); // a failed write (a full disk) is an error with the file's name, exit 1
     }
     fmt::print("wrote {}\n", Csv);
     if (A.bNoPlot)
         return 0;
+    if (A.PlotPath.empty() && !Tools::HaveGnuplot())
+    {
+        fmt::print(stderr, "terramechanics: warning: gnuplot not found (Debian package gnuplot-nox): no plot\n");
+        return 0; // the plot was not asked for by name
+    }
     const std::string Png = A.PlotPath.empty() ? Stem + ".png" : A.PlotPath;
+    if (const auto Why = Tools::CheckPlotPath(Png))
+        throw FUsageError("--plot " + Png + ": " + *Why);
     if (const auto Dir = std::filesystem::path(Png).parent_path(); !Dir.empty())
         std::filesystem::create_directories(Dir);
     const std::string Data = Png + ".dat";
     {
-        auto Out = fmt::output_file(Data);
+        auto Out = Tools::OutputFile(Data);
         Out.print("# slip ntr brixius te\n");
         for (const Bench::FDrawbarPoint& P : Points)
             Out.print("{} {} {} {}\n", P.Slip, P.NetTractionRatio, P.BrixiusNetTractionRatio, P.TractiveEfficiency);
+        Out.close();
     }
     Tools::FPlot Plot;
     Plot.Title = fmt::format("{} on {} {}: net traction ratio (model and Brixius) and tractive efficiency", A.Vehicle,

@@ -2,6 +2,8 @@
 #include "AcreMap.h"
 #include "Commands.h"
 #include "DriveHost.h"
+#include "OptionChecks.h"
+#include "OutputFile.h"
 #include "Plot.h"
 #include "ToolConfig.h"
 
@@ -66,7 +68,7 @@ void RenderRutMap(const FRutMap& Ruts, const std::string& Png, const std::string
     const int64_t W = std::min<int64_t>((MaxX - MinX + 1) * N, 4000), H = std::min<int64_t>((MaxY - MinY + 1) * N, 4000);
     const std::string Data = Png + ".dat";
     {
-        auto Out = fmt::output_file(Data);
+        auto Out = Tools::OutputFile(Data);
         Out.print("# x_m y_m rut_cm\n");
         for (int64_t R = 0; R < H; ++R)
         {
@@ -78,6 +80,7 @@ void RenderRutMap(const FRutMap& Ruts, const std::string& Png, const std::string
             }
             Out.print("\n");
         }
+        Out.close();
     }
     Tools::FPlot Plot;
     Plot.Title = Title;
@@ -108,6 +111,14 @@ int RunDrive(const FDriveArgs& A, const FEngineOptions& Engine)
             Text += E + "\n";
         throw Tools::FConfigError(Text);
     }
+    // Every number at the door (OptionChecks.h): no NaN or infinity reaches the model or a save.
+    CheckOption("--speed", A.SpeedMS, 0.05, 15.0, "m/s", "the route speed", 0.02);
+    CheckOption("--rain-mm-h", A.RainMmH, 0.0, 300.0, "mm/h", "300 mm/h is beyond the heaviest recorded hourly rain", 0.1);
+    CheckOption("--max-time", A.MaxTimeS, 0.0, 86400.0, "s", "at most a day");
+    for (const std::string* Path : {&A.RutMap})
+        if (!Path->empty())
+            if (const auto Why = Tools::CheckPlotPath(*Path))
+                throw FUsageError("--rut-map " + *Path + ": " + *Why);
     Host::FHostOptions O;
     O.Weather.RainMmH = A.RainMmH;
     const std::string SurfaceName = !A.Surface.empty() ? A.Surface : Engine.VehicleSurface;
@@ -171,7 +182,7 @@ int RunDrive(const FDriveArgs& A, const FEngineOptions& Engine)
     const std::string LogPath = A.Log.empty() ? Stem + "_session.csv" : A.Log;
     if (const auto Dir = std::filesystem::path(LogPath).parent_path(); !Dir.empty())
         std::filesystem::create_directories(Dir);
-    auto Log = fmt::output_file(LogPath);
+    auto Log = Tools::OutputFile(LogPath);
     Log.print("time_s,wheel,x_m,y_m,surface_index,selection,soil_class,theta,se,density_kg_m3,cone_index_pa,"
               "sinkage_m,rut_m,load_n,slip,fx_n,fy_n,speed_m_s\n");
     static const char* Names[WheelCount] = {"FL", "FR", "RL", "RR"};
@@ -211,7 +222,8 @@ int RunDrive(const FDriveArgs& A, const FEngineOptions& Engine)
             NextReport += 10.0;
         }
     }
-    Log.close();
+    std::string LogError;
+    const bool bLogWritten = Log.Close(LogError); // a failed log (a full disk) must not cost the farm state
     fmt::print("{:>5} {:>8} {:>9} {:>9} {:>9} {:>8} {:>8}\n", "wheel", "theta", "sinkage", "rut", "CI", "load", "slip");
     fmt::print("{:>5} {:>8} {:>9} {:>9} {:>9} {:>8} {:>8}\n", "", "-", "cm", "cm", "MPa", "kN", "-");
     for (int I = 0; I < WheelCount; ++I)
@@ -221,13 +233,24 @@ int RunDrive(const FDriveArgs& A, const FEngineOptions& Engine)
         fmt::print("{:>5} {:8.4f} {:9.3f} {:9.3f} {:9.3f} {:8.2f} {:8.4f}\n", Names[I], Mn.Theta / N, Mn.Sinkage / N * 100,
                    Mn.Rut / N * 100, Mn.Ci / N / 1e6, Mn.Load / N / 1e3, Mn.Slip / N);
     }
-    fmt::print("wrote {} ({:.1f} s driven)\n", LogPath, H.TimeS);
+    if (bLogWritten)
+        fmt::print("wrote {} ({:.1f} s driven)\n", LogPath, H.TimeS);
     if (bFarm && !A.SaveFarmState.empty())
     {
         std::string Error;
         if (!Farm.Save(A.SaveFarmState, Error))
             throw std::runtime_error(Error);
         fmt::print("wrote {}\n", A.SaveFarmState);
+    }
+    if (!bLogWritten)
+    {
+        fmt::print(stderr, "terramechanics: the session log failed: {}\n", LogError);
+        return 1;
+    }
+    if (A.RutMap.empty() && !Tools::HaveGnuplot())
+    {
+        fmt::print(stderr, "terramechanics: warning: gnuplot not found (Debian package gnuplot-nox): no rut map\n");
+        return 0; // the plot was not asked for by name
     }
     const std::string RutPng = A.RutMap.empty() ? Stem + "_ruts.png" : A.RutMap;
     if (const auto Dir = std::filesystem::path(RutPng).parent_path(); !Dir.empty())

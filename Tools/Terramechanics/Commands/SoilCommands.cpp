@@ -1,6 +1,7 @@
 // soil-state and soil-table: a soil class at one state, and across water contents.
 #include "AcresSoilModel.h"
 #include "Commands.h"
+#include "OptionChecks.h"
 #include "SoilLibraryFile.h"
 
 #include <cmath>
@@ -55,6 +56,8 @@ int RunSoilState(const FSoilArgs& A)
     const double Theta = A.Theta ? *A.Theta : ThetaAtSaturation(C, *A.Se, Rho);
     if (auto Error = CheckSoilInputs(Theta, Rho, A.Wetness, A.RootCohesionPa))
         throw FUsageError(*Error);
+    if (A.Theta)
+        CheckTheta("--theta", Theta, C, Rho); // plausibility: residual .. saturated (OptionChecks.h)
     const FSoilState S = SoilStateAt(C, Theta, Rho, A.Wetness, A.RootCohesionPa);
     if (A.bJson)
     {

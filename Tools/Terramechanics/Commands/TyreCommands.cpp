@@ -3,6 +3,7 @@
 #include "AcresSoilModel.h"
 #include "AcresVehicleModel.h"
 #include "Commands.h"
+#include "OptionChecks.h"
 #include "ToolConfig.h"
 
 #include <cmath>
@@ -49,6 +50,8 @@ int RunTyre(const FTyreArgs& A, const FEngineOptions& Engine)
         throw FUsageError("tyre needs --load-n N");
     if (auto E = CheckLoad(*A.LoadN))
         throw FUsageError("--load-n: " + *E);
+    if (A.InflationKpa)
+        CheckInflationKpa("--inflation-kpa", *A.InflationKpa);
 
     // The tyre: from a vehicle configuration, or from the options alone.
     FTyreParams T;
@@ -61,9 +64,12 @@ int RunTyre(const FTyreArgs& A, const FEngineOptions& Engine)
         T = A.Axle == "front" ? Config.Vehicle.Front.Tyre : Config.Vehicle.Rear.Tyre;
         MaxSinkage = Config.MaxSinkageM();
         CompactionLayer = Config.Soil.CompactionLayerM;
+        CheckWheelLoad("--load-n", *A.LoadN, Config.Vehicle.WeightN(), A.Vehicle);
     }
     else if (!A.RadiusM || !A.WidthM || !A.InflationKpa)
         throw FUsageError("tyre needs --radius-m, --width-m and --inflation-kpa, or --vehicle maxxum|polaris --axle front|rear");
+    else // a tyre of no vehicle: the limit of the heaviest shipped vehicle
+        CheckWheelLoad("--load-n", *A.LoadN, DefaultMaxxumConfig().Vehicle.WeightN(), "maxxum");
     if (A.RadiusM) T.RadiusM = *A.RadiusM;
     if (A.WidthM) T.WidthM = *A.WidthM;
     if (A.InflationKpa) T.InflationPa = *A.InflationKpa * 1e3;
@@ -83,6 +89,7 @@ int RunTyre(const FTyreArgs& A, const FEngineOptions& Engine)
     const double Rho0 = A.DensityMgM3 ? *A.DensityMgM3 * 1000.0 : C->FirmDensityKgM3;
     if (auto E = CheckSoilInputs(*A.Theta, Rho0, A.Wetness, A.RootCohesionPa))
         throw FUsageError(*E);
+    CheckTheta("--theta", *A.Theta, *C, Rho0);
     // The rut before the pass compacted the soil below it (spec, "Ruts and Compaction").
     const double Rho = CompactedDensity(*C, Rho0, A.RutM, CompactionLayer);
     const FSoilState S = SoilStateAt(*C, *A.Theta, Rho, A.Wetness, A.RootCohesionPa);

@@ -3,7 +3,10 @@
 #include "AcresConfig.h"
 
 #include "AcresFileIO.h"
+#include "AcresJson.h"
 #include "AcresSimModel.h"
+#include "AcresSurfaceMap.h"
+#include "AcresVehicleStep.h"
 
 #include <cmath>
 #include <cstdio>
@@ -88,7 +91,7 @@ public:
             }
             if (!V->is_number())
             {
-                Error(K.Key, " = " + V->dump() + ": must be a number " + Range(K.Min, K.Max, K.Unit));
+                Error(K.Key, " = " + ShortJson(*V) + ": must be a number " + Range(K.Min, K.Max, K.Unit));
                 continue;
             }
             const double X = V->get<double>();
@@ -115,7 +118,7 @@ public:
             }
             if (!V->is_boolean())
             {
-                Error(K.Key, " = " + V->dump() + ": must be true or false");
+                Error(K.Key, " = " + ShortJson(*V) + ": must be true or false");
                 continue;
             }
             K.Set(Out, V->get<bool>());
@@ -299,7 +302,7 @@ void ReadVehicle(const Json& J, const std::string& File, FVehicleParameters& Out
         if (Name->is_string())
             Out.Name = Name->get<std::string>();
         else
-            R.Error("name", " = " + Name->dump() + ": must be a string");
+            R.Error("name", " = " + ShortJson(*Name) + ": must be a string");
     }
     R.Numbers(VehicleKeys(), Out, true);
     R.Unknown();
@@ -311,6 +314,24 @@ void ReadVehicle(const Json& J, const std::string& File, FVehicleParameters& Out
         for (const FTyreParams* Tyre : {&Out.Front.Tyre, &Out.Rear.Tyre})
             if (auto E = CheckTyre(*Tyre))
                 Errors.push_back(File + ": vehicle: " + *E);
+        // Plausibility: an inflation of 0 selects the fixed-rate tyre; a pressure below 20 kPa is no tyre's.
+        for (const char* Key : {"front_inflation_kpa", "rear_inflation_kpa"})
+        {
+            const double Pa = Key[0] == 'f' ? Out.Front.Tyre.InflationPa : Out.Rear.Tyre.InflationPa;
+            if (Pa > 0.0 && Pa < MinInflationPa)
+                Errors.push_back(File + ": vehicle." + Key + " = " + FormatNumber(Pa / KPa) +
+                                 ": must be 0 (the fixed-rate tyre) or in " + FormatNumber(MinInflationPa / KPa) +
+                                 " .. 1000 kPa");
+        }
+        if (Errors.empty())
+        {
+            const double MinPitch = MinStablePitchInertiaKgM2(Out, DefaultStepS);
+            if (Out.PitchInertiaKgM2 < MinPitch)
+                Errors.push_back(File + ": vehicle.pitch_inertia_kg_m2 = " + FormatNumber(Out.PitchInertiaKgM2) +
+                                 ": must be at least " + FormatNumber(std::ceil(MinPitch)) +
+                                 " kg m^2 for this vehicle's wheel rates and dampers at the step of 1/120 s "
+                                 "(the chassis' pitch step is unstable below; Docs/Config.md)");
+        }
     }
 }
 
@@ -320,7 +341,7 @@ void ReadDriveline(const Json& J, const std::string& File, FDrivelineParameters&
     const Json* Kind = R.Find("kind");
     if (!Kind || !Kind->is_string() || (*Kind != "powershift" && *Kind != "cvt"))
     {
-        R.Error("kind", (Kind ? " = " + Kind->dump() : std::string()) + ": must be \"powershift\" or \"cvt\"");
+        R.Error("kind", (Kind ? " = " + ShortJson(*Kind) : std::string()) + ": must be \"powershift\" or \"cvt\"");
         return;
     }
     Out.Kind = *Kind == "cvt" ? EDrivelineKind::Cvt : EDrivelineKind::Powershift;
@@ -344,14 +365,14 @@ void ReadDriveline(const Json& J, const std::string& File, FDrivelineParameters&
             const std::string Key = "engine_torque_curve[" + std::to_string(I) + "]";
             if (!P.is_array() || P.size() != 2 || !P[0].is_number() || !P[1].is_number())
             {
-                R.Error(Key, " = " + P.dump() + ": must be [rpm, N m]");
+                R.Error(Key, " = " + ShortJson(P) + ": must be [rpm, N m]");
                 continue;
             }
             const double Speed = P[0].get<double>(), Torque = P[1].get<double>();
             if (!(Speed >= 0 && Speed <= 6000) || !(Torque >= 0 && Torque <= 1e5) ||
                 (!Out.TorqueCurve.empty() && Speed * Rpm <= Out.TorqueCurve.back().SpeedRadS))
             {
-                R.Error(Key, " = " + P.dump() + ": must be [rpm in 0 .. 6000 ascending, N m in 0 .. 100000]");
+                R.Error(Key, " = " + ShortJson(P) + ": must be [rpm in 0 .. 6000 ascending, N m in 0 .. 100000]");
                 continue;
             }
             Out.TorqueCurve.push_back({Speed * Rpm, Torque});
@@ -365,14 +386,14 @@ void ReadDriveline(const Json& J, const std::string& File, FDrivelineParameters&
         {
             const Json& G = (*Gears)[I];
             if (!G.is_number() || !(G.get<double>() >= 1.0 && G.get<double>() <= 2000.0))
-                R.Error("gear_ratios[" + std::to_string(I) + "]", " = " + G.dump() + ": must be a ratio in 1 .. 2000");
+                R.Error("gear_ratios[" + std::to_string(I) + "]", " = " + ShortJson(G) + ": must be a ratio in 1 .. 2000");
             else
                 Out.GearRatios.push_back(G.get<double>());
         }
     const Json* Gear = R.Find("gear");
     if (!Gear || !Gear->is_number_integer() || Gear->get<int64_t>() < 0 ||
         Gear->get<int64_t>() >= static_cast<int64_t>(std::max<size_t>(1, Out.GearRatios.size())))
-        R.Error("gear", (Gear ? " = " + Gear->dump() : std::string()) + ": must be an index in 0 .. " +
+        R.Error("gear", (Gear ? " = " + ShortJson(*Gear) : std::string()) + ": must be an index in 0 .. " +
                             std::to_string(static_cast<int>(Out.GearRatios.size()) - 1) + " of gear_ratios");
     else
         Out.Gear = Gear->get<int>();
@@ -389,7 +410,7 @@ void ReadSoil(const Json& J, const std::string& File, FSoilConfig& Out, std::vec
     if (Class)
     {
         if (!Class->is_string() || (*Class != "auto" && !FindSoilClass(Class->get<std::string>())))
-            R.Error("class", " = " + Class->dump() + ": must be \"auto\" or one of " + SoilClassIdList());
+            R.Error("class", " = " + ShortJson(*Class) + ": must be \"auto\" or one of " + SoilClassIdList());
         else
             Out.ClassId = Class->get<std::string>();
     }
@@ -401,6 +422,12 @@ void ReadSurfaces(const Json& J, const std::string& File, std::vector<FSurfaceTe
                   std::vector<std::string>& Errors)
 {
     Out.clear();
+    if (J.size() > MaxSurfaceTemplates)
+    {
+        Errors.push_back(File + ": surfaces: " + std::to_string(J.size()) + " templates: at most " +
+                         std::to_string(MaxSurfaceTemplates));
+        return;
+    }
     int NextIndex = 10;
     for (auto It = J.begin(); It != J.end(); ++It)
     {
@@ -424,7 +451,7 @@ void ReadSurfaces(const Json& J, const std::string& File, std::vector<FSurfaceTe
         FBlockReader R(It.value(), File, Path, Errors);
         const Json* Deformable = R.Find("deformable");
         if (!Deformable || !Deformable->is_boolean())
-            R.Error("deformable", (Deformable ? " = " + Deformable->dump() : std::string()) + ": must be true or false");
+            R.Error("deformable", (Deformable ? " = " + ShortJson(*Deformable) : std::string()) + ": must be true or false");
         else
             T.bDeformable = Deformable->get<bool>();
         const size_t Before = Errors.size();
@@ -439,6 +466,16 @@ void ReadSurfaces(const Json& J, const std::string& File, std::vector<FSurfaceTe
         R.Unknown();
         if (Errors.size() == Before)
             Out.push_back(T);
+    }
+    // The mapped surface needs the template of every map class (spec, the table of map classes): without one, a road
+    // would silently become another ground.
+    for (int K = 0; K < SurfaceClassCount; ++K)
+    {
+        const ESurfaceClass Class = static_cast<ESurfaceClass>(K);
+        const std::string Name = TemplateForSurfaceClass(Class);
+        if (!J.contains(Name))
+            Errors.push_back(File + ": surfaces." + Name + ": missing (the template of the map class " +
+                             SurfaceClassName(Class) + "; required)");
     }
 }
 
@@ -457,6 +494,25 @@ void WriteNumbers(Json& Out, const std::vector<FNumberKey<X>>& Keys, const X& Fr
         Out[K.Key] = Number(K.Get(From) / K.Scale);
 }
 } // namespace
+
+double MinStablePitchInertiaKgM2(const FVehicleParameters& V, double DtS)
+{
+    // The chassis' pitch is stepped by semi-implicit Euler (DriveHost): Q += dt M_y / I, pitch += dt Q, with the
+    // moment M_y = -K pitch - C Q of the wheel rates k_i and dampers d_i at their distances x_i from the CG:
+    // K = sum k_i x_i^2, C = sum d_i x_i^2. The step's amplification matrix has its eigenvalues inside the unit
+    // circle iff dt^2 K / I + 2 dt C / I < 4 (the standard stability bound of the damped symplectic Euler step), so
+    // I > (dt^2 K + 2 dt C) / 4. The tyre stiffens with load and the heave couples in: twice the bound is required.
+    const FVehicleWheels W = MakeVehicleWheels(V);
+    double K = 0.0, C = 0.0;
+    for (int I = 0; I < WheelCount; ++I)
+    {
+        const double X = V.WheelForwardOfCgM(I);
+        K += W.Params[I].Suspension.RateNM * X * X;
+        C += W.Params[I].Suspension.DampingNsM * X * X;
+    }
+    const double Bound = (DtS * DtS * K + 2.0 * DtS * C) / 4.0;
+    return std::isfinite(Bound) ? 2.0 * Bound : INFINITY;
+}
 
 double FVehicleParameters::StaticWheelLoadN(bool bFront) const
 {
@@ -512,13 +568,10 @@ FConfigResult ParseVehicleConfig(std::string_view Text, const std::string& FileN
 {
     FConfigResult Result;
     Json J;
-    try
+    std::string ParseError;
+    if (!ParseJsonStrict(Text, FileName, J, ParseError))
     {
-        J = Json::parse(Text);
-    }
-    catch (const Json::exception& E) // parse errors, and numbers out of range
-    {
-        Result.Errors.push_back(FileName + ": not valid JSON: " + E.what());
+        Result.Errors.push_back(ParseError);
         return Result;
     }
     if (!J.is_object())

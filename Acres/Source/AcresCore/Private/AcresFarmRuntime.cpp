@@ -69,7 +69,13 @@ bool FAcresFarmRuntime::Init(const FFarmLayout& L, std::string& Error)
         Error = "farm layout: the origin must lie on multiples of 4 m (the rut chunks align with the water cells)";
         return false;
     }
+    if (!(L.MaxRutDepthM > 0.0 && L.MaxRutDepthM <= MaxRutDepthM))
+    {
+        Error = "farm layout: the rut limit must be in 0 .. 0.35 m";
+        return false;
+    }
     OriginX = L.OriginXM, OriginY = L.OriginYM, GridWidth = L.Width, GridHeight = L.Height, Time = 0.0;
+    RutLimitM = L.MaxRutDepthM;
     const size_t N = static_cast<size_t>(GridWidth) * GridHeight;
     Theta.assign(N, 0.2f);
     Pond.assign(N, 0.0f);
@@ -367,6 +373,16 @@ std::string FAcresFarmRuntime::Serialize() const
 
 bool FAcresFarmRuntime::Deserialize(const std::string& Bytes, const std::string& FileName, std::string& Error)
 {
+    FAcresFarmRuntime Next = *this; // parse into a copy; the live state changes only on success
+    if (!ParseSaved(Bytes, FileName, Next, Error))
+        return false;
+    *this = std::move(Next);
+    return true;
+}
+
+bool FAcresFarmRuntime::ParseSaved(const std::string& Bytes, const std::string& FileName, FAcresFarmRuntime& Next,
+                                   std::string& Error) const
+{
     FReader H{Bytes};
     char Magic[8] = {};
     H.Bytes(Magic, 8);
@@ -380,8 +396,9 @@ bool FAcresFarmRuntime::Deserialize(const std::string& Bytes, const std::string&
     const uint64_t Size = H.Get<uint64_t>(), Sum = H.Get<uint64_t>();
     if (!H.bGood || Version != SaveVersion)
     {
-        Error = FileName + ": farm state version " + std::to_string(Version) + ": this build reads version " +
-                std::to_string(SaveVersion);
+        Error = !H.bGood ? FileName + ": the header is cut short (" + std::to_string(Bytes.size()) + " bytes)"
+                         : FileName + ": farm state version " + std::to_string(Version) +
+                               ": not readable by this build, which reads only version " + std::to_string(SaveVersion);
         return false;
     }
     if (Reserved != 0)
@@ -391,8 +408,11 @@ bool FAcresFarmRuntime::Deserialize(const std::string& Bytes, const std::string&
     }
     if (Bytes.size() - H.At != Size)
     {
-        Error = FileName + ": " + std::to_string(Bytes.size()) + " bytes, the header promises " +
-                std::to_string(Size + H.At) + ": truncated or padded";
+        Error = FileName + ": " + std::to_string(Bytes.size()) + " bytes, where the header promises " +
+                (Size > Bytes.size() * 2 + (1ull << 40) ? std::string("an absurd size")
+                                                        : std::to_string(Size + H.At) + " bytes") +
+                " (" + std::to_string(H.At) + " of header and " + std::to_string(Size) +
+                " of payload): truncated or padded";
         return false;
     }
     if (Fnv1a(Bytes.data() + H.At, Size) != Sum)
@@ -401,7 +421,6 @@ bool FAcresFarmRuntime::Deserialize(const std::string& Bytes, const std::string&
         return false;
     }
     FReader R{Bytes, H.At};
-    FAcresFarmRuntime Next = *this; // parse into a copy; the live state changes only on success
     Next.OriginX = R.Get<double>();
     Next.OriginY = R.Get<double>();
     Next.Time = R.Get<double>();
@@ -410,8 +429,15 @@ bool FAcresFarmRuntime::Deserialize(const std::string& Bytes, const std::string&
     if (!R.bGood || W != GridWidth || Ht != GridHeight || Layout != LayoutHash || Next.OriginX != OriginX ||
         Next.OriginY != OriginY)
     {
-        Error = FileName + ": the farm state is for another map (grid " + std::to_string(W) + " x " +
-                std::to_string(Ht) + ", this map " + std::to_string(GridWidth) + " x " + std::to_string(GridHeight) + ")";
+        if (W != GridWidth || Ht != GridHeight)
+            Error = FileName + ": the farm state is for another map (its water grid is " + std::to_string(W) + " x " +
+                    std::to_string(Ht) + " cells, this map's " + std::to_string(GridWidth) + " x " +
+                    std::to_string(GridHeight) + ")";
+        else if (Layout != LayoutHash)
+            Error = FileName + ": the farm state is for another map (a grid of the same size, " + std::to_string(W) +
+                    " x " + std::to_string(Ht) + " cells, with other soil classes or traffic compaction)";
+        else
+            Error = FileName + ": the farm state is for another map (another origin)";
         return false;
     }
     for (std::vector<float>* V : {&Next.Theta, &Next.Pond, &Next.Film})
@@ -433,15 +459,30 @@ bool FAcresFarmRuntime::Deserialize(const std::string& Bytes, const std::string&
             return false;
         }
         LastKey = Key;
+        int64_t Cx = 0, Cy = 0;
+        FRutMap::ChunkCoords(Key, Cx, Cy);
+        // The origin is on 4 m (Init), a chunk is 4 m: chunk coordinates of the grid start at origin / 4 m.
+        const int64_t Cx0 = static_cast<int64_t>(std::floor(OriginX / WaterCellM)) - RutChunkMarginChunks,
+                      Cy0 = static_cast<int64_t>(std::floor(OriginY / WaterCellM)) - RutChunkMarginChunks;
+        if (!(Cx >= Cx0 && Cy >= Cy0 && Cx < Cx0 + GridWidth + 2 * RutChunkMarginChunks &&
+              Cy < Cy0 + GridHeight + 2 * RutChunkMarginChunks))
+        {
+            Error = FileName + ": a rut chunk at (" + std::to_string(Cx * 4) + ", " + std::to_string(Cy * 4) +
+                    ") m lies outside the map and its margin of " + std::to_string(RutChunkMarginChunks * 4) +
+                    " m: corrupt";
+            return false;
+        }
         FRutMap::FChunk& C = Next.RutMap.AllChunks()[Key];
         R.Bytes(C.Depth, sizeof C.Depth);
         R.Bytes(C.Tilled, sizeof C.Tilled);
         double Volume = 0.0;
         for (uint16_t D : C.Depth)
         {
-            if (D * FRutMap::DepthUnitM > MaxRutDepthM + 1e-12)
+            if (D * FRutMap::DepthUnitM > RutLimitM + FRutMap::DepthUnitM)
             {
-                Error = FileName + ": a rut deeper than 0.35 m: corrupt";
+                Error = FileName + ": a rut of " + std::to_string(D * FRutMap::DepthUnitM) +
+                        " m, deeper than the ruts of this farm's sinkage limit can be (" + std::to_string(RutLimitM) +
+                        " m = min(0.35, 0.65 z_max)): corrupt";
                 return false;
             }
             Volume += D * FRutMap::DepthUnitM * RutCellM * RutCellM;
@@ -454,12 +495,29 @@ bool FAcresFarmRuntime::Deserialize(const std::string& Bytes, const std::string&
         Error = FileName + ": the farm state ends early or has extra bytes";
         return false;
     }
-    for (float V : Next.Theta)
-        if (!std::isfinite(V) || V < 0.0f || V > 1.0f)
+    for (size_t I = 0; I < Next.Theta.size(); ++I)
+    {
+        // A soil cell between its class's residual and saturated water content (the water model never leaves that
+        // range; 1e-4 for the float rounding); a hard cell in 0 .. 1.
+        const float V = Next.Theta[I];
+        const FSoilClass* Cls = Classes[I];
+        double Lo = 0.0, Hi = 1.0;
+        if (Cls)
         {
-            Error = FileName + ": a water content outside 0 .. 1";
+            const size_t ClassIndex = static_cast<size_t>(Cls - SoilLibrary().data());
+            Lo = Cls->ThetaResidual - 1e-4;
+            Hi = (ClassIndex < ClassWater.size() ? ClassWater[ClassIndex].ThetaS
+                                                 : SaturatedThetaAtDensity(*Cls, Cls->FirmDensityKgM3)) + 1e-4;
+        }
+        if (!std::isfinite(V) || V < Lo || V > Hi)
+        {
+            Error = FileName + ": the water content of cell (" + std::to_string(I % GridWidth) + ", " +
+                    std::to_string(I / GridWidth) + ") is " + std::to_string(V) + ": outside " +
+                    std::to_string(std::max(0.0, Lo)) + " .. " + std::to_string(std::min(1.0, Hi)) +
+                    (Cls ? std::string(" (") + Cls->Id + ": residual .. saturated)" : std::string(" (a hard cell)"));
             return false;
         }
+    }
     for (const std::vector<float>* V : {&Next.Pond, &Next.Film})
         for (float X : *V)
             if (!std::isfinite(X) || X < 0.0f || X > 1e6f)
@@ -472,13 +530,21 @@ bool FAcresFarmRuntime::Deserialize(const std::string& Bytes, const std::string&
         Error = FileName + ": the farm time is negative or not finite";
         return false;
     }
-    *this = std::move(Next);
     return true;
 }
 
 bool FAcresFarmRuntime::Save(const std::string& Path, std::string& Error) const
 {
-    return WriteFileAtomic(Path, Serialize(), Error);
+    // Never replace a save by one that cannot be loaded: the bytes pass the loader's own checks first.
+    const std::string Bytes = Serialize();
+    FAcresFarmRuntime Check = *this;
+    std::string Why;
+    if (!ParseSaved(Bytes, Path, Check, Why))
+    {
+        Error = Path + ": not saved, the state fails the loader's checks (" + Why + "); the old file is kept";
+        return false;
+    }
+    return WriteFileAtomic(Path, Bytes, Error);
 }
 
 bool FAcresFarmRuntime::Load(const std::string& Path, std::string& Error)

@@ -1,15 +1,96 @@
 #include "AcresFileIO.h"
 
 #include <cerrno>
+#include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
+#include <dirent.h>
 #include <fcntl.h>
 #include <fstream>
 #include <sstream>
+#include <sys/file.h>
+#include <sys/stat.h>
+#include <thread>
 #include <unistd.h>
+#include <vector>
 
 namespace Acres
 {
+namespace
+{
+std::string FolderOf(const std::string& Path)
+{
+    const std::string::size_type Slash = Path.find_last_of('/');
+    return Slash == std::string::npos ? "." : (Slash == 0 ? "/" : Path.substr(0, Slash));
+}
+
+std::string BaseOf(const std::string& Path)
+{
+    const std::string::size_type Slash = Path.find_last_of('/');
+    return Slash == std::string::npos ? Path : Path.substr(Slash + 1);
+}
+
+// A temporary file is "stale" when no save holds it: older than a minute (a save writes its temporary file and
+// renames it within that time; the lock keeps two saves of one target apart).
+void RemoveStaleTemps(const std::string& Path)
+{
+    const std::string Folder = FolderOf(Path);
+    const std::string Prefix = "." + BaseOf(Path) + ".acres-tmp-";
+    DIR* D = ::opendir(Folder.c_str());
+    if (!D)
+        return;
+    std::vector<std::string> Stale;
+    const auto Now = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
+    while (const dirent* E = ::readdir(D))
+    {
+        const std::string Name = E->d_name;
+        if (Name.size() != Prefix.size() + 6 || Name.compare(0, Prefix.size(), Prefix) != 0)
+            continue;
+        const std::string Full = Folder + "/" + Name;
+        struct stat St{};
+        if (::lstat(Full.c_str(), &St) == 0 && S_ISREG(St.st_mode) && Now - St.st_mtime > 60)
+            Stale.push_back(Full);
+    }
+    ::closedir(D);
+    for (const std::string& S : Stale)
+        ::unlink(S.c_str());
+}
+
+// flock on the target's folder, waiting up to WaitS: saves into one folder take turns (a lock on the target itself
+// would not do: the rename replaces its inode; a lock file would litter the folder). -1 with a message when the lock
+// is not taken.
+int TakeLock(const std::string& Path, double WaitS, std::string& Error)
+{
+    const std::string Lock = FolderOf(Path);
+    const int Fd = ::open(Lock.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+    if (Fd < 0)
+    {
+        Error = Path + ": cannot open its folder " + Lock + ": " + std::strerror(errno);
+        return -1;
+    }
+    const auto Until = std::chrono::steady_clock::now() + std::chrono::duration<double>(WaitS);
+    while (::flock(Fd, LOCK_EX | LOCK_NB) != 0)
+    {
+        if (errno != EWOULDBLOCK && errno != EINTR)
+        {
+            Error = Lock + ": cannot lock: " + std::strerror(errno);
+            ::close(Fd);
+            return -1;
+        }
+        if (std::chrono::steady_clock::now() >= Until)
+        {
+            Error = Path + ": another save of this file held its lock for " + std::to_string(static_cast<int>(WaitS)) +
+                    " s; this save lost and wrote nothing";
+            ::close(Fd);
+            return -1;
+        }
+        std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
+    return Fd;
+}
+} // namespace
+
 std::optional<std::string> ReadWholeFile(const std::string& Path, std::string& Error)
 {
     std::ifstream In(Path, std::ios::binary);
@@ -28,15 +109,60 @@ std::optional<std::string> ReadWholeFile(const std::string& Path, std::string& E
     return Buffer.str();
 }
 
-bool WriteFileAtomic(const std::string& Path, const std::string& Contents, std::string& Error)
+std::string AtomicTempPattern(const std::string& Path)
 {
-    const std::string Temp = Path + ".tmp." + std::to_string(::getpid());
-    const int Fd = ::open(Temp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-    if (Fd < 0)
+    return FolderOf(Path) + "/." + BaseOf(Path) + ".acres-tmp-XXXXXX";
+}
+
+bool WriteFileAtomic(const std::string& Path, const std::string& Contents, std::string& Error, double LockWaitS)
+{
+    if (Path.empty() || Path.back() == '/')
     {
-        Error = Temp + ": cannot create: " + std::strerror(errno);
+        Error = (Path.empty() ? std::string("(empty path)") : Path) + ": not a file name";
         return false;
     }
+    // Only onto a regular file or a new name: never replace a device, a FIFO or a folder, never follow a link.
+    struct stat St{};
+    if (::lstat(Path.c_str(), &St) == 0)
+    {
+        if (S_ISLNK(St.st_mode))
+        {
+            Error = Path + ": is a symbolic link: refused (a save replaces only a regular file)";
+            return false;
+        }
+        if (!S_ISREG(St.st_mode))
+        {
+            Error = Path + ": is not a regular file (" +
+                    std::string(S_ISDIR(St.st_mode) ? "a folder" : S_ISFIFO(St.st_mode) ? "a FIFO"
+                                : S_ISCHR(St.st_mode)   ? "a character device"
+                                : S_ISBLK(St.st_mode)   ? "a block device"
+                                                        : "a special file") +
+                    "): refused";
+            return false;
+        }
+    }
+    else if (errno != ENOENT)
+    {
+        Error = Path + ": cannot check the target: " + std::strerror(errno);
+        return false;
+    }
+    const int LockFd = TakeLock(Path, LockWaitS, Error);
+    if (LockFd < 0)
+        return false;
+    struct FUnlock
+    {
+        int Fd;
+        ~FUnlock() { ::close(Fd); } // closing releases the flock
+    } Unlock{LockFd};
+    RemoveStaleTemps(Path);
+    std::string Temp = AtomicTempPattern(Path);
+    const int Fd = ::mkostemp(Temp.data(), O_CLOEXEC); // O_CREAT | O_EXCL, mode 0600, a fresh random name
+    if (Fd < 0)
+    {
+        Error = Path + ": cannot create a temporary file in " + FolderOf(Path) + ": " + std::strerror(errno);
+        return false;
+    }
+    ::fchmod(Fd, 0644); // mkstemp makes 0600; a save is readable like any file the tools write
     const char* Data = Contents.data();
     size_t Left = Contents.size();
     while (Left > 0)
@@ -46,7 +172,7 @@ bool WriteFileAtomic(const std::string& Path, const std::string& Contents, std::
         {
             if (errno == EINTR)
                 continue;
-            Error = Temp + ": write failed: " + std::strerror(errno);
+            Error = Path + ": write failed: " + std::strerror(errno) + " (the old file is kept)";
             ::close(Fd);
             ::unlink(Temp.c_str());
             return false;
@@ -54,9 +180,24 @@ bool WriteFileAtomic(const std::string& Path, const std::string& Contents, std::
         Data += Written;
         Left -= static_cast<size_t>(Written);
     }
-    if (::fsync(Fd) != 0 || ::close(Fd) != 0)
+    if (::fsync(Fd) != 0)
     {
-        Error = Temp + ": flush failed: " + std::strerror(errno);
+        Error = Path + ": flush failed: " + std::strerror(errno) + " (the old file is kept)";
+        ::close(Fd);
+        ::unlink(Temp.c_str());
+        return false;
+    }
+    if (::close(Fd) != 0)
+    {
+        Error = Path + ": flush failed: " + std::strerror(errno) + " (the old file is kept)";
+        ::unlink(Temp.c_str());
+        return false;
+    }
+    // The target may have changed since the check: check again just before the rename (the lock keeps our own
+    // writers apart; this catches a link or a FIFO planted meanwhile).
+    if (::lstat(Path.c_str(), &St) == 0 && !S_ISREG(St.st_mode))
+    {
+        Error = Path + ": became a link or a special file during the save: refused";
         ::unlink(Temp.c_str());
         return false;
     }
@@ -67,9 +208,7 @@ bool WriteFileAtomic(const std::string& Path, const std::string& Contents, std::
         return false;
     }
     // Make the rename itself durable.
-    const std::string::size_type Slash = Path.find_last_of('/');
-    const std::string Dir = Slash == std::string::npos ? "." : (Slash == 0 ? "/" : Path.substr(0, Slash));
-    const int DirFd = ::open(Dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+    const int DirFd = ::open(FolderOf(Path).c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
     if (DirFd >= 0)
     {
         ::fsync(DirFd);

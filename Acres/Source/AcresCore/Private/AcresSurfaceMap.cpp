@@ -339,6 +339,16 @@ bool FU8Grid::Parse(const std::string& Bytes, const std::string& FileName, std::
         Error = FileName + ": cell size and origin must be finite, the cell size > 0";
         return false;
     }
+    // Bound what a small file can ask for: a farm is laid out over the grid's extent.
+    if (!(Cell >= MinCellM && Cell <= MaxCellM) || !(W * Cell <= MaxExtentM && H * Cell <= MaxExtentM) ||
+        !(std::abs(Ox) <= MaxOriginM && std::abs(Oy) <= MaxOriginM))
+    {
+        Error = FileName + ": cell " + std::to_string(Cell) + " m, " + std::to_string(W) + " x " + std::to_string(H) +
+                " cells from (" + std::to_string(Ox) + ", " + std::to_string(Oy) + ") m: the cell must be " +
+                std::to_string(MinCellM) + " .. " + std::to_string(MaxCellM) + " m, the grid at most " +
+                std::to_string(MaxExtentM) + " m on a side, the origin within " + std::to_string(MaxOriginM) + " m";
+        return false;
+    }
     const size_t Expected = U8HeaderBytes + static_cast<size_t>(W) * H;
     if (Bytes.size() != Expected)
     {
@@ -349,6 +359,19 @@ bool FU8Grid::Parse(const std::string& Bytes, const std::string& FileName, std::
     Reset(W, H, Cell, Ox, Oy, 0);
     std::memcpy(Cells.data(), Bytes.data() + U8HeaderBytes, Cells.size());
     return true;
+}
+
+std::optional<size_t> FU8Grid::FirstCellNotIn(const std::array<bool, 256>& Allowed) const
+{
+    for (size_t I = 0; I < Cells.size(); ++I)
+        if (!Allowed[Cells[I]])
+            return I;
+    return std::nullopt;
+}
+
+std::string FU8Grid::CellName(size_t Index) const
+{
+    return "cell (" + std::to_string(Index % Width) + ", " + std::to_string(Index / Width) + ")";
 }
 
 bool FU8Grid::Load(const std::string& Path, std::string& Error)

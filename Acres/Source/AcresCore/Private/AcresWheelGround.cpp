@@ -38,6 +38,17 @@ bool LoadMapFiles(const std::string& Folder, FMapFiles& Out, std::vector<std::st
         Out.bHasSurvey = Out.SurveyGrid.Load((Dir / "surfaces.u8").string(), Error);
         if (!Out.bHasSurvey)
             Errors.push_back(Error);
+        std::array<bool, 256> Codes{};
+        for (int K = 0; K < SurfaceClassCount; ++K)
+            Codes[static_cast<size_t>(K)] = true;
+        if (const auto Bad = Out.bHasSurvey ? Out.SurveyGrid.FirstCellNotIn(Codes) : std::nullopt)
+        {
+            Errors.push_back((Dir / "surfaces.u8").string() + ": " + Out.SurveyGrid.CellName(*Bad) + " has code " +
+                             std::to_string(Out.SurveyGrid.ValueAtIndex(*Bad)) + ": the surface codes are 0 .. " +
+                             std::to_string(SurfaceClassCount - 1) + " (field, asphalt, concrete, gravel, dirt, "
+                             "grass_lane, grass)");
+            Out.bHasSurvey = false;
+        }
     }
     else if (fs::exists(Dir / "road_mask.u8"))
     {
@@ -52,8 +63,17 @@ bool LoadMapFiles(const std::string& Folder, FMapFiles& Out, std::vector<std::st
         const auto Json = ReadWholeFile((Dir / "soils.json").string(), Error);
         if (!Json)
             Errors.push_back(Error + " (soil_units.u8 needs soils.json beside it)");
-        else
-            Out.SoilUnits.Parse(*Json, (Dir / "soils.json").string(), Errors);
+        else if (Out.SoilUnits.Parse(*Json, (Dir / "soils.json").string(), Errors) && !Out.SoilUnits.Grid.Empty())
+        {
+            std::array<bool, 256> Codes{};
+            Codes[255] = true; // outside the survey
+            for (const FSoilUnit& U : Out.SoilUnits.Units)
+                Codes[static_cast<size_t>(U.Id)] = true;
+            if (const auto Bad = Out.SoilUnits.Grid.FirstCellNotIn(Codes))
+                Errors.push_back((Dir / "soil_units.u8").string() + ": " + Out.SoilUnits.Grid.CellName(*Bad) +
+                                 " has unit " + std::to_string(Out.SoilUnits.Grid.ValueAtIndex(*Bad)) +
+                                 ": not a unit of soils.json (255 is outside the survey)");
+        }
     }
     return Errors.size() == Before;
 }

@@ -97,6 +97,14 @@ struct FVehicleConfig
     double MaxSinkageM() const { return Vehicle.MaxSinkageM > 0.0 ? Vehicle.MaxSinkageM : Soil.MaxSinkageM; }
 };
 
+/// Limits of a configuration file (Docs/Config.md, "Limits"): templates in the surfaces block, and the lowest
+/// inflation of an inflated tyre (0 selects the fixed-rate tyre).
+inline constexpr size_t MaxSurfaceTemplates = 64;
+inline constexpr double MinInflationPa = 20e3;
+/// The smallest pitch inertia [kg m^2] whose chassis step at DtS is stable for the vehicle's wheel rates and
+/// dampers, with a margin of 2 (derivation at the definition). The loader refuses a smaller one at 1/120 s.
+double MinStablePitchInertiaKgM2(const FVehicleParameters& Vehicle, double DtS);
+
 /// The result of a load: a config, or the list of every error found.
 struct FConfigResult
 {

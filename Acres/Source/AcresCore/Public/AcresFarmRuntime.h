@@ -53,7 +53,12 @@ struct FFarmLayout
     std::function<const FSoilClass*(double X, double Y)> ClassAt;   ///< nullptr for a hard surface
     std::function<double(double X, double Y)> TrafficCompactionAt;  ///< 0 .. 1
     std::function<double(double X, double Y)> InitialThetaAt;
+    /// [m] the deepest rut the farm's vehicles can make, min(0.35, 0.65 z_max) of their sinkage limit z_max; the
+    /// loader refuses a save with a deeper one.
+    double MaxRutDepthM = Acres::MaxRutDepthM;
 };
+/// Rut chunks of a save lie within the water grid and this margin around it (in 4 m chunks: 256 m).
+inline constexpr int RutChunkMarginChunks = 64;
 
 class FAcresFarmRuntime
 {
@@ -108,6 +113,7 @@ public:
     /// Replaces the state from a saved one; on any error (truncated, corrupt, another map) the state is kept.
     bool Deserialize(const std::string& Bytes, const std::string& FileName, std::string& Error);
     /// Atomic save (temporary file, flush, rename) and a checked load.
+    /// Save refuses (and keeps the old file) a state that its own loader would refuse.
     bool Save(const std::string& Path, std::string& Error) const;
     bool Load(const std::string& Path, std::string& Error);
 
@@ -115,6 +121,9 @@ public:
     size_t MemoryBytes() const;         ///< water grid plus rut map
 
 private:
+    /// Deserialize's checks and parse into Next (a copy of this farm); this farm is not changed.
+    bool ParseSaved(const std::string& Bytes, const std::string& FileName, FAcresFarmRuntime& Next,
+                    std::string& Error) const;
     size_t Index(uint32_t C, uint32_t R) const { return static_cast<size_t>(R) * GridWidth + C; }
     bool CellOf(double X, double Y, uint32_t& C, uint32_t& R) const;
     double BlendTheta(double X, double Y) const;
@@ -132,6 +141,7 @@ private:
     std::vector<FClassWater> ClassWater;
     std::vector<float> Compaction;                  // per cell, traffic compaction of the template
     uint64_t LayoutHash = 0;                        // classes and compaction, checked on load
+    double RutLimitM = MaxRutDepthM;                // FFarmLayout::MaxRutDepthM
     FRutMap RutMap;
 };
 } // namespace Acres

@@ -10,7 +10,17 @@ namespace Acres
 std::optional<std::string> ReadWholeFile(const std::string& Path, std::string& Error);
 
 /// Writes Contents to Path so that a crash at any point leaves either the old file or the new one:
-/// write PATH.tmp.PID, flush and fsync it, rename it over PATH, fsync the folder. False with a message on failure;
-/// the old file is then untouched.
-bool WriteFileAtomic(const std::string& Path, const std::string& Contents, std::string& Error);
+///   - the target must be a regular file or not exist yet (a FIFO, a device, a folder or a symlink to one of those
+///     is refused; a symlink target is refused too, so that a planted link cannot redirect the save);
+///   - an advisory lock (flock) on the target's folder serialises writers: a second writer waits up to LockWaitS
+///     seconds for the first, then gives up with a message that it lost;
+///   - temporary files of this pattern (.NAME.acres-tmp-XXXXXX) that a killed save left behind are removed;
+///   - the new contents go to a fresh temporary file made by mkstemp (O_EXCL: never an existing file or a link) in
+///     the target's folder, are flushed and fsync'ed, renamed over PATH, and the folder is fsync'ed.
+/// False with a message on failure; the old file is then untouched.
+bool WriteFileAtomic(const std::string& Path, const std::string& Contents, std::string& Error,
+                     double LockWaitS = 10.0);
+
+/// The name pattern of the temporary files of WriteFileAtomic for a target (the XXXXXX of mkstemp at the end).
+std::string AtomicTempPattern(const std::string& Path);
 } // namespace Acres

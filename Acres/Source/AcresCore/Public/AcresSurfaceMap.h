@@ -79,6 +79,10 @@ public:
     /// extent in 2 m buckets (4096 m x 4096 m; ACRE is about 2.4 km square) and the bucket entries of all polygons'
     /// boxes, overlaps counted (ACRE has about 1.6 million).
     static constexpr double MaxBuckets = 4194304.0;
+    /// The points of one polygon and of the whole file (ACRE: at most 6 and 2,108 in all): they bound the cost of
+    /// each point-in-polygon test and of the simple-polygon check of the loader (Docs/Config.md, "Limits").
+    static constexpr size_t MaxPolygonPoints = 1024;
+    static constexpr size_t MaxMapPoints = 262144;
     static constexpr double MaxBucketEntries = 16777216.0;
     /// Builds the buckets from polygons (Parse, tests, generator). Beyond the limits above it allocates nothing,
     /// leaves the map empty and returns false with the reason in Error.
@@ -130,6 +134,13 @@ public:
     /// The serialized form, header included.
     std::string Serialize() const;
     void Reset(uint32_t Width, uint32_t Height, double CellM, double OriginXM, double OriginYM, uint8_t Fill);
+
+    /// The limits of a grid file (Docs/Config.md, "Limits"): a farm is laid out over the grid's extent.
+    static constexpr double MinCellM = 0.01, MaxCellM = 100.0, MaxExtentM = 8192.0, MaxOriginM = 1e7;
+    /// The index of the first cell whose value is not Allowed, or nullopt (codes checked by the map loader).
+    std::optional<size_t> FirstCellNotIn(const std::array<bool, 256>& Allowed) const;
+    std::string CellName(size_t Index) const; ///< "cell (column, row)"
+    uint8_t ValueAtIndex(size_t Index) const { return Cells[Index]; }
 
     std::optional<uint8_t> ValueAt(double X, double Y) const;
     /// The same with the index of the cell read (-1 outside the grid), for PrefetchCell.

@@ -1,0 +1,63 @@
+#include "OptionChecks.h"
+
+#include "AcresConfig.h"
+#include "Commands/Commands.h"
+
+#include <cmath>
+#include <fmt/core.h>
+
+namespace Acres::Cli
+{
+namespace
+{
+// Numbers in messages: never inf or nan (the value as the user wrote it is out of range anyway).
+std::string Shown(double V)
+{
+    if (std::isnan(V))
+        return "not a number";
+    if (std::isinf(V))
+        return V > 0 ? "infinite" : "minus infinite";
+    return fmt::format("{:.6g}", V);
+}
+} // namespace
+
+double CheckOption(const std::string& Name, double Value, double Min, double Max, const std::string& Unit,
+                   const std::string& Why, double EdgeShare)
+{
+    if (!std::isfinite(Value) || Value < Min || Value > Max)
+        throw FUsageError(fmt::format("{} = {}: must be a finite number in {} .. {}{}{}", Name, Shown(Value), Shown(Min),
+                                      Shown(Max), Unit.empty() ? "" : " " + Unit, Why.empty() ? "" : " (" + Why + ")"));
+    const double Edge = EdgeShare * (Max - Min);
+    if (EdgeShare > 0.0 && (Value < Min + Edge || Value > Max - Edge))
+        fmt::print(stderr, "terramechanics: warning: {} = {} is at the edge of its range {} .. {}{}\n", Name,
+                   Shown(Value), Shown(Min), Shown(Max), Unit.empty() ? "" : " " + Unit);
+    return Value;
+}
+
+double CheckTheta(const std::string& Name, double Theta, const FSoilClass& Class, double DensityKgM3)
+{
+    const double Residual = Class.ThetaResidual;
+    const double Saturated = SaturatedThetaAtDensity(Class, DensityKgM3);
+    if (!std::isfinite(Theta) || Theta < Residual || Theta > Saturated)
+        throw FUsageError(fmt::format("{} = {}: must be in {:.4f} .. {:.4f} m^3/m^3 for {} at {:.3f} Mg/m^3 (from the "
+                                      "residual to the saturated water content)",
+                                      Name, Shown(Theta), Residual, Saturated, Class.Id, DensityKgM3 / 1000.0));
+    if (Theta < Residual + 0.005 || Theta > Saturated - 0.005)
+        fmt::print(stderr, "terramechanics: warning: {} = {} is at the edge of {:.4f} .. {:.4f} m^3/m^3 ({} at {:.3f} Mg/m^3)\n",
+                   Name, Shown(Theta), Residual, Saturated, Class.Id, DensityKgM3 / 1000.0);
+    return Theta;
+}
+
+double CheckWheelLoad(const std::string& Name, double LoadN, double WeightN, const std::string& Vehicle)
+{
+    return CheckOption(Name, LoadN, 0.0, 10.0 * WeightN, "N",
+                       fmt::format("at most 10 times the weight of the {}, {:.0f} N", Vehicle, WeightN), 0.05);
+}
+
+double CheckInflationKpa(const std::string& Name, double Kpa)
+{
+    if (Kpa == 0.0)
+        return Kpa; // the fixed-rate tyre
+    return CheckOption(Name, Kpa, MinInflationPa / 1e3, 1000.0, "kPa", "or 0 for the fixed-rate tyre", 0.02);
+}
+} // namespace Acres::Cli

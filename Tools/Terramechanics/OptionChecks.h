@@ -1,0 +1,24 @@
+// OptionChecks.h: every floating-point option of the command line is checked here at the door, so that the model
+// never sees NaN, infinity or an absurd value and no output prints them (Docs/Config.md, "Limits").
+//   - refused (FUsageError, exit 2) outside its range, with the option, the value and the range in the message;
+//   - accepted with a warning on stderr in the outer EdgeShare of its range (plausible, but at its edge).
+#pragma once
+
+#include "AcresSoilModel.h"
+
+#include <string>
+
+namespace Acres::Cli
+{
+/// Value when finite and in Min .. Max; else FUsageError "NAME = VALUE: must be a finite number in MIN .. MAX UNIT
+/// (WHY)". In the outer EdgeShare of the range (0: never) a warning on stderr.
+double CheckOption(const std::string& Name, double Value, double Min, double Max, const std::string& Unit,
+                   const std::string& Why = "", double EdgeShare = 0.0);
+/// A water content of a soil class at a dry density: from the class's residual to its saturated water content at
+/// that density (refused outside, with the range; a warning within 0.005 of either end).
+double CheckTheta(const std::string& Name, double Theta, const FSoilClass& Class, double DensityKgM3);
+/// A wheel load: finite, >= 0 and at most 10 times the weight of the vehicle it belongs to (WeightN).
+double CheckWheelLoad(const std::string& Name, double LoadN, double WeightN, const std::string& Vehicle);
+/// An inflation pressure [kPa]: 0 (the fixed-rate tyre) or 20 .. 1000 kPa (a warning below 40 kPa).
+double CheckInflationKpa(const std::string& Name, double Kpa);
+} // namespace Acres::Cli

@@ -14,6 +14,7 @@ add_library(TerramechanicsTooling STATIC
   ${CMAKE_CURRENT_BINARY_DIR}/GitCommit.cpp
   DriveHost.cpp
   LargePages.cpp
+  OptionChecks.cpp
   Plot.cpp
   SoilLibraryFile.cpp
   ToolConfig.cpp
@@ -37,6 +38,7 @@ if(ACRES_BUILD_TESTS)
     Tests/ConfigTests.cpp
     Tests/DriveHostTests.cpp
     Tests/FarmRuntimeTests.cpp
+    Tests/HostileInputTests.cpp
     Tests/SoilModelTests.cpp
     Tests/SurfaceMapTests.cpp
     Tests/TyreModelTests.cpp

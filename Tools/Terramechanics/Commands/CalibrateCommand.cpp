@@ -5,6 +5,7 @@
 #include "AcreMap.h"
 #include "Commands.h"
 #include "DriveHost.h"
+#include "OutputFile.h"
 #include "Plot.h"
 #include "ToolConfig.h"
 #include "VehicleBench.h"
@@ -224,6 +225,8 @@ int RunCalibrate(const FCalibrateArgs& A, const FEngineOptions& Engine)
         States.push_back(*S);
     }
     const std::string OutDir = A.Out;
+    if (const auto Why = Tools::CheckPlotPath(OutDir + "/x.png")) // before the long run, not after it
+        throw FUsageError("--out " + OutDir + ": " + *Why);
     std::filesystem::create_directories(OutDir);
     const FVehicleParameters& V = Config.Vehicle;
     const double WeightN = V.WeightN();
@@ -288,7 +291,7 @@ int RunCalibrate(const FCalibrateArgs& A, const FEngineOptions& Engine)
                                          Tools::VersionLine(), Tools::CommandLine(), V.Name, ConfigName, A.Field,
                                          Cls.Id);
     {
-        auto Csv = fmt::output_file(OutDir + "/soil_weather_results.csv");
+        auto Csv = Tools::OutputFile(OutDir + "/soil_weather_results.csv");
         Csv.print("{}", Meta);
         Csv.print("state,pull_n,game_rear_slip,stand_rear_slip,game_front_slip,stand_front_slip,game_rear_sinkage_m,"
                   "stand_rear_sinkage_m,game_rolling_resistance_n,stand_rolling_resistance_n,game_rear_load_n,"
@@ -298,11 +301,12 @@ int RunCalibrate(const FCalibrateArgs& A, const FEngineOptions& Engine)
                       R.State, R.PullN, R.Game.RearSlip, R.Stand.RearSlip, R.Game.FrontSlip, R.Stand.FrontSlip,
                       R.Game.RearSinkageM, R.Stand.RearSinkageM, R.Game.RollingResistanceN, R.Stand.RollingResistanceN,
                       R.Game.RearLoadN, R.Stand.RearLoadN, R.PullN / WeightN, R.BrixiusSlip);
+        Csv.close(); // a failed write is an error (exit 1), not an abort
     }
     // Plots: slip against pull, game and stand; model and Brixius.
     const std::string Dat = OutDir + "/soil_weather_slips.dat";
     {
-        auto D = fmt::output_file(Dat);
+        auto D = Tools::OutputFile(Dat);
         for (size_t S = 0; S < States.size(); ++S)
         {
             D.print("# {}\n# pull_kn game_slip_pct stand_slip_pct brixius_slip_pct\n", States[S].Id);
@@ -312,6 +316,7 @@ int RunCalibrate(const FCalibrateArgs& A, const FEngineOptions& Engine)
                             100 * R.BrixiusSlip);
             D.print("\n\n");
         }
+        D.close();
     }
     const double MaxPullKn = *std::max_element(A.PullsKn.begin(), A.PullsKn.end());
     auto MakePlot = [&](const std::string& Png, const std::string& Title, int ColumnA, const char* NameA, int ColumnB,
@@ -375,7 +380,7 @@ int RunCalibrate(const FCalibrateArgs& A, const FEngineOptions& Engine)
     };
 
     // The report: every sentence is written from the numbers above it.
-    auto Md = fmt::output_file(OutDir + "/soil_weather_results.md");
+    auto Md = Tools::OutputFile(OutDir + "/soil_weather_results.md");
     Md.print("# Soil and weather on {}: the game path against the test stand\n\n", A.Field);
     Md.print("Produced by `{}` ({}); do not edit by hand. Vehicle {} from {}; rear tyre b {:.3f} m, r {:.4f} m, "
              "{:.0f} kPa.\n\n", Tools::CommandLine(), Tools::VersionLine(), V.Name, ConfigName, T.WidthM, T.RadiusM,
@@ -470,6 +475,7 @@ int RunCalibrate(const FCalibrateArgs& A, const FEngineOptions& Engine)
              "path reads the farm's water blend, the map's soil unit and the ruts of the farm, steers along the lane and "
              "integrates yaw and lateral motion. Both call the same StepWheels, soil states, rut rule and standstill "
              "hold; the remaining difference is the chassis.\n");
+    Md.close();
 
     if (A.bJson)
     {

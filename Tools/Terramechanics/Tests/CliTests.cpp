@@ -153,7 +153,7 @@ TEST(Cli, BadTyreInputExitsWithStatus2)
     EXPECT_NE(Width.Out.find("width_m"), std::string::npos) << Width.Out;
     const FRun Inflation = RunTool(Base + "--load-n 1000 --radius-m 0.8 --width-m 0.5 --inflation-kpa -20");
     EXPECT_EQ(Inflation.Status, 2);
-    EXPECT_NE(Inflation.Out.find("inflation_kpa"), std::string::npos) << Inflation.Out;
+    EXPECT_NE(Inflation.Out.find("--inflation-kpa = -20: must be a finite number in 20 .. 1000 kPa"), std::string::npos) << Inflation.Out;
     EXPECT_EQ(RunTool(Base + "--load-n 1000 --vehicle tractor9").Status, 2);
     EXPECT_EQ(RunTool("-VehicleConfig=/nonexistent.json " + Base + "--load-n 1000 --vehicle maxxum").Status, 2);
 }

@@ -142,7 +142,7 @@ TEST(SurfaceMap, MalformedFilesGiveClearErrors)
     EXPECT_TRUE(HasError(E, "surface_polygons.json: not valid JSON"));
     E.clear();
     EXPECT_FALSE(M.Parse(R"({"polygons": [{"class": "asphalt", "points": [[0,0],[1,0]]}]})", "map.json", E));
-    EXPECT_TRUE(HasError(E, "map.json: polygons[0].points: must be a list of at least 3")) << E[0];
+    EXPECT_TRUE(HasError(E, "map.json: polygons[0].points (2 points): must be a list of 3 .. 1024 [x, y] points in metres")) << E[0];
     E.clear();
     EXPECT_FALSE(M.Parse(R"({"polygons": [{"class": "lava", "points": [[0,0],[1,0],[1,1]]}]})", "map.json", E));
     EXPECT_TRUE(HasError(E, "map.json: polygons[0].class = \"lava\": must be one of field, asphalt")) << E[0];
@@ -151,7 +151,7 @@ TEST(SurfaceMap, MalformedFilesGiveClearErrors)
     EXPECT_TRUE(HasError(E, "polygons[0].points: the polygon has no area (malformed)"));
     E.clear();
     EXPECT_FALSE(M.Parse(R"({"polygons": [{"class": "gravel", "points": [[0,0],[1,"a"],[2,2]]}]})", "map.json", E));
-    EXPECT_TRUE(HasError(E, "polygons[0].points[1] = [1,\"a\"]: must be [x, y]"));
+    EXPECT_TRUE(HasError(E, "polygons[0].points[1] = [1,\"a\"]: must be [x, y], finite, within 10000 km"));
     E.clear();
     EXPECT_FALSE(M.Parse(R"({"polygons": [{"class": "gravel", "priority": -3, "points": [[0,0],[1,0],[1,1]]}]})", "m.json", E));
     EXPECT_TRUE(HasError(E, "polygons[0].priority = -3: must be an integer in 0 .. 1000"));

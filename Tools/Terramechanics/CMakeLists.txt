@@ -29,6 +29,10 @@ if(ACRES_BUILD_TESTS)
     Tests/SurfaceMapTests.cpp
     Tests/TyreModelTests.cpp
     Tests/VehicleBenchTests.cpp
+    Tests/LegacySoilLimitTests.cpp
+    Tests/MenuSoilTests.cpp
+    Tests/RainContinuityTests.cpp
+    Tests/VerificationFigureTests.cpp
   )
   target_link_libraries(physics_tests PRIVATE TerramechanicsTooling GTest::gtest fmt::fmt acres_warnings)
   set(Toolchain "${CMAKE_CXX_COMPILER_ID}-${CMAKE_CXX_COMPILER_VERSION}-${CMAKE_BUILD_TYPE}")

@@ -22,7 +22,43 @@ struct FDriveArgs
     double MaxTimeS = 600.0, SpeedMS = 2.0, RainMmH = 0.0;
     int Gear = 3;
     bool bNoFarm = false;
+    std::vector<std::string> FieldPresets, FieldCustomSoils; ///< FIELD=VALUE: the menu's settings of a field
 };
+
+// --field-texture-preset FIELD=CLASS and --field-custom-soil FIELD=WILTING_THETA: the menu's rows of
+// SoilLibraryClassAt from the command line, over the block fields of the configuration (a field set here replaces
+// that field's setting there).
+void ApplyFieldOptions(const FDriveArgs& A, FFieldSoilSettings& Out)
+{
+    auto Split = [](const std::string& Option, const std::string& Text) {
+        const size_t Eq = Text.find('=');
+        if (Eq == std::string::npos || Eq == 0 || Eq + 1 == Text.size())
+            throw FUsageError(fmt::format("{} {}: must be FIELD=VALUE (e.g. F21=clay)", Option, Text));
+        return std::pair{Text.substr(0, Eq), Text.substr(Eq + 1)};
+    };
+    FFieldSoilSettings Given;
+    for (const std::string& T : A.FieldPresets)
+    {
+        const auto [Field, Value] = Split("--field-texture-preset", T);
+        Given[Field].PresetClassId = Value;
+    }
+    for (const std::string& T : A.FieldCustomSoils)
+    {
+        const auto [Field, Value] = Split("--field-custom-soil", T);
+        char* End = nullptr;
+        const double V = std::strtod(Value.c_str(), &End);
+        if (End == Value.c_str() || *End != '\0')
+            throw FUsageError(fmt::format("--field-custom-soil {}: the wilting point must be a number in 0 .. {} m^3/m^3",
+                                          T, MaxCustomWiltingTheta));
+        Given[Field].CustomWiltingTheta = V;
+    }
+    for (const auto& [Field, S] : Given)
+    {
+        if (const std::string Problem = CheckFieldSoilSetting(S); !Problem.empty())
+            throw FUsageError("field " + Field + " (--field-texture-preset / --field-custom-soil): " + Problem);
+        Out[Field] = S;
+    }
+}
 
 Host::FRoute ReadRoute(const std::string& Path, double Speed, int Gear)
 {
@@ -96,12 +132,27 @@ void RenderRutMap(const FRutMap& Ruts, const std::string& Png, const std::string
         throw std::runtime_error(Error);
 }
 
+// The soil_class column: the class of the soil library, "legacy" for the legacy soil model, "hard" on a hard surface.
+const char* SoilColumnLabel(const FWheelGround& G)
+{
+    switch (G.Sample.Model)
+    {
+    case EGroundModel::SoilLibrary: return G.Class ? G.Class->Id : "";
+    case EGroundModel::LegacySoil: return "legacy";
+    case EGroundModel::Hard: break;
+    }
+    return "hard";
+}
+
 int RunDrive(const FDriveArgs& A, const FEngineOptions& Engine)
 {
-    const FVehicleConfig Config = Tools::LoadToolVehicle(A.Vehicle, Engine.VehicleConfig);
+    FVehicleConfig Config = Tools::LoadToolVehicle(A.Vehicle, Engine.VehicleConfig);
+    ApplyFieldOptions(A, Config.FieldSoils);
     FMapFiles Map;
     std::vector<std::string> Errors;
-    if (!LoadMapFiles(Tools::ContentPath(A.Map), Map, Errors))
+    if (LoadMapFiles(Tools::ContentPath(A.Map), Map, Errors))
+        Errors = CheckFieldSoilsOnMap(Config, Map);
+    if (!Errors.empty())
     {
         std::string Text;
         for (const std::string& E : Errors)
@@ -146,12 +197,7 @@ int RunDrive(const FDriveArgs& A, const FEngineOptions& Engine)
     }
     // The farm: built from the map; a saved state replaces it; the scenario sets its field's water.
     FAcresFarmRuntime Farm;
-    FSoilSelectionContext Soil;
-    Soil.Soil = &Config.Soil;
-    Soil.OptionClass = O.OptionClass;
-    Soil.OptionTexture = O.OptionTexture;
-    Soil.Map = Map.bHasPolygons ? &Map.Polygons : nullptr;
-    Soil.Units = Map.SoilUnits.Units.empty() ? nullptr : &Map.SoilUnits;
+    const FSoilSelectionContext Soil = MakeSoilSelection(Config, Map, FGroundOptions{O.Choice, O.OptionClass, O.OptionTexture});
     const bool bFarm = !A.bNoFarm;
     if (bFarm)
     {
@@ -195,7 +241,7 @@ int RunDrive(const FDriveArgs& A, const FEngineOptions& Engine)
             const double Ci = bSoil ? G.Sample.Soil.ConeIndexPa : 0.0;
             Log.print("{:.4f},{},{:.3f},{:.3f},{},{},{},{:.5f},{:.4f},{:.1f},{:.0f},{:.6f},{:.6f},{:.1f},{:.5f},{:.1f},{:.1f},{:.4f}\n",
                       H.TimeS, Names[I], H.ContactPoints[I].X, H.ContactPoints[I].Y, G.Surface.Template->Index,
-                      G.Surface.SelectionIndex(), G.Class ? G.Class->Id : (bSoil ? "" : "hard"), G.Sample.Theta,
+                      G.Surface.SelectionIndex(), SoilColumnLabel(G), G.Sample.Theta,
                       bSoil ? G.Sample.Soil.EffectiveSaturation : 0.0, bSoil ? G.Sample.Soil.DensityKgM3 : 0.0, Ci,
                       P.WheelDepthM, G.Sample.RutDepthM, P.LoadN, F.SlipValue, F.LongitudinalForceN, F.LateralForceN, H.U);
             if (H.TimeS > 15.0 && H.U > 0.5 * Route.SpeedMS)
@@ -256,6 +302,10 @@ void AddDriveCommand(CLI::App& App, std::vector<FCommand>& Commands, const FEngi
     D->add_option("--gear", A.Gear, "gear index of the Maxxum (3)");
     D->add_option("--rain-mm-h", A.RainMmH, "rain during the drive [mm/h]");
     D->add_option("--max-time", A.MaxTimeS, "stop after this time [s] (600)");
+    D->add_option("--field-texture-preset", A.FieldPresets,
+                  "FIELD=CLASS: the menu's texture preset of a field (a class id or fine, medium, coarse); repeatable");
+    D->add_option("--field-custom-soil", A.FieldCustomSoils,
+                  "FIELD=WILTING_THETA: the menu's custom soil of a field by its wilting point [m^3/m^3]; repeatable");
     D->add_flag("--no-farm", A.bNoFarm, "without the farm runtime: the vehicle keeps its own rut map");
     Commands.push_back({D, [&Engine] { return RunDrive(A, Engine); }});
 }

@@ -362,7 +362,7 @@ TEST(LegacySoil, FixedFootprintAndRollingCoefficient)
 {
     const FLegacySoilParams P; // the defaults of the block soil
     const double R = 0.9051, B = 0.65, N = RearStaticLoadN;
-    const FLegacyContact C = SoilContact(P, 0.245, N, R, B, 0.0);
+    const FLegacyContact C = SoilContact(P, 0.245, N, R, B, 0.0, 0.35);
     const double Delta = 0.5 * 0.2 * R;
     EXPECT_DOUBLE_EQ(C.DeflectionM, Delta);
     EXPECT_NEAR(C.ContactLengthM, 2.0 * std::sqrt(2 * R * Delta - Delta * Delta), 1e-12);
@@ -372,8 +372,8 @@ TEST(LegacySoil, FixedFootprintAndRollingCoefficient)
     EXPECT_NEAR(C.SinkageM, std::pow(C.PressurePa / K, 1.0 / 1.1), 1e-12);
     EXPECT_NEAR(C.RollingCoefficient, 0.01 + B * K * std::pow(C.SinkageM, 2.1) / (2.1 * N), 1e-12);
     // The suction is capped at psi_cap; a rut as deep as the sinkage removes the soil part.
-    EXPECT_LE(SoilContact(P, 0.07, N, R, B, 0.0).SuctionPa, 100000.0);
-    EXPECT_DOUBLE_EQ(SoilContact(P, 0.245, N, R, B, 1.0).RollingCoefficient, 0.01);
+    EXPECT_LE(SoilContact(P, 0.07, N, R, B, 0.0, 0.35).SuctionPa, 100000.0);
+    EXPECT_DOUBLE_EQ(SoilContact(P, 0.245, N, R, B, 1.0, 0.35).RollingCoefficient, 0.01);
     // Steady-slip Janosi force.
     EXPECT_NEAR(Longitudinal(C, 0.1, 0.025), C.ShearCapacityN * (1 - std::exp(-0.1 * C.ContactLengthM / 0.05)), 1e-9);
 }

@@ -442,6 +442,57 @@ void ReadSurfaces(const Json& J, const std::string& File, std::vector<FSurfaceTe
     }
 }
 
+// The block fields (this project's form of the menu's per-field soil): {"F21": {"texture_preset": "clay"},
+// "F12": {"custom_soil_wilting_theta": 0.21}}. Kept apart from the spec's blocks: the menu writes it, not the designer
+// of the vehicle.
+void ReadFieldMenu(const Json& J, const std::string& File, FFieldSoilSettings& Out, std::vector<std::string>& Errors)
+{
+    Out.clear();
+    for (auto It = J.begin(); It != J.end(); ++It)
+    {
+        const std::string Path = "fields." + It.key();
+        if (It.key().empty())
+        {
+            Errors.push_back(File + ": fields: a field id must not be empty");
+            continue;
+        }
+        if (!It.value().is_object())
+        {
+            Errors.push_back(File + ": " + Path + ": must be an object with texture_preset or custom_soil_wilting_theta");
+            continue;
+        }
+        FBlockReader R(It.value(), File, Path, Errors);
+        const size_t Before = Errors.size();
+        FFieldSoilSetting S;
+        if (const Json* Preset = R.Find("texture_preset"))
+        {
+            if (!Preset->is_string() || !IsTexturePresetName(Preset->get<std::string>()))
+                R.Error("texture_preset", " = " + Preset->dump() + ": must be a soil class (" + SoilClassIdList() +
+                                              ") or a texture group (fine, medium, coarse)");
+            else
+                S.PresetClassId = Preset->get<std::string>();
+        }
+        if (const Json* Wp = R.Find("custom_soil_wilting_theta"))
+        {
+            const double V = Wp->is_number() ? Wp->get<double>() : NAN;
+            if (!(V >= 0.0 && V <= MaxCustomWiltingTheta))
+                R.Error("custom_soil_wilting_theta", " = " + Wp->dump() + ": must be a number " +
+                                                         Range(0.0, MaxCustomWiltingTheta, "m^3/m^3"));
+            else
+                S.CustomWiltingTheta = V;
+        }
+        R.Unknown();
+        if (Errors.size() != Before)
+            continue;
+        if (const std::string Problem = CheckFieldSoilSetting(S); !Problem.empty())
+        {
+            Errors.push_back(File + ": " + Path + ": " + Problem);
+            continue;
+        }
+        Out[It.key()] = S;
+    }
+}
+
 Json Number(double V)
 {
     // 12 significant digits: values come back as written (0.9051, not 0.90510000000000002).
@@ -508,6 +559,27 @@ double ShippedWetToDryRatio(std::string_view Name)
     return 0.85; // gravel, and the default of a new hard template
 }
 
+bool IsTexturePresetName(std::string_view Name)
+{
+    return FindSoilClass(Name) != nullptr || ParseSoilTexture(Name).has_value();
+}
+
+std::string CheckFieldSoilSetting(const FFieldSoilSetting& S)
+{
+    if (!S.PresetClassId.empty() && !IsTexturePresetName(S.PresetClassId))
+        return "texture_preset \"" + S.PresetClassId + "\": must be a soil class (" + SoilClassIdList() +
+               ") or a texture group (fine, medium, coarse)";
+    if (S.CustomWiltingTheta && !(*S.CustomWiltingTheta >= 0.0 && *S.CustomWiltingTheta <= MaxCustomWiltingTheta))
+        return "custom_soil_wilting_theta = " + FormatNumber(*S.CustomWiltingTheta) + ": must be " +
+               Range(0.0, MaxCustomWiltingTheta, "m^3/m^3");
+    if (!S.PresetClassId.empty() && S.CustomWiltingTheta)
+        return "texture_preset and custom_soil_wilting_theta both set: choose one (the preset is the first rule of "
+               "SoilLibraryClassAt, so the custom soil would never take effect)";
+    if (S.PresetClassId.empty() && !S.CustomWiltingTheta)
+        return "needs texture_preset or custom_soil_wilting_theta";
+    return {};
+}
+
 FConfigResult ParseVehicleConfig(std::string_view Text, const std::string& FileName, const FVehicleConfig* Shared)
 {
     FConfigResult Result;
@@ -534,10 +606,10 @@ FConfigResult ParseVehicleConfig(std::string_view Text, const std::string& FileN
     if (!Shared)
         Blocks.insert({"soil", "surfaces"});
     for (auto It = J.begin(); It != J.end(); ++It)
-        if (!Blocks.count(It.key()))
+        if (!Blocks.count(It.key()) && (Shared || It.key() != "fields"))
             Errors.push_back(FileName + ": " + It.key() + ": unknown block" +
-                             (Shared && (It.key() == "soil" || It.key() == "surfaces")
-                                  ? " (the Polaris shares the soil block and the surfaces of tractor.json)"
+                             (Shared && (It.key() == "soil" || It.key() == "surfaces" || It.key() == "fields")
+                                  ? " (the Polaris shares the soil block, the surfaces and the fields of tractor.json)"
                                   : ""));
     for (const std::string& B : Blocks)
         if (!J.contains(B) || !J[B].is_object())
@@ -550,11 +622,19 @@ FConfigResult ParseVehicleConfig(std::string_view Text, const std::string& FileN
     {
         C.Soil = Shared->Soil;
         C.Surfaces = Shared->Surfaces;
+        C.FieldSoils = Shared->FieldSoils;
     }
     else
     {
         ReadSoil(J["soil"], FileName, C.Soil, Errors);
         ReadSurfaces(J["surfaces"], FileName, C.Surfaces, Errors);
+        if (J.contains("fields"))
+        {
+            if (!J["fields"].is_object())
+                Errors.push_back(FileName + ": fields: must be an object of field ids");
+            else
+                ReadFieldMenu(J["fields"], FileName, C.FieldSoils, Errors);
+        }
     }
     if (Errors.empty())
         Result.Config = std::move(C);
@@ -740,6 +820,15 @@ std::string VehicleConfigJson(const FVehicleConfig& C, bool bVehicleOnly)
             for (const FNumberKey<FSurfaceTemplate>& K : SurfaceKeys())
                 if (K.Key != std::string_view("wet_to_dry_ratio") || !T.bDeformable)
                     E[K.Key] = Number(K.Get(T) / K.Scale);
+        }
+        // The menu's block only when a field has a setting (the shipped tractor.json has none).
+        for (const auto& [Field, S] : C.FieldSoils)
+        {
+            Json& E = J["fields"][Field];
+            if (!S.PresetClassId.empty())
+                E["texture_preset"] = S.PresetClassId;
+            if (S.CustomWiltingTheta)
+                E["custom_soil_wilting_theta"] = Number(*S.CustomWiltingTheta);
         }
     }
     return J.dump(2) + "\n";

@@ -170,6 +170,38 @@ double FAcresFarmRuntime::BlendTheta(double X, double Y) const
     return Weight > 0.0 ? Sum / Weight : 0.2;
 }
 
+double FAcresFarmRuntime::BlendRutFill(double X, double Y) const
+{
+    // The share of their depth to which standing water fills the ruts, min(1, pond / rut volume) per cell (1 where a
+    // cell has water and no rut yet: its first rut fills at once), blended bilinearly like the water content, so that
+    // it has no jump where a wheel goes from one 4 m cell to the next. Hard cells are left out, as in BlendTheta.
+    const double U = (X - OriginX) * (1.0 / WaterCellM) - 0.5, V = (Y - OriginY) * (1.0 / WaterCellM) - 0.5;
+    if (!(std::abs(U) < 1e12 && std::abs(V) < 1e12))
+        return 0.0;
+    const double U0 = static_cast<double>(FloorToInt(U)), V0 = static_cast<double>(FloorToInt(V));
+    const double Fu = U - U0, Fv = V - V0;
+    double Sum = 0.0, Weight = 0.0;
+    for (int Dv = 0; Dv <= 1; ++Dv)
+        for (int Du = 0; Du <= 1; ++Du)
+        {
+            const int64_t C = std::clamp<int64_t>(static_cast<int64_t>(U0) + Du, 0, GridWidth - 1);
+            const int64_t R = std::clamp<int64_t>(static_cast<int64_t>(V0) + Dv, 0, GridHeight - 1);
+            const size_t I = Index(static_cast<uint32_t>(C), static_cast<uint32_t>(R));
+            if (!Classes[I])
+                continue;
+            const double W = (Du ? Fu : 1.0 - Fu) * (Dv ? Fv : 1.0 - Fv);
+            double Fill = 0.0;
+            if (Pond[I] > 0.0f)
+            {
+                const double RutVolume = RutVolumeM3(static_cast<uint32_t>(C), static_cast<uint32_t>(R));
+                Fill = RutVolume > Pond[I] ? Pond[I] / RutVolume : 1.0;
+            }
+            Sum += W * Fill;
+            Weight += W;
+        }
+    return Weight > 0.0 ? Sum / Weight : 0.0;
+}
+
 double FAcresFarmRuntime::RutVolumeM3(uint32_t C, uint32_t R) const
 {
     return RutMap.ChunkVolumeM3(OriginX + (C + 0.5) * WaterCellM, OriginY + (R + 0.5) * WaterCellM);
@@ -181,7 +213,7 @@ FFarmSample FAcresFarmRuntime::Sample(double X, double Y, const FSoilClass* Clas
 }
 
 FFarmSample FAcresFarmRuntime::Sample(double X, double Y, const FSoilClass* Class, double DensityKgM3,
-                                      const FRutMap::FCellView& Cell) const
+                                      const FRutMap::FCellView& Cell, double TrackRutDepthM) const
 {
     // The chunk of the point is its water cell's chunk: Cell carries the cell's rut and the cell's rut volume.
     FFarmSample S;
@@ -207,9 +239,17 @@ FFarmSample FAcresFarmRuntime::Sample(double X, double Y, const FSoilClass* Clas
     S.Theta = BlendTheta(X, Y);
     const double ThetaS = SaturatedThetaAtDensity(*Class, std::clamp(DensityKgM3, 0.7 * Class->LooseDensityKgM3,
                                                                       Class->MaxDensityKgM3));
-    // Sub-grid value of the wheel tracks: water standing in a rut saturates the soil below it by its share.
-    if (S.RutDepthM > 0.0 && Fill > 0.0)
-        S.Theta += Fill * std::max(0.0, ThetaS - S.Theta);
+    // Sub-grid value of the wheel tracks (Docs/SoilWater.md): the water standing in the rut the wheel runs in, taken
+    // into the 0.3 m layer below it, at most to theta_s: theta += min(theta_s - theta, f z_rut / 0.3 m), with f the
+    // blended fill share of the ruts. It vanishes with the rut and with the water, so the water content under a moving
+    // wheel has no jump where a rut or a 4 m cell begins; and it is the rut of earlier passes (read ahead of the
+    // contact), not the wheel's own rut of the last step.
+    const double TrackRut = TrackRutDepthM >= 0.0 ? TrackRutDepthM : S.RutDepthM;
+    if (TrackRut > 0.0)
+    {
+        const double TrackWaterM = BlendRutFill(X, Y) * TrackRut;
+        S.Theta += std::min(std::max(0.0, ThetaS - S.Theta), TrackWaterM / SoilLayerM);
+    }
     const double ThetaFc = FieldCapacityThetaAt(*Class, DensityKgM3);
     S.LayerWetting = ThetaS > ThetaFc ? std::clamp((S.Theta - ThetaFc) / (ThetaS - ThetaFc), 0.0, 1.0) : 0.0;
     S.RainFilm = std::min(1.0, Film[I] / FullWetnessFilmM);

@@ -78,7 +78,7 @@ FVec2 WaterDrag(FVec2 V, double WidthM, double RadiusM, double WaterDepthM, doub
 }
 
 FLegacyContact SoilContact(const FLegacySoilParams& S, double Theta, double LoadN, double RadiusM, double WidthM,
-                           double RutDepthM)
+                           double RutDepthM, double MaxSinkageM)
 {
     FLegacyContact C;
     const double R = RadiusM, B = WidthM, N = std::max(0.0, LoadN);
@@ -89,7 +89,9 @@ FLegacyContact SoilContact(const FLegacySoilParams& S, double Theta, double Load
     C.EffectiveSaturation = std::clamp((Theta - S.ThetaResidual) / (S.ThetaSaturated - S.ThetaResidual), 0.001, 1.0);
     const double Se = C.EffectiveSaturation;
     C.BekkerKPaM = (S.BekkerKc / B + S.BekkerKphi) * (1.0 + (S.SaturatedBekkerRatio - 1.0) * Se);
-    C.SinkageM = std::min(std::pow(C.PressurePa / C.BekkerKPaM, 1.0 / S.BekkerN), S.MaxSinkageM);
+    // z = min((p / k)^(1/n), z_max): the same z_max as the soil library (spec, "Legacy Soil Model"), guarded alike.
+    const double ZMax = std::isfinite(MaxSinkageM) ? std::max(0.0, MaxSinkageM) : 0.0;
+    C.SinkageM = std::min(std::pow(C.PressurePa / C.BekkerKPaM, 1.0 / S.BekkerN), ZMax);
     C.SuctionPa = std::min(S.SuctionCapPa, VanGenuchtenSuctionPa(Se, S.VgAlphaPerM, S.VgN));
     C.ShearCapacityN =
         C.ContactAreaM2 * (S.CohesionPa + (C.PressurePa + Se * C.SuctionPa) * std::tan(DegToRad(S.FrictionDeg)));
@@ -180,7 +182,8 @@ double WheelDepthAtLoad(const FGroundSample& Ground, const FTyreParams& Tyre, do
         if (!Ground.Legacy || !(LoadN > 0.0))
             return Ground.RutDepthM;
         return std::max(Ground.RutDepthM,
-                        SoilContact(*Ground.Legacy, Ground.Theta, LoadN, Tyre.RadiusM, Tyre.WidthM, Ground.RutDepthM)
+                        SoilContact(*Ground.Legacy, Ground.Theta, LoadN, Tyre.RadiusM, Tyre.WidthM, Ground.RutDepthM,
+                                    Ground.MaxSinkageM)
                             .SinkageM);
     case EGroundModel::Hard: break;
     }
@@ -418,7 +421,8 @@ void FillPreparedWheel(const FWheelParams& Wheel, const FGroundSample& Ground, c
     case EGroundModel::LegacySoil:
         if (Ground.Legacy)
         {
-            P.Legacy = SoilContact(*Ground.Legacy, Ground.Theta, N, Wheel.Tyre.RadiusM, Wheel.Tyre.WidthM, Ground.RutDepthM);
+            P.Legacy = SoilContact(*Ground.Legacy, Ground.Theta, N, Wheel.Tyre.RadiusM, Wheel.Tyre.WidthM, Ground.RutDepthM,
+                                   Ground.MaxSinkageM);
             P.WheelDepthM = std::max(Ground.RutDepthM, P.Legacy.SinkageM);
             P.GripForceN = P.Legacy.ShearCapacityN;
             P.RollingCoefficient = P.Legacy.RollingCoefficient; // the soil resistance is in f (legacy)

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <set>
 
 namespace Acres
 {
@@ -63,6 +64,39 @@ bool UsesLegacySoil(const FSoilConfig& Soil, const std::string& OptionClass)
     return !Soil.bHasClass && OptionClass.empty();
 }
 
+FSoilSelectionContext MakeSoilSelection(const FVehicleConfig& Config, const FMapFiles& Map,
+                                        const FGroundOptions& Options)
+{
+    FSoilSelectionContext S;
+    S.Soil = &Config.Soil;
+    S.OptionClass = Options.OptionClass;
+    S.OptionTexture = Options.OptionTexture;
+    S.Fields = Config.FieldSoils.empty() ? nullptr : &Config.FieldSoils; // no settings: no field look-up per wheel
+    S.Map = Map.bHasPolygons ? &Map.Polygons : nullptr;
+    S.Units = Map.SoilUnits.Units.empty() ? nullptr : &Map.SoilUnits;
+    return S;
+}
+
+std::vector<std::string> CheckFieldSoilsOnMap(const FVehicleConfig& Config, const FMapFiles& Map)
+{
+    std::vector<std::string> Errors;
+    if (Config.FieldSoils.empty())
+        return Errors;
+    std::set<std::string> Ids;
+    std::string List;
+    if (Map.bHasPolygons)
+        for (const FSurfacePolygon& P : Map.Polygons.Polygons())
+            if (P.Class == ESurfaceClass::Field && Ids.insert(P.Id).second)
+                List += (List.empty() ? "" : ", ") + P.Id;
+    const std::string File = Config.SourcePath.empty() ? std::string("the configuration") : Config.SourcePath;
+    for (const auto& [Field, Setting] : Config.FieldSoils)
+        if (!Ids.count(Field))
+            Errors.push_back(File + ": fields." + Field + ": no field of that id on the map" +
+                             (Map.bHasPolygons ? " (fields: " + List + ")"
+                                               : " (the map has no surface_polygons.json, so no field ids)"));
+    return Errors;
+}
+
 FGroundContext MakeGroundContext(const FVehicleConfig& Config, const FMapFiles& Map, const FAcresFarmRuntime* Farm,
                                  const FRutMap* OwnRuts, const FGroundOptions& Options)
 {
@@ -70,11 +104,7 @@ FGroundContext MakeGroundContext(const FVehicleConfig& Config, const FMapFiles& 
     C.Config = &Config;
     C.Choice = Options.Choice;
     C.Source = Map.Source();
-    C.Soil.Soil = &Config.Soil;
-    C.Soil.OptionClass = Options.OptionClass;
-    C.Soil.OptionTexture = Options.OptionTexture;
-    C.Soil.Map = Map.bHasPolygons ? &Map.Polygons : nullptr;
-    C.Soil.Units = Map.SoilUnits.Units.empty() ? nullptr : &Map.SoilUnits;
+    C.Soil = MakeSoilSelection(Config, Map, Options);
     C.Farm = Farm;
     C.VehicleRuts = Farm ? nullptr : OwnRuts;
     C.bLegacy = UsesLegacySoil(Config.Soil, Options.OptionClass);
@@ -166,7 +196,9 @@ void FillGround(const FGroundContext& Ctx, double X, double Y, double RutX, doub
         S.Legacy = &Config.Soil.Legacy;
         if (bFarm)
         {
-            const FFarmSample F = Ctx.Farm->Sample(X, Y, &SoilClassFromTexture(ESoilTexture::Medium), 0.0); // silt loam
+            // Silt loam for the water; the track's water is that of the rut read ahead, as on the soil library.
+            const FFarmSample F = Ctx.Farm->Sample(X, Y, &SoilClassFromTexture(ESoilTexture::Medium), 0.0,
+                                                   Ctx.Farm->Ruts().CellAt(X, Y), S.RutDepthM);
             if (Inputs)
                 Inputs->FarmCell = F.Cell;
             if (F.bOnFarm)
@@ -192,7 +224,8 @@ void FillGround(const FGroundContext& Ctx, double X, double Y, double RutX, doub
     const double Rho = CompactedDensity(*C.Class, G.UndisturbedDensityKgM3, S.RutDepthM, Config.Soil.CompactionLayerM);
     if (bFarm)
     {
-        const FFarmSample F = Ctx.Farm->Sample(X, Y, C.Class, Rho, Cell);
+        // The sub-grid water of the tracks is that of the rut the wheel runs in (read at RutX, RutY, ahead of it).
+        const FFarmSample F = Ctx.Farm->Sample(X, Y, C.Class, Rho, Cell, S.RutDepthM);
         if (Inputs)
             Inputs->FarmCell = F.Cell;
         if (F.bOnFarm)

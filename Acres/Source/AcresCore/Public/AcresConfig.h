@@ -11,6 +11,7 @@
 #include "AcresSoilModel.h"
 #include "AcresVehicleModel.h"
 
+#include <map>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -47,6 +48,23 @@ struct FSoilConfig
     double MaxSinkageM = 0.35;          ///< [m] z_max
     FLegacySoilParams Legacy;           ///< the legacy keys
 };
+
+/// What the menu sets for a field (block fields of tractor.json, this project's form of the spec's menu): a texture
+/// preset (a class id, or a texture group fine / medium / coarse), or a custom soil by its wilting point. The rows
+/// "the field has a texture preset" and "the field has a custom soil" of SoilLibraryClassAt read it.
+struct FFieldSoilSetting
+{
+    std::string PresetClassId;                  ///< key texture_preset; empty: no preset
+    std::optional<double> CustomWiltingTheta;   ///< [m^3/m^3] key custom_soil_wilting_theta
+};
+/// The settings by field id (the id of the field polygon of the surface map, e.g. "F21").
+using FFieldSoilSettings = std::map<std::string, FFieldSoilSetting>;
+/// The range of custom_soil_wilting_theta [m^3/m^3]: up to the largest saturated water content of the library.
+inline constexpr double MaxCustomWiltingTheta = 0.45;
+/// A texture preset names a soil class id or a texture group (fine, medium, coarse).
+bool IsTexturePresetName(std::string_view Name);
+/// The message of a bad setting (empty when it is good), for the loader and the command line alike.
+std::string CheckFieldSoilSetting(const FFieldSoilSetting& Setting);
 
 /// One axle: the tyre and the wheel's vertical and rotational parameters.
 struct FAxleParameters
@@ -90,6 +108,7 @@ struct FVehicleConfig
     FVehicleParameters Vehicle;
     FSoilConfig Soil;
     std::vector<FSurfaceTemplate> Surfaces;
+    FFieldSoilSettings FieldSoils;      ///< block fields (optional): the menu's soil of each field
 
     const FSurfaceTemplate* FindSurface(std::string_view Name) const;
     const FSurfaceTemplate* SurfaceByIndex(int Index) const;

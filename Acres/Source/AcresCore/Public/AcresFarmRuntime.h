@@ -64,9 +64,11 @@ public:
     /// The farm state at a point of the mapped surface; Class and DensityKgM3 are those of the point (for theta_s
     /// and the field capacity of the layer wetting).
     FFarmSample Sample(double X, double Y, const FSoilClass* Class, double DensityKgM3) const;
-    /// The same with the rut cell of the point already read (GroundUnderWheel reads it once for both).
+    /// The same with the rut cell of the point already read (GroundUnderWheel reads it once for both), and the rut
+    /// the wheel runs in (TrackRutDepthM, read where the wheel meets new ground, ahead of its contact; negative: the
+    /// rut of the cell at the point). The sub-grid value of the wheel tracks is the water standing in that rut.
     FFarmSample Sample(double X, double Y, const FSoilClass* Class, double DensityKgM3,
-                       const FRutMap::FCellView& Cell) const;
+                       const FRutMap::FCellView& Cell, double TrackRutDepthM = -1.0) const;
 
     /// Asks the cache for the cells Sample reads around the water cell a sample read (FFarmSample::Cell; -1:
     /// nothing): the cell and the rows above and below (a hint; no effect on any result).
@@ -118,6 +120,7 @@ private:
     size_t Index(uint32_t C, uint32_t R) const { return static_cast<size_t>(R) * GridWidth + C; }
     bool CellOf(double X, double Y, uint32_t& C, uint32_t& R) const;
     double BlendTheta(double X, double Y) const;
+    double BlendRutFill(double X, double Y) const;
     double RutVolumeM3(uint32_t C, uint32_t R) const;
 
     double OriginX = 0, OriginY = 0, Time = 0;

@@ -207,19 +207,12 @@ struct FSoilUnits
     bool Parse(const std::string& Json, const std::string& FileName, std::vector<std::string>& Errors);
 };
 
-/// What the menu sets for a field: a texture preset (a class id), or a custom soil by its wilting point.
-struct FFieldSoilSetting
-{
-    std::string PresetClassId;                  ///< empty: no preset
-    std::optional<double> CustomWiltingTheta;   ///< [m^3/m^3]
-};
-
 struct FSoilSelectionContext
 {
     const FSoilConfig* Soil = nullptr;                      ///< soil.class: "auto" or a class id
     std::string OptionClass;                                ///< -VehicleSoilClass= (overrides soil.class)
     std::optional<ESoilTexture> OptionTexture;              ///< -VehicleSoilTexture=
-    const std::map<std::string, FFieldSoilSetting>* Fields = nullptr; ///< menu settings by field id
+    const FFieldSoilSettings* Fields = nullptr;             ///< menu settings by field id (FVehicleConfig::FieldSoils)
     const FSurfaceMap* Map = nullptr;                       ///< field polygons
     const FSoilUnits* Units = nullptr;                      ///< soil_units.u8 and soils.json
 };

@@ -92,7 +92,8 @@ struct FLegacySoilParams
     double VgN = 1.6;                   ///< [-]
     double SuctionCapPa = 100000;       ///< [Pa] psi_cap
     double TireDeflectionRatio = 0.2;   ///< [-] d_r
-    double MaxSinkageM = 0.35;          ///< [m] z_max
+    // z_max is not here: soil.max_sinkage_m (or the vehicle's own limit, the Polaris's 0.2 m) is one value for both
+    // soil models (spec, "Block soil"), and it reaches SoilContact as FGroundSample::MaxSinkageM.
 };
 
 /// The legacy rigid footprint on the fixed Bekker soil (function SoilContact of the spec).
@@ -109,8 +110,9 @@ struct FLegacyContact
     double ShearCapacityN = 0;      ///< [N] A (c + (p + S_e psi) tan phi)
     double RollingCoefficient = 0;  ///< [-] 0.01 + soil part
 };
+/// MaxSinkageM is z_max, the vehicle's sinkage limit (soil.max_sinkage_m, or its own), as for TyreOnSoil.
 FLegacyContact SoilContact(const FLegacySoilParams& Soil, double Theta, double LoadN, double RadiusM, double WidthM,
-                           double RutDepthM);
+                           double RutDepthM, double MaxSinkageM);
 /// The legacy longitudinal force: Janosi-Hanamoto on the steady slip s, no shear displacement state [N].
 double Longitudinal(const FLegacyContact& Contact, double Slip, double JanosiKM);
 

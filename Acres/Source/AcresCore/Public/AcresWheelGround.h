@@ -51,6 +51,14 @@ struct FGroundOptions
     std::string OptionClass;                    ///< -VehicleSoilClass=
     std::optional<ESoilTexture> OptionTexture;  ///< -VehicleSoilTexture=
 };
+/// The soil selection of a vehicle on a map (SoilLibraryClassAt's context): soil.class, the options, the menu's
+/// field settings of the configuration (FVehicleConfig::FieldSoils), the field polygons and the soil units. The farm
+/// (MakeFarm) and MakeGroundContext use it, so a cell of the farm and a wheel on it get the same class.
+FSoilSelectionContext MakeSoilSelection(const FVehicleConfig& Config, const FMapFiles& Map,
+                                        const FGroundOptions& Options);
+/// The field ids of the menu's settings that are no field polygon of the map, as "FILE: fields.ID: ..." messages
+/// (a setting for a field that does not exist would be accepted and never take effect).
+std::vector<std::string> CheckFieldSoilsOnMap(const FVehicleConfig& Config, const FMapFiles& Map);
 /// The ground context of a vehicle on a map, for the pawn and the host alike: the map's surface source and soil
 /// layers, the legacy choice, the farm or (without one) the vehicle's own rut map, the template table. Config, Map,
 /// Farm and OwnRuts must outlive the context.

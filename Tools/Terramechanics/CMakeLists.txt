@@ -5,6 +5,7 @@ find_package(CLI11 REQUIRED)
 # Shared by the tools and the tests: JSON writers of the model outputs, the soil library copy.
 add_library(TerramechanicsTooling STATIC
   DriveHost.cpp
+  FarmMapPlot.cpp
   LargePages.cpp
   Plot.cpp
   SoilLibraryFile.cpp
@@ -19,8 +20,10 @@ if(ACRES_BUILD_TESTS)
   find_package(GTest REQUIRED)
   add_executable(physics_tests
     physics_tests.cpp
+    Tests/AcresRouteFollowerTests.cpp
     Tests/CliTests.cpp
     Tests/DeterminismTests.cpp
+    Tests/DriveCommandTests.cpp
     Tests/LayoutTests.cpp
     Tests/ConfigTests.cpp
     Tests/DriveHostTests.cpp

@@ -6,6 +6,7 @@ add_library(AcresCore STATIC
   Private/AcresFarmRuntime.cpp
   Private/AcresFileIO.cpp
   Private/AcresMapConfig.cpp
+  Private/AcresRouteFollower.cpp
   Private/AcresRutMap.cpp
   Private/AcresSimModel.cpp
   Private/AcresSoilModel.cpp

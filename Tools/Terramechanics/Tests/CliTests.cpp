@@ -226,7 +226,7 @@ TEST(Cli, DriveScenarioF21WritesTheSessionLogAndTheRutMap)
         Wheels.insert(Line.substr(Line.find(',') + 1, 2));
     }
     EXPECT_EQ(Wheels, (std::set<std::string>{"FL", "FR", "RL", "RR"}));
-    EXPECT_NEAR(Rows, 4 * 25 * 120, 8);
+    EXPECT_NEAR(Rows, 4 * 25 * 10, 4); // the default --log-hz 10
     EXPECT_GT(std::filesystem::file_size(Dir + "/r.png"), 5000u);
     // The saved state loads back; a corrupt one is refused with exit status 2.
     const std::string Quiet = " --max-time 1 --log " + Dir + "/s2.csv --rut-map " + Dir + "/r2.png";

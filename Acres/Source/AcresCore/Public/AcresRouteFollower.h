@@ -1,0 +1,131 @@
+// AcresRouteFollower.h: the driver that follows a route (a polyline of waypoints), for the headless host, the
+// tools and the game's AI. One small component: params (constant), state (progress, integrator, steering), and a
+// pure update that turns the vehicle's pose and speed into steering, throttle, brake and gear.
+//
+// Steering: pure pursuit (Coulter 1992, "Implementation of the Pure Pursuit Path Tracking Algorithm", CMU-RI-TR-92-01):
+// the goal point lies a lookahead distance L_d ahead of the vehicle's projection on the path (on the path, not at the
+// next corner); the arc through the rear axle and the goal has the curvature kappa = 2 sin(alpha) / L_d, alpha the
+// goal's bearing from the heading; the front wheels take delta = atan(wheelbase * kappa) (bicycle model).
+// Speed: the gear is chosen once for the speed asked (the slowest gear that holds it with the engine below rated
+// speed), then the throttle (the governor's set speed) holds the speed by feed-forward plus PI; the brake acts when
+// the vehicle runs too fast. Turns: the speed asked falls to the headland speed before a corner of more than
+// CornerAngleRad, within the distance that a gentle deceleration needs; at the route's end the vehicle stops on
+// its last point. This is this project's design (the spec has no driver): Docs/Outputs.md, "The driver".
+#pragma once
+
+#include "AcresConfig.h"
+#include "AcresVehicleModel.h"
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+namespace Acres
+{
+struct FRoutePoint
+{
+    double XM = 0.0, YM = 0.0;          ///< [m] world frame (x east, y north)
+};
+
+/// A route ready to follow: the points without repeats, the path length at each point and the turn at each.
+struct FAcresRoute
+{
+    std::vector<FRoutePoint> Points;
+    std::vector<double> DistanceM;      ///< [m] path length from the first point to each point
+    std::vector<double> TurnRad;        ///< [rad] |heading change| at each point (0 at the ends)
+    double LengthM() const { return DistanceM.empty() ? 0.0 : DistanceM.back(); }
+};
+/// Builds a route: drops repeated points (closer than 1 cm); false with a message when fewer than two points remain
+/// or a coordinate is not finite.
+bool MakeRoute(const std::vector<FRoutePoint>& Points, FAcresRoute& Out, std::string& Error);
+/// The point at path length S (clamped to the route) and the heading of its segment [rad].
+FRoutePoint RoutePointAt(const FAcresRoute& Route, double DistanceM, double* HeadingRad = nullptr);
+/// The distance from a point to the route's segment Index (Index .. Index + 1) [m], and its path length at the foot.
+double DistanceToSegment(const FAcresRoute& Route, size_t Index, double X, double Y, double* FootDistanceM = nullptr);
+
+struct FRouteFollowerParams
+{
+    // Vehicle geometry (from the vehicle's config).
+    double WheelbaseM = 2.642;          ///< [m]
+    double RearAxleBehindCgM = 1.057;   ///< [m] the pure-pursuit reference point is the rear axle
+    double MaxSteerRad = 0.6;           ///< [rad] steering lock of the front wheels
+    double SteerRateRadS = 0.8;         ///< [rad/s] how fast the driver turns the wheels
+    // Pure pursuit.
+    double LookaheadMinM = 3.0;         ///< [m] L_d = clamp(LookaheadMinM + LookaheadTimeS * v, min, max)
+    double LookaheadTimeS = 0.6;        ///< [s]
+    double LookaheadMaxM = 8.0;         ///< [m]
+    // Speed.
+    double SpeedMS = 2.0;               ///< [m/s] asked for on the straight parts
+    double HeadlandSpeedMS = 1.2;       ///< [m/s] through corners (a tractor slows for its headland turn)
+    double CornerAngleRad = 0.5;        ///< [rad] a turn sharper than this is a corner (28.6 deg)
+    double DecelerationMS2 = 0.5;       ///< [m/s^2] planned slowing before corners and the end
+    double SpeedGain = 1.0;             ///< [-] P: travel speed the governor's set speed adds per m/s of error
+    double SpeedIntegralPerS = 0.5;     ///< [1/s] I: the same per m of accumulated speed error
+    double CvtThrottlePerMS = 0.25;     ///< [1/(m/s)] the CVT's throttle per m/s of set speed (no gear to scale by)
+    double BrakeGainPerMS = 0.8;        ///< [1/(m/s)] brake per m/s above the speed asked (beyond 0.2 m/s)
+    // The driveline (a gear only for a powershift).
+    EDrivelineKind Kind = EDrivelineKind::Powershift;
+    double IdleSpeedRadS = 89.0, HighIdleSpeedRadS = 246.1; ///< [rad/s] the governor's range (throttle 0 .. 1)
+    double RearRadiusM = 0.87;          ///< [m] rolling radius of the driven rear wheels
+    double TreadSpeedAllowance = 1.08;  ///< [-] tread speed over travel speed the gear choice allows (slip, droop)
+    double ForwardAllowance = 1.03;     ///< [-] the same for the throttle's feed-forward (light slip and droop)
+    int Gear = 4;                       ///< index into the gear ratios (Powershift), chosen by ChooseGear
+    double GearRatio = 80.2;            ///< [-] of that gear
+    // When the route cannot be followed.
+    double MaxCrossTrackM = 8.0;        ///< [m] farther from the path than this: failed
+    double StuckTimeS = 20.0;           ///< [s] slower than 0.05 m/s this long with full throttle: failed
+    double StopToleranceM = 0.3;        ///< [m] the end point counts as reached within this
+};
+
+/// The slowest gear (highest ratio) in which SpeedMS is reached with the engine at or below WorkingShare of its
+/// rated speed, with the tread speed allowance for slip; -1 when no gear is fast enough.
+int ChooseGear(const FDrivelineParameters& Driveline, double RearRadiusM, double SpeedMS, double TreadAllowance = 1.08,
+               double WorkingShare = 0.9);
+/// The highest travel speed gear Gear holds by that rule [m/s].
+double GearTopSpeedMS(const FDrivelineParameters& Driveline, int Gear, double RearRadiusM, double TreadAllowance = 1.08,
+                      double WorkingShare = 0.9);
+/// The params of a vehicle: its geometry and driveline, the speed asked and the gear (Gear < 0: none yet).
+FRouteFollowerParams MakeRouteFollowerParams(const FVehicleParameters& Vehicle, double SpeedMS, int Gear);
+
+enum class ERouteStatus
+{
+    Driving,
+    Done,           ///< stopped on the last point
+    OffRoute,       ///< farther from the path than MaxCrossTrackM
+    Stuck,          ///< no progress at full throttle for StuckTimeS
+};
+const char* RouteStatusName(ERouteStatus Status);
+
+struct FRouteFollowerState
+{
+    size_t Segment = 0;                 ///< the segment the vehicle is on (only moves forward)
+    double ProgressM = 0.0;             ///< [m] path length of the vehicle's projection
+    double CrossTrackM = 0.0;           ///< [m] distance to the path, + left of it
+    double SpeedIntegralM = 0.0;        ///< [m] integral of the speed error
+    double SteerRad = 0.0;              ///< [rad] the wheels' angle last step
+    double StuckS = 0.0;                ///< [s] time without progress at full throttle
+    ERouteStatus Status = ERouteStatus::Driving;
+};
+
+struct FRouteFollowerInput
+{
+    double XM = 0.0, YM = 0.0;          ///< [m] the CG in the world frame
+    double YawRad = 0.0;                ///< [rad] heading, from x towards y
+    double SpeedMS = 0.0;               ///< [m/s] forward speed
+    double DtS = DefaultStepS;          ///< [s]
+};
+
+struct FRouteFollowerOutput
+{
+    FDriveControls Controls;            ///< throttle, brake, gear
+    double SteerRad = 0.0;              ///< [rad] front wheels, + left
+    double TargetSpeedMS = 0.0;         ///< [m/s] the speed asked at this point of the route
+    double LookaheadM = 0.0;            ///< [m] L_d
+    FRoutePoint Goal;                   ///< the pure-pursuit goal point
+};
+
+/// One step of the driver: pure pursuit on the path, the speed held by throttle (and brake) in the gear, slow for
+/// corners, a stop on the last point. Updates State (progress, integral, steering, status).
+FRouteFollowerOutput UpdateRouteFollower(const FRouteFollowerParams& Params, const FAcresRoute& Route,
+                                         const FRouteFollowerInput& In, FRouteFollowerState& State);
+} // namespace Acres

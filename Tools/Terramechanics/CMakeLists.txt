@@ -13,6 +13,7 @@ add_custom_target(acres_git_commit
 add_library(TerramechanicsTooling STATIC
   ${CMAKE_CURRENT_BINARY_DIR}/GitCommit.cpp
   DriveHost.cpp
+  FarmMapPlot.cpp
   LargePages.cpp
   OptionChecks.cpp
   Plot.cpp
@@ -31,9 +32,11 @@ if(ACRES_BUILD_TESTS)
   find_package(GTest REQUIRED)
   add_executable(physics_tests
     physics_tests.cpp
+    Tests/AcresRouteFollowerTests.cpp
     Tests/CliTests.cpp
     Tests/CliOptionTests.cpp
     Tests/DeterminismTests.cpp
+    Tests/DriveCommandTests.cpp
     Tests/LayoutTests.cpp
     Tests/ConfigTests.cpp
     Tests/DriveHostTests.cpp

@@ -80,6 +80,6 @@ void DescribeEngineOptions(const FCommand& Command)
                                                                               ? "PATH" : "NAME"),
                             Use.empty() ? "not used by " + Command.App->get_name() + ": refused" : Use);
     }
-    Command.App->footer(Text);
+    Command.App->footer(Command.App->get_footer() + Text); // after the subcommand's own footer
 }
 } // namespace Acres::Cli

@@ -15,6 +15,7 @@ option(ACRES_BUILD_TOOLS "Build the terramechanics command-line tool" ON)
 option(ACRES_BUILD_BENCH "Build terramechanics_bench (needs Google Benchmark)" ON)
 option(ACRES_BUILD_FUZZERS "Build the libFuzzer targets (needs clang)" OFF)
 option(ACRES_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(ACRES_BUILD_PYTHON "Build the Python module acres into build/python (needs pybind11-dev)" ON)
 
 find_package(nlohmann_json 3.9 REQUIRED)
 find_package(fmt REQUIRED)
@@ -32,6 +33,18 @@ if(ACRES_BUILD_FUZZERS)
   add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
 
+if(ACRES_BUILD_PYTHON AND NOT ACRES_SANITIZE AND NOT ACRES_BUILD_FUZZERS)
+  # The Python module links the static libraries into a shared object: position-independent code, without
+  # semantic interposition so that the compiler inlines as it does for the executables.
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    add_compile_options(-fno-semantic-interposition)
+  endif()
+endif()
+
 add_subdirectory(Acres/Source/AcresCore)
 add_subdirectory(Tools/AcreMap)
 add_subdirectory(Tools/Terramechanics)
+if(ACRES_BUILD_PYTHON AND NOT ACRES_SANITIZE AND NOT ACRES_BUILD_FUZZERS)
+  add_subdirectory(python)
+endif()

@@ -4,16 +4,28 @@ find_package(CLI11 REQUIRED)
 
 # Shared by the tools and the tests: JSON writers of the model outputs, the soil library copy.
 add_library(TerramechanicsTooling STATIC
+  DrawbarRun.cpp
   DriveHost.cpp
   LargePages.cpp
   Plot.cpp
   SoilLibraryFile.cpp
+  SweepGrid.cpp
   ToolConfig.cpp
+  TyreRun.cpp
   VehicleBench.cpp
 )
 target_include_directories(TerramechanicsTooling PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(TerramechanicsTooling PUBLIC AcresCore AcreMap nlohmann_json::nlohmann_json fmt::fmt PRIVATE acres_warnings)
 target_compile_definitions(TerramechanicsTooling PUBLIC ACRES_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# GitCommit.h: the commit of the checkout at build time (the sweep CSV records it), rewritten only when it changes.
+set(ACRES_TOOL_VERSION "0.16.0" CACHE STRING "version the tools print")
+add_custom_target(acres_git_commit
+  COMMAND ${CMAKE_COMMAND} -DSRC=${PROJECT_SOURCE_DIR} -DOUT=${CMAKE_CURRENT_BINARY_DIR}/generated/GitCommit.h
+          -DVERSION=${ACRES_TOOL_VERSION} -P ${CMAKE_CURRENT_SOURCE_DIR}/GitCommit.cmake
+  BYPRODUCTS ${CMAKE_CURRENT_BINARY_DIR}/generated/GitCommit.h
+  COMMENT "GitCommit.h")
+add_dependencies(TerramechanicsTooling acres_git_commit)
+target_include_directories(TerramechanicsTooling PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 
 if(ACRES_BUILD_TESTS)
   find_package(GTest REQUIRED)
@@ -23,10 +35,13 @@ if(ACRES_BUILD_TESTS)
     Tests/DeterminismTests.cpp
     Tests/LayoutTests.cpp
     Tests/ConfigTests.cpp
+    Tests/DrawbarGroundTests.cpp
+    Tests/DrawbarSettlingTests.cpp
     Tests/DriveHostTests.cpp
     Tests/FarmRuntimeTests.cpp
     Tests/SoilModelTests.cpp
     Tests/SurfaceMapTests.cpp
+    Tests/SweepTests.cpp
     Tests/TyreModelTests.cpp
     Tests/VehicleBenchTests.cpp
   )
@@ -45,6 +60,7 @@ if(ACRES_BUILD_TOOLS)
     Commands/DrawbarCommand.cpp
     Commands/DriveCommand.cpp
     Commands/SoilCommands.cpp
+    Commands/SweepCommand.cpp
     Commands/TyreCommands.cpp
   )
   target_link_libraries(terramechanics PRIVATE TerramechanicsTooling CLI11::CLI11 fmt::fmt acres_warnings)

@@ -4,6 +4,7 @@
 #include "AcresWheelGround.h"
 
 #include <cmath>
+#include <algorithm>
 #include <cstring>
 
 namespace Acres::Bench
@@ -223,16 +224,44 @@ FDrawbarPoint RunSetSlip(const FVehicleConfig& Config, const FSoilCondition& Soi
     FVehicleBench B(Config, Soil, Options);
     B.U = Options.SpeedMS;
     const FDriveControls Controls;
-    const int Steps = static_cast<int>(std::lround(DurationS / Options.DtS));
-    const int Average = static_cast<int>(std::lround(1.0 / Options.DtS));
+    const double Dt = Options.DtS, Weight = Config.Vehicle.WeightN();
+    const int MaxSteps = static_cast<int>(std::lround(DurationS / Dt));
+    const int FixedAverage = static_cast<int>(std::lround(1.0 / Dt));
+    // The settling: the pull (relative to the weight) and the front slip within ConvergeTolerance over the last
+    // ConvergeWindowS. The window's values sit in a ring; its range is the test (a range, not two end points, so
+    // an oscillation that happens to return to its value does not pass).
+    const int Window = std::max(2, static_cast<int>(std::lround(Options.ConvergeWindowS / Dt)) + 1);
+    const int MinSettle = static_cast<int>(std::lround(Options.MinSettleS / Dt));
+    std::vector<double> RingPull(static_cast<size_t>(Window)), RingSlip(static_cast<size_t>(Window));
+    int AverageFrom = Options.bConverge ? -1 : MaxSteps - FixedAverage, AverageEnd = MaxSteps;
     FDrawbarPoint P;
     P.Slip = SetSlip;
     double Power = 0.0;
-    int N = 0;
-    for (int S = 0; S < Steps; ++S)
+    int N = 0, S = 0;
+    for (; S < AverageEnd; ++S)
     {
         B.Step(Controls, 0.0, SetSlip);
-        if (S < Steps - Average)
+        if (AverageFrom < 0)
+        {
+            const size_t K = static_cast<size_t>(S % Window);
+            RingPull[K] = B.LastPullN / Weight;
+            RingSlip[K] = B.Last.Forces[FL].SlipValue;
+            if (S + 1 >= std::max(MinSettle, Window))
+            {
+                const auto [PullLo, PullHi] = std::minmax_element(RingPull.begin(), RingPull.end());
+                const auto [SlipLo, SlipHi] = std::minmax_element(RingSlip.begin(), RingSlip.end());
+                if (*PullHi - *PullLo <= Options.ConvergeTolerance && *SlipHi - *SlipLo <= Options.ConvergeTolerance)
+                {
+                    P.bConverged = true;
+                    AverageFrom = S + 1;
+                    AverageEnd = std::min(MaxSteps, S + 1 + std::max(1, static_cast<int>(std::lround(Options.AverageS / Dt))));
+                }
+            }
+            if (AverageFrom < 0 && S + 1 == MaxSteps - FixedAverage)
+                AverageFrom = S + 1; // not converged: the fixed run's last second
+            continue;
+        }
+        if (S < AverageFrom)
             continue;
         ++N;
         P.PullN += B.LastPullN;
@@ -248,23 +277,51 @@ FDrawbarPoint RunSetSlip(const FVehicleConfig& Config, const FSoilCondition& Soi
             Power += F.DriveTorqueNm * B.Wheels.States[I].SpeedRadS;
         }
     }
+    P.Steps = S;
+    N = std::max(N, 1);
     for (double* V : {&P.PullN, &P.FrontSlip, &P.FrontLoadN, &P.RearLoadN, &P.FrontSinkageM, &P.RearSinkageM,
                       &P.FrontRutM, &P.RearRutM, &P.RollingResistanceN, &Power})
         *V /= N;
-    const double Weight = Config.Vehicle.WeightN();
     P.NetTractionRatio = P.PullN / Weight;
     P.TractiveEfficiency = Power > 0.0 ? P.PullN * Options.SpeedMS / Power : 0.0;
     P.DistanceM = B.X;
     P.SpeedMS = Options.SpeedMS;
-    if (Soil.Model == EGroundModel::SoilLibrary)
-    {
-        P.ConeIndexPa = Soil.Undisturbed().ConeIndexPa;
-        const FVehicleParameters& V = Config.Vehicle;
-        const double NtFront = BrixiusTraction(P.ConeIndexPa, V.Front.Tyre, 0.5 * P.FrontLoadN, P.FrontSlip).NetTractionRatio;
-        const double NtRear = BrixiusTraction(P.ConeIndexPa, V.Rear.Tyre, 0.5 * P.RearLoadN, SetSlip).NetTractionRatio;
-        P.BrixiusNetTractionRatio = (NtFront * P.FrontLoadN + NtRear * P.RearLoadN) / Weight;
-        P.Distance = std::abs(P.NetTractionRatio - P.BrixiusNetTractionRatio);
-    }
+    AddBrixius(P, Config, Soil);
+    return P;
+}
+
+void AddBrixius(FDrawbarPoint& P, const FVehicleConfig& Config, const FSoilCondition& Soil)
+{
+    if (Soil.Model != EGroundModel::SoilLibrary)
+        return;
+    const double Weight = Config.Vehicle.WeightN();
+    P.ConeIndexPa = Soil.Undisturbed().ConeIndexPa;
+    const FVehicleParameters& V = Config.Vehicle;
+    const double NtFront = BrixiusTraction(P.ConeIndexPa, V.Front.Tyre, 0.5 * P.FrontLoadN, P.FrontSlip).NetTractionRatio;
+    const double NtRear = BrixiusTraction(P.ConeIndexPa, V.Rear.Tyre, 0.5 * P.RearLoadN, P.Slip).NetTractionRatio;
+    P.BrixiusNetTractionRatio = (NtFront * P.FrontLoadN + NtRear * P.RearLoadN) / Weight;
+    P.Distance = std::abs(P.NetTractionRatio - P.BrixiusNetTractionRatio);
+}
+
+FDrawbarPoint RunSetPullPoint(const FVehicleConfig& Config, const FSoilCondition& Soil, double DrawbarN, int Gear,
+                              const FBenchOptions& Options, double DurationS)
+{
+    const FSetPullResult R = RunSetPull(Config, Soil, DrawbarN, Gear, Options, DurationS);
+    FDrawbarPoint P;
+    P.Slip = R.RearSlip;
+    P.FrontSlip = R.FrontSlip;
+    P.PullN = DrawbarN;
+    P.NetTractionRatio = R.NetTractionRatio;
+    P.TractiveEfficiency = R.AxlePowerW > 0.0 ? DrawbarN * R.SpeedMS / R.AxlePowerW : 0.0;
+    P.FrontLoadN = R.FrontLoadN;
+    P.RearLoadN = R.RearLoadN;
+    P.FrontSinkageM = R.FrontSinkageM;
+    P.RearSinkageM = R.RearSinkageM;
+    P.RollingResistanceN = R.RollingResistanceN;
+    P.SpeedMS = R.SpeedMS;
+    P.bConverged = R.bSteady;
+    P.Steps = R.Steps;
+    AddBrixius(P, Config, Soil);
     return P;
 }
 
@@ -325,7 +382,11 @@ FSetPullResult RunSetPull(const FVehicleConfig& Config, const FSoilCondition& So
         R.SpeedMS += B.U;
         R.EngineSpeedRadS += B.Wheels.Driveline.EngineSpeedRadS;
         R.Add(B.Last);
+        for (int I = 0; I < WheelCount; ++I)
+            R.AxlePowerW += B.Last.Forces[I].DriveTorqueNm * B.Wheels.States[I].SpeedRadS;
     }
+    R.Steps = Steps;
+    R.AxlePowerW /= N;
     R.Divide(N);
     R.SpeedMS /= N;
     R.EngineSpeedRadS /= N;

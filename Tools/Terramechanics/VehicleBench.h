@@ -50,6 +50,15 @@ struct FBenchOptions
     bool bRuts = false;
     double CompactionLayerM = 0.3;      ///< [m] H_c
     double InitialRutM = 0.0;           ///< [m] ruts of earlier passes along both tracks (with bRuts)
+    /// The settling of a set-slip point (Docs/TestStand.md, "Settling"): the stand runs until the pull and the
+    /// front slip have converged -- over the last ConvergeWindowS neither moved by more than ConvergeTolerance
+    /// (the pull relative to the weight, the slip absolute) -- and then averages AverageS. bConverge false is the
+    /// old fixed run: the whole DurationS, averaging the last second.
+    bool bConverge = true;
+    double ConvergeTolerance = 1e-4;    ///< [-]
+    double ConvergeWindowS = 0.5;       ///< [s]
+    double MinSettleS = 0.5;            ///< [s] no check before this (the chassis drops onto its tyres)
+    double AverageS = 0.25;             ///< [s] averaging window after convergence
 };
 
 /// One planar vehicle on the stand.
@@ -106,9 +115,12 @@ struct FDrawbarPoint
     double ConeIndexPa = 0;             ///< [Pa] of the undisturbed soil
     double DistanceM = 0;               ///< [m] travelled
     double SpeedMS = 0;                 ///< [m/s]
+    int Steps = 0;                      ///< steps run (settling and averaging)
+    bool bConverged = false;            ///< the convergence test passed before DurationS (bConverge)
 };
 
-/// Runs the stand at one set slip for DurationS and averages the last second.
+/// Runs the stand at one set slip: until converged, then the averaging window (Options.bConverge), or for
+/// DurationS averaging the last second. DurationS caps the converging run too.
 FDrawbarPoint RunSetSlip(const FVehicleConfig& Config, const FSoilCondition& Soil, double Slip,
                          const FBenchOptions& Options, double DurationS = 8.0);
 /// The sweep over slips; Progress(i, n) is called after each point.
@@ -131,10 +143,19 @@ struct FWheelSums
 struct FSetPullResult : FWheelSums
 {
     double SpeedMS = 0, EngineSpeedRadS = 0, NetTractionRatio = 0;
+    double AxlePowerW = 0;              ///< [W] sum of drive torque x wheel speed, mean of the last 2 s
+    int Steps = 0;
     bool bSteady = false;
 };
 FSetPullResult RunSetPull(const FVehicleConfig& Config, const FSoilCondition& Soil, double DrawbarN, int Gear,
                           const FBenchOptions& Options, double DurationS = 20.0);
+
+/// The set pull as a drawbar point (the Nebraska / OECD Code 2 practice: the pull is set, the slip measured):
+/// Slip is the measured rear slip, SpeedMS the steady speed, bConverged the steadiness of the speed.
+FDrawbarPoint RunSetPullPoint(const FVehicleConfig& Config, const FSoilCondition& Soil, double DrawbarN, int Gear,
+                              const FBenchOptions& Options, double DurationS = 20.0);
+/// Brixius (ASABE D497.7) for a point's loads and slips on the soil's cone index, and the distance to it.
+void AddBrixius(FDrawbarPoint& P, const FVehicleConfig& Config, const FSoilCondition& Soil);
 
 /// A parked vehicle (brake on, neutral) for DurationS: how far and how fast it moved after the first second.
 struct FParkedResult

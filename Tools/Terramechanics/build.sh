@@ -8,7 +8,10 @@ here=$(cd "$(dirname "$0")" && pwd)
 root=$(cd "$here/../.." && pwd)
 build=${ACRES_BUILD_DIR:-$root/build}
 
-packages="cmake g++ make nlohmann-json3-dev libfmt-dev libgtest-dev libcli11-dev libbenchmark-dev gnuplot-nox"
+# parallel: the sweep's shards (Docs/Sweeps.md); pybind11 and python3-*: the Python module acres and its tests.
+packages="cmake g++ make nlohmann-json3-dev libfmt-dev libgtest-dev libcli11-dev libbenchmark-dev gnuplot-nox parallel
+  python3-dev pybind11-dev python3-pybind11 python3-pytest python3-numpy python3-pandas python3-matplotlib
+  python3-distributed"
 missing=""
 for p in $packages; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing="$missing $p"
@@ -42,4 +45,4 @@ for b in physics_tests terramechanics terramechanics_bench; do
     ln -sf "$build/Tools/Terramechanics/$b" "$here/$b"
   fi
 done
-echo "build.sh: built into $build; binaries in Tools/Terramechanics"
+echo "build.sh: built into $build; binaries in Tools/Terramechanics; the Python module in $build/python"

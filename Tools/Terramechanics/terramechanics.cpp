@@ -37,14 +37,15 @@ int main(int Argc, char** Argv)
     App.add_option("--VehicleSoilClass", Engine.VehicleSoilClass, "soil class id or auto (-VehicleSoilClass=)");
     App.add_option("--VehicleSurface", Engine.VehicleSurface, "surface template or mapped (-VehicleSurface=)");
     App.add_option("--VehicleSoilTexture", Engine.VehicleSoilTexture, "fine, medium or coarse (-VehicleSoilTexture=)");
+    std::vector<std::string> Args = NormaliseArguments(Argc, Argv);
     std::vector<FCommand> Commands;
     AddSoilCommands(App, Commands);
     AddTyreCommands(App, Commands, Engine);
     AddDrawbarCommand(App, Commands, Engine);
     AddDriveCommand(App, Commands, Engine);
     AddCalibrateCommand(App, Commands, Engine);
+    AddSweepCommands(App, Commands, Engine, Args);
 
-    std::vector<std::string> Args = NormaliseArguments(Argc, Argv);
     std::reverse(Args.begin(), Args.end()); // CLI11 takes the vector in reverse order
     try
     {

@@ -5,12 +5,14 @@
 #include "AcreMap.h"
 #include "AcresSoilModel.h"
 #include "AcresVehicleModel.h"
+#include "DrawbarRun.h"
 #include "DriveHost.h"
 #include "ToolConfig.h"
 
 #include <algorithm>
 #include <benchmark/benchmark.h>
 #include <cmath>
+#include <fmt/core.h>
 #include <memory>
 
 using namespace Acres;
@@ -296,5 +298,27 @@ static void BM_FarmDayOfFieldWork(benchmark::State& State)
     SetCounters(State, 0.0, 0.0);
 }
 BENCHMARK(BM_FarmDayOfFieldWork)->Unit(benchmark::kMillisecond)->Iterations(1);
+
+// ---- The drawbar point (issue 16): one set-slip point of the stand, as drawbar, sweep and the Python module run it
+// (ResolveDrawbar once, RunDrawbarPoint per point), the Maxxum on firm loam over the spec's six slips in turn.
+// Arg 1: the converged settling (the default); Arg 0: the old fixed 8 s run. The label gives the steps per point.
+
+static void BM_DrawbarPoint(benchmark::State& State)
+{
+    Tools::FResolvedDrawbar Run = Tools::ResolveDrawbar(Tools::FDrawbarRequest{});
+    Run.Options.bConverge = State.range(0) != 0;
+    const double Slips[] = {0.05, 0.10, 0.15, 0.20, 0.25, 0.30};
+    size_t I = 0;
+    long long Steps = 0;
+    for (auto _ : State)
+    {
+        const Bench::FDrawbarPoint P = Tools::RunDrawbarPoint(Run, Slips[I++ % 6]);
+        Steps += P.Steps;
+        benchmark::DoNotOptimize(P.PullN);
+    }
+    State.SetLabel(fmt::format("{:.0f} steps/point", static_cast<double>(Steps) / static_cast<double>(State.iterations())));
+    SetCounters(State, 0.0, 0.0);
+}
+BENCHMARK(BM_DrawbarPoint)->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond)->ComputeStatistics("min", MinOf);
 
 BENCHMARK_MAIN();

@@ -35,5 +35,8 @@ void AddSoilCommands(CLI::App& App, std::vector<FCommand>& Commands);
 void AddDrawbarCommand(CLI::App& App, std::vector<FCommand>& Commands, const FEngineOptions& Engine);
 void AddDriveCommand(CLI::App& App, std::vector<FCommand>& Commands, const FEngineOptions& Engine);
 void AddCalibrateCommand(CLI::App& App, std::vector<FCommand>& Commands, const FEngineOptions& Engine);
+/// sweep and sweep-merge; Argv (the arguments after the program) is recorded in the sweep CSV.
+void AddSweepCommands(CLI::App& App, std::vector<FCommand>& Commands, const FEngineOptions& Engine,
+                      const std::vector<std::string>& Argv);
 void AddTyreCommands(CLI::App& App, std::vector<FCommand>& Commands, const FEngineOptions& Engine);
 } // namespace Acres::Cli

@@ -1,12 +1,16 @@
-// drawbar: the test stand at set slips against Brixius (ASABE D497.7). The README's main job.
+// drawbar: the test stand on any ground against Brixius (ASABE D497.7). The README's main job.
+// The computation is DrawbarRun.h (shared with sweep and the Python module); this file is the options, the table,
+// the CSV and the plot.
 #include "Commands.h"
+#include "DrawbarRun.h"
 #include "Plot.h"
 #include "ToolConfig.h"
-#include "VehicleBench.h"
 
 #include <filesystem>
 #include <fmt/core.h>
 #include <fmt/os.h>
+#include <fstream>
+#include <map>
 #include <sstream>
 
 namespace Acres::Cli
@@ -15,92 +19,229 @@ namespace
 {
 struct FDrawbarArgs
 {
-    std::string Vehicle = "maxxum", ClassId = "loam", Condition = "firm", Slips = "0.05:0.30:0.05";
-    std::optional<double> Theta, DensityMgM3;
-    std::string Csv, PlotPath;
-    double DtS = DefaultStepS, SpeedMS = 2.0;
+    Tools::FDrawbarRequest Request;
+    std::string Mode = "set-slip", Slips = "0.05:0.30:0.05", Pulls = "0.1:0.8:0.05", Inflation, AxleLoads;
+    std::string Csv, PlotPath, Overlay;
     bool bNoPlot = false;
-    bool bRuts = false;
 };
 
-std::vector<double> ParseSlips(const std::string& Text)
+std::vector<std::string> SplitComma(const std::string& Text)
 {
-    std::vector<double> Slips;
-    try
+    std::vector<std::string> Items;
+    std::stringstream S(Text);
+    for (std::string Item; std::getline(S, Item, ',');)
+        Items.push_back(Item);
+    return Items;
+}
+} // namespace
+
+/// The engine options (-VehicleSurface=, -VehicleSoilClass=, -VehicleSoilTexture=, -VehicleConfig=) into a drawbar
+/// request, refused where they conflict with the subcommand's own options or mean nothing on the stand.
+void ApplyEngineOptions(Tools::FDrawbarRequest& Q, const FEngineOptions& Engine)
+{
+    if (!Engine.VehicleConfig.empty())
+        Q.ConfigPath = Engine.VehicleConfig;
+    if (!Engine.VehicleSurface.empty())
     {
-        if (Text.find(':') != std::string::npos)
-        {
-            std::stringstream S(Text);
-            std::string A, B, C;
-            std::getline(S, A, ':');
-            std::getline(S, B, ':');
-            std::getline(S, C, ':');
-            const double From = std::stod(A), To = std::stod(B), Step = C.empty() ? 0.05 : std::stod(C);
-            if (!(Step > 0.0) || To < From || (To - From) / Step > 1000)
-                throw std::invalid_argument("range");
-            for (int I = 0; From + I * Step <= To + 1e-9; ++I)
-                Slips.push_back(From + I * Step);
-        }
-        else
-        {
-            std::stringstream S(Text);
-            std::string Item;
-            while (std::getline(S, Item, ','))
-                Slips.push_back(std::stod(Item));
-        }
+        if (Engine.VehicleSurface == "mapped")
+            throw FUsageError("-VehicleSurface=mapped: the stand has no map; give a template (asphalt, mud, ...)");
+        if (!Q.Surface.empty() && Q.Surface != Engine.VehicleSurface)
+            throw FUsageError(fmt::format("-VehicleSurface={} and --surface {}: give one", Engine.VehicleSurface,
+                                          Q.Surface));
+        Q.Surface = Engine.VehicleSurface;
     }
-    catch (const std::exception&)
+    std::string EngineClass;
+    if (!Engine.VehicleSoilClass.empty() && Engine.VehicleSoilClass != "auto")
+        EngineClass = Engine.VehicleSoilClass;
+    if (!Engine.VehicleSoilTexture.empty())
     {
-        throw FUsageError(fmt::format("--slips = {}: must be FROM:TO:STEP or a comma list of slips", Text));
+        const auto Texture = ParseSoilTexture(Engine.VehicleSoilTexture);
+        if (!Texture)
+            throw FUsageError("-VehicleSoilTexture=" + Engine.VehicleSoilTexture + ": valid: fine, medium, coarse");
+        const std::string Id = SoilClassFromTexture(*Texture).Id;
+        if (!EngineClass.empty() && EngineClass != Id)
+            throw FUsageError(fmt::format("-VehicleSoilClass={} and -VehicleSoilTexture={} ({}): give one",
+                                          EngineClass, Engine.VehicleSoilTexture, Id));
+        EngineClass = Id;
     }
-    for (double S : Slips)
-        if (!(S >= 0.0 && S < 0.95))
-            throw FUsageError(fmt::format("--slips: slip {} must be in 0 .. 0.95", S));
-    if (Slips.empty())
-        throw FUsageError("--slips: no slip given");
-    return Slips;
+    if (!EngineClass.empty())
+    {
+        if (!Q.ClassId.empty() && Q.ClassId != EngineClass)
+            throw FUsageError(fmt::format("--class {} and the engine option's class {}: give one", Q.ClassId,
+                                          EngineClass));
+        Q.ClassId = EngineClass;
+    }
 }
 
-int RunDrawbar(const FDrawbarArgs& A, const FEngineOptions& Engine)
+/// --inflation-kpa F[,R] and --axle-loads-n F,R into the request.
+void ApplyPairs(Tools::FDrawbarRequest& Q, const std::string& Inflation, const std::string& AxleLoads)
 {
-    const FVehicleConfig Config = Tools::LoadToolVehicle(A.Vehicle, Engine.VehicleConfig);
-    std::string ClassId = A.ClassId;
-    if (!Engine.VehicleSoilClass.empty() && Engine.VehicleSoilClass != "auto")
-        ClassId = Engine.VehicleSoilClass;
-    const FSoilClass* C = FindSoilClass(ClassId);
-    if (!C)
-        throw FUsageError(fmt::format("unknown soil class '{}'; valid classes: {}", ClassId, SoilClassIdList()));
-    if (A.Theta && !(std::isfinite(*A.Theta) && *A.Theta >= 0.0 && *A.Theta <= 1.0))
-        throw FUsageError(fmt::format("--theta = {}: must be in 0 .. 1", *A.Theta));
-    auto Soil = Bench::NamedCondition(*C, A.Condition, A.Theta.value_or(-1.0));
-    if (!Soil)
+    if (!Inflation.empty())
     {
-        std::string Names;
-        for (const std::string& N : Bench::ConditionNames())
-            Names += (Names.empty() ? "" : ", ") + N;
-        throw FUsageError(fmt::format("unknown condition '{}'; valid conditions: {}", A.Condition, Names));
+        const std::vector<double> P = Tools::ParseNumberList(Inflation, "--inflation-kpa");
+        if (P.size() > 2)
+            throw FUsageError(fmt::format("--inflation-kpa = {}: give F or F,R [kPa]", Inflation));
+        Q.FrontInflationKpa = P[0];
+        Q.RearInflationKpa = P.back();
     }
-    if (A.DensityMgM3)
+    if (!AxleLoads.empty())
     {
-        if (auto E = CheckSoilInputs(Soil->Theta, *A.DensityMgM3 * 1000.0, 0.0, 0.0))
-            throw FUsageError(*E);
-        Soil->DensityKgM3 = *A.DensityMgM3 * 1000.0;
+        const std::vector<double> L = Tools::ParseNumberList(AxleLoads, "--axle-loads-n");
+        if (L.size() != 2)
+            throw FUsageError(fmt::format("--axle-loads-n = {}: give F,R (the static front and rear axle loads, N)",
+                                          AxleLoads));
+        Q.FrontAxleLoadN = L[0];
+        Q.RearAxleLoadN = L[1];
     }
-    if (!(A.DtS >= 1.0 / 2000.0 && A.DtS <= 0.05))
-        throw FUsageError(fmt::format("--dt = {}: must be in 0.0005 .. 0.05 s", A.DtS));
-    const std::vector<double> Slips = ParseSlips(A.Slips);
-    Bench::FBenchOptions Options;
-    Options.DtS = A.DtS;
-    Options.SpeedMS = A.SpeedMS;
-    Options.CompactionLayerM = Config.Soil.CompactionLayerM;
-    Options.bRuts = A.bRuts;
-    const FSoilState S0 = Soil->Undisturbed();
-    fmt::print("Drawbar test: {} on {} {} (theta {:.4f}, S_e {:.3f}, {:.3f} Mg/m^3, CI {:.2f} MPa), {:.1f} m/s, dt {:.5f} s\n",
-               A.Vehicle, A.Condition, C->Id, Soil->Theta, S0.EffectiveSaturation, S0.DensityKgM3 / 1000.0,
-               S0.ConeIndexPa / 1e6, A.SpeedMS, A.DtS);
-    const auto Points = Bench::DrawbarSweep(Config, *Soil, Slips, Options, [&](size_t I, size_t N) {
-        fmt::print(stderr, "  [{}/{}] slip {:.3f} done\n", I, N, Slips[I - 1]);
-    });
+}
+
+Tools::EDrawbarMode ParseMode(const std::string& Mode)
+{
+    if (Mode == "set-slip")
+        return Tools::EDrawbarMode::SetSlip;
+    if (Mode == "set-pull")
+        return Tools::EDrawbarMode::SetPull;
+    throw FUsageError(fmt::format("--mode = {}: must be set-slip or set-pull", Mode));
+}
+
+namespace
+{
+int RunOverlay(const FDrawbarArgs& A)
+{
+    // Several drawbar CSVs on one chart: the net traction ratio over the slip, one line per run, titled by its
+    // metadata columns (vehicle, ground, inflation).
+    if (A.PlotPath.empty())
+        throw FUsageError("--overlay needs --plot P.png");
+    struct FRun
+    {
+        std::string Title;
+        std::vector<std::pair<double, double>> Points;
+    };
+    std::vector<FRun> Runs;
+    for (const std::string& Path : SplitComma(A.Overlay))
+    {
+        std::ifstream In(Path);
+        if (!In)
+            throw FUsageError(fmt::format("--overlay: cannot open {}", Path));
+        std::string Line;
+        std::vector<std::string> Header;
+        while (std::getline(In, Line) && (Line.empty() || Line[0] == '#'))
+            ;
+        Header = SplitComma(Line);
+        std::map<std::string, size_t> Col;
+        for (size_t I = 0; I < Header.size(); ++I)
+            Col[Header[I]] = I;
+        for (const char* Need : {"slip", "net_traction_ratio"})
+            if (!Col.count(Need))
+                throw FUsageError(fmt::format("--overlay: {} has no column {} (not a drawbar CSV)", Path, Need));
+        FRun R;
+        R.Title = std::filesystem::path(Path).stem().string();
+        while (std::getline(In, Line))
+        {
+            if (Line.empty() || Line[0] == '#')
+                continue;
+            // The metadata columns may be quoted; the numbers before them are not.
+            std::vector<std::string> F = SplitComma(Line);
+            try
+            {
+                R.Points.emplace_back(std::stod(F.at(Col["slip"])), std::stod(F.at(Col["net_traction_ratio"])));
+            }
+            catch (const std::exception&)
+            {
+                throw FUsageError(fmt::format("--overlay: {}: a row without a number in slip or net_traction_ratio",
+                                              Path));
+            }
+            if (Col.count("ground") && Col.count("rear_inflation_kpa") && R.Points.size() == 1 &&
+                F.size() == Header.size())
+                R.Title = fmt::format("{} on {}, {}/{} kPa", F[Col["vehicle"]], F[Col["ground"]],
+                                      F[Col["front_inflation_kpa"]], F[Col["rear_inflation_kpa"]]);
+        }
+        Runs.push_back(std::move(R));
+    }
+    const std::string Data = A.PlotPath + ".dat";
+    if (const auto Dir = std::filesystem::path(A.PlotPath).parent_path(); !Dir.empty())
+        std::filesystem::create_directories(Dir);
+    {
+        auto Out = fmt::output_file(Data);
+        Out.print("# slip ntr, one pair of columns per run; ? where a run has fewer points\n");
+        size_t Rows = 0;
+        for (const FRun& R : Runs)
+            Rows = std::max(Rows, R.Points.size());
+        for (size_t I = 0; I < Rows; ++I)
+        {
+            for (const FRun& R : Runs)
+                if (I < R.Points.size())
+                    Out.print("{} {} ", R.Points[I].first, R.Points[I].second);
+                else
+                    Out.print("? ? ");
+            Out.print("\n");
+        }
+    }
+    Tools::FPlot Plot;
+    Plot.Title = fmt::format("drawbar: net traction ratio of {} runs", Runs.size());
+    Plot.XLabel = "slip of the rear wheels";
+    Plot.YLabel = "net traction ratio  pull / weight";
+    Plot.DataPath = Data;
+    for (size_t I = 0; I < Runs.size(); ++I)
+        Plot.Series.push_back({Runs[I].Title, static_cast<int>(2 * I + 1), static_cast<int>(2 * I + 2),
+                               "linespoints lw 2", "x1y1", ""});
+    Plot.Extra = "set datafile missing '?'\nset yrange [*:*]";
+    std::string Error;
+    if (!Tools::RenderPlot(Plot, A.PlotPath, Error))
+    {
+        fmt::print(stderr, "terramechanics: no plot: {}\n", Error);
+        return 1;
+    }
+    fmt::print("wrote {}\n", A.PlotPath);
+    return 0;
+}
+
+int RunDrawbar(FDrawbarArgs A, const FEngineOptions& Engine)
+{
+    if (!A.Overlay.empty())
+        return RunOverlay(A);
+    Tools::FDrawbarRequest& Q = A.Request;
+    ApplyEngineOptions(Q, Engine);
+    ApplyPairs(Q, A.Inflation, A.AxleLoads);
+    Q.Mode = ParseMode(A.Mode);
+    const bool bSetPull = Q.Mode == Tools::EDrawbarMode::SetPull;
+    Tools::FResolvedDrawbar Run;
+    std::vector<double> Inputs;
+    try
+    {
+        Run = Tools::ResolveDrawbar(Q);
+        Inputs = bSetPull ? Tools::ParseNumberList(A.Pulls, "--pulls") : Tools::ParseNumberList(A.Slips, "--slips");
+        Tools::CheckDrawbarInputs(Q.Mode, Inputs);
+    }
+    catch (const Tools::FDrawbarInputError& E)
+    {
+        throw FUsageError(E.what());
+    }
+    const bool bBrixius = Run.BrixiusOutsideRange.empty();
+    const bool bSoil = Run.Soil.Model == EGroundModel::SoilLibrary;
+    fmt::print("Drawbar test: {} ({}) on {}", Q.Vehicle, Run.ConfigFile, Run.Ground);
+    if (bSoil)
+        fmt::print(" (theta {:.4f}, S_e {:.3f}, {:.3f} Mg/m^3, CI {:.2f} MPa)", Run.Theta, Run.EffectiveSaturation,
+                   Run.DensityKgM3 / 1000.0, Run.ConeIndexPa / 1e6);
+    else
+        fmt::print(" (hard surface, wetness {:.2f})", Run.Soil.Wetness);
+    fmt::print(", {:.0f}/{:.0f} kPa, {:.0f} kg, {}, slope {:.1f} %, dt {:.5f} s\n", Run.FrontInflationKpa,
+               Run.RearInflationKpa, Run.Config.Vehicle.MassKg,
+               bSetPull ? fmt::format("set pull in gear {}", Run.Gear) : fmt::format("set slip at {:.1f} m/s", Q.SpeedMS),
+               Q.SlopePct, Q.DtS);
+    if (!bBrixius)
+        fmt::print("Brixius: outside its range ({})\n", Run.BrixiusOutsideRange);
+
+    std::optional<size_t> Stopped;
+    const std::vector<Bench::FDrawbarPoint> Points = Tools::RunDrawbarSeries(
+        Run, Inputs,
+        [&](size_t I, size_t N) {
+            fmt::print(stderr, "  [{}/{}] {} {:.3f} done\n", I, N, bSetPull ? "pull/weight" : "slip", Inputs[I - 1]);
+        },
+        &Stopped);
+    // Set pull (Nebraska): up to the maximum pull -- the first pull the vehicle cannot hold steady ends it.
+    if (Stopped)
+        fmt::print("pull {:.3f} of the weight is not held steady: the maximum pull is reached\n", Inputs[*Stopped]);
     fmt::print("{:>5} {:>8} {:>6} {:>6} {:>7} {:>7} {:>7} {:>7} {:>6} {:>6} {:>8} {:>6}\n", "slip", "pull", "NTR", "TE",
                "N_f", "N_r", "z_f", "z_r", "s_f", "s_r", "Brixius", "dist");
     fmt::print("{:>5} {:>8} {:>6} {:>6} {:>7} {:>7} {:>7} {:>7} {:>6} {:>6} {:>8} {:>6}\n", "-", "kN", "-", "-", "kN",
@@ -108,28 +249,34 @@ int RunDrawbar(const FDrawbarArgs& A, const FEngineOptions& Engine)
     double MaxDistance = 0.0;
     for (const Bench::FDrawbarPoint& P : Points)
     {
-        fmt::print("{:5.3f} {:8.2f} {:6.3f} {:6.3f} {:7.2f} {:7.2f} {:7.2f} {:7.2f} {:6.3f} {:6.3f} {:8.3f} {:6.4f}\n",
-                   P.Slip, P.PullN / 1e3, P.NetTractionRatio, P.TractiveEfficiency, P.FrontLoadN / 1e3,
-                   P.RearLoadN / 1e3, P.FrontSinkageM * 100, P.RearSinkageM * 100, P.FrontSlip, P.Slip,
-                   P.BrixiusNetTractionRatio, P.Distance);
+        fmt::print("{:5.3f} {:8.2f} {:6.3f} {:6.3f} {:7.2f} {:7.2f} {:7.2f} {:7.2f} {:6.3f} {:6.3f} ", P.Slip,
+                   P.PullN / 1e3, P.NetTractionRatio, P.TractiveEfficiency, P.FrontLoadN / 1e3, P.RearLoadN / 1e3,
+                   P.FrontSinkageM * 100, P.RearSinkageM * 100, P.FrontSlip, P.Slip);
+        if (bSoil)
+            fmt::print("{:8.3f}{} {:6.4f}\n", P.BrixiusNetTractionRatio, bBrixius ? " " : "*", P.Distance);
+        else
+            fmt::print("{:>8} {:>6}\n", "-", "-");
         MaxDistance = std::max(MaxDistance, P.Distance);
     }
-    fmt::print("maximum distance to Brixius: {:.4f} in net traction ratio\n", MaxDistance);
+    if (bBrixius)
+        fmt::print("maximum distance to Brixius: {:.4f} in net traction ratio\n", MaxDistance);
+    else if (bSoil)
+        fmt::print("maximum distance to Brixius: {:.4f} (* Brixius outside its range: not a check of the model)\n",
+                   MaxDistance);
+    else
+        fmt::print("no Brixius figure: {}\n", Run.BrixiusOutsideRange);
+    if (bSetPull && !Points.empty())
+        fmt::print("maximum pull held: {:.2f} kN ({:.3f} of the weight) at {:.3f} slip, {:.2f} m/s\n",
+                   Points.back().PullN / 1e3, Points.back().NetTractionRatio, Points.back().Slip,
+                   Points.back().SpeedMS);
 
-    const std::string Stem = fmt::format("out/drawbar_{}_{}_{}", A.Vehicle, C->Id, A.Condition);
+    const std::string Stem = "out/drawbar_" + Run.Stem;
     const std::string Csv = A.Csv.empty() ? Stem + ".csv" : A.Csv;
     if (const auto Dir = std::filesystem::path(Csv).parent_path(); !Dir.empty())
         std::filesystem::create_directories(Dir);
     {
         auto Out = fmt::output_file(Csv);
-        Out.print("slip,pull_n,net_traction_ratio,tractive_efficiency,brixius_net_traction_ratio,front_load_n,"
-                  "rear_load_n,front_sinkage_m,rear_sinkage_m,front_slip,rear_slip,distance,cone_index_pa,"
-                  "rolling_resistance_n,front_rut_m,rear_rut_m\n");
-        for (const Bench::FDrawbarPoint& P : Points)
-            Out.print("{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", P.Slip, P.PullN, P.NetTractionRatio,
-                      P.TractiveEfficiency, P.BrixiusNetTractionRatio, P.FrontLoadN, P.RearLoadN, P.FrontSinkageM,
-                      P.RearSinkageM, P.FrontSlip, P.Slip, P.Distance, P.ConeIndexPa, P.RollingResistanceN, P.FrontRutM,
-                      P.RearRutM);
+        Out.print("{}", Tools::DrawbarCsv(Run, Points));
     }
     fmt::print("wrote {}\n", Csv);
     if (A.bNoPlot)
@@ -145,15 +292,21 @@ int RunDrawbar(const FDrawbarArgs& A, const FEngineOptions& Engine)
             Out.print("{} {} {} {}\n", P.Slip, P.NetTractionRatio, P.BrixiusNetTractionRatio, P.TractiveEfficiency);
     }
     Tools::FPlot Plot;
-    Plot.Title = fmt::format("{} on {} {}: net traction ratio (model and Brixius) and tractive efficiency", A.Vehicle,
-                             A.Condition, C->Id);
+    Plot.Title = fmt::format("{} on {}, {:.0f}/{:.0f} kPa, {}{}: net traction ratio and tractive efficiency",
+                             Q.Vehicle, Run.Ground, Run.FrontInflationKpa, Run.RearInflationKpa,
+                             bSetPull ? "set pull" : fmt::format("{:.1f} m/s", Q.SpeedMS),
+                             bSoil ? fmt::format(", theta {:.3f}, {:.2f} Mg/m^3, CI {:.2f} MPa", Run.Theta,
+                                                 Run.DensityKgM3 / 1000.0, Run.ConeIndexPa / 1e6)
+                                   : std::string());
     Plot.XLabel = "slip of the rear wheels";
     Plot.YLabel = "net traction ratio  pull / weight";
     Plot.Y2Label = "tractive efficiency";
     Plot.DataPath = Data;
-    Plot.Series = {{"model (VehicleBench)", 1, 2, "linespoints lw 2 pt 7", "x1y1", ""},
-                   {"Brixius, ASABE D497.7", 1, 3, "linespoints lw 2 pt 5 dt 2", "x1y1", ""},
-                   {"tractive efficiency (model)", 1, 4, "linespoints lw 2 pt 6 dt 3", "x1y2", ""}};
+    Plot.Series = {{"model (VehicleBench)", 1, 2, "linespoints lw 2 pt 7", "x1y1", ""}};
+    if (bSoil)
+        Plot.Series.push_back({bBrixius ? "Brixius, ASABE D497.7" : "Brixius, ASABE D497.7 (outside its range)", 1, 3,
+                               "linespoints lw 2 pt 5 dt 2", "x1y1", ""});
+    Plot.Series.push_back({"tractive efficiency (model)", 1, 4, "linespoints lw 2 pt 6 dt 3", "x1y2", ""});
     Plot.Extra = "set yrange [0:1]\nset y2range [0:1]";
     std::string Error;
     if (!Tools::RenderPlot(Plot, Png, Error))
@@ -169,19 +322,34 @@ int RunDrawbar(const FDrawbarArgs& A, const FEngineOptions& Engine)
 void AddDrawbarCommand(CLI::App& App, std::vector<FCommand>& Commands, const FEngineOptions& Engine)
 {
     static FDrawbarArgs A;
-    CLI::App* D = App.add_subcommand("drawbar", "the drawbar test on the planar stand against Brixius (ASABE D497.7)");
-    D->add_option("--vehicle", A.Vehicle, "maxxum or polaris (maxxum)");
-    D->add_option("--class", A.ClassId, "soil class (loam)");
-    D->add_option("--condition", A.Condition, "firm, tilled, wet, saturated, fc, dry, loose, compacted, reference (firm)");
-    D->add_option("--theta", A.Theta, "water content instead of the condition's");
-    D->add_option("--density", A.DensityMgM3, "undisturbed dry density [Mg/m^3] instead of the condition's");
-    D->add_option("--slips", A.Slips, "FROM:TO:STEP or a comma list (0.05:0.30:0.05)");
-    D->add_option("--csv", A.Csv, "CSV file (out/drawbar_VEHICLE_CLASS_CONDITION.csv)");
-    D->add_option("--plot", A.PlotPath, "PNG plot (out/drawbar_VEHICLE_CLASS_CONDITION.png)");
+    Tools::FDrawbarRequest& Q = A.Request;
+    CLI::App* D = App.add_subcommand("drawbar", "the drawbar test on the planar stand against Brixius (ASABE D497.7); "
+                                                "reads -VehicleConfig= (Content/Simulation/tractor.json)");
+    D->add_option("--vehicle", Q.Vehicle, "maxxum or polaris (maxxum)");
+    D->add_option("--surface", Q.Surface, "a template of the config instead of a class: asphalt, concrete, gravel, "
+                                          "mud, ... (as -VehicleSurface=)");
+    D->add_option("--class", Q.ClassId, "soil class (loam)");
+    D->add_option("--condition", Q.Condition, "firm, tilled, wet, saturated, fc, dry, loose, compacted, reference (firm)");
+    D->add_option("--theta", Q.Theta, "water content instead of the condition's or the template's [m^3/m^3]");
+    D->add_option("--density", Q.DensityMgM3, "undisturbed dry density [Mg/m^3] instead of the condition's");
+    D->add_option("--wetness", Q.Wetness, "surface wetness [0 .. 1] (a hard surface's friction falls with it)");
+    D->add_option("--inflation-kpa", A.Inflation, "F[,R]: inflation of the front and rear tyres [kPa] (the config's)");
+    D->add_option("--ballast-kg", Q.BallastKg, "ballast at the CG [kg] (0)");
+    D->add_option("--axle-loads-n", A.AxleLoads, "F,R: static axle loads [N] instead of the config's mass and CG");
+    D->add_option("--mode", A.Mode, "set-slip (the spec's test) or set-pull (Nebraska: pull set, slip measured, "
+                                    "up to the maximum pull) (set-slip)");
+    D->add_option("--slips", A.Slips, "set-slip: FROM:TO:STEP or a comma list (0.05:0.30:0.05)");
+    D->add_option("--pulls", A.Pulls, "set-pull: pulls / weight, FROM:TO:STEP or a list (0.1:0.8:0.05)");
+    D->add_option("--gear", Q.Gear, "set-pull: gear index (the config's driveline.gear)");
+    D->add_option("--slope-pct", Q.SlopePct, "uphill grade [%] (0)");
+    D->add_option("--csv", A.Csv, "CSV file (out/drawbar_VEHICLE_GROUND[_CONDITIONS].csv)");
+    D->add_option("--plot", A.PlotPath, "PNG plot (out/drawbar_VEHICLE_GROUND[_CONDITIONS].png)");
+    D->add_option("--overlay", A.Overlay, "A.csv,B.csv: plot the net traction ratio of earlier runs on one chart "
+                                          "(with --plot)");
     D->add_flag("--no-plot", A.bNoPlot, "no plot");
-    D->add_flag("--ruts", A.bRuts, "with the vehicle's rut map: the rears run in the front ruts (off for Brixius)");
-    D->add_option("--dt", A.DtS, "physics step [s] (1/120)");
-    D->add_option("--speed", A.SpeedMS, "travel speed [m/s] (2)");
+    D->add_flag("--ruts", Q.bRuts, "with the vehicle's rut map: the rears run in the front ruts (off for Brixius)");
+    D->add_option("--dt", Q.DtS, "physics step [s] (1/120)");
+    D->add_option("--speed", Q.SpeedMS, "travel speed [m/s] (2)");
     Commands.push_back({D, [&Engine] { return RunDrawbar(A, Engine); }});
 }
 } // namespace Acres::Cli

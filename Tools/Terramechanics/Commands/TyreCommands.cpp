@@ -4,6 +4,7 @@
 #include "AcresVehicleModel.h"
 #include "Commands.h"
 #include "ToolConfig.h"
+#include "TyreRun.h"
 
 #include <cmath>
 #include <fmt/core.h>
@@ -40,101 +41,32 @@ double RequireFinite(const char* Name, double V, double Min, double Max, const c
 
 int RunTyre(const FTyreArgs& A, const FEngineOptions& Engine)
 {
-    const FSoilClass* C = FindSoilClass(A.ClassId);
-    if (!C)
-        throw FUsageError(fmt::format("unknown soil class '{}'; valid classes: {}", A.ClassId, SoilClassIdList()));
-    if (!A.Theta)
-        throw FUsageError("tyre needs --theta X");
-    if (!A.LoadN)
-        throw FUsageError("tyre needs --load-n N");
-    if (auto E = CheckLoad(*A.LoadN))
-        throw FUsageError("--load-n: " + *E);
-
-    // The tyre: from a vehicle configuration, or from the options alone.
-    FTyreParams T;
-    double MaxSinkage = 0.35, CompactionLayer = 0.3;
-    if (!A.Vehicle.empty())
+    // The computation is TyreRun.h, shared with the Python module acres.
+    Tools::FTyreRequest Q;
+    Q.ClassId = A.ClassId, Q.Vehicle = A.Vehicle, Q.Axle = A.Axle, Q.ConfigPath = Engine.VehicleConfig;
+    Q.Theta = A.Theta, Q.DensityMgM3 = A.DensityMgM3, Q.LoadN = A.LoadN, Q.RadiusM = A.RadiusM, Q.WidthM = A.WidthM;
+    Q.InflationKpa = A.InflationKpa, Q.CarcassKpa = A.CarcassKpa, Q.AspectRatio = A.AspectRatio;
+    Q.LugHeightM = A.LugHeightM, Q.LugAreaRatio = A.LugAreaRatio, Q.TreadKM = A.TreadKM, Q.Hysteresis = A.Hysteresis;
+    Q.MaxSinkageM = A.MaxSinkageM, Q.RutM = A.RutM, Q.SlipLag = A.SlipLag, Q.Wetness = A.Wetness;
+    Q.RootCohesionPa = A.RootCohesionPa;
+    Tools::FTyreResult R;
+    try
     {
-        if (A.Axle != "front" && A.Axle != "rear")
-            throw FUsageError(fmt::format("--axle = {}: must be front or rear", A.Axle));
-        const FVehicleConfig Config = Tools::LoadToolVehicle(A.Vehicle, Engine.VehicleConfig);
-        T = A.Axle == "front" ? Config.Vehicle.Front.Tyre : Config.Vehicle.Rear.Tyre;
-        MaxSinkage = Config.MaxSinkageM();
-        CompactionLayer = Config.Soil.CompactionLayerM;
+        R = Tools::ComputeTyre(Q);
     }
-    else if (!A.RadiusM || !A.WidthM || !A.InflationKpa)
-        throw FUsageError("tyre needs --radius-m, --width-m and --inflation-kpa, or --vehicle maxxum|polaris --axle front|rear");
-    if (A.RadiusM) T.RadiusM = *A.RadiusM;
-    if (A.WidthM) T.WidthM = *A.WidthM;
-    if (A.InflationKpa) T.InflationPa = *A.InflationKpa * 1e3;
-    if (A.CarcassKpa) T.CarcassPa = *A.CarcassKpa * 1e3;
-    if (A.AspectRatio) T.AspectRatio = *A.AspectRatio;
-    if (A.LugHeightM) T.LugHeightM = *A.LugHeightM;
-    if (A.LugAreaRatio) T.LugAreaRatio = *A.LugAreaRatio;
-    if (A.TreadKM) T.TreadKM = *A.TreadKM;
-    if (A.Hysteresis) T.Hysteresis = *A.Hysteresis;
-    if (A.MaxSinkageM) MaxSinkage = *A.MaxSinkageM;
-    if (auto E = CheckTyre(T))
-        throw FUsageError(*E);
-    RequireFinite("--max-sinkage-m", MaxSinkage, 0.0, 2.0, "m");
-    RequireFinite("--rut-m", A.RutM, 0.0, 0.35, "m");
-    RequireFinite("--slip-lag", A.SlipLag, 0.0, 0.9, "");
-
-    const double Rho0 = A.DensityMgM3 ? *A.DensityMgM3 * 1000.0 : C->FirmDensityKgM3;
-    if (auto E = CheckSoilInputs(*A.Theta, Rho0, A.Wetness, A.RootCohesionPa))
-        throw FUsageError(*E);
-    // The rut before the pass compacted the soil below it (spec, "Ruts and Compaction").
-    const double Rho = CompactedDensity(*C, Rho0, A.RutM, CompactionLayer);
-    const FSoilState S = SoilStateAt(*C, *A.Theta, Rho, A.Wetness, A.RootCohesionPa);
-    const double N = *A.LoadN;
-    const FTyreContact Ct = TyreOnSoil(S, T, N, A.SlipLag, A.RutM, MaxSinkage);
-    const FTyreDeflection Hard = TyreDeflection(T, N);
-
-    const double Slips[] = {0.05, 0.10, 0.15, 0.20};
-    nlohmann::json Ratios = nlohmann::json::array(), Brixius = nlohmann::json::array();
-    for (double Sl : Slips)
+    catch (const Tools::FTyreInputError& E)
     {
-        // Steady state: j = s h_r, so s_t = s (spec, "Longitudinal Force").
-        const double Fs = N > 0.0 ? JanosiForce(Ct.ShearCapacityN, Sl, Ct.ContactLengthM, Ct.ShearModulusM) / N : 0.0;
-        Ratios.push_back(Fs);
-        Brixius.push_back(BrixiusTraction(S.ConeIndexPa, T, N, Sl).NetTractionRatio);
+        throw FUsageError(E.what());
     }
-    const double Bn = BrixiusTraction(S.ConeIndexPa, T, N, 0.1).MobilityNumber;
+    const FSoilClass* C = R.Soil.Class ? R.Soil.Class : FindSoilClass(A.ClassId);
+    const FTyreParams& T = R.Tyre;
+    const FSoilState& S = R.Soil;
+    const FTyreContact& Ct = R.Contact;
+    const FTyreDeflection& Hard = R.Hard;
+    const double N = R.LoadN, Bn = R.MobilityNumber;
     if (A.bJson)
     {
-        nlohmann::json J;
-        J["mode"] = static_cast<int>(Ct.Mode);
-        J["load_n"] = N;
-        J["rigid_sinkage_m"] = Ct.RigidSinkageM;
-        J["rigid_pressure_pa"] = Ct.RigidPressurePa;
-        J["sinkage_m"] = Ct.SinkageNoSlipM;
-        J["slip_sinkage_m"] = Ct.SlipSinkageM;
-        J["wheel_depth_m"] = Ct.WheelDepthM;
-        J["flat_length_m"] = Ct.FlatLengthM;
-        J["deflection_m"] = Ct.DeflectionM;
-        J["contact_length_m"] = Ct.ContactLengthM;
-        J["contact_area_m2"] = Ct.ContactAreaM2;
-        J["pressure_pa"] = Ct.PressurePa;
-        J["compaction_resistance_n"] = Ct.CompactionResistanceN;
-        J["bulldozing_resistance_n"] = Ct.BulldozingResistanceN;
-        J["lug_embedding"] = Ct.LugEmbedding;
-        J["soil_capacity_n"] = Ct.SoilCapacityN;
-        J["interface_capacity_n"] = Ct.InterfaceCapacityN;
-        J["shear_capacity_n"] = Ct.ShearCapacityN;
-        J["grip_ratio"] = Ct.GripRatio;
-        J["shear_modulus_m"] = Ct.ShearModulusM;
-        J["rolling_coefficient"] = Hard.RollingCoefficient;
-        J["vertical_rate_n_m"] = Hard.VerticalRateNM;
-        J["hard_deflection_m"] = Hard.DeflectionM;
-        J["density"] = S.DensityKgM3;
-        J["density_mg_m3"] = S.DensityKgM3 / 1000.0;
-        J["se"] = S.EffectiveSaturation;
-        J["cone_index_pa"] = S.ConeIndexPa;
-        J["traction_slips"] = Slips;
-        J["traction_ratios"] = Ratios;
-        J["brixius_mobility_number"] = Bn;
-        J["brixius_net_traction_ratios"] = Brixius;
-        fmt::print("{}\n", J.dump(2));
+        fmt::print("{}\n", Tools::TyreJson(R).dump(2));
         return 0;
     }
     fmt::print("Tyre r {:.4f} m, b {:.3f} m, p_i {:.0f} kPa on {} at theta {:.4f} (S_e {:.3f}), {:.3f} Mg/m^3\n",
@@ -168,7 +100,7 @@ int RunTyre(const FTyreArgs& A, const FEngineOptions& Engine)
     Row("Brixius mobility number B_n", Bn, "-", 1);
     fmt::print("  {:>6} {:>10} {:>14}\n", "slip", "F_s/N", "Brixius NT/W");
     for (size_t I = 0; I < 4; ++I)
-        fmt::print("  {:>6.2f} {:>10.3f} {:>14.3f}\n", Slips[I], Ratios[I].get<double>(), Brixius[I].get<double>());
+        fmt::print("  {:>6.2f} {:>10.3f} {:>14.3f}\n", R.Slips[I], R.Ratios[I], R.Brixius[I]);
     return 0;
 }
 

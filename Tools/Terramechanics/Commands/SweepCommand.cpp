@@ -1,0 +1,296 @@
+// sweep and sweep-merge: one tidy CSV from a grid of drawbar points, sharded over processes or machines
+// (GNU parallel, Slurm: Docs/Sweeps.md). The grid and its run are SweepGrid.h (shared with the Python module).
+#include "Commands.h"
+#include "DrawbarRun.h"
+#include "SweepGrid.h"
+#include "ToolConfig.h"
+
+#include <chrono>
+#include <filesystem>
+#include <fmt/core.h>
+#include <fmt/os.h>
+#include <fstream>
+#include <map>
+#include <memory>
+#include <thread>
+
+namespace Acres::Cli
+{
+namespace
+{
+struct FSweepArgs
+{
+    std::map<std::string, std::string> Options;
+    std::string Spec, Csv = "out/sweep.csv", Shard;
+    int Jobs = 1;
+    bool bQuiet = false;
+    std::vector<std::string> Argv;
+};
+
+/// A word of the recorded command, quoted for a POSIX shell when it needs it (it is only printed, never run).
+std::string ShellWord(const std::string& W)
+{
+    if (!W.empty() && W.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789-_=./:,+@%") ==
+                          std::string::npos)
+        return W;
+    std::string Q = "'";
+    for (char C : W)
+        Q += C == '\'' ? std::string("'\\''") : std::string(1, C);
+    return Q + "'";
+}
+
+/// The command as typed, without the options that do not change the rows (--csv, --shard, --jobs, --quiet), so
+/// that the shards and the unsharded run record the same command.
+std::string RecordedCommand(const std::vector<std::string>& Argv)
+{
+    std::string Command = "terramechanics";
+    for (size_t I = 0; I < Argv.size(); ++I)
+    {
+        const std::string& A = Argv[I];
+        bool bSkip = false;
+        for (const char* Name : {"--csv", "--shard", "--jobs"})
+        {
+            if (A == Name)
+            {
+                bSkip = true;
+                ++I; // and its value
+            }
+            else if (A.rfind(std::string(Name) + "=", 0) == 0)
+                bSkip = true;
+        }
+        if (A == "--quiet")
+            bSkip = true;
+        if (!bSkip)
+            Command += " " + ShellWord(A);
+    }
+    return Command;
+}
+
+void CreateParent(const std::string& Path)
+{
+    if (const auto Dir = std::filesystem::path(Path).parent_path(); !Dir.empty())
+        std::filesystem::create_directories(Dir);
+}
+
+/// Writes to PATH.tmp, renamed over PATH when complete (saves are atomic).
+struct FAtomicFile
+{
+    std::string Path, Temp;
+    std::ofstream Out;
+    explicit FAtomicFile(const std::string& InPath) : Path(InPath), Temp(InPath + ".tmp")
+    {
+        CreateParent(Path);
+        Out.open(Temp, std::ios::binary | std::ios::trunc);
+        if (!Out)
+            throw FUsageError(fmt::format("--csv: cannot write {}", Temp));
+    }
+    void Commit()
+    {
+        Out.close();
+        if (!Out)
+            throw std::runtime_error(fmt::format("writing {} failed", Temp));
+        std::filesystem::rename(Temp, Path);
+    }
+};
+
+int RunSweepCommand(FSweepArgs A, const FEngineOptions& Engine)
+{
+    std::map<std::string, std::string> Options = A.Options;
+    try
+    {
+        if (!A.Spec.empty())
+        {
+            std::ifstream In(A.Spec);
+            if (!In)
+                throw FUsageError(fmt::format("--spec: cannot open {}", A.Spec));
+            const std::string Text((std::istreambuf_iterator<char>(In)), std::istreambuf_iterator<char>());
+            for (const auto& [Key, Value] : Tools::SweepOptionsFromJson(Text, A.Spec))
+            {
+                if (Options.count(Key))
+                    throw FUsageError(fmt::format("--{} is in {} and on the command line: give it once", Key, A.Spec));
+                Options[Key] = Value;
+            }
+        }
+        // The engine options: -VehicleConfig= (config), -VehicleSurface= (surface), -VehicleSoilClass= and
+        // -VehicleSoilTexture= (class).
+        auto Engine1 = [&Options](const std::string& Key, const std::string& Value, const std::string& Spelling) {
+            if (Value.empty())
+                return;
+            if (Options.count(Key))
+                throw FUsageError(fmt::format("{}{} and --{}: give one", Spelling, Value, Key));
+            Options[Key] = Value;
+        };
+        if (Engine.VehicleSurface == "mapped")
+            throw FUsageError("-VehicleSurface=mapped: the stand has no map; give a template (asphalt, mud, ...)");
+        Engine1("config", Engine.VehicleConfig, "-VehicleConfig=");
+        Engine1("surface", Engine.VehicleSurface, "-VehicleSurface=");
+        if (Engine.VehicleSoilClass != "auto")
+            Engine1("class", Engine.VehicleSoilClass, "-VehicleSoilClass=");
+        if (!Engine.VehicleSoilTexture.empty())
+        {
+            const auto Texture = ParseSoilTexture(Engine.VehicleSoilTexture);
+            if (!Texture)
+                throw FUsageError("-VehicleSoilTexture=" + Engine.VehicleSoilTexture + ": valid: fine, medium, coarse");
+            Engine1("class", SoilClassFromTexture(*Texture).Id, "-VehicleSoilTexture=");
+        }
+        if (A.Jobs < 1 || A.Jobs > 256)
+            throw FUsageError(fmt::format("--jobs = {}: must be 1 .. 256", A.Jobs));
+        const auto [Shard, ShardCount] = A.Shard.empty() ? std::pair<uint64_t, uint64_t>{0, 1}
+                                                         : Tools::ParseShard(A.Shard);
+        const Tools::FSweepGrid Grid = Tools::BuildSweepGrid(Options);
+        const uint64_t Total = Grid.PointCount();
+        FAtomicFile File(A.Csv);
+        File.Out << Tools::SweepMetadata(RecordedCommand(A.Argv), Total);
+        if (!A.Shard.empty())
+            File.Out << "# shard: " << Shard << "/" << ShardCount << "\n";
+        File.Out << Tools::SweepHeader() << "\n";
+        const auto Start = std::chrono::steady_clock::now();
+        Tools::RunSweep(
+            Grid, Shard, ShardCount, A.Jobs, [&](uint64_t, const std::string& Row) { File.Out << Row << "\n"; },
+            [&](const Tools::FSweepProgress& P) {
+                if (A.bQuiet)
+                    return;
+                const double Rate = P.ElapsedS > 0.0 ? static_cast<double>(P.Done) / P.ElapsedS : 0.0;
+                const double Eta = Rate > 0.0 ? static_cast<double>(P.Total - P.Done) / Rate : 0.0;
+                fmt::print(stderr, "sweep: {}/{} points, {:.1f} points/s, ETA {:.0f} s\n", P.Done, P.Total, Rate, Eta);
+            });
+        File.Commit();
+        const double Seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - Start).count();
+        const uint64_t Mine = Total > Shard ? (Total - Shard + ShardCount - 1) / ShardCount : 0;
+        fmt::print("wrote {} ({} of {} points{}, {:.1f} s, {:.1f} points/s with {} job{})\n", A.Csv, Mine, Total,
+                   A.Shard.empty() ? "" : ", shard " + A.Shard, Seconds, Seconds > 0 ? static_cast<double>(Mine) / Seconds : 0.0, A.Jobs,
+                   A.Jobs == 1 ? "" : "s");
+    }
+    catch (const Tools::FDrawbarInputError& E)
+    {
+        throw FUsageError(E.what());
+    }
+    return 0;
+}
+
+/// Joins the shards of one sweep into the file the unsharded run writes, byte for byte: the shards' '#' lines
+/// (all equal but "# shard: I/N") and header once, then the rows in point order (point p is the next row of shard
+/// p % N). Every shard of the N must be there, each once, and every point.
+int RunSweepMerge(const std::string& Csv, const std::vector<std::string>& Shards)
+{
+    if (Shards.empty())
+        throw FUsageError("sweep-merge: give the shard CSVs (sweep --shard I/N --csv FILE)");
+    struct FShard
+    {
+        std::string Path;
+        std::ifstream In;
+        std::string Meta;
+    };
+    std::vector<FShard> Files(Shards.size());
+    std::string Meta, Header;
+    uint64_t N = 0, Points = 0;
+    for (const std::string& Path : Shards)
+    {
+        auto In = std::make_unique<std::ifstream>(Path, std::ios::binary);
+        if (!*In)
+            throw FUsageError(fmt::format("sweep-merge: cannot open {}", Path));
+        std::string Line, Own;
+        uint64_t I = 0, Count = 0, MyPoints = 0;
+        bool bShard = false;
+        while (std::getline(*In, Line) && !Line.empty() && Line[0] == '#')
+        {
+            if (Line.rfind("# shard: ", 0) == 0)
+            {
+                const auto S = Tools::ParseShard(Line.substr(9));
+                I = S.first, Count = S.second, bShard = true;
+                continue;
+            }
+            if (Line.rfind("# points: ", 0) == 0)
+                MyPoints = std::stoull(Line.substr(10));
+            Own += Line + "\n";
+        }
+        if (!bShard)
+            throw FUsageError(fmt::format("sweep-merge: {} has no '# shard: I/N' line (not a shard of a sweep)", Path));
+        if (N == 0)
+        {
+            N = Count, Meta = Own, Header = Line, Points = MyPoints;
+            if (N != Shards.size())
+                throw FUsageError(fmt::format("sweep-merge: {} is shard {}/{}, but {} shard files were given", Path, I,
+                                              N, Shards.size()));
+        }
+        else if (Count != N || Own != Meta || Line != Header)
+            throw FUsageError(fmt::format("sweep-merge: {} is not a shard of the same sweep as {} (its '#' lines or "
+                                          "header differ)",
+                                          Path, Files[0].Path.empty() ? Shards[0] : Files[0].Path));
+        if (!Files[I].Path.empty())
+            throw FUsageError(fmt::format("sweep-merge: {} and {} are both shard {}/{}", Files[I].Path, Path, I, N));
+        Files[I].Path = Path;
+        Files[I].In = std::move(*In);
+    }
+    FAtomicFile Out(Csv);
+    Out.Out << Meta << Header << "\n";
+    std::string Line;
+    for (uint64_t P = 0; P < Points; ++P)
+    {
+        FShard& S = Files[P % N];
+        if (!std::getline(S.In, Line))
+            throw FUsageError(fmt::format("sweep-merge: {} ends before point {} (an unfinished shard?)", S.Path, P));
+        if (Line.rfind(fmt::format("{},", P), 0) != 0)
+            throw FUsageError(fmt::format("sweep-merge: {}: the row of point {} is missing", S.Path, P));
+        Out.Out << Line << "\n";
+    }
+    for (FShard& S : Files)
+        if (std::getline(S.In, Line))
+            throw FUsageError(fmt::format("sweep-merge: {} has rows after its last point", S.Path));
+    Out.Commit();
+    fmt::print("wrote {} ({} points from {} shards)\n", Csv, Points, N);
+    return 0;
+}
+} // namespace
+
+void AddSweepCommands(CLI::App& App, std::vector<FCommand>& Commands, const FEngineOptions& Engine,
+                      const std::vector<std::string>& Argv)
+{
+    static FSweepArgs A;
+    A.Argv = Argv;
+    CLI::App* S = App.add_subcommand("sweep", "a grid of drawbar points into one tidy CSV (Docs/Sweeps.md); reads "
+                                              "-VehicleConfig= (Content/Simulation/tractor.json)");
+    static std::map<std::string, std::string> Help = {
+        {"vehicle", "maxxum,polaris (maxxum)"},
+        {"config", "vehicle configuration files, as -VehicleConfig= (the shipped tractor.json)"},
+        {"surface", "templates instead of a class: asphalt,concrete,gravel,mud,..."},
+        {"class", "soil classes (loam)"},
+        {"condition", "named conditions of the classes: firm,wet,... (firm)"},
+        {"theta", "water contents instead of the conditions' [m^3/m^3]"},
+        {"density", "undisturbed dry densities [Mg/m^3]"},
+        {"wetness", "surface wetness [0 .. 1]"},
+        {"inflation-kpa", "inflations of both axles [kPa] (the config's)"},
+        {"front-inflation-kpa", "front inflations [kPa] (with --rear-inflation-kpa: their product)"},
+        {"rear-inflation-kpa", "rear inflations [kPa]"},
+        {"ballast-kg", "ballast at the CG [kg] (0)"},
+        {"speed", "travel speeds [m/s] (2)"},
+        {"slope-pct", "uphill grades [%] (0)"},
+        {"mode", "set-slip or set-pull (set-slip)"},
+        {"gear", "set-pull: gear index (the config's driveline.gear)"},
+        {"dt", "physics step [s] (1/120)"},
+        {"slips", "set-slip: slips (0.05:0.30:0.05)"},
+        {"pulls", "set-pull: pulls / weight (0.1:0.8:0.05)"},
+    };
+    static std::map<std::string, std::string> Values;
+    for (const std::string& Name : Tools::SweepOptionNames())
+        S->add_option("--" + Name, Values[Name], Help[Name] + "; a comma list or FROM:TO:STEP");
+    S->add_option("--spec", A.Spec, "a JSON file of the same options: {\"class\": [\"loam\", \"clay\"], ...}");
+    S->add_option("--csv", A.Csv, "output CSV (out/sweep.csv)");
+    S->add_option("--shard", A.Shard, "I/N: every N-th point from point I (merge with sweep-merge)");
+    S->add_option("--jobs", A.Jobs, "threads (1)");
+    S->add_flag("--quiet", A.bQuiet, "no progress on stderr");
+    Commands.push_back({S, [S, &Engine] {
+                            for (const std::string& Name : Tools::SweepOptionNames())
+                                if (S->count("--" + Name) > 0)
+                                    A.Options[Name] = Values[Name];
+                            return RunSweepCommand(A, Engine);
+                        }});
+
+    static std::string MergeCsv;
+    static std::vector<std::string> Shards;
+    CLI::App* M = App.add_subcommand("sweep-merge", "join the shards of a sweep into the unsharded file, byte for byte");
+    M->add_option("--csv", MergeCsv, "output CSV")->required();
+    M->add_option("shards", Shards, "the shard CSVs (sweep --shard I/N)")->required();
+    Commands.push_back({M, [] { return RunSweepMerge(MergeCsv, Shards); }});
+}
+} // namespace Acres::Cli

@@ -12,13 +12,16 @@ add_custom_target(acres_git_commit
 # Shared by the tools and the tests: JSON writers of the model outputs, the soil library copy.
 add_library(TerramechanicsTooling STATIC
   ${CMAKE_CURRENT_BINARY_DIR}/GitCommit.cpp
+  DrawbarRun.cpp
   DriveHost.cpp
   FarmMapPlot.cpp
   LargePages.cpp
   OptionChecks.cpp
   Plot.cpp
   SoilLibraryFile.cpp
+  SweepGrid.cpp
   ToolConfig.cpp
+  TyreRun.cpp
   VehicleBench.cpp
   Version.cpp
 )
@@ -39,11 +42,14 @@ if(ACRES_BUILD_TESTS)
     Tests/DriveCommandTests.cpp
     Tests/LayoutTests.cpp
     Tests/ConfigTests.cpp
+    Tests/DrawbarGroundTests.cpp
+    Tests/DrawbarSettlingTests.cpp
     Tests/DriveHostTests.cpp
     Tests/FarmRuntimeTests.cpp
     Tests/HostileInputTests.cpp
     Tests/SoilModelTests.cpp
     Tests/SurfaceMapTests.cpp
+    Tests/SweepTests.cpp
     Tests/TyreModelTests.cpp
     Tests/VehicleBenchTests.cpp
     Tests/LegacySoilLimitTests.cpp
@@ -67,6 +73,7 @@ if(ACRES_BUILD_TOOLS)
     Commands/DrawbarCommand.cpp
     Commands/DriveCommand.cpp
     Commands/SoilCommands.cpp
+    Commands/SweepCommand.cpp
     Commands/TyreCommands.cpp
   )
   target_link_libraries(terramechanics PRIVATE TerramechanicsTooling CLI11::CLI11 fmt::fmt acres_warnings)

@@ -61,4 +61,35 @@ double CheckInflationKpa(const std::string& Name, double Kpa)
         return Kpa; // the fixed-rate tyre
     return CheckOption(Name, Kpa, MinInflationPa / 1e3, 1000.0, "kPa", "or 0 for the fixed-rate tyre", 0.02);
 }
+
+// "1/240" or "0.004" [s], in 0.0005 .. 0.05.
+double ParseStepS(const std::string& Option, const std::string& Text)
+{
+    double Value = NAN;
+    try
+    {
+        size_t Used = 0;
+        const size_t Slash = Text.find('/');
+        if (Slash == std::string::npos)
+        {
+            Value = std::stod(Text, &Used);
+            if (Used != Text.size())
+                Value = NAN;
+        }
+        else
+        {
+            const double Num = std::stod(Text.substr(0, Slash), &Used);
+            size_t Used2 = 0;
+            const double Den = std::stod(Text.substr(Slash + 1), &Used2);
+            Value = Used == Slash && Used2 == Text.size() - Slash - 1 && Den != 0.0 ? Num / Den : NAN;
+        }
+    }
+    catch (const std::exception&)
+    {
+        Value = NAN;
+    }
+    if (!(Value >= 1.0 / 2000.0 && Value <= 0.05))
+        throw FUsageError(Option + " " + Text + ": must be a step in 0.0005 .. 0.05 s, as a number or a fraction (1/240)");
+    return Value;
+}
 } // namespace Acres::Cli

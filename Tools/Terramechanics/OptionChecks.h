@@ -21,4 +21,6 @@ double CheckTheta(const std::string& Name, double Theta, const FSoilClass& Class
 double CheckWheelLoad(const std::string& Name, double LoadN, double WeightN, const std::string& Vehicle);
 /// An inflation pressure [kPa]: 0 (the fixed-rate tyre) or 20 .. 1000 kPa (a warning below 40 kPa).
 double CheckInflationKpa(const std::string& Name, double Kpa);
+/// A physics step as a number or a fraction ("0.004", "1/240") [s], in 0.0005 .. 0.05; refused with the range.
+double ParseStepS(const std::string& Option, const std::string& Text);
 } // namespace Acres::Cli

@@ -39,17 +39,18 @@ int main(int Argc, char** Argv)
     App.add_option("--VehicleSoilClass", Engine.VehicleSoilClass, "soil class id or auto (-VehicleSoilClass=)");
     App.add_option("--VehicleSurface", Engine.VehicleSurface, "surface template or mapped (-VehicleSurface=)");
     App.add_option("--VehicleSoilTexture", Engine.VehicleSoilTexture, "fine, medium or coarse (-VehicleSoilTexture=)");
+    std::vector<std::string> Args = NormaliseArguments(Argc, Argv);
     std::vector<FCommand> Commands;
     AddSoilCommands(App, Commands, Engine);
     AddTyreCommands(App, Commands, Engine);
     AddDrawbarCommand(App, Commands, Engine);
     AddDriveCommand(App, Commands, Engine);
     AddCalibrateCommand(App, Commands, Engine);
+    AddSweepCommands(App, Commands, Engine, Args);
 
     for (const FCommand& C : Commands)
         DescribeEngineOptions(C);
 
-    std::vector<std::string> Args = NormaliseArguments(Argc, Argv);
     {
         std::vector<std::string> Typed(Argv, Argv + Argc);
         Typed[0] = "terramechanics";

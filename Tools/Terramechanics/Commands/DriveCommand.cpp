@@ -129,36 +129,6 @@ std::vector<FRoutePoint> ReadRoute(const std::string& Path, const Tools::FMapBox
     return Points;
 }
 
-// "1/240" or "0.004" [s], in 0.0005 .. 0.05.
-double ParseStep(const std::string& Text)
-{
-    double Value = NAN;
-    try
-    {
-        size_t Used = 0;
-        const size_t Slash = Text.find('/');
-        if (Slash == std::string::npos)
-        {
-            Value = std::stod(Text, &Used);
-            if (Used != Text.size())
-                Value = NAN;
-        }
-        else
-        {
-            const double Num = std::stod(Text.substr(0, Slash), &Used);
-            size_t Used2 = 0;
-            const double Den = std::stod(Text.substr(Slash + 1), &Used2);
-            Value = Used == Slash && Used2 == Text.size() - Slash - 1 && Den != 0.0 ? Num / Den : NAN;
-        }
-    }
-    catch (const std::exception&)
-    {
-        Value = NAN;
-    }
-    if (!(Value >= 1.0 / 2000.0 && Value <= 0.05))
-        throw FUsageError("--dt " + Text + ": must be a step in 0.0005 .. 0.05 s, as a number or a fraction (1/240)");
-    return Value;
-}
 
 // The gear of the drive (Docs/Outputs.md, "drive"): --gear N, --gear auto, or by default the config's
 // driveline.gear when it holds the speed asked (else the gear auto picks, with a note).
@@ -243,7 +213,7 @@ int RunDrive(const FDriveArgs& A, const FEngineOptions& Engine)
     CheckOption("--rain-before-mm-h", A.RainBeforeMmH, 0.01, 300.0, "mm/h");
     CheckOption("--rut-scale-cm", A.RutScaleCm, 0.5, 100.0, "cm");
     CheckOption("--till-width-m", A.TillWidthM, 0.0, 24.0, "m", "0: the rear track plus a tyre");
-    const double DtS = ParseStep(A.Dt);
+    const double DtS = ParseStepS("--dt", A.Dt);
     CheckOption("--log-hz", A.LogHz, 0.001, 1.0 / DtS + 1e-9, "rows per second", "one row per wheel and physics step at most");
     for (const auto& [Option, Path] : {std::pair{"--rut-map", &A.RutMap}, std::pair{"--farm-map-plot", &A.FarmMapPlot}})
         if (!Path->empty())

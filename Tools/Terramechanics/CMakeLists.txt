@@ -19,6 +19,7 @@ if(ACRES_BUILD_TESTS)
   find_package(GTest REQUIRED)
   add_executable(physics_tests
     physics_tests.cpp
+    Tests/AcresVehicleRuntimeTests.cpp
     Tests/CliTests.cpp
     Tests/DeterminismTests.cpp
     Tests/LayoutTests.cpp

@@ -7,128 +7,64 @@
 
 namespace Acres::Host
 {
+namespace
+{
+FRuntimeOptions RuntimeOptionsOf(const FHostOptions& O)
+{
+    return {FGroundOptions{O.Choice, O.OptionClass, O.OptionTexture}, O.FarmStepS, O.bAdvanceFarm, O.Weather};
+}
+} // namespace
+
 FDriveHost::FDriveHost(const FVehicleConfig& Config, const FMapFiles& InMap, FAcresFarmRuntime* InFarm,
                        const FHostOptions& InOptions, double InX, double InY, double InYaw)
-    : X(InX), Y(InY), Yaw(InYaw), Wheels(MakeVehicleWheels(Config.Vehicle)), VehicleConfig(Config), Map(InMap),
-      Farm(InFarm), Options(InOptions)
+    : FAcresVehicleRuntime(Config, InMap, InFarm, RuntimeOptionsOf(InOptions)), X(InX), Y(InY), Yaw(InYaw),
+      Options(InOptions)
 {
-    Context = MakeGroundContext(VehicleConfig, Map, Farm, &OwnRuts,
-                                FGroundOptions{Options.Choice, Options.OptionClass, Options.OptionTexture});
-    for (int I = 0; I < WheelCount; ++I)
-    {
-        StaticCompression[I] = StaticCompressionM(Wheels.Params[I]);
-        Last.Prepared[I].ContactLengthM = 0.3;
-    }
-    const FVehicleParameters& Vp = VehicleConfig.Vehicle;
+    const FVehicleParameters& Vp = Config.Vehicle;
     YawInertiaKgM2 = Vp.MassKg * (Vp.WheelbaseM * Vp.WheelbaseM + Vp.Rear.TrackM * Vp.Rear.TrackM) / 12.0 * 1.6;
 }
-
-double FDriveHost::WheelX(int I) const { return VehicleConfig.Vehicle.WheelForwardOfCgM(I); }
-
-double FDriveHost::WheelY(int I) const { return VehicleConfig.Vehicle.WheelLeftOfCgM(I); }
 
 void FDriveHost::Step(const FDriveControls& Controls, double SteerRad, double DrawbarN)
 {
     BeginStep(Controls, SteerRad, DrawbarN);
-    StepWheels(VehicleConfig.Vehicle, Wheels, In, Last);
+    StepWheelsAlone();
     EndStep();
 }
 
-void FDriveHost::PrefetchGround() const
-{
-    for (int I = 0; I < WheelCount; ++I)
-        PrefetchGroundUnderWheel(Context, SoilInputs[I]);
-}
-
-FWheelBatchItem FDriveHost::BatchItem() { return {&VehicleConfig.Vehicle, &Wheels, &In, &Last}; }
-
 void FDriveHost::BeginStep(const FDriveControls& Controls, double SteerRad, double DrawbarN)
 {
-    const FVehicleParameters& Vp = VehicleConfig.Vehicle;
-    const double Dt = Options.DtS;
-    const FSinCos YawTrig = YawMemo.Of(Yaw);
-    const double Cy = YawTrig.Cos, Sy = YawTrig.Sin;
     Drawbar = DrawbarN;
-    In.Controls = Controls;
-    In.DtS = Dt;
-    const double SinPitch = std::sin(Pitch), CosPitch = std::cos(Pitch); // once for the four wheels
-    for (int I = 0; I < WheelCount; ++I)
-    {
-        const double Xi = WheelX(I), Yi = WheelY(I);
-        Steer[I] = IsFrontWheel(I) ? SteerRad : 0.0;
-        const double Heading = Yaw + Steer[I];
-        ContactPoints[I] = {X + Xi * Cy - Yi * Sy, Y + Xi * Sy + Yi * Cy};
-        // Contact-point velocity in the body frame, then in the wheel frame (v_y to the wheel's right).
-        const double Vcx = U - R * Yi + Q * (Vp.CgHeightM + Z), Vcy = V + R * Xi;
-        const FSinCos& SteerTrig = SteerMemo[I].Of(Steer[I]);
-        const double Cs = SteerTrig.Cos, Ss = SteerTrig.Sin;
-        FWheelKinematics& K = In.Motion[I];
-        K.VxMS = Vcx * Cs + Vcy * Ss;
-        K.VyMS = -(-Vcx * Ss + Vcy * Cs);
-        K.CompressionM = StaticCompression[I] - Z - Xi * SinPitch;
-        K.CompressionRateMS = -(W + Xi * Q * CosPitch);
-        const FPoint2 Read = RutReadPoint(ContactPoints[I].X, ContactPoints[I].Y, ReadMemo[I].Of(Heading),
-                                          WheelFootprint(Last.Prepared[I], 0.0));
-        UpdateGroundUnderWheel(Context, ContactPoints[I].X, ContactPoints[I].Y, Read.X, Read.Y,
-                               VehicleConfig.MaxSinkageM(), SoilInputs[I], LastGround[I]);
-        In.Ground[I] = &LastGround[I].Sample;
-    }
-    for (int I = 0; I < WheelCount; ++I)
-        BeforeShear[I] = Wheels.States[I].ShearDisplacementM;
+    // The body in the runtime's frame: the host's pitch and pitch rate are nose up, the runtime's right-handed.
+    FVehicleBodyState Body;
+    Body.XM = X, Body.YM = Y, Body.ZM = VehicleConfig().Vehicle.CgHeightM + Z;
+    Body.HeaveM = Z, Body.YawRad = Yaw, Body.PitchRad = -Pitch;
+    Body.VelocityMS = {U, V, W};
+    Body.AngularVelocityRadS = {0.0, -Q, R};
+    FVehicleStepCommand Command;
+    Command.Controls = Controls;
+    Command.SteerRad = SteerRad;
+    Command.DtS = Options.DtS;
+    Command.ExternalForwardN = -DrawbarN;
+    Begin(Body, Command);
 }
 
 void FDriveHost::EndStep()
 {
-    const FVehicleParameters& Vp = VehicleConfig.Vehicle;
-    const double Dt = Options.DtS, M = Vp.MassKg, DrawbarN = Drawbar;
-    const FDriveControls& Controls = In.Controls;
-
-    // Wheel forces into the body frame: F_x along the wheel, F_y to its right.
-    double Fx[WheelCount], Fy[WheelCount];
-    double Drag = 0.0;
-    for (int I = 0; I < WheelCount; ++I)
-    {
-        const FSinCos& SteerTrig = SteerMemo[I].Of(Steer[I]);
-        const double Cs = SteerTrig.Cos, Ss = SteerTrig.Sin;
-        const double Long = Last.Forces[I].LongitudinalForceN, Left = -Last.Forces[I].LateralForceN;
-        Fx[I] = Long * Cs - Left * Ss;
-        Fy[I] = Long * Ss + Left * Cs;
-        Drag += Last.Prepared[I].WaterDragN.X;
-    }
-    if (Controls.Brake > 0.0)
-    {
-        const FStandstillHold Hold = StandstillHold(Last.Prepared, Wheels.States, U, Drag - DrawbarN, M, Dt);
-        if (Hold.bHeld)
-            for (int I = 0; I < WheelCount; ++I)
-            {
-                Fx[I] = Hold.LongitudinalForceN[I];
-                Wheels.States[I].ShearDisplacementM = BeforeShear[I];
-            }
-    }
-    double SumX = Drag - DrawbarN, SumY = 0.0, SumZ = 0.0, Mz = 0.0, My = -(Vp.CgHeightM + Z - Vp.HitchHeightM) * DrawbarN;
-    for (int I = 0; I < WheelCount; ++I)
-    {
-        const double Xi = WheelX(I), Yi = WheelY(I);
-        SumX += Fx[I];
-        SumY += Fy[I];
-        SumZ += Last.Prepared[I].LoadN;
-        Mz += Xi * Fy[I] - Yi * Fx[I];
-        My += Xi * Last.Prepared[I].LoadN + (Vp.CgHeightM + Z + Last.Prepared[I].WheelDepthM) * Fx[I];
-    }
+    Finish();
+    const FVehicleParameters& Vp = VehicleConfig().Vehicle;
+    const double Dt = Options.DtS, M = Vp.MassKg;
+    // The wheels' resultant and the drawbar at the hitch (backwards along x, at the hitch height).
+    const double SumX = Resultant.ForceN.X - Drawbar, SumY = Resultant.ForceN.Y, SumZ = Resultant.ForceN.Z;
+    const double Mz = Resultant.MomentNm.Z;
+    const double My = -Resultant.MomentNm.Y - (Vp.CgHeightM + Z - Vp.HitchHeightM) * Drawbar; // nose up
     // Semi-implicit Euler in the body frame.
     U += Dt * (SumX / M + R * V);
     V += Dt * (SumY / M - R * U);
     R += Dt * Mz / YawInertiaKgM2;
     W += Dt * (SumZ / M - GravityMS2);
     Q += Dt * My / Vp.PitchInertiaKgM2;
-    if (Controls.Brake > 0.0 && std::abs(U) < StandstillHoldSpeedMS && std::abs(V) < StandstillHoldSpeedMS)
-    {
-        bool bAllHeld = true;
-        for (int I = 0; I < WheelCount; ++I)
-            bAllHeld = bAllHeld && (!Last.Prepared[I].bContact || Wheels.States[I].SpeedRadS == 0.0);
-        if (bAllHeld)
-            U = V = R = 0.0;
-    }
+    if (AtRest(U, V))
+        U = V = R = 0.0;
     const FSinCos YawTrig = YawMemo.Of(Yaw);
     const double C2 = YawTrig.Cos, S2 = YawTrig.Sin;
     X += Dt * (U * C2 - V * S2);
@@ -137,29 +73,6 @@ void FDriveHost::EndStep()
     Z += Dt * W;
     Pitch += Dt * Q;
     TimeS += Dt;
-
-    // The ruts: into the farm on the mapped surface, else into the vehicle's own map.
-    for (int I = 0; I < WheelCount; ++I)
-    {
-        const FPreparedWheel& P = Last.Prepared[I];
-        if (!P.bContact || P.Model == EGroundModel::Hard || !LastGround[I].bReadsRuts)
-            continue;
-        const FFootprint F = WheelFootprint(P, Dt * In.Motion[I].VxMS);
-        const FSinCos& Heading = PressMemo[I].Of(Yaw + Steer[I]);
-        const double Width = Wheels.Params[I].Tyre.WidthM;
-        if (Farm)
-            Farm->Wheel(ContactPoints[I].X, ContactPoints[I].Y, Heading, F.BackM, F.AheadM, Width, P.WheelDepthM,
-                        &PressHints[I], &PressMemos[I]);
-        else
-            OwnRuts.PressFootprint(ContactPoints[I].X, ContactPoints[I].Y, Heading, F.BackM, F.AheadM, Width,
-                                   P.WheelDepthM, &PressHints[I], &PressMemos[I]);
-    }
-    FarmClock += Dt;
-    if (Farm && Options.bAdvanceFarm && FarmClock >= Options.FarmStepS)
-    {
-        Farm->Advance(FarmClock, Options.Weather);
-        FarmClock = 0.0;
-    }
 }
 
 uint64_t FDriveHost::StateHash() const
@@ -220,40 +133,7 @@ void FDriveFleet::StepBatched(const FDriveControls& Controls, double SteerRad, d
 bool MakeFarm(const FVehicleConfig& Config, const FMapFiles& Map, const FSoilSelectionContext& Soil,
               FAcresFarmRuntime& Farm, std::string& Error)
 {
-    double MaxX = 0, MaxY = 0;
-    if (Map.bHasPolygons)
-        for (const FSurfacePolygon& P : Map.Polygons.Polygons())
-            MaxX = std::max(MaxX, P.MaxX), MaxY = std::max(MaxY, P.MaxY);
-    else if (Map.bHasSurvey)
-        MaxX = Map.SurveyGrid.OriginXM + Map.SurveyGrid.Width * Map.SurveyGrid.CellM,
-        MaxY = Map.SurveyGrid.OriginYM + Map.SurveyGrid.Height * Map.SurveyGrid.CellM;
-    else
-    {
-        Error = "the map has no surface polygons and no survey grid: no farm";
-        return false;
-    }
-    if (!(MaxX / WaterCellM < 1e6 && MaxY / WaterCellM < 1e6))
-    {
-        // Beyond what a uint32 cell count holds; FAcresFarmRuntime::Init limits the grid to 50 million cells anyway.
-        Error = "the map spans " + std::to_string(MaxX) + " m x " + std::to_string(MaxY) +
-                " m: the farm's water grid needs 1 .. 50 million cells of 4 m";
-        return false;
-    }
-    const FSurfaceSource Source = Map.Source();
-    FFarmLayout L;
-    L.Width = static_cast<uint32_t>(std::ceil(MaxX / WaterCellM));
-    L.Height = static_cast<uint32_t>(std::ceil(MaxY / WaterCellM));
-    L.ClassAt = [&](double X, double Y) -> const FSoilClass* {
-        const FSurfaceSelection S = SampleSurface(Config, FSurfaceChoice{}, Source, X, Y);
-        if (!S.Template || !S.Template->bDeformable)
-            return nullptr;
-        return SoilLibraryClassAt(Soil, X, Y).Class;
-    };
-    L.TrafficCompactionAt = [&](double X, double Y) {
-        const FSurfaceSelection S = SampleSurface(Config, FSurfaceChoice{}, Source, X, Y);
-        return S.Template ? S.Template->TrafficCompaction : 0.0;
-    };
-    return Farm.Init(L, Error);
+    return MakeFarmOfMap(Config, Map, Soil, Farm, Error);
 }
 
 FDriverOutput FollowRoute(const FDriveHost& Host, const FRoute& Route, size_t& Next)

@@ -1,11 +1,12 @@
-// DriveHost.h: the headless game host. Each physics step it does what AAcresVehiclePawn does, with the same core
-// calls: GroundUnderWheel for each wheel (SampleSurface, the farm state, SoilLibraryClassAt, the ruts), StepWheels,
-// the rut footprint into the farm (or the vehicle's own rut map), and the farm's water model. The engine's rigid
-// body is replaced by a small one: planar motion (x, y, yaw) with heave and pitch; roll is not modelled, so the
-// left and right wheels of an axle share the vertical motion.
+// DriveHost.h: the headless game host. Each physics step it runs the same vehicle runtime as AAcresVehiclePawn
+// (FAcresVehicleRuntime: GroundUnderWheel for each wheel, StepWheels, the standstill hold, the wheel forces, the rut
+// footprint into the farm or the vehicle's own rut map, the farm's water model). The engine's rigid body is replaced
+// by a small one: planar motion (x, y, yaw) with heave and pitch; roll is not modelled, so the left and right wheels
+// of an axle share the vertical motion.
 #pragma once
 
 #include "AcresFarmRuntime.h"
+#include "AcresVehicleRuntime.h"
 #include "AcresVehicleStep.h"
 #include "AcresWheelGround.h"
 #include "LargePages.h"
@@ -28,14 +29,16 @@ struct FHostOptions
     FFarmWeather Weather;
 };
 
-class FDriveHost
+/// The host: the vehicle runtime (AcresVehicleRuntime.h: kinematics, ground, wheels, standstill hold, forces, ruts,
+/// the farm's water) and the small rigid body that its resultant moves.
+class FDriveHost : public FAcresVehicleRuntime
 {
 public:
     /// The configuration, the map and the farm live outside the host and outlive it (the farm may be nullptr: the
     /// vehicle keeps its own ruts); a fleet shares one configuration.
     FDriveHost(const FVehicleConfig& Config, const FMapFiles& Map, FAcresFarmRuntime* Farm, const FHostOptions& Options,
                double X, double Y, double YawRad);
-    /// Hosts live in large pages (LargePages.h): a fleet of 1,000 is 7.8 MB read in every step.
+    /// Hosts live in large pages (LargePages.h): a fleet of 1,000 is 8.3 MB read in every step.
     static void* operator new(size_t Bytes) { return LargePageMemory().allocate(Bytes, alignof(FDriveHost)); }
     static void operator delete(void* Data, size_t Bytes)
     {
@@ -46,47 +49,21 @@ public:
     /// of an implement at the hitch [N, backwards along the heading].
     void Step(const FDriveControls& Controls, double SteerRad, double DrawbarN = 0.0);
     /// The step in three parts, so that a fleet can step the wheels of all its vehicles in one batch:
-    /// BeginStep (ground and kinematics), StepWheels or StepWheelsBatch on BatchItem(), EndStep (chassis, ruts, farm).
+    /// BeginStep (the runtime's Begin), StepWheels or StepWheelsBatch on BatchItem(), EndStep (the runtime's Finish,
+    /// then the rigid body).
     void BeginStep(const FDriveControls& Controls, double SteerRad, double DrawbarN = 0.0);
-    FWheelBatchItem BatchItem();
     void EndStep();
-    /// Asks the cache for the ground the next BeginStep reads (where the last one read; PrefetchGroundUnderWheel).
-    void PrefetchGround() const;
-    /// Clears the vehicle's own rut map (a reset of the game without a farm).
-    void ResetOwnRuts() { OwnRuts.Clear(); }
 
-    // Rigid body: world position and yaw, body-frame velocities, heave and pitch.
+    // Rigid body: world position and yaw, body-frame velocities, heave and pitch (+ nose up), pitch rate (+ nose up).
     double X = 0, Y = 0, Yaw = 0, U = 0, V = 0, R = 0, Z = 0, W = 0, Pitch = 0, Q = 0, TimeS = 0;
-    FVehicleWheels Wheels;
-    FWheelStepOutput Last;
-    std::array<FWheelGround, WheelCount> LastGround;
-    std::array<FPoint2, WheelCount> ContactPoints;
-    std::array<FSoilInputs, WheelCount> SoilInputs;
-    std::array<FRutMap::FHint, WheelCount> PressHints;
-    std::array<FRutMap::FPressMemo, WheelCount> PressMemos; ///< skips a press that changes no cell
-    FRutMap OwnRuts;
-    FWheelStepInput In;
-    const FVehicleConfig& Config() const { return VehicleConfig; }
+    const FVehicleConfig& Config() const { return VehicleConfig(); }
     uint64_t StateHash() const;
 
 private:
-    double WheelX(int I) const;
-    double WheelY(int I) const;
-    const FVehicleConfig& VehicleConfig; // shared by a fleet; must outlive the host
-    const FMapFiles& Map;
-    FAcresFarmRuntime* Farm;
     FHostOptions Options;
-    FGroundContext Context;
-    double StaticCompression[WheelCount] = {};
     double YawInertiaKgM2 = 0.0;
-    double FarmClock = 0.0;
     double Drawbar = 0.0;
-    std::array<double, WheelCount> Steer{};
-    std::array<double, WheelCount> BeforeShear{};
-    // cos and sin of the yaw, the steering, the heading where the rut is read and where it is pressed: computed
-    // again only when the angle changes (driving straight, never).
-    FSinCosMemo YawMemo;
-    std::array<FSinCosMemo, WheelCount> SteerMemo, ReadMemo, PressMemo;
+    FSinCosMemo YawMemo; // cos and sin of the yaw for the integration (the same bits as FSinCos::Of)
 };
 
 /// Many vehicles stepped in order, the way a game steps its fleet. While one vehicle steps, the state of the vehicle
@@ -116,9 +93,7 @@ private:
     std::vector<FWheelBatchItem> Items;
 };
 
-/// Builds the farm runtime of a map: 4 m cells over the polygons' extent (or the survey grid's), the class of each
-/// cell by SoilLibraryClassAt, hard cells where the mapped template is not deformable, the templates' compaction,
-/// the field capacity of each class as the initial water content.
+/// Builds the farm runtime of a map (MakeFarmOfMap of the core, AcresVehicleRuntime.h).
 bool MakeFarm(const FVehicleConfig& Config, const FMapFiles& Map, const FSoilSelectionContext& Soil,
               FAcresFarmRuntime& Farm, std::string& Error);
 

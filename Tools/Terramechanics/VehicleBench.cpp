@@ -56,18 +56,14 @@ std::optional<FSoilCondition> NamedCondition(const FSoilClass& Class, const std:
 
 FVehicleBench::FVehicleBench(const FVehicleConfig& InConfig, const FSoilCondition& InSoil,
                              const FBenchOptions& InOptions)
-    : Wheels(MakeVehicleWheels(InConfig.Vehicle)), Config(InConfig), Soil(InSoil), Options(InOptions)
+    : Detail::FBenchSetup{InConfig, InSoil, InOptions}, FAcresVehicleRuntime(Config, *this)
 {
-    for (int I = 0; I < WheelCount; ++I)
-        StaticCompression[I] = StaticCompressionM(Wheels.Params[I]);
-    for (int I = 0; I < WheelCount; ++I)
-        Last.Prepared[I].ContactLengthM = 0.3;
     // Ruts of earlier passes: bands of the tyre width along both tracks, from 10 m behind to 400 m ahead.
     if (Options.bRuts && Options.InitialRutM > 0.0)
         for (int I : {RL, RR})
             for (double X0 = -10.0; X0 < 400.0; X0 += 0.1)
-                Ruts.PressFootprint(X0, WheelY(I), 0.0, 0.0, 0.0, Wheels.Params[I].Tyre.WidthM,
-                                    Options.InitialRutM / RutShare);
+                OwnRuts.PressFootprint(X0, WheelY(I), 0.0, 0.0, 0.0, Wheels.Params[I].Tyre.WidthM,
+                                       Options.InitialRutM / RutShare);
 }
 
 double FVehicleBench::WheelX(int I) const { return Config.Vehicle.WheelForwardOfCgM(I); }
@@ -82,32 +78,32 @@ double FVehicleBench::LoadSumN() const
     return Sum;
 }
 
-FGroundSample FVehicleBench::SampleGround(int I, double ContactX) const
+void FVehicleBench::SampleWheel(int, const FPoint2&, const FPoint2& Read, FWheelGround& Out)
 {
-    FGroundSample G;
+    FGroundSample& G = Out.Sample;
+    G = FGroundSample{};
     G.Model = Soil.Model;
     G.MaxSinkageM = Config.MaxSinkageM();
     G.Theta = Soil.Theta;
+    Out.bReadsRuts = Options.bRuts && Soil.Model != EGroundModel::Hard;
     if (Soil.Model == EGroundModel::Hard)
     {
         G.SurfaceIndex = Soil.Hard.Index;
         G.Friction = HardSurfaceFriction(Soil.Hard.Friction, Soil.Hard.WetToDryRatio, Soil.Wetness);
         G.Rolling = Soil.Hard.Rolling;
-        return G;
+        return;
     }
     G.SurfaceIndex = 3; // a deformable template
     // The rut ahead of the contact, where the tyre meets the ground it has not yet pressed.
-    const FFootprint F = WheelFootprint(Last.Prepared[I], 0.0);
-    G.RutDepthM = Options.bRuts ? Ruts.DepthAt(ContactX + F.RutReadM, WheelY(I)) : 0.0;
+    G.RutDepthM = Options.bRuts ? OwnRuts.DepthAt(Read.X, Read.Y) : 0.0;
     if (Soil.Model == EGroundModel::LegacySoil)
     {
         G.Legacy = &Soil.Legacy;
         G.bSteadySlip = true;
-        return G;
+        return;
     }
     const double Rho = CompactedDensity(*Soil.Class, Soil.DensityKgM3, G.RutDepthM, Options.CompactionLayerM);
     G.Soil = SoilStateAt(*Soil.Class, Soil.Theta, Rho, Soil.Wetness, Soil.RootCohesionPa);
-    return G;
 }
 
 void FVehicleBench::Step(const FDriveControls& Controls, double DrawbarN, double SetSlip)
@@ -115,95 +111,43 @@ void FVehicleBench::Step(const FDriveControls& Controls, double DrawbarN, double
     const FVehicleParameters& V = Config.Vehicle;
     const double Dt = Options.DtS, M = V.MassKg;
     const double SinB = std::sin(Options.SlopeRad), CosB = std::cos(Options.SlopeRad);
-    FWheelStepInput& In = LastInput;
-    In.Controls = Controls;
-    In.DtS = Dt;
-    In.bPrescribedSpeeds = SetSlip >= 0.0;
-    for (int I = 0; I < WheelCount; ++I)
-    {
-        const double Xi = WheelX(I);
-        FWheelKinematics& K = In.Motion[I];
-        K.CompressionM = StaticCompression[I] - Z - Xi * std::sin(Pitch);
-        K.CompressionRateMS = -(W + Xi * Q * std::cos(Pitch));
-        K.VxMS = U + Q * (V.CgHeightM + Z);
-        K.VyMS = 0.0;
-        Grounds[I] = SampleGround(I, X + Xi);
-        In.Ground[I] = &Grounds[I];
-    }
-    if (In.bPrescribedSpeeds)
+    const double Gravity = -M * GravityMS2 * SinB;
+    // The body in the runtime's frame (pitch and its rate right-handed: the stand's are nose up); no yaw, no roll.
+    FVehicleBodyState Body;
+    Body.XM = X, Body.ZM = V.CgHeightM + Z, Body.HeaveM = Z, Body.PitchRad = -Pitch;
+    Body.VelocityMS = {U, 0.0, W};
+    Body.AngularVelocityRadS = {0.0, -Q, 0.0};
+    FVehicleStepCommand Command;
+    Command.Controls = Controls;
+    Command.DtS = Dt;
+    Command.ExternalForwardN = Gravity - DrawbarN;
+    Command.bPrescribedSpeeds = SetSlip >= 0.0;
+    if (Command.bPrescribedSpeeds)
     {
         const double Rr = V.Rear.Tyre.RadiusM, Rf = V.Front.Tyre.RadiusM;
         const double Rear = U / (Rr * (1.0 - SetSlip));
         const double Front = (1.0 + V.Driveline.FrontDriveLead) * Rear * Rr / Rf;
-        In.PrescribedSpeedRadS = {Front, Front, Rear, Rear};
+        Command.PrescribedSpeedRadS = {Front, Front, Rear, Rear};
     }
-    const std::array<FWheelState, WheelCount> Before = Wheels.States;
-    StepWheels(V, Wheels, In, Last);
+    StepVehicle(Body, Command);
 
-    // Forces on the chassis, in the plane's frame; tyre forces act at the bottom of the rut.
-    double Fx = 0.0, Fz = 0.0, My = 0.0, Drag = 0.0;
-    for (int I = 0; I < WheelCount; ++I)
-    {
-        const FPreparedWheel& P = Last.Prepared[I];
-        Drag += P.WaterDragN.X;
-        Fz += P.LoadN;
-        My += WheelX(I) * P.LoadN;
-    }
-    const double Gravity = -M * GravityMS2 * SinB;
-    double Pull = DrawbarN;
-    std::array<double, WheelCount> FxWheel{};
-    for (int I = 0; I < WheelCount; ++I)
-        FxWheel[I] = Last.Forces[I].LongitudinalForceN;
-    bLastHeld = false;
-    if (!In.bPrescribedSpeeds && Controls.Brake > 0.0)
-    {
-        const FStandstillHold Hold = StandstillHold(Last.Prepared, Wheels.States, U, Gravity + Drag - Pull, M, Dt);
-        if (Hold.bHeld)
-        {
-            bLastHeld = true;
-            FxWheel = Hold.LongitudinalForceN;
-            for (int I = 0; I < WheelCount; ++I)
-            {
-                Wheels.States[I].ShearDisplacementM = Before[I].ShearDisplacementM; // the contact does not slide
-                Last.Forces[I].LongitudinalForceN = FxWheel[I];
-                Last.Forces[I].ShearForceN = FxWheel[I];
-                Last.Forces[I].EffectiveResistanceN = 0.0;
-            }
-        }
-    }
-    for (int I = 0; I < WheelCount; ++I)
-    {
-        Fx += FxWheel[I];
-        My += (V.CgHeightM + Z + Last.Prepared[I].WheelDepthM) * FxWheel[I];
-    }
-    if (In.bPrescribedSpeeds)
-        Pull = Fx + Gravity + Drag; // the drawbar holds the travel speed
+    // The stand's constraint: motion in the pitch plane; in set-slip mode the drawbar holds the travel speed.
+    const double Fx = Resultant.ForceN.X, Fz = Resultant.ForceN.Z;
+    const double Pull = Command.bPrescribedSpeeds ? Fx + Gravity : DrawbarN;
     LastPullN = Pull;
-    My -= (V.CgHeightM + Z - V.HitchHeightM) * Pull;
+    const double My = -Resultant.MomentNm.Y - (V.CgHeightM + Z - V.HitchHeightM) * Pull; // nose up
 
     // Semi-implicit Euler.
-    if (!In.bPrescribedSpeeds)
-        U += Dt * (Fx + Gravity + Drag - Pull) / M;
+    if (!Command.bPrescribedSpeeds)
+        U += Dt * (Fx + Gravity - Pull) / M;
     if (bLastHeld)
         U = 0.0;
     W += Dt * (Fz - M * GravityMS2 * CosB) / M;
     Q += Dt * My / V.PitchInertiaKgM2;
-    const double Travel = Dt * U;
-    X += Travel;
+    X += Dt * U;
     Z += Dt * W;
     Pitch += Dt * Q;
     TimeS += Dt;
-
-    if (Options.bRuts && Soil.Model != EGroundModel::Hard)
-        for (int I = 0; I < WheelCount; ++I)
-        {
-            const FPreparedWheel& P = Last.Prepared[I];
-            if (!P.bContact)
-                continue;
-            const FFootprint F = WheelFootprint(P, Travel);
-            Ruts.PressFootprint(X + WheelX(I), WheelY(I), 0.0, F.BackM, F.AheadM, Wheels.Params[I].Tyre.WidthM,
-                                P.WheelDepthM);
-        }
 }
 
 uint64_t FVehicleBench::StateHash() const
@@ -243,7 +187,7 @@ FDrawbarPoint RunSetSlip(const FVehicleConfig& Config, const FSoilCondition& Soi
             const FWheelForces& F = B.Last.Forces[I];
             (IsFrontWheel(I) ? P.FrontLoadN : P.RearLoadN) += W.LoadN;
             (IsFrontWheel(I) ? P.FrontSinkageM : P.RearSinkageM) += 0.5 * W.WheelDepthM;
-            (IsFrontWheel(I) ? P.FrontRutM : P.RearRutM) += 0.5 * B.Grounds[I].RutDepthM;
+            (IsFrontWheel(I) ? P.FrontRutM : P.RearRutM) += 0.5 * B.LastGround[I].Sample.RutDepthM;
             P.RollingResistanceN += F.EffectiveResistanceN + F.RollingTorqueNm / W.RadiusM;
             Power += F.DriveTorqueNm * B.Wheels.States[I].SpeedRadS;
         }

@@ -1,6 +1,6 @@
 // VehicleBench.h: the planar test stand. The Maxxum (or the Polaris) on a flat plane or a slope, with the same
-// model sources as the game: StepWheels (PrepareWheel, the driveline, SettleWheels), the rut map with the game's
-// rule, the standstill hold. The chassis moves in the pitch plane (x along the plane, z normal to it, pitch);
+// vehicle runtime as the game (FAcresVehicleRuntime: StepWheels, the standstill hold, the wheel forces, the rut map
+// with the game's rule). The chassis moves in the pitch plane (x along the plane, z normal to it, pitch);
 // the wheel loads come from the suspension; a drawbar force acts at the hitch. Fixed step, 1/120 s by default.
 //
 // Modes: a drawbar-pull sweep at set slips (the wheel speeds are set, the travel speed is held by the drawbar),
@@ -9,6 +9,7 @@
 
 #include "AcresConfig.h"
 #include "AcresRutMap.h"
+#include "AcresVehicleRuntime.h"
 #include "AcresVehicleStep.h"
 
 #include <functional>
@@ -52,8 +53,20 @@ struct FBenchOptions
     double InitialRutM = 0.0;           ///< [m] ruts of earlier passes along both tracks (with bRuts)
 };
 
-/// One planar vehicle on the stand.
-class FVehicleBench
+namespace Detail
+{
+/// What the stand keeps besides the runtime, constructed before it (the runtime holds a reference to the config).
+struct FBenchSetup
+{
+    FVehicleConfig Config;
+    FSoilCondition Soil;
+    FBenchOptions Options;
+};
+} // namespace Detail
+
+/// One planar vehicle on the stand: the vehicle runtime (AcresVehicleRuntime.h) on the stand's uniform ground, and
+/// the stand's constraint (the pitch plane; in set-slip mode the kinematic wheel speeds and the held travel speed).
+class FVehicleBench : private Detail::FBenchSetup, private IWheelGroundSource, public FAcresVehicleRuntime
 {
 public:
     FVehicleBench(const FVehicleConfig& Config, const FSoilCondition& Soil, const FBenchOptions& Options);
@@ -64,15 +77,9 @@ public:
 
     // Chassis state, in the plane's frame.
     double X = 0, Z = 0, Pitch = 0;     ///< [m], [m], [rad] nose up
-    double U = 0, W = 0, Q = 0;         ///< [m/s], [m/s], [rad/s]
+    double U = 0, W = 0, Q = 0;         ///< [m/s], [m/s], [rad/s] (Q nose up)
     double TimeS = 0;
     double LastPullN = 0;               ///< [N] drawbar force of the last step (set-slip mode: the pull)
-    bool bLastHeld = false;
-    FVehicleWheels Wheels;
-    FWheelStepInput LastInput;
-    std::array<FGroundSample, WheelCount> Grounds;
-    FWheelStepOutput Last;
-    FRutMap Ruts;
 
     const FVehicleParameters& Vehicle() const { return Config.Vehicle; }
     double WheelX(int I) const;         ///< [m] longitudinal offset of a wheel from the CG, + forward
@@ -82,11 +89,8 @@ public:
     uint64_t StateHash() const;
 
 private:
-    FGroundSample SampleGround(int I, double ContactX) const;
-    FVehicleConfig Config;
-    FSoilCondition Soil;
-    FBenchOptions Options;
-    double StaticCompression[WheelCount] = {};
+    /// The stand's ground: the condition's soil state at the density below the rut (read ahead of the contact).
+    void SampleWheel(int Wheel, const FPoint2& Contact, const FPoint2& Read, FWheelGround& Out) override;
 };
 
 /// One point of the drawbar test at a set slip, averaged over the last second of the run.

@@ -1,5 +1,6 @@
-// Acres.Build.cs: the game module. It links the engine-free core (AcresCore) and binds it to the engine; the pawn
-// here is glue only: every decision is a call into the core (Acres/Source/AcresCore).
+// Acres.Build.cs: the game module of the Acres plugin: the vehicle pawn, glue only. Every decision is a call into the
+// engine-free core, the AcresCore module (Acres/Source/AcresCore); the engine calls it makes are listed in
+// Docs/Engine.md.
 using UnrealBuildTool;
 
 public class Acres : ModuleRules
@@ -8,11 +9,8 @@ public class Acres : ModuleRules
     {
         PCHUsage = PCHUsageMode.UseExplicitOrSharedPCHs;
         CppStandard = CppStandardVersion.Cpp20;
-        PublicDependencyModuleNames.AddRange(new string[] { "Core", "CoreUObject", "Engine", "InputCore", "ChaosVehicles" });
-        // The engine-free core: its Public headers and its sources compiled into this module.
-        PublicIncludePaths.Add(System.IO.Path.Combine(ModuleDirectory, "..", "AcresCore", "Public"));
-        PrivateIncludePaths.Add(System.IO.Path.Combine(ModuleDirectory, "..", "AcresCore", "Private"));
-        // nlohmann-json for the loaders of the core (header-only).
-        PublicDefinitions.Add("ACRES_WITH_ENGINE=1");
+        bEnableExceptions = true; // the core's headers hold std types whose functions may throw (std::bad_alloc)
+        PublicDependencyModuleNames.AddRange(new string[] { "Core", "CoreUObject", "Engine", "InputCore", "PhysicsCore",
+                                                            "Chaos", "AcresCore" });
     }
 }

@@ -11,6 +11,7 @@ add_library(AcresCore STATIC
   Private/AcresSoilModel.cpp
   Private/AcresSurfaceMap.cpp
   Private/AcresVehicleModel.cpp
+  Private/AcresVehicleRuntime.cpp
   Private/AcresVehicleStep.cpp
   Private/AcresWheelGround.cpp
 )

@@ -40,6 +40,15 @@ TEST(EngineFree, NoEngineHeader)
     {
         if (!Entry.is_regular_file() || (Entry.path().extension() != ".h" && Entry.path().extension() != ".cpp"))
             continue;
+        // The Unreal module's IMPLEMENT_MODULE (Module/AcresCoreModule.cpp) is the one engine file of the module: it
+        // is no part of the model, CMake does not build it into the core, and it includes nothing of the core.
+        if (Entry.path().parent_path().filename() == "Module")
+        {
+            EXPECT_EQ(Entry.path().filename(), "AcresCoreModule.cpp");
+            for (const std::string& H : IncludesOf(Entry.path()))
+                EXPECT_EQ(H, "Modules/ModuleManager.h") << Entry.path();
+            continue;
+        }
         ++Files;
         for (const std::string& H : IncludesOf(Entry.path()))
         {

@@ -1,100 +1,268 @@
 // AcresVehicle.cpp: the pawn. The only file of the game that converts between the engine and the core
-// (AcresEngineBoundary.h); everything else is a call into the core.
+// (AcresEngineBoundary.h); every physics value comes from the core's vehicle runtime (AcresVehicleRuntime.h).
 #include "AcresVehicle.h"
 
 #include "AcresEngineBoundary.h"
+#include "Components/InputComponent.h"
+#include "Components/StaticMeshComponent.h"
+#include "Engine/Engine.h"
+#include "Engine/World.h"
 #include "Misc/CommandLine.h"
+#include "Misc/Parse.h"
 #include "Misc/Paths.h"
+#include "Misc/ScopeLock.h"
+#include "PhysicsEngine/BodyInstance.h"
+#include "PhysicsProxy/SingleParticlePhysicsProxy.h"
 
-AAcresVehiclePawn::AAcresVehiclePawn() { PrimaryActorTick.bCanEverTick = true; }
+#include <vector>
+
+DEFINE_LOG_CATEGORY_STATIC(LogAcresVehicle, Log, All);
+
+namespace
+{
+FString ToFString(const std::string& Text) { return FString(UTF8_TO_TCHAR(Text.c_str())); }
+std::string ToStd(const FString& Text) { return std::string(TCHAR_TO_UTF8(*Text)); }
+Acres::FCoreVector CoreOf(const FVector& Cm) { return Acres::ToCore({Cm.X, Cm.Y, Cm.Z}); }
+FVector EngineOf(const Acres::FEngineVector& V) { return FVector(V.X, V.Y, V.Z); }
+} // namespace
+
+AAcresVehiclePawn::AAcresVehiclePawn()
+{
+    PrimaryActorTick.bCanEverTick = true;
+    bAsyncPhysicsTickEnabled = true; // AsyncPhysicsTickActor at the physics step
+    Chassis = CreateDefaultSubobject<UStaticMeshComponent>(TEXT("Chassis"));
+    Chassis->SetSimulatePhysics(true);
+    RootComponent = Chassis;
+}
+
+FString AAcresVehiclePawn::ContentPath(const FString& Path) const
+{
+    return FPaths::IsRelative(Path) ? FPaths::ProjectContentDir() / Path : Path;
+}
+
+bool AAcresVehiclePawn::LoadVehicle()
+{
+    // -VehicleConfig=, -VehicleSoilClass=, -VehicleSurface=, -VehicleSoilTexture= (spec, "Command-Line Options").
+    FString Path = ConfigPath;
+    FParse::Value(FCommandLine::Get(), TEXT("-VehicleConfig="), Path);
+    const Acres::FConfigResult Loaded = Acres::LoadVehicleConfig(ToStd(ContentPath(Path)));
+    if (!Loaded.Config)
+    {
+        UE_LOG(LogAcresVehicle, Error, TEXT("%s"), *ToFString(Loaded.ErrorText()));
+        return false;
+    }
+    Config = *Loaded.Config;
+    std::vector<std::string> Errors;
+    if (!Acres::LoadMapFiles(ToStd(ContentPath(MapFolder)), Map, Errors))
+        for (const std::string& E : Errors)
+            UE_LOG(LogAcresVehicle, Error, TEXT("%s"), *ToFString(E));
+
+    Acres::FRuntimeOptions Options;
+    FString Value;
+    if (FParse::Value(FCommandLine::Get(), TEXT("-VehicleSoilClass="), Value))
+        Options.Ground.OptionClass = ToStd(Value);
+    if (FParse::Value(FCommandLine::Get(), TEXT("-VehicleSoilTexture="), Value))
+    {
+        Options.Ground.OptionTexture = Acres::ParseSoilTexture(ToStd(Value));
+        if (!Options.Ground.OptionTexture)
+            UE_LOG(LogAcresVehicle, Error, TEXT("-VehicleSoilTexture=%s: not a texture group of soils.json"), *Value);
+    }
+    if (FParse::Value(FCommandLine::Get(), TEXT("-VehicleSurface="), Value))
+    {
+        std::string Error;
+        if (const std::optional<Acres::FSurfaceChoice> Choice = Acres::SurfaceChoiceForName(Config, ToStd(Value), Error))
+            Options.Ground.Choice = *Choice;
+        else
+            UE_LOG(LogAcresVehicle, Error, TEXT("%s"), *ToFString(Error));
+    }
+    // The farm: the game mode's (it steps the water), or the pawn's own farm of the map (the runtime steps it).
+    Acres::FAcresFarmRuntime* Farm = SharedFarm;
+    Options.bAdvanceFarm = SharedFarm == nullptr;
+    if (!Farm)
+    {
+        Acres::FSoilSelectionContext Soil;
+        Soil.Soil = &Config.Soil;
+        Soil.Map = &Map.Polygons;
+        Soil.Units = &Map.SoilUnits;
+        OwnFarm = MakeUnique<Acres::FAcresFarmRuntime>();
+        std::string Error;
+        if (Acres::MakeFarmOfMap(Config, Map, Soil, *OwnFarm, Error))
+            Farm = OwnFarm.Get();
+        else
+            UE_LOG(LogAcresVehicle, Warning, TEXT("no farm (%s): the vehicle keeps its own ruts"), *ToFString(Error));
+    }
+    Runtime = MakeUnique<Acres::FAcresVehicleRuntime>(Config, Map, Farm, Options);
+    return true;
+}
 
 void AAcresVehiclePawn::BeginPlay()
 {
     Super::BeginPlay();
-    // -VehicleConfig=, -VehicleSoilClass=, -VehicleSurface=, -VehicleSoilTexture= (spec, "Command-Line Options").
-    FString ConfigPath = FPaths::ProjectContentDir() / TEXT("Simulation/tractor.json");
-    FParse::Value(FCommandLine::Get(), TEXT("-VehicleConfig="), ConfigPath);
-    const Acres::FConfigResult Loaded = Acres::LoadVehicleConfig(TCHAR_TO_UTF8(*ConfigPath));
-    if (!Loaded.Config)
-    {
-        UE_LOG(LogTemp, Error, TEXT("%s"), UTF8_TO_TCHAR(Loaded.ErrorText().c_str()));
-        return;
-    }
-    Config = *Loaded.Config;
-    std::vector<std::string> Errors;
-    Acres::LoadMapFiles(TCHAR_TO_UTF8(*(FPaths::ProjectContentDir() / TEXT("Simulation/ACRE"))), Map, Errors);
-    for (const std::string& E : Errors)
-        UE_LOG(LogTemp, Warning, TEXT("%s"), UTF8_TO_TCHAR(E.c_str()));
+    if (!LoadVehicle())
+        SetActorTickEnabled(false);
+}
 
-    FString Value;
-    Acres::FGroundOptions Options;
-    if (FParse::Value(FCommandLine::Get(), TEXT("-VehicleSoilClass="), Value))
-        Options.OptionClass = TCHAR_TO_UTF8(*Value);
-    if (FParse::Value(FCommandLine::Get(), TEXT("-VehicleSoilTexture="), Value))
-        Options.OptionTexture = Acres::ParseSoilTexture(TCHAR_TO_UTF8(*Value));
-    if (FParse::Value(FCommandLine::Get(), TEXT("-VehicleSurface="), Value))
-    {
-        std::string Error;
-        if (const auto Choice = Acres::SurfaceChoiceForName(Config, TCHAR_TO_UTF8(*Value), Error))
-            Options.Choice = *Choice;
-        else
-            UE_LOG(LogTemp, Error, TEXT("%s"), UTF8_TO_TCHAR(Error.c_str()));
-    }
-    Ground = Acres::MakeGroundContext(Config, Map, Farm, &OwnRuts, Options);
-    Wheels = Acres::MakeVehicleWheels(Config.Vehicle);
+void AAcresVehiclePawn::ResetRuts()
+{
+    FScopeLock Guard(&Lock);
+    if (Runtime)
+        Runtime->ResetOwnRuts();
 }
 
 Acres::FSurfaceSelection AAcresVehiclePawn::SampleSurface(const FVector& ContactPointCm) const
 {
-    const Acres::FCoreVector P = Acres::ToCore({ContactPointCm.X, ContactPointCm.Y, ContactPointCm.Z});
+    const Acres::FCoreVector P = CoreOf(ContactPointCm);
+    const Acres::FGroundContext& Ground = Runtime->GroundContext();
     return Acres::SampleSurface(Config, Ground.Choice, Ground.Source, P.X, P.Y);
 }
 
 const Acres::FSoilClass* AAcresVehiclePawn::SoilLibraryClassAt(const FVector& ContactPointCm) const
 {
-    const Acres::FCoreVector P = Acres::ToCore({ContactPointCm.X, ContactPointCm.Y, ContactPointCm.Z});
-    return Acres::SoilLibraryClassAt(Ground.Soil, P.X, P.Y).Class;
+    const Acres::FCoreVector P = CoreOf(ContactPointCm);
+    return Acres::SoilLibraryClassAt(Runtime->GroundContext().Soil, P.X, P.Y).Class;
 }
 
 TOptional<Acres::ESoilTexture> AAcresVehiclePawn::SoilTextureAt(const FVector& ContactPointCm) const
 {
-    const Acres::FCoreVector P = Acres::ToCore({ContactPointCm.X, ContactPointCm.Y, ContactPointCm.Z});
-    const auto T = Acres::SoilTextureAt(Ground.Soil, P.X, P.Y);
+    const Acres::FCoreVector P = CoreOf(ContactPointCm);
+    const std::optional<Acres::ESoilTexture> T = Acres::SoilTextureAt(Runtime->GroundContext().Soil, P.X, P.Y);
     return T ? TOptional<Acres::ESoilTexture>(*T) : TOptional<Acres::ESoilTexture>();
 }
 
 void AAcresVehiclePawn::SelectSurfaceKey(int32 Key)
 {
-    if (const auto Choice = Acres::SurfaceChoiceForKey(Key))
-        Ground.Choice = *Choice;
+    FScopeLock Guard(&Lock);
+    if (const std::optional<Acres::FSurfaceChoice> Choice = Acres::SurfaceChoiceForKey(Key))
+        PendingChoice = *Choice;
+}
+
+void AAcresVehiclePawn::OnThrottle(float Value)
+{
+    FScopeLock Guard(&Lock);
+    Controls.Throttle = FMath::Clamp(static_cast<double>(Value), 0.0, 1.0);
+}
+
+void AAcresVehiclePawn::OnBrake(float Value)
+{
+    FScopeLock Guard(&Lock);
+    Controls.Brake = FMath::Clamp(static_cast<double>(Value), 0.0, 1.0);
+}
+
+void AAcresVehiclePawn::OnSteer(float Value)
+{
+    FScopeLock Guard(&Lock);
+    SteerInput = FMath::Clamp(static_cast<double>(Value), -1.0, 1.0);
+}
+
+void AAcresVehiclePawn::OnGearUp()
+{
+    FScopeLock Guard(&Lock);
+    const int32 Top = static_cast<int32>(Config.Vehicle.Driveline.GearRatios.size()) - 1;
+    Controls.Gear = FMath::Min(Controls.Gear + 1, Top); // -1 is neutral
+}
+
+void AAcresVehiclePawn::OnGearDown()
+{
+    FScopeLock Guard(&Lock);
+    Controls.Gear = FMath::Max(Controls.Gear - 1, -1);
 }
 
 void AAcresVehiclePawn::SetupPlayerInputComponent(UInputComponent* Input)
 {
     Super::SetupPlayerInputComponent(Input);
-    // Keys 0 (mapped) to 6 (templates 0 .. 5): each binds to SelectSurfaceKey with its number.
+    // Keys 0 (the mapped surface) to 6 (templates 0 .. 5), as the spec's key table.
+    Input->BindKey(EKeys::Zero, IE_Pressed, this, &AAcresVehiclePawn::OnSurfaceKey<0>);
+    Input->BindKey(EKeys::One, IE_Pressed, this, &AAcresVehiclePawn::OnSurfaceKey<1>);
+    Input->BindKey(EKeys::Two, IE_Pressed, this, &AAcresVehiclePawn::OnSurfaceKey<2>);
+    Input->BindKey(EKeys::Three, IE_Pressed, this, &AAcresVehiclePawn::OnSurfaceKey<3>);
+    Input->BindKey(EKeys::Four, IE_Pressed, this, &AAcresVehiclePawn::OnSurfaceKey<4>);
+    Input->BindKey(EKeys::Five, IE_Pressed, this, &AAcresVehiclePawn::OnSurfaceKey<5>);
+    Input->BindKey(EKeys::Six, IE_Pressed, this, &AAcresVehiclePawn::OnSurfaceKey<6>);
+    // The driver: axis mappings of the project's input settings (Docs/Engine.md), gears on E and Q.
+    Input->BindAxis(TEXT("AcresThrottle"), this, &AAcresVehiclePawn::OnThrottle);
+    Input->BindAxis(TEXT("AcresBrake"), this, &AAcresVehiclePawn::OnBrake);
+    Input->BindAxis(TEXT("AcresSteer"), this, &AAcresVehiclePawn::OnSteer);
+    Input->BindKey(EKeys::E, IE_Pressed, this, &AAcresVehiclePawn::OnGearUp);
+    Input->BindKey(EKeys::Q, IE_Pressed, this, &AAcresVehiclePawn::OnGearDown);
 }
 
-void AAcresVehiclePawn::Tick(float DeltaSeconds) { Super::Tick(DeltaSeconds); }
-
-void AAcresVehiclePawn::AsyncPhysicsStep(float DtSeconds)
+void AAcresVehiclePawn::TraceGround()
 {
-    // Per wheel: the engine's contact and suspension, converted at the boundary; the ground from the core; the
-    // wheel step in the core; the forces back through the boundary. The chassis integration is the engine's.
-    Acres::FWheelStepInput In;
-    In.DtS = DtSeconds;
-    In.Controls = Controls;
-    for (int32 I = 0; I < Acres::WheelCount && I < WheelContactCm.Num(); ++I)
+    // Down from 2 m above each wheel's contact to 5 m below: the engine's ground height there (the landscape, or a
+    // road mesh). One frame old when the physics step reads it.
+    UWorld* World = GetWorld();
+    if (!World || !Runtime)
+        return;
+    FCollisionQueryParams Params(TEXT("AcresGround"), false, this);
+    std::array<double, Acres::WheelCount> Heights{};
+    for (int32 I = 0; I < Acres::WheelCount; ++I)
     {
-        const Acres::FCoreVector P = Acres::ToCore({WheelContactCm[I].X, WheelContactCm[I].Y, WheelContactCm[I].Z});
-        const double Heading = Acres::YawToCore(GetActorRotation().Yaw); // wheel steer added by the wheel component
-        const Acres::FPoint2 Read = Acres::RutReadPoint(P.X, P.Y, Heading, Acres::WheelFootprint(Last.Prepared[I], 0.0));
-        Acres::UpdateGroundUnderWheel(Ground, P.X, P.Y, Read.X, Read.Y, Config.MaxSinkageM(), SoilInputs[I], WheelGround[I]);
-        In.Ground[I] = &WheelGround[I].Sample;
-        // In.Motion[I] comes from the engine's suspension trace (compression, rate, contact velocity), converted
-        // with ToCore.
+        const Acres::FPoint2 P = Runtime->ContactPoints[I];
+        const FVector Top = EngineOf(Acres::ToEngine({P.X, P.Y, GetActorLocation().Z / Acres::EngineUnitsPerMetre + 2.0}));
+        const FVector Bottom = Top - FVector(0.0, 0.0, 7.0 * Acres::EngineUnitsPerMetre);
+        FHitResult Hit;
+        Heights[I] = World->LineTraceSingleByChannel(Hit, Top, Bottom, ECC_WorldStatic, Params)
+                         ? CoreOf(Hit.ImpactPoint).Z
+                         : CoreOf(Bottom).Z;
     }
-    Acres::StepWheels(Config.Vehicle, Wheels, In, Last);
-    // Last.Forces[i] go to the engine with ForceToEngine at the bottom of the rut; the rut footprint goes to the farm
-    // (Farm->Wheel) or OwnRuts, as the headless host does (Tools/Terramechanics/DriveHost.cpp).
+    FScopeLock Guard(&Lock);
+    GroundZM = Heights;
+}
+
+void AAcresVehiclePawn::Tick(float DeltaSeconds)
+{
+    Super::Tick(DeltaSeconds);
+    TraceGround();
+    if (!bShowWheelDebug || !GEngine)
+        return;
+    FScopeLock Guard(&Lock);
+    for (int32 I = 0; I < Acres::WheelCount; ++I)
+        GEngine->AddOnScreenDebugMessage(static_cast<uint64>(GetUniqueID()) * 8 + I, 0.0f, FColor::White,
+                                         ToFString(DebugLines[I]));
+}
+
+void AAcresVehiclePawn::AsyncPhysicsTickActor(float DeltaTime, float SimTime)
+{
+    Super::AsyncPhysicsTickActor(DeltaTime, SimTime);
+    FBodyInstance* Body = Chassis ? Chassis->GetBodyInstance() : nullptr;
+    FPhysicsActorHandle Handle = Body ? Body->GetPhysicsActorHandle() : nullptr;
+    Chaos::FRigidBodyHandle_Internal* Rigid = Handle ? Handle->GetPhysicsThreadAPI() : nullptr;
+    if (!Runtime || !Rigid)
+        return;
+    FScopeLock Guard(&Lock);
+    if (PendingChoice)
+    {
+        Runtime->SetSurfaceChoice(*PendingChoice);
+        PendingChoice.Reset();
+    }
+    // The Chaos body: centre of mass [cm], rotation, velocity [cm/s], angular velocity [rad/s], into core units.
+    const FQuat Rotation(Rigid->R());
+    const FVector CentreOfMass = FVector(Rigid->X()) + Rotation.RotateVector(FVector(Rigid->CenterOfMass()));
+    const FRotator Angles = Rotation.Rotator();
+    const FVector Velocity(Rigid->V()), Spin(Rigid->W());
+    const Acres::FVehicleBodyState State = Acres::BodyStateFromWorld(
+        Config.Vehicle, CoreOf(CentreOfMass), Acres::YawToCore(Angles.Yaw), Acres::PitchToCore(Angles.Pitch),
+        Acres::RollToCore(Angles.Roll), CoreOf(Velocity), Acres::AngularVelocityToCore(Spin.X, Spin.Y, Spin.Z), GroundZM);
+    Acres::FVehicleStepCommand Command;
+    Command.Controls = Controls;
+    Command.SteerRad = FMath::DegreesToRadians(MaxSteerAngleDeg) * SteerInput;
+    Command.DtS = DeltaTime;
+    // The core: ground, wheels, standstill hold, forces, ruts, the farm's water.
+    Runtime->StepVehicle(State, Command);
+    // Each wheel's force at its point: a force at the centre of mass and the moment (P - C) x F.
+    for (int32 I = 0; I < Acres::WheelCount; ++I)
+    {
+        const Acres::FWorldForce F = Runtime->WorldForce(I);
+        const FVector Force = EngineOf(Acres::ForceToEngine(F.ForceN));
+        const FVector Point = EngineOf(Acres::ToEngine(F.PointM));
+        Rigid->AddForce(Force);
+        Rigid->AddTorque(FVector::CrossProduct(Point - CentreOfMass, Force));
+        DebugLines[I] = Runtime->DebugLine(I);
+    }
+    // Braked and held below the hold speed: the core says the body is at rest.
+    if (Runtime->AtRest(State.VelocityMS.X, State.VelocityMS.Y))
+    {
+        Rigid->SetV(FVector::ZeroVector);
+        Rigid->SetW(FVector::ZeroVector);
+    }
 }

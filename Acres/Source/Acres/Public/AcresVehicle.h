@@ -1,17 +1,26 @@
-// AcresVehicle.h: the vehicle pawn. Glue between the engine and the engine-free core: it reads the wheel contacts
-// from the engine, asks the core for the ground (SampleSurface, SoilLibraryClassAt), steps the wheels (StepWheels)
-// and writes the forces back. It decides nothing itself. Not compiled in this repository (no engine here).
+// AcresVehicle.h: the vehicle pawn. Glue between the engine and the engine-free core: in each physics step it reads
+// the Chaos body's state, converts it at the engine boundary (AcresEngineBoundary.h), runs the core's vehicle runtime
+// (FAcresVehicleRuntime: ground, wheels, standstill hold, forces, ruts, the farm's water) and applies each wheel's force
+// at its point. It decides nothing itself. The engine calls it makes: Docs/Engine.md. CI compiles it against the
+// declaration-only stand-ins of Tools/EngineDeclarations (the target AcresPawnSyntax).
 #pragma once
 
 #include "CoreMinimal.h"
 #include "GameFramework/Pawn.h"
+#include "HAL/CriticalSection.h"
+#include "Templates/UniquePtr.h"
 
 #include "AcresConfig.h"
 #include "AcresFarmRuntime.h"
-#include "AcresVehicleStep.h"
+#include "AcresVehicleRuntime.h"
 #include "AcresWheelGround.h"
 
+#include <array>
+#include <string>
+
 #include "AcresVehicle.generated.h"
+
+class UStaticMeshComponent;
 
 UCLASS()
 class ACRES_API AAcresVehiclePawn : public APawn
@@ -24,28 +33,62 @@ public:
     virtual void BeginPlay() override;
     virtual void Tick(float DeltaSeconds) override;
     virtual void SetupPlayerInputComponent(UInputComponent* Input) override;
+    /// The physics step (bAsyncPhysicsTickEnabled; the project's fixed step of 1/120 s, Docs/Engine.md).
+    virtual void AsyncPhysicsTickActor(float DeltaTime, float SimTime) override;
 
-    /// The surface template of a wheel at a contact point (spec, SampleSurface): a call into the core.
+    /// The vehicle configuration, relative to the project's Content folder or absolute. -VehicleConfig= overrides it.
+    UPROPERTY(EditAnywhere, BlueprintReadOnly, Category = "Acres")
+    FString ConfigPath = TEXT("Simulation/tractor.json");
+    /// The map folder (surface_polygons.json, soil_units.u8, soils.json), relative to Content or absolute.
+    UPROPERTY(EditAnywhere, BlueprintReadOnly, Category = "Acres")
+    FString MapFolder = TEXT("Simulation/ACRE");
+    /// The front wheels' steering lock at full steering input [deg] (input mapping; the route follower's is 34 deg).
+    UPROPERTY(EditAnywhere, BlueprintReadWrite, Category = "Acres")
+    float MaxSteerAngleDeg = 34.0f;
+    /// One on-screen line per wheel: surface, soil class, theta, cone index, sinkage, slip.
+    UPROPERTY(EditAnywhere, BlueprintReadWrite, Category = "Acres")
+    bool bShowWheelDebug = true;
+    /// The chassis: the simulated rigid body the wheel forces act on.
+    UPROPERTY(VisibleAnywhere, BlueprintReadOnly, Category = "Acres")
+    UStaticMeshComponent* Chassis = nullptr;
+
+    /// The farm shared by the game's vehicles (owned and advanced by the game mode). Call before BeginPlay; without
+    /// one the pawn builds its own farm of the map and steps its water.
+    void SetFarm(Acres::FAcresFarmRuntime* InFarm) { SharedFarm = InFarm; }
+    /// A reset of the game: the vehicle's own ruts are cleared (the farm keeps its ruts).
+    void ResetRuts();
+
+    /// The surface template at a contact point (spec, AAcresVehiclePawn::SampleSurface): the core's SampleSurface with
+    /// the vehicle's surface choice. The physics step selects through the runtime (GroundUnderWheel), which calls it.
     Acres::FSurfaceSelection SampleSurface(const FVector& ContactPointCm) const;
     /// The soil class at a contact point (spec, SoilLibraryClassAt) and its texture group (SoilTextureAt).
     const Acres::FSoilClass* SoilLibraryClassAt(const FVector& ContactPointCm) const;
     TOptional<Acres::ESoilTexture> SoilTextureAt(const FVector& ContactPointCm) const;
 
-    /// The physics step at 120 Hz (substepped by the engine).
-    void AsyncPhysicsStep(float DtSeconds);
-
 private:
-    void SelectSurfaceKey(int32 Key);   // keys 0 (mapped) to 6
+    void SelectSurfaceKey(int32 Key);       // keys 0 (mapped) to 6 (templates 0 .. 5)
+    template <int32 Key>
+    void OnSurfaceKey() { SelectSurfaceKey(Key); }
+    void OnThrottle(float Value);
+    void OnBrake(float Value);
+    void OnSteer(float Value);
+    void OnGearUp();
+    void OnGearDown();
+    FString ContentPath(const FString& Path) const;
+    bool LoadVehicle();                     // config, map, farm, runtime; false (logged) on bad input
+    void TraceGround();                     // the ground height under each wheel, on the game thread
 
     Acres::FVehicleConfig Config;
     Acres::FMapFiles Map;
-    Acres::FAcresFarmRuntime* Farm = nullptr;   // owned by the game mode; nullptr without a farm
-    Acres::FRutMap OwnRuts;                     // the vehicle's ruts without a farm; cleared on reset
-    Acres::FGroundContext Ground;
-    Acres::FVehicleWheels Wheels;
-    Acres::FWheelStepOutput Last;
-    std::array<Acres::FWheelGround, Acres::WheelCount> WheelGround;
-    std::array<Acres::FSoilInputs, Acres::WheelCount> SoilInputs;
+    Acres::FAcresFarmRuntime* SharedFarm = nullptr;     // the game mode's; nullptr without one
+    TUniquePtr<Acres::FAcresFarmRuntime> OwnFarm;        // the pawn's own farm when none is shared
+    TUniquePtr<Acres::FAcresVehicleRuntime> Runtime;
+
+    // Shared between the game thread (input, traces, debug lines) and the physics thread, under Lock.
+    FCriticalSection Lock;
     Acres::FDriveControls Controls;
-    TArray<FVector> WheelContactCm;             // from the engine's wheel traces
+    double SteerInput = 0.0;                            // [-1, 1]
+    TOptional<Acres::FSurfaceChoice> PendingChoice;     // a key pressed since the last physics step
+    std::array<double, Acres::WheelCount> GroundZM{};   // [m] core frame, from TraceGround
+    std::array<std::string, Acres::WheelCount> DebugLines;
 };

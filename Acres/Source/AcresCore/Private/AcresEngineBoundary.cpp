@@ -22,4 +22,8 @@ FEngineVector ForceToEngine(const FCoreVector& F)
 
 double YawToCore(double EngineYawDeg) { return -DegToRad(EngineYawDeg); }
 double YawToEngine(double CoreYawRad) { return -RadToDeg(CoreYawRad); }
+double PitchToCore(double EnginePitchDeg) { return -DegToRad(EnginePitchDeg); }
+double RollToCore(double EngineRollDeg) { return DegToRad(EngineRollDeg); }
+
+FCoreVector AngularVelocityToCore(double X, double Y, double Z) { return {-X, Y, -Z}; }
 } // namespace Acres

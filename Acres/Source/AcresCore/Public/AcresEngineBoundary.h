@@ -22,4 +22,12 @@ FEngineVector ToEngine(const FCoreVector& V);   ///< force stays a force: use Fo
 FEngineVector ForceToEngine(const FCoreVector& ForceN); ///< [N] -> [kg cm/s^2] (Unreal's force unit)
 double YawToCore(double EngineYawDeg);          ///< [deg clockwise] -> [rad counter-clockwise]
 double YawToEngine(double CoreYawRad);
+/// [deg, + nose up] (FRotator::Pitch) -> [rad] about the core's y axis, right-handed (+ nose down).
+double PitchToCore(double EnginePitchDeg);
+/// [deg, + right side down] (FRotator::Roll) -> [rad] about the core's x axis, right-handed (+ left side up, which is
+/// the same motion).
+double RollToCore(double EngineRollDeg);
+/// [rad/s] engine (the left-handed frame: the same formulas as right-handed ones) -> core. The y flip is a
+/// reflection, under which an angular velocity (an axial vector) turns into -M w: (-w_x, w_y, -w_z).
+FCoreVector AngularVelocityToCore(double EngineXRadS, double EngineYRadS, double EngineZRadS);
 } // namespace Acres

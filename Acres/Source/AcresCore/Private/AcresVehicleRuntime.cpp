@@ -1,0 +1,296 @@
+#include "AcresVehicleRuntime.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+namespace Acres
+{
+FAcresVehicleRuntime::FAcresVehicleRuntime(const FVehicleConfig& Config, const FMapFiles& Map,
+                                           FAcresFarmRuntime* InFarm, const FRuntimeOptions& InOptions)
+    : Wheels(MakeVehicleWheels(Config.Vehicle)), SharedConfig(Config), Farm(InFarm), RuntimeOptions(InOptions)
+{
+    Context = MakeGroundContext(SharedConfig, Map, Farm, &OwnRuts, RuntimeOptions.Ground);
+    Init();
+}
+
+FAcresVehicleRuntime::FAcresVehicleRuntime(const FVehicleConfig& Config, IWheelGroundSource& InSource)
+    : Wheels(MakeVehicleWheels(Config.Vehicle)), SharedConfig(Config), Source(&InSource)
+{
+    Context.Config = &SharedConfig;
+    Context.VehicleRuts = &OwnRuts;
+    Init();
+}
+
+void FAcresVehicleRuntime::Init()
+{
+    for (int I = 0; I < WheelCount; ++I)
+    {
+        StaticCompression[I] = StaticCompressionM(Wheels.Params[I]);
+        Last.Prepared[I].ContactLengthM = 0.3; // the first step's rut read point (no contact yet)
+    }
+}
+
+void FAcresVehicleRuntime::StepVehicle(const FVehicleBodyState& InBody, const FVehicleStepCommand& InCommand)
+{
+    Begin(InBody, InCommand);
+    StepWheelsAlone();
+    Finish();
+}
+
+void FAcresVehicleRuntime::PrefetchGround() const
+{
+    if (!Source)
+        for (int I = 0; I < WheelCount; ++I)
+            PrefetchGroundUnderWheel(Context, SoilInputs[I]);
+}
+
+void FAcresVehicleRuntime::Begin(const FVehicleBodyState& InBody, const FVehicleStepCommand& InCommand)
+{
+    StepBody = InBody;
+    StepCommand = InCommand;
+    const FVehicleParameters& Vp = SharedConfig.Vehicle;
+    const FSinCos YawTrig = YawMemo.Of(StepBody.YawRad);
+    const double Cy = YawTrig.Cos, Sy = YawTrig.Sin;
+    In.Controls = StepCommand.Controls;
+    In.DtS = StepCommand.DtS;
+    In.bPrescribedSpeeds = StepCommand.bPrescribedSpeeds;
+    In.PrescribedSpeedRadS = StepCommand.PrescribedSpeedRadS;
+    const double U = StepBody.VelocityMS.X, V = StepBody.VelocityMS.Y, W = StepBody.VelocityMS.Z;
+    const double P = StepBody.AngularVelocityRadS.X, Q = StepBody.AngularVelocityRadS.Y, R = StepBody.AngularVelocityRadS.Z;
+    const double SinPitch = std::sin(StepBody.PitchRad), CosPitch = std::cos(StepBody.PitchRad); // once for the four wheels
+    const double SinRoll = std::sin(StepBody.RollRad), CosRoll = std::cos(StepBody.RollRad);
+    const double ContactBelowCgM = Vp.CgHeightM + StepBody.HeaveM;
+    for (int I = 0; I < WheelCount; ++I)
+    {
+        const double Xi = Vp.WheelForwardOfCgM(I), Yi = Vp.WheelLeftOfCgM(I);
+        Steer[I] = IsFrontWheel(I) ? StepCommand.SteerRad : 0.0;
+        const double Heading = StepBody.YawRad + Steer[I];
+        // The contact's plan position: the wheel's offset turned by the yaw (pitch and roll move it by a few cm).
+        ContactPoints[I] = {StepBody.XM + Xi * Cy - Yi * Sy, StepBody.YM + Xi * Sy + Yi * Cy};
+        // The contact point's velocity in the body frame, v + omega x r with r = (x_i, y_i, -(h_cg + heave)), then in
+        // the wheel frame of the spec (v_x along the wheel, v_y to its right).
+        const double Vcx = U - R * Yi - Q * ContactBelowCgM, Vcy = V + R * Xi + P * ContactBelowCgM;
+        const FSinCos& SteerTrig = SteerMemo[I].Of(Steer[I]);
+        const double Cs = SteerTrig.Cos, Ss = SteerTrig.Sin;
+        FWheelKinematics& K = In.Motion[I];
+        K.VxMS = Vcx * Cs + Vcy * Ss;
+        K.VyMS = -(-Vcx * Ss + Vcy * Cs);
+        // The spring's compression: the static one, less the heave, plus the pitch (nose down presses the fronts) and
+        // the roll (left side up relieves the left wheels), plus the ground's rise under the wheel; its rate from the
+        // mount's vertical velocity w + (omega x r)_z.
+        K.CompressionM = StaticCompression[I] - StepBody.HeaveM + Xi * SinPitch - Yi * SinRoll + StepBody.GroundRiseM[I];
+        K.CompressionRateMS = -(W - Xi * Q * CosPitch + Yi * P * CosRoll);
+        const FPoint2 Read = RutReadPoint(ContactPoints[I].X, ContactPoints[I].Y, ReadMemo[I].Of(Heading),
+                                          WheelFootprint(Last.Prepared[I], 0.0));
+        if (Source)
+            Source->SampleWheel(I, ContactPoints[I], Read, LastGround[I]);
+        else
+            UpdateGroundUnderWheel(Context, ContactPoints[I].X, ContactPoints[I].Y, Read.X, Read.Y,
+                                   SharedConfig.MaxSinkageM(), SoilInputs[I], LastGround[I]);
+        In.Ground[I] = &LastGround[I].Sample;
+    }
+    for (int I = 0; I < WheelCount; ++I)
+        BeforeShear[I] = Wheels.States[I].ShearDisplacementM;
+}
+
+void FAcresVehicleRuntime::Finish()
+{
+    const FVehicleParameters& Vp = SharedConfig.Vehicle;
+    const double Dt = StepCommand.DtS;
+
+    // Each wheel's tyre force and water drag into the body frame. Both are in the wheel frame (x along the wheel, y to
+    // its right): turned by the steering angle, with y to the left.
+    double Fx[WheelCount], Fy[WheelCount];
+    double DragX = 0.0;
+    for (int I = 0; I < WheelCount; ++I)
+    {
+        const FSinCos& SteerTrig = SteerMemo[I].Of(Steer[I]);
+        const double Cs = SteerTrig.Cos, Ss = SteerTrig.Sin;
+        const double Long = Last.Forces[I].LongitudinalForceN, Left = -Last.Forces[I].LateralForceN;
+        Fx[I] = Long * Cs - Left * Ss;
+        Fy[I] = Long * Ss + Left * Cs;
+        // Spec, "Standing Water": F_w acts on the wheel, the whole vector (issue 17: its lateral part and its moment).
+        const FVec2 Drag = Last.Prepared[I].WaterDragN;
+        const double DragLeft = -Drag.Y;
+        Applied[I].WaterDragN = {Drag.X * Cs - DragLeft * Ss, Drag.X * Ss + DragLeft * Cs, 0.0};
+        DragX += Applied[I].WaterDragN.X;
+    }
+    // The standstill hold (AcresVehicleModel.h): the tyre forces along the chassis that stop it in this step.
+    bLastHeld = false;
+    if (!In.bPrescribedSpeeds && In.Controls.Brake > 0.0)
+    {
+        const FStandstillHold Hold = StandstillHold(Last.Prepared, Wheels.States, StepBody.VelocityMS.X,
+                                                    DragX + StepCommand.ExternalForwardN, Vp.MassKg, Dt);
+        if (Hold.bHeld)
+        {
+            bLastHeld = true;
+            for (int I = 0; I < WheelCount; ++I)
+            {
+                Fx[I] = Hold.LongitudinalForceN[I];
+                Wheels.States[I].ShearDisplacementM = BeforeShear[I]; // the contact does not slide
+                Last.Forces[I].LongitudinalForceN = Fx[I];
+                Last.Forces[I].ShearForceN = Fx[I];
+                Last.Forces[I].EffectiveResistanceN = 0.0;
+            }
+        }
+    }
+    // The forces at the contacts (the bottom of the rut) and their sum and moment about the centre of gravity:
+    // M = sum r x F with r = (x_i, y_i, -h_i), h_i = h_cg + heave + z_w - rise.
+    FBodyResultant Sum;
+    double PitchUp = 0.0; // sum x_i N + h_i F_x, the nose-up moment
+    for (int I = 0; I < WheelCount; ++I)
+    {
+        const FPreparedWheel& P = Last.Prepared[I];
+        const double Xi = Vp.WheelForwardOfCgM(I), Yi = Vp.WheelLeftOfCgM(I);
+        const double Hi = Vp.CgHeightM + StepBody.HeaveM + P.WheelDepthM - StepBody.GroundRiseM[I];
+        FWheelAppliedForce& A = Applied[I];
+        A.ForceN = {Fx[I] + A.WaterDragN.X, Fy[I] + A.WaterDragN.Y, P.LoadN};
+        A.PointM = {Xi, Yi, -Hi};
+        Sum.ForceN.X += A.ForceN.X;
+        Sum.ForceN.Y += A.ForceN.Y;
+        Sum.ForceN.Z += A.ForceN.Z;
+        Sum.MomentNm.X += Yi * A.ForceN.Z + Hi * A.ForceN.Y;
+        Sum.MomentNm.Z += Xi * A.ForceN.Y - Yi * A.ForceN.X;
+        PitchUp += Xi * A.ForceN.Z + Hi * A.ForceN.X;
+    }
+    Sum.MomentNm.Y = -PitchUp;
+    Resultant = Sum;
+
+    // The ruts: into the farm on the mapped surface, else into the vehicle's own map.
+    for (int I = 0; I < WheelCount; ++I)
+    {
+        const FPreparedWheel& P = Last.Prepared[I];
+        if (!P.bContact || P.Model == EGroundModel::Hard || !LastGround[I].bReadsRuts)
+            continue;
+        const FFootprint F = WheelFootprint(P, Dt * In.Motion[I].VxMS);
+        const FSinCos& Heading = PressMemo[I].Of(StepBody.YawRad + Steer[I]);
+        const double Width = Wheels.Params[I].Tyre.WidthM;
+        if (Farm)
+            Farm->Wheel(ContactPoints[I].X, ContactPoints[I].Y, Heading, F.BackM, F.AheadM, Width, P.WheelDepthM,
+                        &PressHints[I], &PressMemos[I]);
+        else
+            OwnRuts.PressFootprint(ContactPoints[I].X, ContactPoints[I].Y, Heading, F.BackM, F.AheadM, Width,
+                                   P.WheelDepthM, &PressHints[I], &PressMemos[I]);
+    }
+    // The farm's water model, when this vehicle owns the farm.
+    FarmClock += Dt;
+    if (Farm && RuntimeOptions.bAdvanceFarm && FarmClock >= RuntimeOptions.FarmStepS)
+    {
+        Farm->Advance(FarmClock, RuntimeOptions.Weather);
+        FarmClock = 0.0;
+    }
+}
+
+FWorldForce FAcresVehicleRuntime::WorldForce(int I) const
+{
+    // World = R_z(yaw) R_y(pitch) R_x(roll) body.
+    const double Cy = std::cos(StepBody.YawRad), Sy = std::sin(StepBody.YawRad);
+    const double Cp = std::cos(StepBody.PitchRad), Sp = std::sin(StepBody.PitchRad);
+    const double Cr = std::cos(StepBody.RollRad), Sr = std::sin(StepBody.RollRad);
+    const auto Rotate = [&](const FCoreVector& B) {
+        const double Y1 = B.Y * Cr - B.Z * Sr, Z1 = B.Y * Sr + B.Z * Cr; // roll about x
+        const double X2 = B.X * Cp + Z1 * Sp, Z2 = -B.X * Sp + Z1 * Cp;  // pitch about y
+        return FCoreVector{X2 * Cy - Y1 * Sy, X2 * Sy + Y1 * Cy, Z2};    // yaw about z
+    };
+    const FCoreVector Arm = Rotate(Applied[I].PointM);
+    return {Rotate(Applied[I].ForceN), {StepBody.XM + Arm.X, StepBody.YM + Arm.Y, StepBody.ZM + Arm.Z}};
+}
+
+bool FAcresVehicleRuntime::WheelsHeldByBrakes() const
+{
+    if (!(In.Controls.Brake > 0.0))
+        return false;
+    for (int I = 0; I < WheelCount; ++I)
+        if (Last.Prepared[I].bContact && Wheels.States[I].SpeedRadS != 0.0)
+            return false;
+    return true;
+}
+
+bool FAcresVehicleRuntime::AtRest(double ForwardMS, double LeftMS) const
+{
+    return std::abs(ForwardMS) < StandstillHoldSpeedMS && std::abs(LeftMS) < StandstillHoldSpeedMS &&
+           WheelsHeldByBrakes();
+}
+
+std::string FAcresVehicleRuntime::DebugLine(int I) const
+{
+    static constexpr const char* Names[WheelCount] = {"FL", "FR", "RL", "RR"};
+    const FWheelGround& G = LastGround[I];
+    const FPreparedWheel& P = Last.Prepared[I];
+    const char* Surface = G.Surface.Template ? G.Surface.Template->Name.c_str() : "stand";
+    const char* Class = G.Class ? G.Class->Id
+                                : (G.Sample.Model == EGroundModel::LegacySoil ? "legacy" : "-");
+    const double ConeIndexMPa = G.Sample.Model == EGroundModel::SoilLibrary ? G.Sample.Soil.ConeIndexPa / 1e6 : 0.0;
+    char Line[200];
+    std::snprintf(Line, sizeof Line, "%s %s%s  class %s  theta %.3f  CI %.2f MPa  sinkage %.2f cm  slip %.3f",
+                  Names[I], Surface, G.Surface.bMapped && G.Surface.Template ? " (mapped)" : "", Class,
+                  G.Sample.Theta, ConeIndexMPa, 100.0 * P.WheelDepthM, Last.Forces[I].SlipValue);
+    return Line;
+}
+
+FVehicleBodyState BodyStateFromWorld(const FVehicleParameters& Vehicle, const FCoreVector& CgM, double YawRad,
+                                     double PitchRad, double RollRad, const FCoreVector& V,
+                                     const FCoreVector& Omega, const std::array<double, WheelCount>& GroundZM)
+{
+    const double Cy = std::cos(YawRad), Sy = std::sin(YawRad), Cp = std::cos(PitchRad), Sp = std::sin(PitchRad);
+    const double Cr = std::cos(RollRad), Sr = std::sin(RollRad);
+    // R^T = R_x(-roll) R_y(-pitch) R_z(-yaw): the world vector into the body frame.
+    const auto ToBody = [&](const FCoreVector& W) {
+        const double X1 = W.X * Cy + W.Y * Sy, Y1 = -W.X * Sy + W.Y * Cy;  // yaw back
+        const double X2 = X1 * Cp - W.Z * Sp, Z2 = X1 * Sp + W.Z * Cp;    // pitch back
+        return FCoreVector{X2, Y1 * Cr + Z2 * Sr, -Y1 * Sr + Z2 * Cr};     // roll back
+    };
+    double Mean = 0.0;
+    for (double Z : GroundZM)
+        Mean += Z / WheelCount;
+    FVehicleBodyState B;
+    B.XM = CgM.X, B.YM = CgM.Y, B.ZM = CgM.Z;
+    B.HeaveM = CgM.Z - Mean - Vehicle.CgHeightM;
+    B.YawRad = YawRad, B.PitchRad = PitchRad, B.RollRad = RollRad;
+    B.VelocityMS = ToBody(V);
+    B.AngularVelocityRadS = ToBody(Omega);
+    for (int I = 0; I < WheelCount; ++I)
+        B.GroundRiseM[I] = GroundZM[I] - Mean;
+    return B;
+}
+
+bool MakeFarmOfMap(const FVehicleConfig& Config, const FMapFiles& Map, const FSoilSelectionContext& Soil,
+                   FAcresFarmRuntime& Farm, std::string& Error)
+{
+    double MaxX = 0, MaxY = 0;
+    if (Map.bHasPolygons)
+        for (const FSurfacePolygon& P : Map.Polygons.Polygons())
+            MaxX = std::max(MaxX, P.MaxX), MaxY = std::max(MaxY, P.MaxY);
+    else if (Map.bHasSurvey)
+        MaxX = Map.SurveyGrid.OriginXM + Map.SurveyGrid.Width * Map.SurveyGrid.CellM,
+        MaxY = Map.SurveyGrid.OriginYM + Map.SurveyGrid.Height * Map.SurveyGrid.CellM;
+    else
+    {
+        Error = "the map has no surface polygons and no survey grid: no farm";
+        return false;
+    }
+    if (!(MaxX / WaterCellM < 1e6 && MaxY / WaterCellM < 1e6))
+    {
+        // Beyond what a uint32 cell count holds; FAcresFarmRuntime::Init limits the grid to 50 million cells anyway.
+        Error = "the map spans " + std::to_string(MaxX) + " m x " + std::to_string(MaxY) +
+                " m: the farm's water grid needs 1 .. 50 million cells of 4 m";
+        return false;
+    }
+    const FSurfaceSource Source = Map.Source();
+    FFarmLayout L;
+    L.Width = static_cast<uint32_t>(std::ceil(MaxX / WaterCellM));
+    L.Height = static_cast<uint32_t>(std::ceil(MaxY / WaterCellM));
+    L.ClassAt = [&](double X, double Y) -> const FSoilClass* {
+        const FSurfaceSelection S = SampleSurface(Config, FSurfaceChoice{}, Source, X, Y);
+        if (!S.Template || !S.Template->bDeformable)
+            return nullptr;
+        return SoilLibraryClassAt(Soil, X, Y).Class;
+    };
+    L.TrafficCompactionAt = [&](double X, double Y) {
+        const FSurfaceSelection S = SampleSurface(Config, FSurfaceChoice{}, Source, X, Y);
+        return S.Template ? S.Template->TrafficCompaction : 0.0;
+    };
+    return Farm.Init(L, Error);
+}
+} // namespace Acres

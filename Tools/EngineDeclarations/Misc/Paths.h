@@ -1,0 +1,11 @@
+// Misc/Paths.h (stand-in, declarations only; see CoreMinimal.h).
+#pragma once
+
+#include "CoreMinimal.h"
+
+class FPaths
+{
+public:
+    static FString ProjectContentDir();
+    static bool IsRelative(const FString& InPath);
+};

@@ -36,6 +36,7 @@ if(ACRES_BUILD_TESTS)
   add_executable(physics_tests
     physics_tests.cpp
     Tests/AcresRouteFollowerTests.cpp
+    Tests/AcresVehicleRuntimeTests.cpp
     Tests/CliTests.cpp
     Tests/CliOptionTests.cpp
     Tests/DeterminismTests.cpp

@@ -1,7 +1,8 @@
 // GoldenHashes.h: the state hashes of the F21 scenario (20 s of the game host with the farm) and of the drawbar sweep
 // on firm loam, per toolchain. A change of the model or of its arithmetic changes them: update them in the same
 // commit, with the reason. The toolchain key is COMPILER-VERSION-BUILDTYPE[-asan], from CMake. Last change: the
-// drawbar sweep settles until converged (issue 16) instead of a fixed 8 s.
+// drawbar sweep settles until converged (issue 16) instead of a fixed 8 s, and the stand takes its forces and
+// moments from FAcresVehicleRuntime (r x F summed in 3D: the same physics, other rounding).
 #pragma once
 
 #include <cstdint>
@@ -17,8 +18,8 @@ struct FGoldenHashes
 };
 
 inline constexpr FGoldenHashes GoldenHashes[] = {
-    {"GNU-12.2.0-RelWithDebInfo", 0x3d754ba2e75c4247ull, 0xf47a4b4129f187c2ull},
-    {"GNU-12.2.0-RelWithDebInfo-asan", 0x3d754ba2e75c4247ull, 0xf47a4b4129f187c2ull},
+    {"GNU-12.2.0-RelWithDebInfo", 0x3d754ba2e75c4247ull, 0xd57f84c67ba2acc0ull},
+    {"GNU-12.2.0-RelWithDebInfo-asan", 0x3d754ba2e75c4247ull, 0xd57f84c67ba2acc0ull},
 };
 
 inline const FGoldenHashes* GoldenHashesFor(std::string_view Toolchain)

@@ -32,6 +32,10 @@ if(ACRES_BUILD_FUZZERS)
   add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
 
+if(ACRES_BUILD_TESTS)
+  enable_testing() # physics_tests' tests are CTest tests (Tools/Terramechanics/CMakeLists.txt)
+endif()
+
 add_subdirectory(Acres/Source/AcresCore)
 add_subdirectory(Tools/AcreMap)
 add_subdirectory(Tools/Terramechanics)

@@ -19,6 +19,8 @@ if(ACRES_BUILD_TESTS)
   find_package(GTest REQUIRED)
   add_executable(physics_tests
     physics_tests.cpp
+    Tests/AcresVehicleModelTests.cpp
+    Tests/AcresVehicleStepTests.cpp
     Tests/CliTests.cpp
     Tests/DeterminismTests.cpp
     Tests/LayoutTests.cpp
@@ -36,6 +38,9 @@ if(ACRES_BUILD_TESTS)
     string(APPEND Toolchain "-asan")
   endif()
   target_compile_definitions(physics_tests PRIVATE ACRES_TOOLCHAIN="${Toolchain}")
+  # Every test is a CTest test too (ctest --preset default, ctest -R Suite): listed at build time, run one by one.
+  include(GoogleTest)
+  gtest_discover_tests(physics_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endif()
 
 if(ACRES_BUILD_TOOLS)

@@ -30,7 +30,7 @@ double FDriveHost::WheelY(int I) const { return VehicleConfig.Vehicle.WheelLeftO
 void FDriveHost::Step(const FDriveControls& Controls, double SteerRad, double DrawbarN)
 {
     BeginStep(Controls, SteerRad, DrawbarN);
-    StepWheels(VehicleConfig.Vehicle, Wheels, In, Last);
+    StepWheels(Options.Step, VehicleConfig.Vehicle, Wheels, In, Last);
     EndStep();
 }
 
@@ -69,8 +69,12 @@ void FDriveHost::BeginStep(const FDriveControls& Controls, double SteerRad, doub
         K.CompressionRateMS = -(W + Xi * Q * CosPitch);
         const FPoint2 Read = RutReadPoint(ContactPoints[I].X, ContactPoints[I].Y, ReadMemo[I].Of(Heading),
                                           WheelFootprint(Last.Prepared[I], 0.0));
-        UpdateGroundUnderWheel(Context, ContactPoints[I].X, ContactPoints[I].Y, Read.X, Read.Y,
-                               VehicleConfig.MaxSinkageM(), SoilInputs[I], LastGround[I]);
+        if (Options.Step == EStepPath::Reference)
+            LastGround[I] = GroundUnderWheel(Context, ContactPoints[I].X, ContactPoints[I].Y, Read.X, Read.Y,
+                                             VehicleConfig.MaxSinkageM());
+        else
+            UpdateGroundUnderWheel(Context, ContactPoints[I].X, ContactPoints[I].Y, Read.X, Read.Y,
+                                   VehicleConfig.MaxSinkageM(), SoilInputs[I], LastGround[I]);
         In.Ground[I] = &LastGround[I].Sample;
     }
     for (int I = 0; I < WheelCount; ++I)
@@ -147,12 +151,15 @@ void FDriveHost::EndStep()
         const FFootprint F = WheelFootprint(P, Dt * In.Motion[I].VxMS);
         const FSinCos& Heading = PressMemo[I].Of(Yaw + Steer[I]);
         const double Width = Wheels.Params[I].Tyre.WidthM;
+        const bool bPlain = Options.Step == EStepPath::Reference; // every press walked, no hint
+        FRutMap::FHint* Hint = bPlain ? nullptr : &PressHints[I];
+        FRutMap::FPressMemo* Memo = bPlain ? nullptr : &PressMemos[I];
         if (Farm)
-            Farm->Wheel(ContactPoints[I].X, ContactPoints[I].Y, Heading, F.BackM, F.AheadM, Width, P.WheelDepthM,
-                        &PressHints[I], &PressMemos[I]);
+            Farm->Wheel(ContactPoints[I].X, ContactPoints[I].Y, Heading, F.BackM, F.AheadM, Width, P.WheelDepthM, Hint,
+                        Memo);
         else
             OwnRuts.PressFootprint(ContactPoints[I].X, ContactPoints[I].Y, Heading, F.BackM, F.AheadM, Width,
-                                   P.WheelDepthM, &PressHints[I], &PressMemos[I]);
+                                   P.WheelDepthM, Hint, Memo);
     }
     FarmClock += Dt;
     if (Farm && Options.bAdvanceFarm && FarmClock >= Options.FarmStepS)
@@ -170,6 +177,18 @@ uint64_t FDriveHost::StateHash() const
     for (const FWheelState& S : Wheels.States)
         for (double Value : {S.SpeedRadS, S.ShearDisplacementM, S.SlipLag, S.LateralForceN})
             H = HashDouble(H, Value);
+    return H;
+}
+
+uint64_t FDriveHost::WholeStateHash(bool bWithFarm) const
+{
+    uint64_t H = StateHash();
+    H = HashDouble(H, Wheels.Driveline.EngineSpeedRadS);
+    H = HashDouble(H, Wheels.Driveline.AxleTorqueNm);
+    H = HashDouble(H, Wheels.Driveline.bClutchLocked ? 1.0 : 0.0);
+    H = HashDouble(H, static_cast<double>((Farm ? Farm->Ruts() : OwnRuts).Hash()));
+    if (Farm && bWithFarm)
+        H = HashDouble(H, static_cast<double>(Farm->Hash()));
     return H;
 }
 

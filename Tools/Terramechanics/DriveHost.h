@@ -26,6 +26,9 @@ struct FHostOptions
     double FarmStepS = 1.0;                 ///< the water model advances every second
     bool bAdvanceFarm = true;               ///< false when the farm is shared and advanced by its owner
     FFarmWeather Weather;
+    /// --step: the fast step (StepWheels, UpdateGroundUnderWheel with the wheel's scratch, the rut hints and press
+    /// memos), or the reference (StepWheelsReference, GroundUnderWheel afresh, plain presses). The same bits.
+    EStepPath Step = EStepPath::Fast;
 };
 
 class FDriveHost
@@ -68,6 +71,9 @@ public:
     FWheelStepInput In;
     const FVehicleConfig& Config() const { return VehicleConfig; }
     uint64_t StateHash() const;
+    /// StateHash plus the driveline state and the ruts (the farm's, or the vehicle's own) and, with WithFarm, the
+    /// farm's whole state (FAcresFarmRuntime::Hash): the bits a save or a replay needs.
+    uint64_t WholeStateHash(bool bWithFarm = true) const;
 
 private:
     double WheelX(int I) const;

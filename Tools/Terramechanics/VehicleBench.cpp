@@ -138,7 +138,7 @@ void FVehicleBench::Step(const FDriveControls& Controls, double DrawbarN, double
         In.PrescribedSpeedRadS = {Front, Front, Rear, Rear};
     }
     const std::array<FWheelState, WheelCount> Before = Wheels.States;
-    StepWheels(V, Wheels, In, Last);
+    StepWheels(Options.Step, V, Wheels, In, Last);
 
     // Forces on the chassis, in the plane's frame; tyre forces act at the bottom of the rut.
     double Fx = 0.0, Fz = 0.0, My = 0.0, Drag = 0.0;

@@ -50,6 +50,7 @@ struct FBenchOptions
     bool bRuts = false;
     double CompactionLayerM = 0.3;      ///< [m] H_c
     double InitialRutM = 0.0;           ///< [m] ruts of earlier passes along both tracks (with bRuts)
+    EStepPath Step = EStepPath::Fast;   ///< StepWheels or StepWheelsReference (the same bits)
 };
 
 /// One planar vehicle on the stand.

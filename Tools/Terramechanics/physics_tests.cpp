@@ -49,6 +49,13 @@ int main(int Argc, char** Argv)
     }
     testing::InitGoogleTest(&Argc, Argv);
     const int Result = RUN_ALL_TESTS();
+#ifdef GTEST_FLAG_GET
+    const bool bListOnly = GTEST_FLAG_GET(list_tests);
+#else
+    const bool bListOnly = testing::GTEST_FLAG(list_tests);
+#endif
+    if (bListOnly)
+        return Result; // the listing alone (CTest's gtest_discover_tests reads it)
     const testing::UnitTest& Unit = *testing::UnitTest::GetInstance();
     const int Failed = Unit.failed_test_count();
     std::fflush(stdout);

@@ -195,6 +195,71 @@ static void BM_WheelStep(benchmark::State& State)
 }
 BENCHMARK(BM_WheelStep)->Unit(benchmark::kNanosecond)->ComputeStatistics("min", MinOf);
 
+// The same step with StepWheelsReference (the plain sequence of the spec's laws: no cache, no shortcut), the ground
+// looked up afresh and the ruts pressed without hints or memos: what the fast step's caches buy.
+static void BM_WheelStepReference(benchmark::State& State)
+{
+    Host::FHostOptions O;
+    O.bAdvanceFarm = false;
+    O.Step = EStepPath::Reference;
+    const AcreMap::FBox B = AcreMap::FieldBox(1, 1);
+    Host::FDriveHost H(World().Config, World().Map, &World().Farm, O, B.MinX + 30.0, B.MinY + 20.0, 0.0);
+    H.U = 2.0;
+    int Steps = 0;
+    for (auto _ : State)
+    {
+        H.Step(FFleet::Controls(), 0.0);
+        if (++Steps % 120 == 0 && H.X > B.MinX + 330.0)
+            H.X = B.MinX + 30.0;
+    }
+    SetCounters(State, WheelCount, 1.0);
+}
+BENCHMARK(BM_WheelStepReference)->Unit(benchmark::kNanosecond)->ComputeStatistics("min", MinOf);
+
+// One Maxxum on ground that changes under every wheel in every step: F21 with a water content drawn at random for
+// each 4 m cell (0.16 to 0.34 m^3/m^3, so the blend of the four cells around a wheel changes with every 1.7 cm it
+// moves) and random ruts of 1 to 8 cm across the field (the density below the rut changes from cell to cell): the
+// soil state is computed again almost every step, and the flexible sinkage's cache misses with it.
+struct FVariedGround
+{
+    FAcresFarmRuntime Farm = World().Farm;
+    AcreMap::FBox Field = AcreMap::FieldBox(2, 1);
+    FVariedGround()
+    {
+        uint64_t Seed = 12345;
+        auto Next = [&] { // a small LCG: the same field on every run
+            Seed = Seed * 6364136223846793005ull + 1442695040888963407ull;
+            return static_cast<double>(Seed >> 11) / 9007199254740992.0;
+        };
+        for (double X = std::floor(Field.MinX / 4.0) * 4.0; X < Field.MaxX; X += 4.0)
+            for (double Y = std::floor(Field.MinY / 4.0) * 4.0; Y < Field.MaxY; Y += 4.0)
+                Farm.SetTheta(X + 0.5, Y + 0.5, X + 3.5, Y + 3.5, 0.16 + 0.18 * Next());
+        for (int I = 0; I < 40000; ++I)
+            Farm.Wheel(Field.MinX + (Field.MaxX - Field.MinX) * Next(), Field.MinY + (Field.MaxY - Field.MinY) * Next(),
+                       3.2 * Next(), 0.2, 0.2, 0.5, (0.01 + 0.07 * Next()) / RutShare);
+    }
+};
+
+static void BM_WheelStepVariedGround(benchmark::State& State)
+{
+    static FVariedGround Ground;
+    FAcresFarmRuntime Farm = Ground.Farm; // this run's ruts stay out of the next run's field
+    Host::FHostOptions O;
+    O.bAdvanceFarm = false;
+    const double StartX = Ground.Field.MinX + 30.0, Y = 0.5 * (Ground.Field.MinY + Ground.Field.MaxY);
+    Host::FDriveHost H(World().Config, World().Map, &Farm, O, StartX, Y, 0.0);
+    H.U = 2.0;
+    int Steps = 0;
+    for (auto _ : State)
+    {
+        H.Step(FFleet::Controls(), 0.0);
+        if (++Steps % 120 == 0 && H.X > StartX + 300.0)
+            H.X = StartX;
+    }
+    SetCounters(State, WheelCount, 1.0);
+}
+BENCHMARK(BM_WheelStepVariedGround)->Unit(benchmark::kNanosecond)->ComputeStatistics("min", MinOf);
+
 // The whole step of many vehicles, one by one or with their wheels batched (StepWheelsBatch, in blocks of the second
 // argument's vehicles): per wheel and per vehicle.
 static void VehicleStep(benchmark::State& State, bool bBatched)

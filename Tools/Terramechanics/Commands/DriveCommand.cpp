@@ -18,6 +18,7 @@ namespace
 struct FDriveArgs
 {
     std::string Vehicle = "maxxum", RouteFile, Scenario, Surface, FarmState, SaveFarmState, Log, RutMap;
+    std::string Step = "fast";
     std::string Map = "Content/Simulation/ACRE";
     double MaxTimeS = 600.0, SpeedMS = 2.0, RainMmH = 0.0;
     int Gear = 3;
@@ -110,6 +111,9 @@ int RunDrive(const FDriveArgs& A, const FEngineOptions& Engine)
     }
     Host::FHostOptions O;
     O.Weather.RainMmH = A.RainMmH;
+    if (A.Step != "fast" && A.Step != "reference")
+        throw FUsageError("--step " + A.Step + ": valid: fast, reference");
+    O.Step = A.Step == "reference" ? EStepPath::Reference : EStepPath::Fast;
     const std::string SurfaceName = !A.Surface.empty() ? A.Surface : Engine.VehicleSurface;
     if (!SurfaceName.empty())
     {
@@ -235,6 +239,8 @@ int RunDrive(const FDriveArgs& A, const FEngineOptions& Engine)
     RenderRutMap(bFarm ? Farm.Ruts() : H.OwnRuts, RutPng,
                  fmt::format("Ruts after the drive ({}), 0.25 m cells", Scenario ? Scenario->Name : A.RouteFile));
     fmt::print("wrote {}\n", RutPng);
+    // The last line: the whole state at the end (vehicle, driveline, ruts, farm), the same for both --step paths.
+    fmt::print("state hash 0x{:016x}\n", H.WholeStateHash());
     return 0;
 }
 } // namespace
@@ -256,6 +262,7 @@ void AddDriveCommand(CLI::App& App, std::vector<FCommand>& Commands, const FEngi
     D->add_option("--gear", A.Gear, "gear index of the Maxxum (3)");
     D->add_option("--rain-mm-h", A.RainMmH, "rain during the drive [mm/h]");
     D->add_option("--max-time", A.MaxTimeS, "stop after this time [s] (600)");
+    D->add_option("--step", A.Step, "fast (default) or reference: StepWheels or StepWheelsReference (the same bits)");
     D->add_flag("--no-farm", A.bNoFarm, "without the farm runtime: the vehicle keeps its own rut map");
     Commands.push_back({D, [&Engine] { return RunDrive(A, Engine); }});
 }

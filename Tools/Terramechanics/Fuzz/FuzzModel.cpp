@@ -4,6 +4,7 @@
 #include "AcresSimModel.h"
 #include "AcresSoilModel.h"
 #include "AcresVehicleModel.h"
+#include "AcresVehicleStep.h"
 
 #include <cmath>
 #include <cstdlib>
@@ -87,7 +88,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* Data, size_t Size)
         Check(Finite(V));
     Check(P.LoadN >= 0.0 && P.LoadN <= 6.0 * W.StaticLoadN);
     Check(P.LimitN <= P.GripForceN + 1e-9 * (1.0 + P.GripForceN) && std::abs(P.LateralForceN) <= P.GripForceN + 1e-9);
-    // The same ground and motion with the shortcut off: the same load, bit for bit.
-    Check(WheelLoadBisection(W, G, K, State.SlipLag, false) == WheelLoadBisection(W, G, K, State.SlipLag, true));
+    // The fast step's bisection (the flexible-mode shortcut) on the same ground and motion: the same load, bit for bit.
+    FSinkageCache Cache;
+    Check(WheelLoadBisection(W, G, K, State.SlipLag) == WheelLoadBisectionFast(W, G, K, State.SlipLag, Cache));
     return 0;
 }

@@ -1,4 +1,5 @@
-// Tests of the terramechanics command line: the answers and the exit status of bad input.
+// Tests of the terramechanics command line: the answers and the exit status of bad input. The tool runs in a
+// temporary directory of this test run, and every file a test names lies there: the tests write nothing else.
 #include "TestSupport.h"
 
 #include <array>
@@ -10,6 +11,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 #include <sys/wait.h>
+#include <unistd.h>
 
 namespace
 {
@@ -19,10 +21,22 @@ struct FRun
     std::string Out;
 };
 
-// Runs terramechanics with ARGS; stdout and stderr together.
+// The temporary directory of this run (the system's, one per process), made on first use.
+const std::string& TempDir()
+{
+    static const std::string Dir = [] {
+        const std::filesystem::path P =
+            std::filesystem::temp_directory_path() / ("acres-cli-tests-" + std::to_string(::getpid()));
+        std::filesystem::create_directories(P);
+        return P.string();
+    }();
+    return Dir;
+}
+
+// Runs terramechanics with ARGS in TempDir() (its default outputs under out/ land there); stdout and stderr together.
 FRun RunTool(const std::string& Args)
 {
-    const std::string Command = std::string(TERRAMECHANICS_BIN) + " " + Args + " 2>&1";
+    const std::string Command = "cd '" + TempDir() + "' && " + std::string(TERRAMECHANICS_BIN) + " " + Args + " 2>&1";
     FILE* Pipe = ::popen(Command.c_str(), "r");
     FRun R{-1, {}};
     if (!Pipe)
@@ -160,7 +174,7 @@ TEST(Cli, BadTyreInputExitsWithStatus2)
 
 TEST(Cli, DrawbarMainJobWritesTableCsvAndPlot)
 {
-    const std::string Dir = std::string(ACRES_SOURCE_DIR) + "/build/test-out";
+    const std::string Dir = TempDir();
     const FRun R = RunTool("drawbar --slips 0.1,0.2 --csv " + Dir + "/d.csv --plot " + Dir + "/d.png");
     ASSERT_EQ(R.Status, 0) << R.Out;
     EXPECT_NE(R.Out.find("[2/2]"), std::string::npos) << R.Out; // progress
@@ -188,7 +202,7 @@ TEST(Cli, DrawbarPolarisAndBadInput)
     EXPECT_EQ(RunTool("drawbar --slips 0.3:0.1 --no-plot").Status, 2);
     EXPECT_EQ(RunTool("-VehicleSoilClass=peat drawbar --no-plot").Status, 2);
     // A malformed configuration stops with the file, the key and the range.
-    const std::string Dir = std::string(ACRES_SOURCE_DIR) + "/build/test-out";
+    const std::string Dir = TempDir();
     std::filesystem::create_directories(Dir);
     std::ifstream In(std::string(ACRES_SOURCE_DIR) + "/Content/Simulation/tractor.json");
     nlohmann::json J = nlohmann::json::parse(In);
@@ -206,7 +220,7 @@ TEST(Cli, DrawbarPolarisAndBadInput)
 
 TEST(Cli, DriveScenarioF21WritesTheSessionLogAndTheRutMap)
 {
-    const std::string Dir = std::string(ACRES_SOURCE_DIR) + "/build/test-out";
+    const std::string Dir = TempDir();
     std::filesystem::create_directories(Dir);
     const FRun R = RunTool("drive --scenario f21 --max-time 25 --log " + Dir + "/s.csv --rut-map " + Dir +
                            "/r.png --save-farm-state " + Dir + "/farm.sav");
@@ -241,4 +255,30 @@ TEST(Cli, DriveScenarioF21WritesTheSessionLogAndTheRutMap)
     EXPECT_EQ(RunTool("-VehicleSurface=lava drive" + Quiet).Status, 2);
     EXPECT_EQ(RunTool("drive --scenario moon" + Quiet).Status, 2);
     EXPECT_EQ(RunTool("-VehicleSurface=gravel drive" + Quiet).Status, 0);
+}
+
+TEST(Cli, DriveStepPathsPrintTheSameStateHash)
+{
+    // --step reference and --step fast: the last line of stdout is the whole state's hash, the same for both, on F21,
+    // in rain and with the Polaris; a bad --step is refused with exit status 2.
+    const std::string Quiet = " --max-time 4 --log " + TempDir() + "/h.csv --rut-map " + TempDir() + "/h.png";
+    auto LastLine = [](const std::string& Out) {
+        const size_t End = Out.find_last_not_of('\n');
+        const size_t Start = Out.rfind('\n', End);
+        return Out.substr(Start == std::string::npos ? 0 : Start + 1, End - (Start == std::string::npos ? 0 : Start + 1) + 1);
+    };
+    for (const std::string Case : {"", " --rain-mm-h 30", " --vehicle polaris"})
+    {
+        const FRun Fast = RunTool("drive --scenario f21 --step fast" + Case + Quiet);
+        const FRun Reference = RunTool("drive --scenario f21 --step reference" + Case + Quiet);
+        ASSERT_EQ(Fast.Status, 0) << Fast.Out;
+        ASSERT_EQ(Reference.Status, 0) << Reference.Out;
+        const std::string A = LastLine(Fast.Out), B = LastLine(Reference.Out);
+        EXPECT_EQ(A.rfind("state hash 0x", 0), 0u) << A;
+        EXPECT_EQ(A.size(), std::string("state hash 0x").size() + 16) << A;
+        EXPECT_EQ(A, B) << Case;
+    }
+    const FRun Bad = RunTool("drive --step slow" + Quiet);
+    EXPECT_EQ(Bad.Status, 2);
+    EXPECT_NE(Bad.Out.find("valid: fast, reference"), std::string::npos) << Bad.Out;
 }

@@ -1,4 +1,5 @@
-// Golden state hashes: the F21 scenario (the game host with the farm) and the drawbar sweep (the test stand).
+// Regression goldens: the state hashes of the F21 scenario (the game host with the farm) and of the drawbar sweep
+// (the test stand), captured from the program. They show that the bits did not change, not that the model is right.
 // The same code on the same toolchain and flags must give the same bits. A hash is kept per toolchain (compiler,
 // version, build type, sanitizers) in Tests/GoldenHashes.h; on a toolchain without an entry the test is skipped
 // with the values to add (Docs/Testing.md).

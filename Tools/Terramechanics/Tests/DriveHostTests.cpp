@@ -288,7 +288,8 @@ TEST(Batch, FastBisectionIsTheReferenceBisection)
         K.CompressionM = U(Rng) * 0.2;
         K.CompressionRateMS = (U(Rng) - 0.5) * 0.2;
         const double Lag = U(Rng) * 0.9;
-        const double Fast = WheelLoadBisection(W, G, K, Lag, true), Plain = WheelLoadBisection(W, G, K, Lag, false);
+        FSinkageCache Cache;
+        const double Fast = WheelLoadBisectionFast(W, G, K, Lag, Cache), Plain = WheelLoadBisection(W, G, K, Lag);
         ASSERT_EQ(Fast, Plain) << I;
         Flexible += TyreOnSoil(G.Soil, W.Tyre, Fast, Lag).Mode == ETyreMode::Flexible;
     }
@@ -329,20 +330,23 @@ TEST(Batch, BatchBisectionIsTheReferenceBisection)
         }
         std::vector<const FGroundSample*> GroundPtrs;
         std::vector<const FWheelKinematics*> MotionPtrs;
-        std::vector<FWheelState*> StatePtrs;
+        std::vector<double> SlipLags;
+        std::vector<FSinkageCache> Caches(Size);
+        std::vector<FSinkageCache*> CachePtrs;
         for (size_t I = 0; I < Size; ++I)
-            GroundPtrs.push_back(&Grounds[I]), MotionPtrs.push_back(&Motions[I]), StatePtrs.push_back(&States[I]);
+            GroundPtrs.push_back(&Grounds[I]), MotionPtrs.push_back(&Motions[I]), SlipLags.push_back(States[I].SlipLag),
+                CachePtrs.push_back(&Caches[I]);
         for (int Pass = 0; Pass < 2; ++Pass) // cold caches, then warm ones
         {
             std::vector<double> Loads(Size, -1.0);
-            WheelLoadBisectionBatch(Wheels, GroundPtrs, MotionPtrs, StatePtrs, Loads);
+            WheelLoadBisectionBatch(Wheels, GroundPtrs, MotionPtrs, SlipLags, CachePtrs, Loads);
             for (size_t I = 0; I < Size; ++I)
             {
-                const double Plain = WheelLoadBisection(*Wheels[I], Grounds[I], Motions[I], States[I].SlipLag, false);
+                const double Plain = WheelLoadBisection(*Wheels[I], Grounds[I], Motions[I], States[I].SlipLag);
                 ASSERT_EQ(std::memcmp(&Loads[I], &Plain, sizeof(double)), 0) << Size << " " << I << " " << Pass;
                 Off += Plain == 0.0;
-                Flat += Grounds[I].Model == EGroundModel::SoilLibrary && Plain > States[I].SinkageCache.ThresholdN &&
-                        States[I].SinkageCache.Matches(Grounds[I].Soil, Wheels[I]->Tyre);
+                Flat += Grounds[I].Model == EGroundModel::SoilLibrary && Plain > Caches[I].ThresholdN &&
+                        Caches[I].Matches(Grounds[I].Soil, Wheels[I]->Tyre);
             }
         }
     }
@@ -585,132 +589,6 @@ TEST(Optimisations, WheelSpeedSolveIsTheBisectionRoot)
     EXPECT_GT(Clamped, 10);  // roots on the friction-circle limit (a kink)
 }
 
-TEST(Optimisations, KnownFlatSinkageChangesNoBit)
-{
-    // PrepareWheel hands TyreOnSoil the flexible sinkage z_f of its bisection's cache instead of computing
-    // (p_g / k)^(1/n) again: every output of the contact keeps its bits, over random soils, loads, slips and ruts.
-    std::mt19937_64 Rng(17);
-    std::uniform_real_distribution<double> U(0.0, 1.0);
-    const FTyreParams T = MakeVehicleWheels(Tractor().Vehicle).Params[RL].Tyre;
-    int Flexible = 0;
-    for (int I = 0; I < 20000; ++I)
-    {
-        const FSoilClass& C = SoilClassAt(static_cast<int>(U(Rng) * 7));
-        const FSoilState S = SoilStateAt(C, C.ThetaResidual + U(Rng) * 0.4, C.LooseDensityKgM3 + U(Rng) * 500.0);
-        const double N = 40000.0 * U(Rng), Lag = U(Rng) * 0.9, Rut = U(Rng) < 0.5 ? 0.0 : 0.05 * U(Rng);
-        const double Zf = std::pow(T.GroundPressurePa() / (S.BekkerKc / T.WidthM + S.BekkerKphi), 1.0 / S.BekkerN);
-        const FTyreContact A = TyreOnSoil(S, T, N, Lag, Rut, 0.35), B = TyreOnSoil(S, T, N, Lag, Rut, 0.35, Zf);
-        ASSERT_EQ(A.Mode, B.Mode) << I;
-        for (auto Field : {&FTyreContact::RigidSinkageM, &FTyreContact::RigidPressurePa, &FTyreContact::SinkageM,
-                           &FTyreContact::SinkageNoSlipM, &FTyreContact::SlipSinkageM, &FTyreContact::FlatLengthM,
-                           &FTyreContact::DeflectionM, &FTyreContact::WheelDepthM, &FTyreContact::ContactLengthM,
-                           &FTyreContact::PressurePa, &FTyreContact::CompactionResistanceN,
-                           &FTyreContact::BulldozingResistanceN, &FTyreContact::LugEmbedding,
-                           &FTyreContact::ShearCapacityN})
-            ASSERT_EQ(std::memcmp(&(A.*Field), &(B.*Field), sizeof(double)), 0) << I;
-        Flexible += A.Mode == ETyreMode::Flexible;
-    }
-    EXPECT_GT(Flexible, 1000); // the known value was used
-}
-
-TEST(Optimisations, CompactionMemoChangesNoBit)
-{
-    // TyreOnSoil with a wheel's FCompactionMemo (the powers z_s^(n+1) and z_r^(n+1) kept while their inputs keep
-    // their bits) against TyreOnSoil without one: every output the same, over a sequence that draws soils and ruts
-    // from small pools (so the memo is mostly reused) and loads at random; FPowMemo against std::pow, NaN included.
-    std::mt19937_64 Rng(29);
-    std::uniform_real_distribution<double> U(0.0, 1.0);
-    const FTyreParams T = MakeVehicleWheels(Tractor().Vehicle).Params[RL].Tyre;
-    std::vector<FSoilState> Soils;
-    for (int I = 0; I < 4; ++I)
-    {
-        const FSoilClass& C = SoilClassAt(static_cast<int>(U(Rng) * 7));
-        Soils.push_back(SoilStateAt(C, C.ThetaResidual + U(Rng) * 0.4, C.LooseDensityKgM3 + U(Rng) * 500.0));
-    }
-    const double Ruts[] = {0.0, 0.012, 0.03, 0.2};
-    FCompactionMemo Memo;
-    int Flexible = 0, Worked = 0;
-    for (int I = 0; I < 40000; ++I)
-    {
-        const FSoilState& S = Soils[static_cast<size_t>(I / 97) % Soils.size()];
-        const double Rut = Ruts[static_cast<size_t>(I / 13) % 4], N = 40000.0 * U(Rng), Lag = U(Rng) * 0.9;
-        const double ZMax = I % 7 == 0 ? 0.05 : 0.35;
-        const FTyreContact A = TyreOnSoil(S, T, N, Lag, Rut, ZMax), B = TyreOnSoil(S, T, N, Lag, Rut, ZMax, NAN, &Memo);
-        ASSERT_EQ(A.Mode, B.Mode) << I;
-        for (auto Field : {&FTyreContact::SinkageNoSlipM, &FTyreContact::WheelDepthM, &FTyreContact::ContactLengthM,
-                           &FTyreContact::CompactionResistanceN, &FTyreContact::BulldozingResistanceN,
-                           &FTyreContact::ShearCapacityN})
-            ASSERT_EQ(std::memcmp(&(A.*Field), &(B.*Field), sizeof(double)), 0) << I;
-        Flexible += A.Mode == ETyreMode::Flexible;
-        Worked += A.CompactionResistanceN > 0.0;
-    }
-    EXPECT_GT(Flexible, 5000);
-    EXPECT_GT(Worked, 20000);
-    FPowMemo P;
-    for (double Base : {double(NAN), 1.0, 0.0, 0.3, 0.3, -0.0, double(INFINITY), 0.3})
-        for (double Exponent : {double(NAN), 2.0, 1.25, 1.25, 0.0})
-        {
-            const double A = P.Of(Base, Exponent), B = std::pow(Base, Exponent);
-            ASSERT_EQ(std::memcmp(&A, &B, sizeof A), 0) << Base << " " << Exponent;
-        }
-}
-
-TEST(Optimisations, KnownFlexibleModeChangesNoOtherBit)
-{
-    // TyreOnSoil told the load above which the mode is flexible (the N* PrepareWheel's bisection keeps in the wheel's
-    // sinkage cache) skips z_0 and p_gcr there (left 0); every other output is that of the plain call, bit for bit, for
-    // random soils, both Maxxum tyres, loads from 0.5 N* to 2 N*, and at N* itself and the next double above it.
-    std::mt19937_64 Rng(31);
-    std::uniform_real_distribution<double> U(0.0, 1.0);
-    const FVehicleWheels Wheels = MakeVehicleWheels(Tractor().Vehicle);
-    const double FTyreContact::*Fields[] = {
-        &FTyreContact::LoadN, &FTyreContact::BekkerKPaM, &FTyreContact::SinkageM, &FTyreContact::SinkageNoSlipM,
-        &FTyreContact::SlipSinkageM, &FTyreContact::WheelDepthM, &FTyreContact::RutDepthM, &FTyreContact::FlatLengthM,
-        &FTyreContact::DeflectionM, &FTyreContact::ContactLengthM, &FTyreContact::ContactAreaM2,
-        &FTyreContact::PressurePa, &FTyreContact::CompactionResistanceN, &FTyreContact::BulldozingResistanceN,
-        &FTyreContact::LugEmbedding, &FTyreContact::LugRatio, &FTyreContact::SoilCapacityN,
-        &FTyreContact::InterfaceCapacityN, &FTyreContact::InterfaceShare, &FTyreContact::ShearCapacityN,
-        &FTyreContact::GripRatio, &FTyreContact::ShearModulusM, &FTyreContact::RelaxationLengthM};
-    int Skipped = 0, Computed = 0; // of the random loads
-    for (int I = 0; I < 3000; ++I)
-    {
-        const FWheelParams& W = Wheels.Params[I % 2 ? RL : FL];
-        const FSoilClass& C = SoilClassAt(static_cast<int>(U(Rng) * 7));
-        FGroundSample G;
-        G.Model = EGroundModel::SoilLibrary;
-        G.Soil = SoilStateAt(C, C.ThetaResidual + U(Rng) * 0.4, C.LooseDensityKgM3 + U(Rng) * 500.0);
-        G.RutDepthM = I % 3 == 0 ? 0.02 * U(Rng) : 0.0;
-        FWheelKinematics K;
-        K.CompressionM = StaticCompressionM(W);
-        FWheelState S;
-        PrepareWheel(W, G, K, S, DefaultStepS); // fills the sinkage cache: z_f and N*
-        ASSERT_TRUE(S.SinkageCache.Matches(G.Soil, W.Tyre)) << I;
-        const double Star = S.SinkageCache.ThresholdN, Flat = S.SinkageCache.FlatSinkageM;
-        const double Lag = 0.9 * U(Rng), ZMax = I % 5 == 0 ? 0.02 : 0.35;
-        const double Random = Star * (0.5 + 1.5 * U(Rng));
-        for (double N : {Random, Star, std::nextafter(Star, INFINITY)})
-        {
-            const FTyreContact A = TyreOnSoil(G.Soil, W.Tyre, N, Lag, G.RutDepthM, ZMax, Flat);
-            FTyreContact B;
-            TyreOnSoil(G.Soil, W.Tyre, N, Lag, G.RutDepthM, ZMax, Flat, Star, nullptr, B);
-            ASSERT_EQ(A.Mode, B.Mode) << I;
-            for (const auto Field : Fields)
-                ASSERT_EQ(std::memcmp(&(A.*Field), &(B.*Field), sizeof(double)), 0) << I << " " << N;
-            const bool bSkipped = N > Star;
-            ASSERT_TRUE(A.bRigidComputed) << I;
-            ASSERT_EQ(B.bRigidComputed, !bSkipped) << I;
-            ASSERT_EQ(B.RigidSinkageM, bSkipped ? 0.0 : A.RigidSinkageM) << I;
-            ASSERT_EQ(B.RigidPressurePa, bSkipped ? 0.0 : A.RigidPressurePa) << I;
-            ASSERT_GT(A.RigidPressurePa, bSkipped ? W.Tyre.GroundPressurePa() : 0.0) << I; // flexible there, indeed
-            Skipped += N == Random && bSkipped;
-            Computed += N == Random && !bSkipped;
-        }
-    }
-    // Both sides of N* were drawn (the random loads lie above it with odds 2 in 3).
-    EXPECT_GT(Skipped, 1500);
-    EXPECT_GT(Computed, 500);
-}
-
 TEST(Optimisations, SaturatingTanhIsTanh)
 {
     // SaturatingTanh answers |x| >= 19.5 with +-1 instead of calling std::tanh: the same bits as std::tanh at every
@@ -791,9 +669,10 @@ TEST(Optimisations, FootprintCellsAreFloorToInt)
 
 TEST(Optimisations, SettleReusesTheSolvesShear)
 {
-    // SettleWheels takes F_s and j from the driveline solve's last trial when it was at the solved speed (FShearMemo)
-    // instead of computing them again: the same forces and states, bit for bit, as with the memo cleared, over
-    // random soils, loads, speeds, gears, throttles, brakes and differential locks.
+    // SettleWheels takes F_s and j from the driveline solve's last trial when it was at the solved speed
+    // (FSolvedShear, an output of the solve) instead of computing them again: the same speeds as the plain solve, and
+    // the same forces and states, bit for bit, as the plain SettleWheels, over random soils, loads, speeds, gears,
+    // throttles, brakes and differential locks.
     std::mt19937_64 Rng(29);
     std::uniform_real_distribution<double> U(0.0, 1.0);
     FVehicleParameters Vp = Tractor().Vehicle;
@@ -824,14 +703,18 @@ TEST(Optimisations, SettleReusesTheSolvesShear)
         Controls.Gear = static_cast<int>(U(Rng) * 6.0) - 1;
         Controls.Throttle = U(Rng);
         Controls.Brake = U(Rng) < 0.3 ? U(Rng) : 0.0;
-        SolveDriveline(Vp.Driveline, Controls, P, Wheels.States, Wheels.Driveline, Dt);
         std::array<FWheelState, WheelCount> Plain = Wheels.States;
-        for (FWheelState& S : Plain)
-            S.ShearMemo = {};
+        FDrivelineState PlainDriveline = Wheels.Driveline;
+        FSolvedShear Solved;
+        SolveDriveline(Vp.Driveline, Controls, P, Wheels.States, Wheels.Driveline, Dt, Solved);
+        SolveDriveline(Vp.Driveline, Controls, P, Plain, PlainDriveline, Dt);
+        ASSERT_EQ(std::memcmp(&PlainDriveline.EngineSpeedRadS, &Wheels.Driveline.EngineSpeedRadS, sizeof(double)), 0) << I;
+        ASSERT_EQ(std::memcmp(&PlainDriveline.AxleTorqueNm, &Wheels.Driveline.AxleTorqueNm, sizeof(double)), 0) << I;
+        ASSERT_EQ(PlainDriveline.bClutchLocked, Wheels.Driveline.bClutchLocked) << I;
         std::array<FWheelForces, WheelCount> A, B;
-        for (const FWheelState& S : Wheels.States)
-            Reused += S.ShearMemo.Holds(S.SpeedRadS, S.ShearDisplacementM, Dt);
-        SettleWheels(P, Wheels.States, A, Dt);
+        for (int W = 0; W < WheelCount; ++W)
+            Reused += Solved.Wheels[W].bKnown && Solved.Wheels[W].SpeedRadS == Wheels.States[W].SpeedRadS;
+        SettleWheels(P, Wheels.States, Solved, A, Dt);
         SettleWheels(P, Plain, B, Dt);
         ASSERT_EQ(std::memcmp(A.data(), B.data(), sizeof A), 0) << I;
         for (int W = 0; W < WheelCount; ++W)
@@ -974,8 +857,7 @@ TEST(LargePages, TheKernelGivesLargePagesWhereItOffersThem)
         P[I] = 1;
     const long Kb = HugePagesKbAt(P + LargePageBytes);
     LargePageMemory().deallocate(P, Bytes, 64);
-    if ((Mode == "always" || Mode == "madvise") && !bAddressSanitizer)
-        EXPECT_GE(Kb, 2048) << "THP is " << Mode;
-    else
-        EXPECT_GE(Kb, 0) << "THP is '" << Mode << "'"; // no THP (or a sanitizer build): aligned only
+    if (!((Mode == "always" || Mode == "madvise") && !bAddressSanitizer))
+        GTEST_SKIP() << "THP is '" << Mode << "' (or a sanitizer build): no large pages to check, the blocks are aligned only";
+    EXPECT_GE(Kb, 2048) << "THP is " << Mode;
 }

@@ -1,4 +1,5 @@
-// GoldenHashes.h: the state hashes of the F21 scenario (20 s of the game host with the farm) and of the drawbar sweep
+// GoldenHashes.h: regression goldens (values captured from the program, not evidence that the model is right): the
+// state hashes of the F21 scenario (20 s of the game host with the farm) and of the drawbar sweep
 // on firm loam, per toolchain. A change of the model or of its arithmetic changes them: update them in the same
 // commit, with the reason. The toolchain key is COMPILER-VERSION-BUILDTYPE[-asan], from CMake.
 #pragma once

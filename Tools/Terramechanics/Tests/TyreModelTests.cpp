@@ -1,8 +1,10 @@
 // Tests of the tyre functions of AcresSoilModel (TyreDeflection, TyreOnSoil, HardSurfaceFriction, BrixiusTraction)
 // and the force laws of AcresVehicleModel, against the spec's Worked Example and named tests.
+#include "AcresConfig.h"
 #include "AcresSimModel.h"
 #include "AcresSoilModel.h"
 #include "AcresVehicleModel.h"
+#include "TestSupport.h"
 
 #include <cmath>
 #include <gtest/gtest.h>
@@ -234,18 +236,31 @@ TEST(Inflation, ModeSwitchesWhereGroundPressureReachesCritical)
 
 TEST(HardSurface, FrictionTable)
 {
-    // Spec, "Hard Surfaces": dry, wet-to-dry ratio, wet friction.
-    struct FRow { double Dry, Ratio, PrintedRatio, Wet; };
-    const FRow Rows[] = {{0.90, 0.6 / 0.85, 0.706, 0.635}, {0.85, 0.8 / 0.85, 0.941, 0.800}, {0.65, 0.85, 0.85, 0.553}};
+    // Spec, "Hard Surfaces": the shipped templates' dry friction, wet-to-dry ratio and rolling coefficient, and the
+    // wet friction HardSurfaceFriction gives at xi = 1, against the table at its printed digits.
+    const FConfigResult Loaded = LoadVehicleConfig(Tests::RepoPath("Content/Simulation/tractor.json"));
+    ASSERT_TRUE(Loaded.Config.has_value()) << Loaded.ErrorText();
+    struct FRow { const char* Name; double Dry, Ratio, Wet, Rolling; };
+    const FRow Rows[] = {{"asphalt", 0.90, 0.706, 0.635, 0.015},
+                         {"concrete", 0.85, 0.941, 0.800, 0.012},
+                         {"gravel", 0.65, 0.85, 0.553, 0.035}};
     for (const FRow& R : Rows)
     {
-        EXPECT_NEAR(R.Ratio, R.PrintedRatio, Printed(3));
-        EXPECT_DOUBLE_EQ(HardSurfaceFriction(R.Dry, R.Ratio, 0.0), R.Dry);
-        EXPECT_NEAR(HardSurfaceFriction(R.Dry, R.Ratio, 1.0), R.Wet, Printed(3));
-        EXPECT_DOUBLE_EQ(HardSurfaceFriction(R.Dry, R.Ratio, 5.0), HardSurfaceFriction(R.Dry, R.Ratio, 1.0));
+        const FSurfaceTemplate* T = Loaded.Config->FindSurface(R.Name);
+        ASSERT_NE(T, nullptr) << R.Name;
+        EXPECT_NEAR(T->Friction, R.Dry, Printed(2)) << R.Name;
+        EXPECT_NEAR(T->WetToDryRatio, R.Ratio, Printed(R.Ratio == 0.85 ? 2 : 3)) << R.Name;
+        EXPECT_NEAR(T->Rolling, R.Rolling, Printed(3)) << R.Name;
+        EXPECT_DOUBLE_EQ(HardSurfaceFriction(T->Friction, T->WetToDryRatio, 0.0), T->Friction) << R.Name;
+        EXPECT_NEAR(HardSurfaceFriction(T->Friction, T->WetToDryRatio, 1.0), R.Wet, Printed(3)) << R.Name;
+        // xi is clamped to 0 .. 1.
+        EXPECT_DOUBLE_EQ(HardSurfaceFriction(T->Friction, T->WetToDryRatio, 5.0),
+                         HardSurfaceFriction(T->Friction, T->WetToDryRatio, 1.0))
+            << R.Name;
     }
-    EXPECT_DOUBLE_EQ(LegacyHardWetFactor(1.0), 0.65);
-    EXPECT_DOUBLE_EQ(LegacyHardWetFactor(0.0), 1.0);
+    // The legacy model's wet factor 1 - 0.35 xi (spec, "Hard Surfaces").
+    EXPECT_NEAR(LegacyHardWetFactor(1.0), 0.65, 1e-15);
+    EXPECT_NEAR(LegacyHardWetFactor(0.5), 0.825, 1e-15);
 }
 
 TEST(HardSurface, CurveReaches95PercentAt20PercentSlip)

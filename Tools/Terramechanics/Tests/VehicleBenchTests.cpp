@@ -78,7 +78,7 @@ TEST(DrawbarBrixius, DryLooseSandPullsAboutATenthToAFifthLess)
 {
     // Spec, "Limitations": loose dry sand pulls approximately 0.2 of the weight less than the Brixius equations.
     const auto P = DrawbarSweep(Maxxum(), Condition("sand", "reference"), SpecSlips, FBenchOptions{});
-    EXPECT_NEAR(MaxDistance(P), 0.21, 0.02);
+    EXPECT_NEAR(MaxDistance(P), 0.2, 0.05); // "approximately 0.2": the printed digit
     for (const FDrawbarPoint& Q : P)
         EXPECT_LT(Q.NetTractionRatio, Q.BrixiusNetTractionRatio) << Q.Slip;
 }

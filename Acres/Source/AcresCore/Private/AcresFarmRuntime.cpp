@@ -175,14 +175,17 @@ double FAcresFarmRuntime::RutVolumeM3(uint32_t C, uint32_t R) const
     return RutMap.ChunkVolumeM3(OriginX + (C + 0.5) * WaterCellM, OriginY + (R + 0.5) * WaterCellM);
 }
 
-FFarmSample FAcresFarmRuntime::Sample(double X, double Y, const FSoilClass* Class, double DensityKgM3) const
+FFarmSample FAcresFarmRuntime::Sample(double X, double Y, const FSoilClass* Class, double DensityKgM3,
+                                      int64_t* WaterCell) const
 {
-    return Sample(X, Y, Class, DensityKgM3, RutMap.CellAt(X, Y));
+    return Sample(X, Y, Class, DensityKgM3, RutMap.CellAt(X, Y), WaterCell);
 }
 
 FFarmSample FAcresFarmRuntime::Sample(double X, double Y, const FSoilClass* Class, double DensityKgM3,
-                                      const FRutMap::FCellView& Cell) const
+                                      const FRutMap::FCellView& Cell, int64_t* WaterCell) const
 {
+    if (WaterCell)
+        *WaterCell = -1;
     // The chunk of the point is its water cell's chunk: Cell carries the cell's rut and the cell's rut volume.
     FFarmSample S;
     S.RutDepthM = Cell.DepthM;
@@ -192,7 +195,8 @@ FFarmSample FAcresFarmRuntime::Sample(double X, double Y, const FSoilClass* Clas
         return S; // outside the farm: the template's values stay with the caller
     S.bOnFarm = true;
     const size_t I = Index(C, R);
-    S.Cell = static_cast<int64_t>(I);
+    if (WaterCell)
+        *WaterCell = static_cast<int64_t>(I);
     // Standing water fills the ruts first, then covers the cell.
     const double RutVolume = Cell.ChunkVolumeM3;
     const double Fill = RutVolume > 0.0 ? std::min(1.0, Pond[I] / RutVolume) : 0.0;
@@ -433,7 +437,7 @@ bool FAcresFarmRuntime::Deserialize(const std::string& Bytes, const std::string&
             return false;
         }
         LastKey = Key;
-        FRutMap::FChunk& C = Next.RutMap.AllChunks()[Key];
+        FRutMap::FChunk C;
         R.Bytes(C.Depth, sizeof C.Depth);
         R.Bytes(C.Tilled, sizeof C.Tilled);
         double Volume = 0.0;
@@ -447,6 +451,7 @@ bool FAcresFarmRuntime::Deserialize(const std::string& Bytes, const std::string&
             Volume += D * FRutMap::DepthUnitM * RutCellM * RutCellM;
         }
         C.VolumeM3 = static_cast<float>(Volume);
+        Next.RutMap.RestoreChunk(Key, C);
     }
     const uint64_t End = R.Get<uint64_t>();
     if (!R.bGood || End != 0x454e44534156454eull || R.At != Bytes.size())

@@ -216,12 +216,21 @@ uint16_t Quantize(double DepthM)
     // Round to the nearest 10 um; the depth is in 0 .. 0.35 m, so + 0.5 and truncation is the rounding.
     return static_cast<uint16_t>(std::clamp(DepthM, 0.0, MaxRutDepthM) / FRutMap::DepthUnitM + 0.5);
 }
-void SetChunkDepth(FRutMap::FChunk& C, int Index, uint16_t Depth)
+} // namespace
+
+void FRutMap::SetDepth(FChunk& C, int Index, uint16_t Depth)
 {
+    if (Depth < C.Depth[Index])
+        ++Lowerings;
     C.VolumeM3 += static_cast<float>((static_cast<double>(Depth) - C.Depth[Index]) * FRutMap::DepthUnitM * CellAreaM2);
     C.Depth[Index] = Depth;
 }
-} // namespace
+
+void FRutMap::RestoreChunk(uint64_t Key, const FChunk& Chunk)
+{
+    ++Lowerings; // a whole chunk at once: its cells may be shallower than those it replaces
+    Chunks[Key] = Chunk;
+}
 
 double FRutMap::DepthAt(double XM, double YM) const
 {
@@ -248,15 +257,14 @@ void FRutMap::Press(double XM, double YM, double WheelDepthM)
     if (New == (Existing ? Existing->Depth[Index] : 0))
         return; // the rut is already as deep: no change, and no chunk is made for nothing
     FChunk& C = Get(CellOf(XM), CellOf(YM), Index);
-    SetChunkDepth(C, Index, New);
+    SetDepth(C, Index, New);
 }
 
 void FRutMap::Till(double XM, double YM)
 {
-    ++Lowerings;
     int Index = 0;
     FChunk& C = Get(CellOf(XM), CellOf(YM), Index);
-    SetChunkDepth(C, Index, 0);
+    SetDepth(C, Index, 0);
     C.Tilled[Index >> 3] = static_cast<uint8_t>(C.Tilled[Index >> 3] | (1u << (Index & 7)));
 }
 
@@ -351,7 +359,7 @@ void FRutMap::PressFootprint(double XM, double YM, const FSinCos& Heading, doubl
             if (Hint)
                 Hint->Remember(Key, Chunk, Generation);
         }
-        SetChunkDepth(*Chunk, Index, Target);
+        SetDepth(*Chunk, Index, Target);
         Least = Target;
     };
     if (!Memo)
@@ -359,12 +367,30 @@ void FRutMap::PressFootprint(double XM, double YM, const FSinCos& Heading, doubl
         ForEachFootprintCell(XM, YM, Heading, BackM, AheadM, WidthM, true, Press);
         return;
     }
-    double Margins[4];
+    double Margins[4] = {0.0, 0.0, 0.0, 0.0}; // the scalar walk measures none: a memo without margins skips nothing
     const bool bMargins = ForEachFootprintCell(XM, YM, Heading, BackM, AheadM, WidthM, true, Press, Margins);
     // Every cell the walk visited holds at least Least now. Lowerings is read after the walk: a walk only deepens.
     *Memo = FPressMemo{bMargins, Least, Along, Generation,
                        Lowerings, XM, YM, BackM, AheadM, WidthM, Heading.Cos, Heading.Sin,
                        Margins[0], Margins[1], Margins[2], Margins[3]};
+}
+
+uint64_t FRutMap::Hash() const
+{
+    std::vector<uint64_t> Keys;
+    Keys.reserve(Chunks.size());
+    for (const auto& [Key, C] : Chunks)
+        Keys.push_back(Key);
+    std::sort(Keys.begin(), Keys.end());
+    uint64_t H = FnvOffsetBasis;
+    for (uint64_t Key : Keys)
+    {
+        const FChunk& C = Chunks.at(Key);
+        H = Fnv1a(&Key, sizeof Key, H);
+        H = Fnv1a(C.Depth, sizeof C.Depth, H);
+        H = Fnv1a(C.Tilled, sizeof C.Tilled, H);
+    }
+    return H;
 }
 
 size_t FRutMap::CellCountDriven() const

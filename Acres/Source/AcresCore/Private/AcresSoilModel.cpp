@@ -495,12 +495,43 @@ double RollingResistanceTorqueNm(double RollingCoefficient, double LoadN, double
     return std::min(RollingCoefficient, MaxRollingCoefficient) * std::max(0.0, LoadN) * RadiusM;
 }
 
-// ---- Tyre on soil -----------------------------------------------------------------------------------------
+// ---- Tyre on soil: the laws of TyreOnSoil ----------------------------------------------------------------
+
+namespace
+{
+// z_max as the model uses it: a non-finite key gives 0, a negative one 0 (the loader refuses both).
+double SinkageLimitM(double MaxSinkageM) { return std::isfinite(MaxSinkageM) ? std::max(0.0, MaxSinkageM) : 0.0; }
+} // namespace
+
+double BekkerModulusPaM(double Kc, double Kphi, double WidthM) { return Kc / WidthM + Kphi; }
 
 double BekkerRigidSinkageM(double LoadN, double Kc, double Kphi, double N, double WidthM, double RadiusM)
 {
     const double Base = 3.0 * LoadN / ((3.0 - N) * (Kc + WidthM * Kphi) * std::sqrt(2.0 * RadiusM));
     return std::pow(std::max(0.0, Base), 2.0 / (2.0 * N + 1.0));
+}
+
+double BekkerPressurePa(double BekkerKPaM, double N, double SinkageM) { return BekkerKPaM * std::pow(SinkageM, N); }
+
+double FlexibleSinkageM(double GroundPressurePa, double BekkerKPaM, double N)
+{
+    return std::pow(GroundPressurePa / BekkerKPaM, 1.0 / N);
+}
+
+double FlexibleThresholdLoadN(double FlexibleSinkage, double Kc, double Kphi, double N, double WidthM, double RadiusM)
+{
+    return std::pow(FlexibleSinkage, (2.0 * N + 1.0) / 2.0) * (3.0 - N) * (Kc + WidthM * Kphi) *
+           std::sqrt(2.0 * RadiusM) / 3.0;
+}
+
+double FlexibleFlatLengthM(double LoadN, double WidthM, double GroundPressurePa, double RadiusM)
+{
+    return std::min(LoadN / (WidthM * GroundPressurePa), 1.6 * RadiusM);
+}
+
+double FlexibleDeflectionM(double RadiusM, double FlatLengthM)
+{
+    return RadiusM - std::sqrt(RadiusM * RadiusM - FlatLengthM * FlatLengthM / 4.0);
 }
 
 double LyaskoSlipSinkageM(double SinkageM, double SlipLag)
@@ -509,64 +540,137 @@ double LyaskoSlipSinkageM(double SinkageM, double SlipLag)
     return SinkageM * (1.0 + S) / (1.0 - 0.5 * S);
 }
 
-double BekkerCompactionWorkN(double WidthM, double BekkerKPaM, double N, double SinkageM, double RutDepthM,
-                             FCompactionMemo* Memo)
+namespace
 {
-    const double Zr = std::clamp(RutDepthM, 0.0, SinkageM);
-    const double PowS = Memo ? Memo->Sinkage.Of(SinkageM, N + 1.0) : std::pow(SinkageM, N + 1.0);
-    const double PowR = Memo ? Memo->Rut.Of(Zr, N + 1.0) : std::pow(Zr, N + 1.0);
-    return WidthM * BekkerKPaM * (PowS - PowR) / (N + 1.0);
+// The flexible mode at its sinkage z_f: l_f, delta, z_s, z_j (the part TyreSinkage and FlexibleTyreSinkage share).
+void FlexibleMode(const FTyreParams& Tyre, double LoadN, double SlipLag, double ZMax, double FlatSinkage,
+                  FTyreSinkage& Z)
+{
+    Z.Mode = ETyreMode::Flexible;
+    Z.SinkageM = FlatSinkage;
+    Z.FlatLengthM = FlexibleFlatLengthM(LoadN, Tyre.WidthM, Tyre.GroundPressurePa(), Tyre.RadiusM);
+    Z.DeflectionM = FlexibleDeflectionM(Tyre.RadiusM, Z.FlatLengthM);
+    Z.SinkageNoSlipM = std::min(Z.SinkageM, ZMax);
+    Z.SlipSinkageM = std::min(LyaskoSlipSinkageM(Z.SinkageM, SlipLag), ZMax);
 }
+} // namespace
 
 FTyreSinkage TyreSinkage(const FSoilState& Soil, const FTyreParams& Tyre, double LoadN, double SlipLag,
-                         double MaxSinkageM, double FlatSinkageM, double FlexibleAboveN)
+                         double MaxSinkageM)
 {
     FTyreSinkage Z;
     if (!(LoadN > 0.0) || !std::isfinite(LoadN))
         return Z;
-    const double R = Tyre.RadiusM, B = Tyre.WidthM, N = LoadN;
-    const double ZMax = std::isfinite(MaxSinkageM) ? std::max(0.0, MaxSinkageM) : 0.0;
-    const double Kc = Soil.BekkerKc, Kphi = Soil.BekkerKphi, Nb = Soil.BekkerN;
-    const double K = Kc / B + Kphi;
+    const double ZMax = SinkageLimitM(MaxSinkageM);
+    const double Nb = Soil.BekkerN;
+    const double K = BekkerModulusPaM(Soil.BekkerKc, Soil.BekkerKphi, Tyre.WidthM);
     const double Pg = Tyre.GroundPressurePa();
-    // Above the caller's N* the mode is flexible: p_gcr(N) > p_g by far more than its rounding (FLoadSearch::Start).
-    const bool bKnownFlexible = Tyre.InflationPa > 0.0 && N > FlexibleAboveN && !std::isnan(FlatSinkageM);
-    // Rigid wheel first (Bekker); clarification 2: (k_c + b k_phi).
-    Z.bRigidComputed = !bKnownFlexible;
-    if (Z.bRigidComputed)
+    // The rigid wheel first (Bekker), then the mode: flexible where p_i > 0 and p_g < p_gcr (Wong 2008).
+    Z.RigidSinkageM = BekkerRigidSinkageM(LoadN, Soil.BekkerKc, Soil.BekkerKphi, Nb, Tyre.WidthM, Tyre.RadiusM);
+    Z.RigidPressurePa = BekkerPressurePa(K, Nb, Z.RigidSinkageM);
+    if (Tyre.InflationPa > 0.0 && Pg < Z.RigidPressurePa)
     {
-        Z.RigidSinkageM = BekkerRigidSinkageM(N, Kc, Kphi, Nb, B, R);
-        Z.RigidPressurePa = K * std::pow(Z.RigidSinkageM, Nb);
+        FlexibleMode(Tyre, LoadN, SlipLag, ZMax, FlexibleSinkageM(Pg, K, Nb), Z);
+        return Z;
     }
-    if (bKnownFlexible || (Tyre.InflationPa > 0.0 && Pg < Z.RigidPressurePa))
-    {
-        // Flexible (Wong 2008): the flat bottom carries p_g.
-        Z.Mode = ETyreMode::Flexible;
-        Z.SinkageM = std::isnan(FlatSinkageM) ? std::pow(Pg / K, 1.0 / Nb) : FlatSinkageM;
-        Z.FlatLengthM = std::min(N / (B * Pg), 1.6 * R);
-        Z.DeflectionM = R - std::sqrt(R * R - Z.FlatLengthM * Z.FlatLengthM / 4.0);
-    }
-    else
-    {
-        Z.Mode = ETyreMode::Rigid;
-        Z.SinkageM = Z.RigidSinkageM;
-    }
+    Z.Mode = ETyreMode::Rigid;
+    Z.SinkageM = Z.RigidSinkageM;
     Z.SinkageNoSlipM = std::min(Z.SinkageM, ZMax);
     Z.SlipSinkageM = std::min(LyaskoSlipSinkageM(Z.SinkageM, SlipLag), ZMax);
     return Z;
 }
 
-namespace
+FTyreSinkage FlexibleTyreSinkage(const FTyreParams& Tyre, double LoadN, double SlipLag, double MaxSinkageM,
+                                 double FlatSinkageM)
 {
-// TyreOnSoil into a contact that holds its defaults.
-void FillTyreContact(const FSoilState& Soil, const FTyreParams& Tyre, double LoadN, double SlipLag, double RutDepthM,
-                     double MaxSinkageM, double FlatSinkageM, double FlexibleAboveN, FCompactionMemo* Memo,
-                     FTyreContact& C)
+    FTyreSinkage Z;
+    if (!(LoadN > 0.0) || !std::isfinite(LoadN))
+        return Z;
+    Z.bRigidComputed = false;
+    FlexibleMode(Tyre, LoadN, SlipLag, SinkageLimitM(MaxSinkageM), FlatSinkageM, Z);
+    return Z;
+}
+
+FContactGeometry ContactGeometry(double RadiusM, double WidthM, double LoadN, double FlatLengthM, double DeflectionM,
+                                 double SlipSinkageM)
 {
+    const double R = RadiusM;
+    const double H = R - DeflectionM - SlipSinkageM;
+    const double Arc = H > 0.0 ? std::sqrt(R * R - H * H) : R;
+    FContactGeometry G;
+    G.ContactLengthM = std::max(0.05, FlatLengthM / 2.0 + Arc);
+    G.ContactAreaM2 = WidthM * G.ContactLengthM;
+    G.PressurePa = LoadN / G.ContactAreaM2;
+    G.RelaxationLengthM = std::max(0.05, G.ContactLengthM / 2.0);
+    return G;
+}
+
+double BekkerCompactionWorkN(double WidthM, double BekkerKPaM, double N, double SinkageM, double RutDepthM)
+{
+    const double Zr = std::clamp(RutDepthM, 0.0, SinkageM);
+    return WidthM * BekkerKPaM * (std::pow(SinkageM, N + 1.0) - std::pow(Zr, N + 1.0)) / (N + 1.0);
+}
+
+double CompactionResistanceN(double WidthM, double BekkerKPaM, double N, double SinkageNoSlipM, double SlipSinkageM,
+                             double RutDepthM)
+{
+    const double Zs = SinkageNoSlipM;
+    return Zs > 0.0 ? BekkerCompactionWorkN(WidthM, BekkerKPaM, N, Zs, RutDepthM) * std::sqrt(SlipSinkageM / Zs) : 0.0;
+}
+
+double BulldozingResistanceN(const FSoilState& Soil, double WidthM, double SlipSinkageM, double RutDepthM)
+{
+    const double Zf = std::max(0.0, SlipSinkageM - RutDepthM);
+    if (!(Soil.BulldozingShare > 0.0 && Zf > 0.0))
+        return 0.0;
+    const double PhiStar = std::atan(2.0 / 3.0 * std::tan(DegToRad(Soil.FrictionDeg)));
+    const FBearingFactors F = BearingFactors(PhiStar);
+    const double Cos2 = std::cos(PhiStar) * std::cos(PhiStar);
+    const double Kpc = (F.Nc - std::tan(PhiStar)) * Cos2;
+    const double Kpg = (4.0 * (F.Nq + 1.0) + 1.0) * Cos2;
+    return Soil.BulldozingShare * WidthM *
+           (0.67 * (2.0 / 3.0) * Soil.CohesionPa * Zf * Kpc + 0.5 * Zf * Zf * Soil.UnitWeightNM3 * Kpg);
+}
+
+double LugEmbedding(double PressurePa, const FTyreParams& Tyre, double BekkerKPaM, double N)
+{
+    if (!(Tyre.LugHeightM > 0.0))
+        return 0.0;
+    return std::clamp(std::pow(PressurePa / (Tyre.LugAreaRatio * BekkerKPaM), 1.0 / N) / Tyre.LugHeightM, 0.0, 1.0);
+}
+
+double GrouserSoilCapacityN(const FSoilState& Soil, double ContactAreaM2, double PressurePa, double LugRatio)
+{
+    const double Lam = LugRatio;
+    const double Tau0 = SoilShearStrengthPa(Soil, 0.0);
+    const double TauP = SoilShearStrengthPa(Soil, PressurePa);
+    return ContactAreaM2 *
+           (Tau0 * (1.0 + 2.0 * Lam) + (TauP - Tau0) * (1.0 + 0.64 * Lam * (Pi / 2.0 - std::atan(Lam))));
+}
+
+double InterfaceCapacityN(const FSoilState& Soil, double ContactAreaM2, double LoadN)
+{
+    return Soil.RubberAdhesionPa * ContactAreaM2 + Soil.RubberFriction * LoadN;
+}
+
+double InterfaceShare(double LugAreaRatio, double Embedding, double UndrainedShare)
+{
+    return 1.0 - (1.0 - LugAreaRatio) * Embedding * (1.0 - UndrainedShare);
+}
+
+double ShearCapacityN(double SoilCapacityN, double InterfaceCapacity, double Share)
+{
+    return SoilCapacityN - Share * std::max(0.0, SoilCapacityN - InterfaceCapacity);
+}
+
+void TyreContactAtSinkage(const FSoilState& Soil, const FTyreParams& Tyre, double LoadN, double RutDepthM,
+                          const FTyreSinkage& Z, FTyreContact& C)
+{
+    C = FTyreContact{};
     const double R = Tyre.RadiusM, B = Tyre.WidthM;
     const double Rut = std::isfinite(RutDepthM) ? std::max(0.0, RutDepthM) : 0.0;
     C.RutDepthM = Rut;
-    C.ShearModulusM = Soil.JanosiKM + Tyre.TreadKM;
+    C.ShearModulusM = Soil.JanosiKM + Tyre.TreadKM; // K = K_soil + K_tread (spec, "Longitudinal Force")
     C.WheelDepthM = Rut;
     if (!(LoadN > 0.0) || !std::isfinite(LoadN))
     {
@@ -575,10 +679,9 @@ void FillTyreContact(const FSoilState& Soil, const FTyreParams& Tyre, double Loa
     }
     const double N = LoadN;
     const double Nb = Soil.BekkerN;
-    const double K = Soil.BekkerKc / B + Soil.BekkerKphi;
+    const double K = BekkerModulusPaM(Soil.BekkerKc, Soil.BekkerKphi, B);
     C.LoadN = N;
     C.BekkerKPaM = K;
-    const FTyreSinkage Z = TyreSinkage(Soil, Tyre, N, SlipLag, MaxSinkageM, FlatSinkageM, FlexibleAboveN);
     C.Mode = Z.Mode;
     C.bRigidComputed = Z.bRigidComputed;
     C.RigidSinkageM = Z.RigidSinkageM;
@@ -588,70 +691,33 @@ void FillTyreContact(const FSoilState& Soil, const FTyreParams& Tyre, double Loa
     C.DeflectionM = Z.DeflectionM;
     C.SinkageNoSlipM = Z.SinkageNoSlipM;
     C.SlipSinkageM = Z.SlipSinkageM;
-    C.WheelDepthM = std::max(Rut, C.SlipSinkageM);
+    C.WheelDepthM = std::max(Rut, C.SlipSinkageM); // z_w = max(z_rut, z_j)
 
-    // Contact: rear half of the flat part plus the front arc up to the soil surface.
-    const double H = R - C.DeflectionM - C.SlipSinkageM;
-    const double Arc = H > 0.0 ? std::sqrt(R * R - H * H) : R;
-    C.ContactLengthM = std::max(0.05, C.FlatLengthM / 2.0 + Arc);
-    C.ContactAreaM2 = B * C.ContactLengthM;
-    C.PressurePa = N / C.ContactAreaM2;
-    C.RelaxationLengthM = std::max(0.05, C.ContactLengthM / 2.0);
+    const FContactGeometry G = ContactGeometry(R, B, N, C.FlatLengthM, C.DeflectionM, C.SlipSinkageM);
+    C.ContactLengthM = G.ContactLengthM;
+    C.ContactAreaM2 = G.ContactAreaM2;
+    C.PressurePa = G.PressurePa;
+    C.RelaxationLengthM = G.RelaxationLengthM;
 
-    // Compaction resistance (Bekker), the slip sinkage only in the entry-angle factor sqrt(z_j / z_s).
-    const double Zs = C.SinkageNoSlipM;
-    C.CompactionResistanceN =
-        Zs > 0.0 ? BekkerCompactionWorkN(B, K, Nb, Zs, Rut, Memo) * std::sqrt(C.SlipSinkageM / Zs) : 0.0;
+    C.CompactionResistanceN = CompactionResistanceN(B, K, Nb, C.SinkageNoSlipM, C.SlipSinkageM, Rut);
+    C.BulldozingResistanceN = BulldozingResistanceN(Soil, B, C.SlipSinkageM, Rut);
 
-    // Bulldozing on the new sinkage, with Terzaghi's local shear 2/3 c and tan phi* = 2/3 tan phi (clarification 10).
-    const double Zf = std::max(0.0, C.SlipSinkageM - Rut);
-    if (Soil.BulldozingShare > 0.0 && Zf > 0.0)
-    {
-        const double PhiStar = std::atan(2.0 / 3.0 * std::tan(DegToRad(Soil.FrictionDeg)));
-        const FBearingFactors F = BearingFactors(PhiStar);
-        const double Cos2 = std::cos(PhiStar) * std::cos(PhiStar);
-        const double Kpc = (F.Nc - std::tan(PhiStar)) * Cos2;
-        const double Kpg = (4.0 * (F.Nq + 1.0) + 1.0) * Cos2;
-        C.BulldozingResistanceN = Soil.BulldozingShare * B *
-                                  (0.67 * (2.0 / 3.0) * Soil.CohesionPa * Zf * Kpc +
-                                   0.5 * Zf * Zf * Soil.UnitWeightNM3 * Kpg);
-    }
-
-    // Lugs sink in at the pressure p / a_l.
+    C.LugEmbedding = LugEmbedding(C.PressurePa, Tyre, K, Nb);
     if (Tyre.LugHeightM > 0.0)
-    {
-        C.LugEmbedding =
-            std::clamp(std::pow(C.PressurePa / (Tyre.LugAreaRatio * K), 1.0 / Nb) / Tyre.LugHeightM, 0.0, 1.0);
-        C.LugRatio = C.LugEmbedding * Tyre.LugHeightM / B;
-    }
-    // Soil: cohesive and frictional parts with Bekker's grouser factors.
-    const double Lam = C.LugRatio;
-    const double Tau0 = SoilShearStrengthPa(Soil, 0.0);
-    const double TauP = SoilShearStrengthPa(Soil, C.PressurePa);
-    C.SoilCapacityN = C.ContactAreaM2 * (Tau0 * (1.0 + 2.0 * Lam) +
-                                         (TauP - Tau0) * (1.0 + 0.64 * Lam * (Pi / 2.0 - std::atan(Lam))));
-    // Interface: rubber on soil; wet plastic soil fills the space between the lugs.
-    C.InterfaceCapacityN = Soil.RubberAdhesionPa * C.ContactAreaM2 + Soil.RubberFriction * N;
-    C.InterfaceShare = 1.0 - (1.0 - Tyre.LugAreaRatio) * C.LugEmbedding * (1.0 - Soil.UndrainedShare);
-    C.ShearCapacityN = C.SoilCapacityN - C.InterfaceShare * std::max(0.0, C.SoilCapacityN - C.InterfaceCapacityN);
+        C.LugRatio = C.LugEmbedding * Tyre.LugHeightM / B; // lambda = e h_l / b
+    C.SoilCapacityN = GrouserSoilCapacityN(Soil, C.ContactAreaM2, C.PressurePa, C.LugRatio);
+    C.InterfaceCapacityN = InterfaceCapacityN(Soil, C.ContactAreaM2, N);
+    C.InterfaceShare = InterfaceShare(Tyre.LugAreaRatio, C.LugEmbedding, Soil.UndrainedShare);
+    C.ShearCapacityN = ShearCapacityN(C.SoilCapacityN, C.InterfaceCapacityN, C.InterfaceShare);
     C.GripRatio = C.ShearCapacityN / N;
 }
-} // namespace
 
 FTyreContact TyreOnSoil(const FSoilState& Soil, const FTyreParams& Tyre, double LoadN, double SlipLag,
-                        double RutDepthM, double MaxSinkageM, double FlatSinkageM, FCompactionMemo* Memo)
+                        double RutDepthM, double MaxSinkageM)
 {
     FTyreContact C;
-    FillTyreContact(Soil, Tyre, LoadN, SlipLag, RutDepthM, MaxSinkageM, FlatSinkageM, INFINITY, Memo, C);
+    TyreContactAtSinkage(Soil, Tyre, LoadN, RutDepthM, TyreSinkage(Soil, Tyre, LoadN, SlipLag, MaxSinkageM), C);
     return C;
-}
-
-void TyreOnSoil(const FSoilState& Soil, const FTyreParams& Tyre, double LoadN, double SlipLag, double RutDepthM,
-                double MaxSinkageM, double FlatSinkageM, double FlexibleAboveN, FCompactionMemo* Memo,
-                FTyreContact& C)
-{
-    C = FTyreContact{};
-    FillTyreContact(Soil, Tyre, LoadN, SlipLag, RutDepthM, MaxSinkageM, FlatSinkageM, FlexibleAboveN, Memo, C);
 }
 
 // ---- Hard surfaces ----------------------------------------------------------------------------------------
@@ -665,7 +731,18 @@ double LegacyHardWetFactor(double Wetness) { return 1.0 - 0.35 * std::clamp(Wetn
 
 double HardSurfaceForce(double Friction, double LoadN, double SlipT, double SlipStiffness)
 {
-    return Friction * std::max(0.0, LoadN) * SaturatingTanh(SlipStiffness * SlipT);
+    return HardSurfaceForceAtGrip(Friction * std::max(0.0, LoadN), SlipT, SlipStiffness);
+}
+
+double HardSurfaceForceAtGrip(double GripForceN, double SlipT, double SlipStiffness)
+{
+    return GripForceN * SaturatingTanh(SlipStiffness * SlipT);
+}
+
+FValueSlope HardSurfaceForceAtGripAndSlope(double GripForceN, double SlipT, double SlipStiffness)
+{
+    const double Th = SaturatingTanh(SlipStiffness * SlipT);
+    return {GripForceN * Th, GripForceN * SlipStiffness * (1.0 - Th * Th)};
 }
 
 // ---- Brixius ----------------------------------------------------------------------------------------------

@@ -243,11 +243,12 @@ void FSurfaceMap::PrefetchBucket(int64_t B) const
         PrefetchBytes(&All.Uniform[B], sizeof(int32_t));
 }
 
-FMapHit FSurfaceMap::HitAt(double X, double Y) const
+FMapHit FSurfaceMap::HitAt(double X, double Y, int64_t* Bucket) const
 {
     FMapHit Hit;
     const int64_t B = BucketIndex(X, Y);
-    Hit.Bucket = B;
+    if (Bucket)
+        *Bucket = B;
     if (B < 0 || All.Uniform[B] == -1)
         return Hit;
     if (All.Uniform[B] >= 0)
@@ -458,9 +459,12 @@ FClassTemplates MappedTemplates(const FVehicleConfig& Config)
 }
 
 FSurfaceSelection SampleSurface(const FVehicleConfig& Config, const FClassTemplates& Templates,
-                                const FSurfaceChoice& Choice, const FSurfaceSource& Source, double X, double Y)
+                                const FSurfaceChoice& Choice, const FSurfaceSource& Source, double X, double Y,
+                                int64_t* Bucket)
 {
     FSurfaceSelection S;
+    if (Bucket)
+        *Bucket = -1;
     if (!Choice.bMapped())
     {
         S.bMapped = false;
@@ -471,10 +475,9 @@ FSurfaceSelection SampleSurface(const FVehicleConfig& Config, const FClassTempla
     }
     if (Source.Polygons && !Source.Polygons->Empty())
     {
-        const FMapHit Hit = Source.Polygons->HitAt(X, Y);
+        const FMapHit Hit = Source.Polygons->HitAt(X, Y, Bucket);
         S.MapClass = Hit.Class;
         S.MapPolygon = Hit.Polygon;
-        S.MapBucket = Hit.Bucket;
     }
     else
         S.MapClass = Source.ClassAt(X, Y);
@@ -516,9 +519,11 @@ std::optional<ESoilTexture> SoilTextureAt(const FSoilSelectionContext& Ctx, doub
     return std::nullopt;
 }
 
-FSoilClassAt SoilLibraryClassAt(const FSoilSelectionContext& Ctx, double X, double Y)
+FSoilClassAt SoilLibraryClassAt(const FSoilSelectionContext& Ctx, double X, double Y, int64_t* UnitCell)
 {
     FSoilClassAt R;
+    if (UnitCell)
+        *UnitCell = -1;
     const std::string* Field = Ctx.Map && Ctx.Fields ? Ctx.Map->FieldAt(X, Y) : nullptr; // no settings: no look-up
     const FFieldSoilSetting* Setting = nullptr;
     if (Field)
@@ -551,10 +556,10 @@ FSoilClassAt SoilLibraryClassAt(const FSoilSelectionContext& Ctx, double X, doub
         return {&SoilClassFromTexture(T), ESoilRule::CustomSoil, T};
     }
     // 4 to 6. The soil unit of the survey cell.
-    if (const FSoilUnit* U = Ctx.Units ? Ctx.Units->UnitAt(X, Y, &R.UnitCell) : nullptr)
+    if (const FSoilUnit* U = Ctx.Units ? Ctx.Units->UnitAt(X, Y, UnitCell) : nullptr)
     {
         const ESoilTexture T = SoilTextureFromWiltingPoint(U->WiltingTheta);
-        return {&SoilClassFromTexture(T), ESoilRule::SoilUnit, T, R.UnitCell};
+        return {&SoilClassFromTexture(T), ESoilRule::SoilUnit, T};
     }
     // 7. Outside the soil grid.
     R.Class = &SoilClassFromTexture(ESoilTexture::Medium); // silt loam

@@ -5,13 +5,8 @@
 #include "AcresSoilModel.h"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
-#if defined(__SSE2__) || defined(_M_X64)
-#include <emmintrin.h>
-#define ACRES_BISECTION_SSE2 1
-#else
-#define ACRES_BISECTION_SSE2 0
-#endif
 
 namespace Acres
 {
@@ -24,19 +19,57 @@ double ShearDisplacement(double ShearDisplacementM, double TreadSpeedMS, double 
     return std::clamp(J, -Hr, Hr);
 }
 
+FValueSlope ShearDisplacementAndSlope(double ShearDisplacementM, double TreadSpeedMS, double VxMS,
+                                      double RelaxationLengthM, double DtS, double TreadSpeedSlope)
+{
+    // ShearDisplacement's expressions, j+ = Num / Den, and d/dx of it where the clamp does not hold it.
+    const double Hr = std::max(0.05, RelaxationLengthM);
+    const double Rate = std::max({std::abs(TreadSpeedMS), std::abs(VxMS), SlipSpeedFloorMS});
+    const double Num = ShearDisplacementM + DtS * (TreadSpeedMS - VxMS), Den = 1.0 + DtS * Rate / Hr;
+    const double Free = Num / Den;
+    FValueSlope J{std::clamp(Free, -Hr, Hr), 0.0};
+    if (std::abs(Free) < Hr)
+    {
+        // The rate follows |w r| where that is the largest of the three.
+        const double Sign = TreadSpeedMS > 0.0 ? 1.0 : (TreadSpeedMS < 0.0 ? -1.0 : 0.0);
+        const double DRate =
+            std::abs(TreadSpeedMS) >= std::max(std::abs(VxMS), SlipSpeedFloorMS) ? TreadSpeedSlope * Sign : 0.0;
+        J.Slope = (DtS * TreadSpeedSlope * Den - Num * DtS * DRate / Hr) / (Den * Den);
+    }
+    return J;
+}
+
 double JanosiForce(double ShearCapacityN, double SlipT, double ContactLengthM, double ShearModulusM)
 {
     const double Magnitude = ShearCapacityN * (1.0 - std::exp(-std::abs(SlipT) * ContactLengthM / (2.0 * ShearModulusM)));
     return SlipT >= 0.0 ? Magnitude : -Magnitude;
 }
 
+FValueSlope JanosiForceAndSlope(double ShearCapacityN, double SlipT, double ContactLengthM, double ShearModulusM)
+{
+    const double E = std::exp(-std::abs(SlipT) * ContactLengthM / (2.0 * ShearModulusM));
+    const double Magnitude = ShearCapacityN * (1.0 - E);
+    return {SlipT >= 0.0 ? Magnitude : -Magnitude, ShearCapacityN * (ContactLengthM / (2.0 * ShearModulusM)) * E};
+}
+
 double TyreForce(const FTyreForceInput& In)
 {
     const double Fs = In.Law == EContactLaw::Soil
                           ? JanosiForce(In.GripForceN, In.SlipT, In.ContactLengthM, In.ShearModulusM)
-                          : In.GripForceN * SaturatingTanh(In.SlipStiffness * In.SlipT);
+                          : HardSurfaceForceAtGrip(In.GripForceN, In.SlipT, In.SlipStiffness);
     const double Limit = std::max(0.0, In.LimitN);
     return std::clamp(Fs, -Limit, Limit);
+}
+
+FValueSlope TyreForceAndSlope(const FTyreForceInput& In)
+{
+    FValueSlope F = In.Law == EContactLaw::Soil
+                        ? JanosiForceAndSlope(In.GripForceN, In.SlipT, In.ContactLengthM, In.ShearModulusM)
+                        : HardSurfaceForceAtGripAndSlope(In.GripForceN, In.SlipT, In.SlipStiffness);
+    const double Limit = std::max(0.0, In.LimitN);
+    if (std::abs(F.Value) >= Limit)
+        F = {std::clamp(F.Value, -Limit, Limit), 0.0}; // the friction circle holds it
+    return F;
 }
 
 double EffectiveResistance(double ResistanceN, double VxMS, double StaticLoadN, double DtS)
@@ -115,12 +148,6 @@ namespace Acres
 {
 namespace
 {
-struct FValueSlope
-{
-    double Value;   // F(x)
-    double Slope;   // dF/dx (an estimate is enough: the bracket keeps the iteration safe)
-};
-
 double SignOf(double X) { return X > 0.0 ? 1.0 : (X < 0.0 ? -1.0 : 0.0); }
 
 // Root of a non-decreasing F: Newton from a guess, kept inside a bracket once the sign has changed, bisection where
@@ -187,186 +214,30 @@ double WheelDepthAtLoad(const FGroundSample& Ground, const FTyreParams& Tyre, do
     return 0.0;
 }
 
-namespace
+double WheelLoadBisection(const FWheelParams& Wheel, const FGroundSample& Ground, const FWheelKinematics& Motion,
+                          double SlipLag)
 {
-// The bisection of one wheel, split so that a batch can interleave the 18 steps of many wheels.
-struct FLoadSearch
-{
-    const FWheelParams* Wheel;
-    const FGroundSample* Ground;
-    const FWheelKinematics* Motion;
-    double SlipLag;
-    double FlatDepth = 0.0, Threshold = INFINITY;
-    double FlatLoad = 0.0; // SuspensionLoad at the constant depth: the same for every trial load above N*
-    double Lo = 0.0, Hi = 0.0;
-    bool bOnGround = false;
-
-    double Residual(double N) const
-    {
-        if (N > Threshold)
-            return FlatLoad - N;
-        const double Depth = WheelDepthAtLoad(*Ground, Wheel->Tyre, N, SlipLag);
-        return SuspensionLoad(Wheel->Suspension, Motion->CompressionM - Depth, Motion->CompressionRateMS) - N;
-    }
-
-    void Start(bool bFast, FSinkageCache* Cache)
-    {
-        // The flexible mode's sinkage does not depend on the load: above the load N* where p_gcr(N*) = p_g the
-        // wheel depth is a constant, found once. N* from z_0(N*) = (p_g / k)^(1/n):
-        //   N* = z_f^((2n+1)/2) (3 - n)(k_c + b k_phi) sqrt(2 r) / 3.
-        // Trial loads clearly above N* (by 1e-9) take the constant; the others, and the band around N*, take the
-        // full TyreSinkage, so the bisection makes the same decisions as the plain one, bit for bit.
-        const FTyreParams& T = Wheel->Tyre;
-        if (bFast && Ground->Model == EGroundModel::SoilLibrary && T.InflationPa > 0.0)
-        {
-            const FSoilState& S = Ground->Soil;
-            double Zf = 0.0;
-            if (Cache && Cache->Matches(S, T))
-            {
-                Zf = Cache->FlatSinkageM;
-                Threshold = Cache->ThresholdN;
-            }
-            else
-            {
-                const double K = S.BekkerKc / T.WidthM + S.BekkerKphi, Nb = S.BekkerN;
-                Zf = std::pow(T.GroundPressurePa() / K, 1.0 / Nb);
-                Threshold = std::pow(Zf, (2.0 * Nb + 1.0) / 2.0) * (3.0 - Nb) * (S.BekkerKc + T.WidthM * S.BekkerKphi) *
-                            std::sqrt(2.0 * T.RadiusM) / 3.0 * (1.0 + 1e-9);
-                if (Cache)
-                    *Cache = {S.BekkerKc, S.BekkerKphi, S.BekkerN, T.GroundPressurePa(), T.WidthM, T.RadiusM, Zf, Threshold};
-            }
-            const double ZMax = std::isfinite(Ground->MaxSinkageM) ? std::max(0.0, Ground->MaxSinkageM) : 0.0;
-            FlatDepth = std::max(Ground->RutDepthM, std::min(LyaskoSlipSinkageM(Zf, SlipLag), ZMax));
-            FlatLoad = SuspensionLoad(Wheel->Suspension, Motion->CompressionM - FlatDepth, Motion->CompressionRateMS);
-        }
-        bOnGround = Residual(0.0) > 0.0;
-        Lo = 0.0;
-        Hi = PrepareLoadRange * Wheel->StaticLoadN;
-    }
-
-    void Step()
+    // The residual of the load: what the suspension gives at the compression less the wheel depth z_w(N), minus N.
+    auto Residual = [&](double N) {
+        const double Depth = WheelDepthAtLoad(Ground, Wheel.Tyre, N, SlipLag);
+        return SuspensionLoad(Wheel.Suspension, Motion.CompressionM - Depth, Motion.CompressionRateMS) - N;
+    };
+    if (!(Residual(0.0) > 0.0))
+        return 0.0; // the spring is not compressed at zero load: off the ground
+    double Lo = 0.0, Hi = PrepareLoadRange * Wheel.StaticLoadN;
+    for (int I = 0; I < PrepareBisectionSteps; ++I)
     {
         const double Mid = 0.5 * (Lo + Hi);
         (Residual(Mid) > 0.0 ? Lo : Hi) = Mid;
     }
-    /// Every later trial lies above N*: Residual is FlatLoad - N there, so a step is Mid < FlatLoad.
-    bool InFlatPart() const { return Lo > Threshold; }
-
-    double Load() const { return bOnGround ? 0.5 * (Lo + Hi) : 0.0; }
-};
-
-// Steps of the flat part: the decision of Step, FlatLoad - Mid > 0, is Mid < FlatLoad (also for NaN: both false).
-void FlatSteps(FLoadSearch& S, int Count)
-{
-    for (int K = 0; K < Count; ++K)
-    {
-        const double Mid = 0.5 * (S.Lo + S.Hi);
-        (Mid < S.FlatLoad ? S.Lo : S.Hi) = Mid;
-    }
-}
-
-// The same for two wheels at once, in the lanes of SSE2 registers (the same operations, so the same bits).
-void FlatSteps(FLoadSearch& A, FLoadSearch& B, int Count)
-{
-#if ACRES_BISECTION_SSE2
-    __m128d Lo = _mm_set_pd(B.Lo, A.Lo), Hi = _mm_set_pd(B.Hi, A.Hi);
-    const __m128d Flat = _mm_set_pd(B.FlatLoad, A.FlatLoad), Half = _mm_set1_pd(0.5);
-    for (int K = 0; K < Count; ++K)
-    {
-        const __m128d Mid = _mm_mul_pd(Half, _mm_add_pd(Lo, Hi));
-        const __m128d Below = _mm_cmplt_pd(Mid, Flat); // all ones where Mid < FlatLoad: Lo = Mid, else Hi = Mid
-        Lo = _mm_or_pd(_mm_and_pd(Below, Mid), _mm_andnot_pd(Below, Lo));
-        Hi = _mm_or_pd(_mm_andnot_pd(Below, Mid), _mm_and_pd(Below, Hi));
-    }
-    A.Lo = _mm_cvtsd_f64(Lo), B.Lo = _mm_cvtsd_f64(_mm_unpackhi_pd(Lo, Lo));
-    A.Hi = _mm_cvtsd_f64(Hi), B.Hi = _mm_cvtsd_f64(_mm_unpackhi_pd(Hi, Hi));
-#else
-    FlatSteps(A, Count);
-    FlatSteps(B, Count);
-#endif
-}
-} // namespace
-
-double WheelLoadBisection(const FWheelParams& Wheel, const FGroundSample& Ground, const FWheelKinematics& Motion,
-                          double SlipLag, bool bFast, FSinkageCache* Cache)
-{
-    FLoadSearch S{&Wheel, &Ground, &Motion, SlipLag};
-    S.Start(bFast, Cache);
-    if (!S.bOnGround)
-        return 0.0;
-    for (int I = 0; I < PrepareBisectionSteps; ++I)
-        S.Step();
-    return S.Load();
-}
-
-void WheelLoadBisectionBatch(std::span<const FWheelParams* const> Wheels, std::span<const FGroundSample* const> Grounds,
-                             std::span<const FWheelKinematics* const> Motions, std::span<FWheelState* const> States,
-                             std::span<double> LoadsN)
-{
-    // The 18 steps of every wheel, interleaved: the steps of different wheels are independent, so their latencies
-    // overlap. A wheel whose interval lies above N* leaves the rounds: its remaining steps compare with FlatLoad
-    // alone, two wheels at a time (FlatSteps). Each wheel makes exactly the decisions of WheelLoadBisection (test
-    // Batch.BatchBisectionIsTheReferenceBisection).
-    constexpr size_t Block = 64;
-    FLoadSearch Search[Block] = {};
-    int Taken[Block] = {};
-    size_t Active[Block] = {}; // the wheels still in the full rounds
-    for (size_t First = 0; First < Wheels.size(); First += Block)
-    {
-        const size_t Count = std::min(Block, Wheels.size() - First);
-        size_t ActiveCount = 0;
-        for (size_t I = 0; I < Count; ++I)
-        {
-            const size_t W = First + I;
-            Search[I] = FLoadSearch{Wheels[W], Grounds[W], Motions[W], States[W]->SlipLag};
-            Search[I].Start(true, &States[W]->SinkageCache);
-            Taken[I] = Search[I].bOnGround ? 0 : PrepareBisectionSteps;
-            if (Search[I].bOnGround)
-                Active[ActiveCount++] = I;
-        }
-        for (int Step = 0; Step < PrepareBisectionSteps && ActiveCount > 0; ++Step)
-        {
-            size_t Kept = 0;
-            for (size_t K = 0; K < ActiveCount; ++K)
-            {
-                const size_t I = Active[K];
-                if (Search[I].InFlatPart())
-                    continue; // leaves the rounds after Step steps
-                Search[I].Step();
-                Taken[I] = Step + 1;
-                Active[Kept++] = I;
-            }
-            ActiveCount = Kept;
-        }
-        // The flat parts, paired: the steps both still take together, the rest alone.
-        size_t Waiting = Block; // a wheel with flat steps left and no partner yet
-        for (size_t I = 0; I < Count; ++I)
-        {
-            if (Taken[I] == PrepareBisectionSteps)
-                continue;
-            if (Waiting == Block)
-            {
-                Waiting = I;
-                continue;
-            }
-            const int Both = PrepareBisectionSteps - std::max(Taken[I], Taken[Waiting]);
-            FlatSteps(Search[Waiting], Search[I], Both);
-            FlatSteps(Search[Waiting], PrepareBisectionSteps - Taken[Waiting] - Both);
-            FlatSteps(Search[I], PrepareBisectionSteps - Taken[I] - Both);
-            Waiting = Block;
-        }
-        if (Waiting != Block)
-            FlatSteps(Search[Waiting], PrepareBisectionSteps - Taken[Waiting]);
-        for (size_t I = 0; I < Count; ++I)
-            LoadsN[First + I] = Search[I].Load();
-    }
+    return 0.5 * (Lo + Hi);
 }
 
 FPreparedWheel PrepareWheel(const FWheelParams& Wheel, const FGroundSample& Ground, const FWheelKinematics& Motion,
                             FWheelState& State, double DtS)
 {
     // Load and sinkage together: bisection of 0 .. 6 N_0 in 18 steps for SuspensionLoad(c - z_w(N)) = N.
-    const double N = WheelLoadBisection(Wheel, Ground, Motion, State.SlipLag, true, &State.SinkageCache);
+    const double N = WheelLoadBisection(Wheel, Ground, Motion, State.SlipLag);
     return PrepareWheelWithLoad(Wheel, Ground, Motion, State, DtS, N);
 }
 
@@ -374,9 +245,8 @@ namespace
 {
 // PrepareWheelWithLoad into a prepared wheel that holds its defaults.
 void FillPreparedWheel(const FWheelParams& Wheel, const FGroundSample& Ground, const FWheelKinematics& Motion,
-                       FWheelState& State, double DtS, double N, FPreparedWheel& P)
+                       FWheelState& State, double DtS, double N, const FTyreSinkage& Sinkage, FPreparedWheel& P)
 {
-    State.ShearMemo = {}; // a new prepared wheel: the last step's trials are not of it
     P.Model = Ground.Model;
     P.RadiusM = Wheel.Tyre.RadiusM;
     P.StaticLoadN = Wheel.StaticLoadN;
@@ -400,12 +270,8 @@ void FillPreparedWheel(const FWheelParams& Wheel, const FGroundSample& Ground, c
     {
     case EGroundModel::SoilLibrary:
     {
-        // z_f and N* from the bisection's cache when it holds this soil and tyre (the same bits as computing z_f
-        // again; above N*, z_0 and p_gcr are not computed).
-        const bool bCached = State.SinkageCache.Matches(Ground.Soil, Wheel.Tyre);
-        TyreOnSoil(Ground.Soil, Wheel.Tyre, N, State.SlipLag, Ground.RutDepthM, Ground.MaxSinkageM,
-                   bCached ? State.SinkageCache.FlatSinkageM : NAN, bCached ? State.SinkageCache.ThresholdN : INFINITY,
-                   &State.CompactionMemo, P.Contact);
+        // TyreOnSoil at the sinkage of this load (TyreSinkage, or FlexibleTyreSinkage where the mode is known).
+        TyreContactAtSinkage(Ground.Soil, Wheel.Tyre, N, Ground.RutDepthM, Sinkage, P.Contact);
         P.WheelDepthM = P.Contact.WheelDepthM;
         P.GripForceN = P.Contact.ShearCapacityN;
         P.ResistanceN = P.Contact.ResistanceN();
@@ -452,15 +318,18 @@ FPreparedWheel PrepareWheelWithLoad(const FWheelParams& Wheel, const FGroundSamp
                                     const FWheelKinematics& Motion, FWheelState& State, double DtS, double N)
 {
     FPreparedWheel P;
-    FillPreparedWheel(Wheel, Ground, Motion, State, DtS, N, P);
+    const FTyreSinkage Sinkage = Ground.Model == EGroundModel::SoilLibrary && N > 0.0
+                                     ? TyreSinkage(Ground.Soil, Wheel.Tyre, N, State.SlipLag, Ground.MaxSinkageM)
+                                     : FTyreSinkage{};
+    FillPreparedWheel(Wheel, Ground, Motion, State, DtS, N, Sinkage, P);
     return P;
 }
 
-void PrepareWheelWithLoad(const FWheelParams& Wheel, const FGroundSample& Ground, const FWheelKinematics& Motion,
-                          FWheelState& State, double DtS, double N, FPreparedWheel& P)
+void PrepareWheelAtSinkage(const FWheelParams& Wheel, const FGroundSample& Ground, const FWheelKinematics& Motion,
+                           FWheelState& State, double DtS, double N, const FTyreSinkage& Sinkage, FPreparedWheel& P)
 {
     P = FPreparedWheel{};
-    FillPreparedWheel(Wheel, Ground, Motion, State, DtS, N, P);
+    FillPreparedWheel(Wheel, Ground, Motion, State, DtS, N, Sinkage, P);
 }
 
 FPreparedWheel PrepareUtvWheel(const FWheelParams& Wheel, const FGroundSample& Ground, const FWheelKinematics& Motion,
@@ -471,83 +340,46 @@ FPreparedWheel PrepareUtvWheel(const FWheelParams& Wheel, const FGroundSample& G
 
 // ---- Implicit wheel-speed solve -------------------------------------------------------------------------------
 
-namespace
+FValueSlope ShearForceAndSlope(const FPreparedWheel& W, const FWheelState& State, double Speed, double Dt,
+                               double* JOut)
 {
-// The shear force at an end-of-step wheel speed and its slope dF_s/dw.
-ACRES_INLINE inline FValueSlope ShearForceAndSlope(const FPreparedWheel& W, const FWheelState& State, double Speed,
-                                                   double Dt, double* JOut)
-{
+    if (JOut)
+        *JOut = 0.0;
     if (!W.bContact)
-    {
-        if (JOut)
-            *JOut = 0.0;
         return {0.0, 0.0};
-    }
     const double R = W.RadiusM, Tread = Speed * R;
-    double St = 0.0, DStDw = 0.0;
+    // The slip of the force law and its slope in w: the steady slip (legacy), or j+ / h_r by backward Euler.
+    FValueSlope St;
     if (W.bSteadySlip)
-    {
-        // s = (w r - v) / D with D = max(0.2, |w r|, |v|).
-        const double D = std::max({SlipSpeedFloorMS, std::abs(Tread), std::abs(W.VxMS)});
-        St = (Tread - W.VxMS) / D;
-        DStDw = R / D - (std::abs(Tread) >= D ? (Tread - W.VxMS) * R * SignOf(Tread) / (D * D) : 0.0);
-        if (JOut)
-            *JOut = 0.0;
-    }
+        St = SlipAndSlope(Tread, W.VxMS, R);
     else
     {
-        // Backward Euler of the shear displacement (ShearDisplacement), differentiated in w.
         const double Hr = std::max(0.05, W.RelaxationLengthM);
-        const double Rate = std::max({std::abs(Tread), std::abs(W.VxMS), SlipSpeedFloorMS});
-        const double Num = State.ShearDisplacementM + Dt * (Tread - W.VxMS), Den = 1.0 + Dt * Rate / Hr;
-        const double Free = Num / Den, J = std::clamp(Free, -Hr, Hr); // ShearDisplacement's expressions
-        if (std::abs(Free) < Hr)
-        {
-            const double DRate = std::abs(Tread) >= std::max(std::abs(W.VxMS), SlipSpeedFloorMS) ? R * SignOf(Tread) : 0.0;
-            DStDw = (Dt * R * Den - Num * Dt * DRate / Hr) / (Den * Den) / Hr;
-        }
-        St = J / Hr;
+        const FValueSlope J = ShearDisplacementAndSlope(State.ShearDisplacementM, Tread, W.VxMS, Hr, Dt, R);
+        St = {J.Value / Hr, J.Slope / Hr};
         if (JOut)
-            *JOut = J;
+            *JOut = J.Value;
     }
-    // TyreForce and its slope with one exp (soil) or one tanh (hard); the same expressions as JanosiForce and
-    // HardSurfaceForce, so F is bit for bit the value of TyreForce.
-    double F = 0.0, DFDs = 0.0;
-    if (W.Law == EContactLaw::Soil)
-    {
-        const double E = std::exp(-std::abs(St) * W.ContactLengthM / (2.0 * W.ShearModulusM));
-        const double Magnitude = W.GripForceN * (1.0 - E);
-        F = St >= 0.0 ? Magnitude : -Magnitude;
-        DFDs = W.GripForceN * (W.ContactLengthM / (2.0 * W.ShearModulusM)) * E;
-    }
-    else
-    {
-        const double Th = SaturatingTanh(W.SlipStiffness * St);
-        F = W.GripForceN * Th;
-        DFDs = W.GripForceN * W.SlipStiffness * (1.0 - Th * Th);
-    }
-    const double Limit = std::max(0.0, W.LimitN);
-    if (std::abs(F) >= Limit)
-    {
-        F = std::clamp(F, -Limit, Limit);
-        DFDs = 0.0;
-    }
-    return {F, DFDs * DStDw};
+    const FValueSlope F = TyreForceAndSlope(
+        {W.Law, W.GripForceN, St.Value, W.ContactLengthM, W.ShearModulusM, W.SlipStiffness, W.LimitN});
+    return {F.Value, F.Slope * St.Slope};
 }
 
-// The resisting torque of a wheel at an end-of-step speed, brakes aside, and its slope; with a memo, the shear force
+namespace
+{
+// The resisting torque of a wheel at an end-of-step speed, brakes aside, and its slope; with Solved, the shear force
 // of this trial is kept for SettleWheels.
 ACRES_INLINE inline FValueSlope WheelTorque(const FPreparedWheel& W, const FWheelState& State, double Speed, double Dt,
-                                            FShearMemo* Memo = nullptr)
+                                            FSolvedShear::FWheel* Solved = nullptr)
 {
     const double Inertial = W.InertiaKgM2 / Dt;
     FValueSlope Q{Inertial * (Speed - State.SpeedRadS), Inertial};
     if (!W.bContact)
         return Q;
     double J = 0.0;
-    const FValueSlope F = ShearForceAndSlope(W, State, Speed, Dt, Memo ? &J : nullptr);
-    if (Memo)
-        Memo->Keep(Speed, State.ShearDisplacementM, Dt, F.Value, J);
+    const FValueSlope F = ShearForceAndSlope(W, State, Speed, Dt, &J);
+    if (Solved)
+        *Solved = {true, Speed, F.Value, J};
     const double Th = W.RollingTorqueNm(), Smooth = SaturatingTanh(Speed * W.RadiusM / 0.1);
     Q.Value += W.RadiusM * F.Value + Th * Smooth;
     Q.Slope += W.RadiusM * F.Slope + Th * (1.0 - Smooth * Smooth) * W.RadiusM / 0.1;
@@ -597,10 +429,11 @@ struct FSystem
     std::span<const FPreparedWheel, WheelCount> Wheels;
     std::span<FWheelState, WheelCount> States;
     double DtS;
+    FSolvedShear* Solved; // nullptr: the reference solve keeps nothing
 
     FValueSlope Side(int I, double Speed, double Brake) const
     {
-        FValueSlope Q = WheelTorque(Wheels[I], States[I], Speed, DtS, &States[I].ShearMemo);
+        FValueSlope Q = WheelTorque(Wheels[I], States[I], Speed, DtS, Solved ? &Solved->Wheels[I] : nullptr);
         Q.Value += Brake * SignOf(Speed);
         return Q;
     }
@@ -745,9 +578,11 @@ double FrontKappa(std::span<const FPreparedWheel, WheelCount> Wheels, double Lea
 }
 } // namespace
 
-void SolveDriveline(const FDrivelineParameters& P, const FDriveControls& Controls,
-                    std::span<const FPreparedWheel, WheelCount> Wheels, std::span<FWheelState, WheelCount> States,
-                    FDrivelineState& Driveline, double DtS)
+namespace
+{
+void SolvePowershift(const FDrivelineParameters& P, const FDriveControls& Controls,
+                     std::span<const FPreparedWheel, WheelCount> Wheels, std::span<FWheelState, WheelCount> States,
+                     FDrivelineState& Driveline, double DtS, FSolvedShear* Solved)
 {
     // Brakes 1.5 b_k N r on every wheel.
     const double Bk = std::clamp(Controls.Brake, 0.0, 1.0);
@@ -759,7 +594,7 @@ void SolveDriveline(const FDrivelineParameters& P, const FDriveControls& Control
     const FAxle Driven[2] = {Rear, Front};
     const std::span<const FAxle> DrivenSpan(Driven, P.bFrontDriveEngaged ? 2 : 1);
     const std::span<const FAxle> FreeSpan(&Front, P.bFrontDriveEngaged ? 0 : 1);
-    const FSystem Sys{Wheels, States, DtS};
+    const FSystem Sys{Wheels, States, DtS, Solved};
     const double X0 = 0.5 * (States[RL].SpeedRadS + States[RR].SpeedRadS);
 
     const bool bInGear = Controls.Gear >= 0 && Controls.Gear < static_cast<int>(P.GearRatios.size());
@@ -781,7 +616,7 @@ void SolveDriveline(const FDrivelineParameters& P, const FDriveControls& Control
         const FValueSlope E = GovernedTorque(P, Dir * G * X, Controls.Throttle);
         return FValueSlope{Dir * P.Efficiency * G * E.Value, P.Efficiency * G * G * E.Slope};
     };
-    // The solve writes only the wheel speeds (and the shear memos, which are keyed by their inputs and stay valid).
+    // The solve writes only the wheel speeds (and Solved, whose trials are at speeds it records).
     const std::array<double, WheelCount> StartSpeeds{States[0].SpeedRadS, States[1].SpeedRadS, States[2].SpeedRadS,
                                                      States[3].SpeedRadS};
     const double XLocked = SolveCoupled(Sys, DrivenSpan, FreeSpan, X0, P.EngineInertiaKgM2 * G * G, Locked);
@@ -801,9 +636,9 @@ void SolveDriveline(const FDrivelineParameters& P, const FDriveControls& Control
     Driveline.AxleTorqueNm = Slipping;
 }
 
-void SolveUtvDriveline(const FDrivelineParameters& P, const FDriveControls& Controls,
-                       std::span<const FPreparedWheel, WheelCount> Wheels, std::span<FWheelState, WheelCount> States,
-                       FDrivelineState& Driveline, double DtS)
+void SolveCvt(const FDrivelineParameters& P, const FDriveControls& Controls,
+              std::span<const FPreparedWheel, WheelCount> Wheels, std::span<FWheelState, WheelCount> States,
+              FDrivelineState& Driveline, double DtS, FSolvedShear* Solved)
 {
     // Hydraulic brakes: line pressure times a torque gain per wheel.
     const double Pressure = std::clamp(Controls.Brake, 0.0, 1.0) * P.BrakeMaxPressurePa;
@@ -813,7 +648,7 @@ void SolveUtvDriveline(const FDrivelineParameters& P, const FDriveControls& Cont
     const FAxle Driven[2] = {Rear, Front};
     const std::span<const FAxle> DrivenSpan(Driven, P.bFrontDriveEngaged ? 2 : 1);
     const std::span<const FAxle> FreeSpan(&Front, P.bFrontDriveEngaged ? 0 : 1);
-    const FSystem Sys{Wheels, States, DtS};
+    const FSystem Sys{Wheels, States, DtS, Solved};
     const double X0 = 0.5 * (States[RL].SpeedRadS + States[RR].SpeedRadS);
     const double Dir = Controls.bReverse ? -1.0 : 1.0;
     const double Throttle = std::clamp(Controls.Throttle, 0.0, 1.0);
@@ -837,8 +672,8 @@ void SolveUtvDriveline(const FDrivelineParameters& P, const FDriveControls& Cont
     Driveline.EngineSpeedRadS = 0.0;
 }
 
-void SettleWheels(std::span<const FPreparedWheel, WheelCount> Wheels, std::span<FWheelState, WheelCount> States,
-                  std::span<FWheelForces, WheelCount> Forces, double DtS)
+void Settle(std::span<const FPreparedWheel, WheelCount> Wheels, std::span<FWheelState, WheelCount> States,
+            const FSolvedShear* Solved, std::span<FWheelForces, WheelCount> Forces, double DtS)
 {
     for (int I = 0; I < WheelCount; ++I)
     {
@@ -854,8 +689,9 @@ void SettleWheels(std::span<const FPreparedWheel, WheelCount> Wheels, std::span<
             continue;
         }
         double J = 0.0;
-        if (S.ShearMemo.Holds(S.SpeedRadS, S.ShearDisplacementM, DtS))
-            F.ShearForceN = S.ShearMemo.ForceN, J = S.ShearMemo.ShearDisplacementM; // the solve's last trial
+        const FSolvedShear::FWheel* Trial = Solved ? &Solved->Wheels[I] : nullptr;
+        if (Trial && Trial->bKnown && std::bit_cast<uint64_t>(Trial->SpeedRadS) == std::bit_cast<uint64_t>(S.SpeedRadS))
+            F.ShearForceN = Trial->ForceN, J = Trial->ShearDisplacementM; // the solve's last trial, at this speed
         else
             F.ShearForceN = ShearForceAtSpeed(W, S, S.SpeedRadS, DtS, &J);
         F.SlipT = W.bSteadySlip ? F.SlipValue : J / W.RelaxationLengthM;
@@ -867,6 +703,49 @@ void SettleWheels(std::span<const FPreparedWheel, WheelCount> Wheels, std::span<
         S.ShearDisplacementM = J;
         S.SlipLag = LagSlip(S.SlipLag, F.SlipValue, W.ContactLengthM, W.VxMS, DtS);
     }
+}
+} // namespace
+
+void SolveDriveline(const FDrivelineParameters& P, const FDriveControls& Controls,
+                    std::span<const FPreparedWheel, WheelCount> Wheels, std::span<FWheelState, WheelCount> States,
+                    FDrivelineState& Driveline, double DtS)
+{
+    SolvePowershift(P, Controls, Wheels, States, Driveline, DtS, nullptr);
+}
+
+void SolveDriveline(const FDrivelineParameters& P, const FDriveControls& Controls,
+                    std::span<const FPreparedWheel, WheelCount> Wheels, std::span<FWheelState, WheelCount> States,
+                    FDrivelineState& Driveline, double DtS, FSolvedShear& Solved)
+{
+    Solved = FSolvedShear{};
+    SolvePowershift(P, Controls, Wheels, States, Driveline, DtS, &Solved);
+}
+
+void SolveUtvDriveline(const FDrivelineParameters& P, const FDriveControls& Controls,
+                       std::span<const FPreparedWheel, WheelCount> Wheels, std::span<FWheelState, WheelCount> States,
+                       FDrivelineState& Driveline, double DtS)
+{
+    SolveCvt(P, Controls, Wheels, States, Driveline, DtS, nullptr);
+}
+
+void SolveUtvDriveline(const FDrivelineParameters& P, const FDriveControls& Controls,
+                       std::span<const FPreparedWheel, WheelCount> Wheels, std::span<FWheelState, WheelCount> States,
+                       FDrivelineState& Driveline, double DtS, FSolvedShear& Solved)
+{
+    Solved = FSolvedShear{};
+    SolveCvt(P, Controls, Wheels, States, Driveline, DtS, &Solved);
+}
+
+void SettleWheels(std::span<const FPreparedWheel, WheelCount> Wheels, std::span<FWheelState, WheelCount> States,
+                  std::span<FWheelForces, WheelCount> Forces, double DtS)
+{
+    Settle(Wheels, States, nullptr, Forces, DtS);
+}
+
+void SettleWheels(std::span<const FPreparedWheel, WheelCount> Wheels, std::span<FWheelState, WheelCount> States,
+                  const FSolvedShear& Solved, std::span<FWheelForces, WheelCount> Forces, double DtS)
+{
+    Settle(Wheels, States, &Solved, Forces, DtS);
 }
 
 FStandstillHold StandstillHold(std::span<const FPreparedWheel, WheelCount> Wheels,

@@ -104,8 +104,10 @@ FPoint2 RutReadPoint(double X, double Y, const FSinCos& Heading, const FFootprin
 
 namespace
 {
+// The ground of one wheel; Inputs is the wheel's scratch: the inputs of the soil state it holds (SoilStateAt runs only
+// when one of them changed in any bit), its rut hints and the cells its look-ups read (for the next prefetch).
 void FillGround(const FGroundContext& Ctx, double X, double Y, double RutX, double RutY, double MaxSinkageM,
-                FSoilInputs* Inputs, FWheelGround& G)
+                FSoilInputs& Inputs, FWheelGround& G)
 {
     // Every field but the soil state is set on every call; the state only when its inputs changed.
     G.Class = nullptr;
@@ -117,11 +119,11 @@ void FillGround(const FGroundContext& Ctx, double X, double Y, double RutX, doub
     S.Friction = 0.9;
     S.Rolling = 0.015;
     S.RutDepthM = 0.0;
+    Inputs.UnitCell = -1, Inputs.FarmCell = -1;
     const FVehicleConfig& Config = *Ctx.Config;
-    G.Surface = Ctx.Templates[0] ? SampleSurface(Config, Ctx.Templates, Ctx.Choice, Ctx.Source, X, Y)
-                                 : SampleSurface(Config, Ctx.Choice, Ctx.Source, X, Y);
-    if (Inputs)
-        Inputs->SurfaceBucket = G.Surface.MapBucket, Inputs->UnitCell = -1, Inputs->FarmCell = -1;
+    G.Surface = Ctx.Templates[0]
+                    ? SampleSurface(Config, Ctx.Templates, Ctx.Choice, Ctx.Source, X, Y, &Inputs.SurfaceBucket)
+                    : SampleSurface(Config, MappedTemplates(Config), Ctx.Choice, Ctx.Source, X, Y, &Inputs.SurfaceBucket);
     const FSurfaceTemplate& T = *G.Surface.Template;
     S.SurfaceIndex = T.Index;
     S.MaxSinkageM = MaxSinkageM;
@@ -136,9 +138,7 @@ void FillGround(const FGroundContext& Ctx, double X, double Y, double RutX, doub
         S.WaterDepthM = T.WaterDepthM;
         if (bFarm)
         {
-            const FFarmSample F = Ctx.Farm->Sample(X, Y, nullptr, 0.0);
-            if (Inputs)
-                Inputs->FarmCell = F.Cell;
+            const FFarmSample F = Ctx.Farm->Sample(X, Y, nullptr, 0.0, &Inputs.FarmCell);
             if (F.bOnFarm)
             {
                 Wetness = F.Wetness;
@@ -150,13 +150,12 @@ void FillGround(const FGroundContext& Ctx, double X, double Y, double RutX, doub
                                  : HardSurfaceFriction(T.Friction, T.WetToDryRatio, Wetness);
         S.Rolling = T.Rolling;
         S.Theta = T.Theta;
-        if (Inputs)
-            Inputs->Class = nullptr; // no soil state held
+        Inputs.Class = nullptr; // no soil state held
         return;
     }
 
     const FRutMap* Ruts = bFarm ? &Ctx.Farm->Ruts() : (G.Surface.bMapped ? Ctx.VehicleRuts : nullptr);
-    S.RutDepthM = Ruts ? (Inputs ? Ruts->DepthAt(RutX, RutY, Inputs->ReadHint) : Ruts->DepthAt(RutX, RutY)) : 0.0;
+    S.RutDepthM = Ruts ? Ruts->DepthAt(RutX, RutY, Inputs.ReadHint) : 0.0;
     S.Theta = T.Theta;
     double Wetness = T.Wetness;
     S.WaterDepthM = T.WaterDepthM;
@@ -166,24 +165,19 @@ void FillGround(const FGroundContext& Ctx, double X, double Y, double RutX, doub
         S.Legacy = &Config.Soil.Legacy;
         if (bFarm)
         {
-            const FFarmSample F = Ctx.Farm->Sample(X, Y, &SoilClassFromTexture(ESoilTexture::Medium), 0.0); // silt loam
-            if (Inputs)
-                Inputs->FarmCell = F.Cell;
+            const FFarmSample F = Ctx.Farm->Sample(X, Y, &SoilClassFromTexture(ESoilTexture::Medium), 0.0, // silt loam
+                                                   &Inputs.FarmCell);
             if (F.bOnFarm)
                 S.Theta = F.Theta;
         }
-        if (Inputs)
-            Inputs->Class = nullptr;
+        Inputs.Class = nullptr;
         return;
     }
-    const FSoilClassAt C = SoilLibraryClassAt(Ctx.Soil, X, Y);
-    if (Inputs)
-        Inputs->UnitCell = C.UnitCell;
+    const FSoilClassAt C = SoilLibraryClassAt(Ctx.Soil, X, Y, &Inputs.UnitCell);
     G.Class = C.Class;
     G.Rule = C.Rule;
     // The farm's water needs the density, the density needs the tillage: read the cell once, the water after.
-    const FRutMap::FCellView Cell =
-        Ruts ? (Inputs ? Ruts->CellAt(X, Y, Inputs->ContactHint) : Ruts->CellAt(X, Y)) : FRutMap::FCellView{};
+    const FRutMap::FCellView Cell = Ruts ? Ruts->CellAt(X, Y, Inputs.ContactHint) : FRutMap::FCellView{};
     G.bTilled = Cell.bTilled;
     // Tilled ground: the loose density, no root cohesion, no traffic compaction.
     const double Compaction = G.bTilled ? 0.0 : T.TrafficCompaction;
@@ -192,9 +186,7 @@ void FillGround(const FGroundContext& Ctx, double X, double Y, double RutX, doub
     const double Rho = CompactedDensity(*C.Class, G.UndisturbedDensityKgM3, S.RutDepthM, Config.Soil.CompactionLayerM);
     if (bFarm)
     {
-        const FFarmSample F = Ctx.Farm->Sample(X, Y, C.Class, Rho, Cell);
-        if (Inputs)
-            Inputs->FarmCell = F.Cell;
+        const FFarmSample F = Ctx.Farm->Sample(X, Y, C.Class, Rho, Cell, &Inputs.FarmCell);
         if (F.bOnFarm)
         {
             S.Theta = F.Theta;
@@ -203,15 +195,12 @@ void FillGround(const FGroundContext& Ctx, double X, double Y, double RutX, doub
         }
     }
     S.Model = EGroundModel::SoilLibrary;
-    if (!Inputs || Inputs->Class != C.Class || Inputs->Theta != S.Theta || Inputs->DensityKgM3 != Rho ||
-        Inputs->Wetness != Wetness || Inputs->RootCohesionPa != Root)
+    if (Inputs.Class != C.Class || Inputs.Theta != S.Theta || Inputs.DensityKgM3 != Rho || Inputs.Wetness != Wetness ||
+        Inputs.RootCohesionPa != Root)
     {
         S.Soil = SoilStateAt(*C.Class, S.Theta, Rho, Wetness, Root);
-        if (Inputs)
-        {
-            Inputs->Class = C.Class, Inputs->Theta = S.Theta, Inputs->DensityKgM3 = Rho;
-            Inputs->Wetness = Wetness, Inputs->RootCohesionPa = Root;
-        }
+        Inputs.Class = C.Class, Inputs.Theta = S.Theta, Inputs.DensityKgM3 = Rho;
+        Inputs.Wetness = Wetness, Inputs.RootCohesionPa = Root;
     }
 }
 } // namespace
@@ -234,13 +223,14 @@ FWheelGround GroundUnderWheel(const FGroundContext& Ctx, double X, double Y, dou
                               double MaxSinkageM)
 {
     FWheelGround G;
-    FillGround(Ctx, X, Y, RutX, RutY, MaxSinkageM, nullptr, G);
+    FSoilInputs Fresh; // no soil state held, no hint: every look-up from scratch
+    FillGround(Ctx, X, Y, RutX, RutY, MaxSinkageM, Fresh, G);
     return G;
 }
 
 void UpdateGroundUnderWheel(const FGroundContext& Ctx, double X, double Y, double RutX, double RutY,
                             double MaxSinkageM, FSoilInputs& Inputs, FWheelGround& InOut)
 {
-    FillGround(Ctx, X, Y, RutX, RutY, MaxSinkageM, &Inputs, InOut);
+    FillGround(Ctx, X, Y, RutX, RutY, MaxSinkageM, Inputs, InOut);
 }
 } // namespace Acres

@@ -34,7 +34,6 @@ struct FFarmSample
     bool bTilled = false;
     bool bOnFarm = false;           ///< false outside the water grid: the caller keeps the template's values
     double LayerWetting = 0.0, RainFilm = 0.0; ///< [-] the parts of the wetness on soil
-    int64_t Cell = -1;              ///< the water cell read (for PrefetchCell), -1 outside the farm
 };
 
 /// Constants of the farm runtime.
@@ -62,14 +61,16 @@ public:
     bool Init(const FFarmLayout& Layout, std::string& Error);
 
     /// The farm state at a point of the mapped surface; Class and DensityKgM3 are those of the point (for theta_s
-    /// and the field capacity of the layer wetting).
-    FFarmSample Sample(double X, double Y, const FSoilClass* Class, double DensityKgM3) const;
+    /// and the field capacity of the layer wetting). WaterCell, when given, gets the water cell read (-1 outside the
+    /// farm): the caller's cursor for PrefetchCell.
+    FFarmSample Sample(double X, double Y, const FSoilClass* Class, double DensityKgM3,
+                       int64_t* WaterCell = nullptr) const;
     /// The same with the rut cell of the point already read (GroundUnderWheel reads it once for both).
     FFarmSample Sample(double X, double Y, const FSoilClass* Class, double DensityKgM3,
-                       const FRutMap::FCellView& Cell) const;
+                       const FRutMap::FCellView& Cell, int64_t* WaterCell = nullptr) const;
 
-    /// Asks the cache for the cells Sample reads around the water cell a sample read (FFarmSample::Cell; -1:
-    /// nothing): the cell and the rows above and below (a hint; no effect on any result).
+    /// Asks the cache for the cells Sample reads around a water cell Sample named (-1: nothing): the cell and the
+    /// rows above and below (a hint; no effect on any result).
     void PrefetchCell(int64_t Cell) const;
 
     /// A wheel pass: presses the footprint (BackM behind to AheadM ahead of the point, over the width) with the

@@ -118,6 +118,8 @@ public:
                         double WheelDepthM, FHint* Hint = nullptr, FPressMemo* Memo = nullptr);
 
     size_t ChunkCount() const { return Chunks.size(); }
+    /// FNV-1a of every chunk's key, depths and tillage bits in key order (the content, not the history).
+    uint64_t Hash() const;
     size_t CellCountDriven() const;
     /// Bytes held: chunks and the hash table's nodes and buckets.
     size_t MemoryBytes() const;
@@ -131,14 +133,11 @@ public:
         float VolumeM3 = 0.0f; ///< rut volume of the chunk: sum of depth x cell area
         bool IsTilled(int Index) const { return (Tilled[Index >> 3] >> (Index & 7)) & 1; }
     };
-    /// The chunks by key, for saving; the key packs the chunk coordinates (ChunkKey).
+    /// The chunks by key, for saving; the key packs the chunk coordinates (ChunkKey). Read only: every write of a
+    /// depth goes through SetDepth, which is what keeps the press memos honest.
     const std::unordered_map<uint64_t, FChunk>& AllChunks() const { return Chunks; }
-    /// Write access may make cells shallower: it forgets every press memo.
-    std::unordered_map<uint64_t, FChunk>& AllChunks()
-    {
-        ++Lowerings;
-        return Chunks;
-    }
+    /// Puts a chunk read from a save into the map (replacing one of the same key; it may make cells shallower).
+    void RestoreChunk(uint64_t Key, const FChunk& Chunk);
     static uint64_t ChunkKey(int64_t ChunkX, int64_t ChunkY);
     static void ChunkCoords(uint64_t Key, int64_t& ChunkX, int64_t& ChunkY);
     static int64_t CellOf(double M);
@@ -158,12 +157,15 @@ private:
         return Hint->Key[0] == Key ? Hint->Chunk[0] : (Hint->Key[1] == Key ? Hint->Chunk[1] : nullptr);
     }
     FChunk& Get(int64_t CellX, int64_t CellY, int& Index);
+    /// The one writer of a cell's depth (and of the chunk's rut volume): counts every write that makes a cell
+    /// shallower in Lowerings, so the validity of a press memo is decided here and nowhere else.
+    void SetDepth(FChunk& C, int Index, uint16_t Depth);
     /// The memo proves that this press changes no cell (FPressMemo).
     bool PressChangesNothing(double XM, double YM, const FSinCos& Heading, double BackM, double AheadM, double WidthM,
                              uint16_t Target, int Along, const FPressMemo& Memo) const;
     static uint64_t NextGeneration();
     std::unordered_map<uint64_t, FChunk> Chunks;
     uint64_t Generation;
-    uint64_t Lowerings = 0; ///< changes whenever a cell may have become shallower (FPressMemo)
+    uint64_t Lowerings = 0; ///< counts the writes that made a cell shallower (SetDepth, RestoreChunk; FPressMemo)
 };
 } // namespace Acres

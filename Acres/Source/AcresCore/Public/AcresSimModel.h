@@ -95,22 +95,6 @@ private:
 /// bits as std::tanh for every x (test Optimisations.SaturatingTanhIsTanh); NaN goes to std::tanh.
 inline double SaturatingTanh(double X) { return std::abs(X) >= 19.5 ? std::copysign(1.0, X) : std::tanh(X); }
 
-/// std::pow(Base, Exponent), computed again only when either changes in any bit: the same bits as std::pow. It starts
-/// on (NaN, NaN), whose power is NaN, so a first call with those bits also gets pow's answer.
-class FPowMemo
-{
-public:
-    double Of(double Base, double Exponent)
-    {
-        if (std::memcmp(&Base, &BaseBits, sizeof Base) != 0 || std::memcmp(&Exponent, &ExponentBits, sizeof Base) != 0)
-            Value = std::pow(Base, Exponent), BaseBits = Base, ExponentBits = Exponent;
-        return Value;
-    }
-
-private:
-    double BaseBits = NAN, ExponentBits = NAN, Value = NAN;
-};
-
 /// floor(x) as an integer for finite |x| < 2^62, without a call into libm (the cell look-ups of every step).
 inline int64_t FloorToInt(double X)
 {
@@ -118,9 +102,19 @@ inline int64_t FloorToInt(double X)
     return I - (X < static_cast<double>(I) ? 1 : 0);
 }
 
+/// A value and its slope d(value)/dx along a variable the caller names: the XAndSlope form of a law X, which the
+/// driveline solve's Newton steps need. Value is X's bits (each pair is tested against each other).
+struct FValueSlope
+{
+    double Value = 0.0;
+    double Slope = 0.0;
+};
+
 /// Longitudinal slip s = (w r - v_x) / max(0.2, |w r|, |v_x|) (spec, "Longitudinal Force").
 /// TreadSpeedMS is w r. Positive when driving, negative when braking; the floor keeps it finite at standstill.
 double Slip(double TreadSpeedMS, double VxMS);
+/// Slip and its slope ds/dx for a tread speed w r with d(w r)/dx = TreadSpeedSlope (the radius for x = w).
+FValueSlope SlipAndSlope(double TreadSpeedMS, double VxMS, double TreadSpeedSlope);
 
 /// Slip angle alpha = atan2(v_y, max(0.2, |v_x|)) [rad] (spec, "Lateral Force and Combined Slip").
 double SlipAngle(double VyMS, double VxMS);

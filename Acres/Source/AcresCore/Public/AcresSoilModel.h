@@ -254,7 +254,7 @@ enum class ETyreMode : int
 struct FTyreContact
 {
     ETyreMode Mode = ETyreMode::None;
-    bool bRigidComputed = true;         ///< false: the mode was known (FlexibleAboveN), z_0 and p_gcr are left 0
+    bool bRigidComputed = true;         ///< false: the mode was known (FlexibleTyreSinkage), z_0 and p_gcr are left 0
     double LoadN = 0;                   ///< [N] N
     double BekkerKPaM = 0;              ///< [Pa/m^n] k = k_c / b + k_phi
     double RigidSinkageM = 0;           ///< [m] z_0 (Bekker)
@@ -288,7 +288,7 @@ struct FTyreContact
 struct FTyreSinkage
 {
     ETyreMode Mode = ETyreMode::None;
-    bool bRigidComputed = true; ///< false: the mode was known, z_0 and p_gcr are left 0
+    bool bRigidComputed = true; ///< false: FlexibleTyreSinkage (the mode was known), z_0 and p_gcr are left 0
     double RigidSinkageM = 0;   ///< [m] z_0
     double RigidPressurePa = 0; ///< [Pa] p_gcr
     double SinkageM = 0;        ///< [m] z
@@ -297,41 +297,89 @@ struct FTyreSinkage
     double FlatLengthM = 0;     ///< [m] l_f
     double DeflectionM = 0;     ///< [m] delta on soil
 };
-/// FlatSinkageM: z_f = (p_g / k)^(1/n) of the flexible mode when the caller holds it (PrepareWheel's sinkage cache,
-/// the same expression and so the same bits); NaN: computed here. FlexibleAboveN: a load above which the caller
-/// knows the mode is flexible (the cache's N*, with its 1e-9 margin, FSinkageCache::ThresholdN; used only with
-/// FlatSinkageM). Above it z_0 and p_gcr, which then decide nothing, are not computed (left 0, bRigidComputed
-/// false): two pow fewer per wheel step, every other output the same (test
-/// Optimisations.KnownFlexibleModeChangesNoOtherBit).
-FTyreSinkage TyreSinkage(const FSoilState& Soil, const FTyreParams& Tyre, double LoadN, double SlipLag,
-                         double MaxSinkageM, double FlatSinkageM = NAN, double FlexibleAboveN = INFINITY);
 
-/// The powers z_s^(n+1) and z_r^(n+1) of a wheel's last compaction work. In the flexible mode z_s is the constant
-/// (p_g / k)^(1/n), and z_r changes only with the rut cell, so a wheel mostly reuses both (the same bits).
-struct FCompactionMemo
+// ---- The laws of TyreOnSoil, one pure function each (spec, "Pressure and Sinkage", "Motion Resistance",
+// ---- "Shear Capacity"); TyreOnSoil is their composition -------------------------------------------------------
+
+/// Bekker's pressure-sinkage modulus k = k_c / b + k_phi [Pa/m^n] (spec, "Pressure and Sinkage").
+double BekkerModulusPaM(double Kc, double Kphi, double WidthM);
+/// Bekker (1960): sinkage z_0 of a rigid wheel, [3 N / ((3 - n)(k_c + b k_phi) sqrt(2 r))]^(2 / (2 n + 1))
+/// (spec, "Pressure and Sinkage"; clarification 2: (k_c + b k_phi)).
+double BekkerRigidSinkageM(double LoadN, double Kc, double Kphi, double N, double WidthM, double RadiusM);
+/// Bekker's pressure at a sinkage, p = k z^n [Pa]: p_gcr = k z_0^n below the rigid wheel (spec, "Pressure and Sinkage").
+double BekkerPressurePa(double BekkerKPaM, double N, double SinkageM);
+/// Wong (2008) flexible tyre: the flat bottom carries p_g, so z_f = (p_g / k)^(1/n) [m], whatever the load
+/// (spec, "Pressure and Sinkage", the flexible mode's sinkage).
+double FlexibleSinkageM(double GroundPressurePa, double BekkerKPaM, double N);
+/// The load N* at which the rigid wheel's ground pressure reaches p_g, so that every load above it is in the flexible
+/// mode: z_0(N*) = z_f gives N* = z_f^((2n+1)/2) (3 - n)(k_c + b k_phi) sqrt(2 r) / 3 [N] (the inverse of
+/// BekkerRigidSinkageM; spec, "Pressure and Sinkage", the mode condition p_g < p_gcr).
+double FlexibleThresholdLoadN(double FlexibleSinkageM, double Kc, double Kphi, double N, double WidthM,
+                              double RadiusM);
+/// Flat length of the flexible mode, l_f = min(N / (b p_g), 1.6 r) [m] (spec, "Pressure and Sinkage").
+double FlexibleFlatLengthM(double LoadN, double WidthM, double GroundPressurePa, double RadiusM);
+/// Deflection of the flexible mode, delta = r - sqrt(r^2 - l_f^2 / 4) [m] (spec, "Pressure and Sinkage").
+double FlexibleDeflectionM(double RadiusM, double FlatLengthM);
+/// Lyasko (2010): slip sinkage z (1 + s~) / (1 - 0.5 s~), s~ in 0 .. 0.9 (spec, "Pressure and Sinkage").
+double LyaskoSlipSinkageM(double SinkageM, double SlipLag);
+
+/// The mode and the sinkage of a tyre on a soil state at a load (the sinkage part of TyreOnSoil): z_0 and p_gcr, the
+/// mode, z, l_f and delta, z_s = min(z, z_max), z_j = min(Lyasko(z), z_max). A load of zero or less: Mode None.
+FTyreSinkage TyreSinkage(const FSoilState& Soil, const FTyreParams& Tyre, double LoadN, double SlipLag,
+                         double MaxSinkageM);
+/// The same in the flexible mode, for a caller that knows the mode from the load (LoadN above
+/// FlexibleThresholdLoadN, with a margin beyond its rounding) and holds z_f = FlexibleSinkageM(p_g, k, n): the same
+/// expressions, so the same bits as TyreSinkage there, without z_0 and p_gcr (left 0, bRigidComputed false), which
+/// decide nothing above N* (test VehicleStep.KnownFlexibleModeIsTyreSinkage).
+FTyreSinkage FlexibleTyreSinkage(const FTyreParams& Tyre, double LoadN, double SlipLag, double MaxSinkageM,
+                                 double FlatSinkageM);
+
+/// The contact of the spec: the rear half of the flat part plus the front arc up to the soil surface.
+struct FContactGeometry
 {
-    FPowMemo Sinkage, Rut;
+    double ContactLengthM = 0;      ///< [m] l = max(0.05, l_f / 2 + sqrt(r^2 - (r - delta - z_j)^2)), arc r where r - delta - z_j <= 0
+    double ContactAreaM2 = 0;       ///< [m^2] A = b l
+    double PressurePa = 0;          ///< [Pa] p = N / A
+    double RelaxationLengthM = 0;   ///< [m] h_r = max(0.05, l / 2) (spec, "Longitudinal Force")
 };
+FContactGeometry ContactGeometry(double RadiusM, double WidthM, double LoadN, double FlatLengthM, double DeflectionM,
+                                 double SlipSinkageM);
+
+/// Bekker compaction work per metre: b k (z_s^(n+1) - z_r^(n+1)) / (n + 1) [N], z_r = min(z_rut, z_s), before the
+/// entry-angle factor (spec, "Motion Resistance").
+double BekkerCompactionWorkN(double WidthM, double BekkerKPaM, double N, double SinkageM, double RutDepthM);
+/// Compaction resistance R_c = work(z_s, z_rut) sqrt(z_j / z_s), 0 for z_s = 0 [N]: the slip sinkage only in the
+/// entry angle (spec, "Motion Resistance").
+double CompactionResistanceN(double WidthM, double BekkerKPaM, double N, double SinkageNoSlipM, double SlipSinkageM,
+                             double RutDepthM);
+/// Bulldozing resistance R_b = beta b (0.67 (2/3) c z_f K_pc + 1/2 z_f^2 gamma K_pgamma) on the new sinkage
+/// z_f = max(0, z_j - z_rut), with Terzaghi's local shear tan phi* = 2/3 tan phi (clarification 10) and the bearing
+/// factors of phi*; 0 for beta = 0 or z_f = 0 [N] (spec, "Motion Resistance").
+double BulldozingResistanceN(const FSoilState& Soil, double WidthM, double SlipSinkageM, double RutDepthM);
+/// Embedded fraction of the lugs e = clamp((p / (a_l k))^(1/n) / h_l, 0, 1); 0 for a smooth tyre (h_l = 0)
+/// (spec, "Shear Capacity", Lugs).
+double LugEmbedding(double PressurePa, const FTyreParams& Tyre, double BekkerKPaM, double N);
+/// Soil shear capacity with Bekker's grouser factors, H_soil = A [tau(0)(1 + 2 lambda) + (tau(p) - tau(0))
+/// (1 + 0.64 lambda (pi/2 - atan lambda))], lambda = e h_l / b [N] (spec, "Shear Capacity", Soil).
+double GrouserSoilCapacityN(const FSoilState& Soil, double ContactAreaM2, double PressurePa, double LugRatio);
+/// Interface capacity of rubber on soil, H_int = c_a A + mu_r N [N] (spec, "Shear Capacity", Interface).
+double InterfaceCapacityN(const FSoilState& Soil, double ContactAreaM2, double LoadN);
+/// Interface share eta_i = 1 - (1 - a_l) e (1 - f_u) (spec, "Shear Capacity", Interface).
+double InterfaceShare(double LugAreaRatio, double LugEmbedding, double UndrainedShare);
+/// Shear capacity H = H_soil - eta_i max(0, H_soil - H_int) [N] (spec, "Shear Capacity").
+double ShearCapacityN(double SoilCapacityN, double InterfaceCapacityN, double InterfaceShare);
+
+/// The contact of a tyre at a sinkage already found (TyreSinkage or FlexibleTyreSinkage at this load): the contact
+/// geometry, R_c, R_b, the lugs and the shear capacity, written into Out (every field; a load of zero or less gives
+/// Mode None and no force). TyreOnSoil is TyreSinkage followed by this.
+void TyreContactAtSinkage(const FSoilState& Soil, const FTyreParams& Tyre, double LoadN, double RutDepthM,
+                          const FTyreSinkage& Sinkage, FTyreContact& Out);
 
 /// Puts a tyre on a soil state (function TyreOnSoil of the spec). SlipLag is s~, clamped to 0 .. 0.9;
 /// RutDepthM is the rut before the pass (the caller gives the state at the compacted density);
 /// MaxSinkageM is z_max (soil.max_sinkage_m). A load of zero or less gives Mode None and no force.
-/// FlatSinkageM as for TyreSinkage; Memo, when given, keeps the compaction work's powers (no change in any bit).
 FTyreContact TyreOnSoil(const FSoilState& Soil, const FTyreParams& Tyre, double LoadN, double SlipLag = 0.0,
-                        double RutDepthM = 0.0, double MaxSinkageM = 0.35, double FlatSinkageM = NAN,
-                        FCompactionMemo* Memo = nullptr);
-/// The same, written in place (PrepareWheel's contact, without a copy), with TyreSinkage's FlexibleAboveN.
-void TyreOnSoil(const FSoilState& Soil, const FTyreParams& Tyre, double LoadN, double SlipLag, double RutDepthM,
-                double MaxSinkageM, double FlatSinkageM, double FlexibleAboveN, FCompactionMemo* Memo,
-                FTyreContact& Out);
-
-/// Bekker (1960): sinkage z_0 of a rigid wheel, [3 N / ((3 - n)(k_c + b k_phi) sqrt(2 r))]^(2 / (2 n + 1)).
-double BekkerRigidSinkageM(double LoadN, double Kc, double Kphi, double N, double WidthM, double RadiusM);
-/// Lyasko (2010): slip sinkage z (1 + s~) / (1 - 0.5 s~), s~ in 0 .. 0.9.
-double LyaskoSlipSinkageM(double SinkageM, double SlipLag);
-/// Bekker compaction work per metre: b k (z_s^(n+1) - z_r^(n+1)) / (n + 1) [N], before the entry-angle factor.
-double BekkerCompactionWorkN(double WidthM, double BekkerKPaM, double N, double SinkageM, double RutDepthM,
-                             FCompactionMemo* Memo = nullptr);
+                        double RutDepthM = 0.0, double MaxSinkageM = 0.35);
 
 // ---- Hard surfaces (spec, "Hard Surfaces") ----------------------------------------------------------------
 
@@ -342,6 +390,10 @@ double HardSurfaceFriction(double DryFriction, double WetToDryRatio, double Wetn
 double LegacyHardWetFactor(double Wetness);
 /// F_s = mu N tanh(k_s s_t): the smooth friction curve of a hard surface [N].
 double HardSurfaceForce(double Friction, double LoadN, double SlipT, double SlipStiffness = DefaultHardSlipStiffness);
+/// The same at the grip mu N of a contact: F_s = G tanh(k_s s_t) [N] (TyreForce's hard law).
+double HardSurfaceForceAtGrip(double GripForceN, double SlipT, double SlipStiffness);
+/// HardSurfaceForceAtGrip and its slope dF/ds_t = G k_s (1 - tanh^2), with one tanh; Value is its bits.
+FValueSlope HardSurfaceForceAtGripAndSlope(double GripForceN, double SlipT, double SlipStiffness);
 
 // ---- Brixius (1987), ASABE D497.7: the reference of the tests --------------------------------------------
 

@@ -64,7 +64,6 @@ struct FMapHit
 {
     ESurfaceClass Class = ESurfaceClass::Field;
     int Polygon = -1;               ///< index in the file, -1 for no polygon (field soil)
-    int64_t Bucket = -1;            ///< the bucket looked in, -1 outside the map (for PrefetchBucket)
 };
 
 class FSurfaceMap
@@ -84,12 +83,14 @@ public:
     /// leaves the map empty and returns false with the reason in Error.
     bool Build(std::vector<FSurfacePolygon> Polygons, std::string* Error = nullptr);
 
-    FMapHit HitAt(double X, double Y) const;
+    /// What the map says at a point; Bucket, when given, gets the bucket looked in (-1 outside the map): the
+    /// caller's cursor for PrefetchBucket.
+    FMapHit HitAt(double X, double Y, int64_t* Bucket = nullptr) const;
     ESurfaceClass ClassAt(double X, double Y) const { return HitAt(X, Y).Class; }
     /// The id of the field polygon (class field) at the point, or empty.
     const std::string* FieldAt(double X, double Y) const;
 
-    /// Asks the cache for the bucket a hit named (FMapHit::Bucket; a hint ahead of HitAt; no effect on any result).
+    /// Asks the cache for a bucket HitAt named (a hint ahead of HitAt; no effect on any result).
     void PrefetchBucket(int64_t Bucket) const;
 
     const std::vector<FSurfacePolygon>& Polygons() const { return Items; }
@@ -177,7 +178,6 @@ struct FSurfaceSelection
     bool bMapped = true;                    ///< the farm state applies (water, ruts, tillage)
     ESurfaceClass MapClass = ESurfaceClass::Field;
     int MapPolygon = -1;
-    int64_t MapBucket = -1;                 ///< the polygon bucket looked in (FMapHit::Bucket)
     int SelectionIndex() const { return bMapped ? MappedSurfaceIndex : Template->Index; }
 };
 /// The template of each map class in a configuration (dry_soil, or the first template, where one is missing).
@@ -186,9 +186,11 @@ FClassTemplates MappedTemplates(const FVehicleConfig& Config);
 /// AAcresVehiclePawn::SampleSurface in the core: the user's template over mapped over the map's class.
 FSurfaceSelection SampleSurface(const FVehicleConfig& Config, const FSurfaceChoice& Choice,
                                 const FSurfaceSource& Source, double X, double Y);
-/// The same with the table of MappedTemplates (no name look-up per call).
+/// The same with the table of MappedTemplates (no name look-up per call); Bucket as for FSurfaceMap::HitAt (-1 where
+/// no polygon bucket was read).
 FSurfaceSelection SampleSurface(const FVehicleConfig& Config, const FClassTemplates& Templates,
-                                const FSurfaceChoice& Choice, const FSurfaceSource& Source, double X, double Y);
+                                const FSurfaceChoice& Choice, const FSurfaceSource& Source, double X, double Y,
+                                int64_t* Bucket = nullptr);
 
 // ---- Soil class and density at a point (spec, SoilLibraryClassAt) -------------------------------------------------
 
@@ -239,12 +241,12 @@ struct FSoilClassAt
     const FSoilClass* Class = nullptr;
     ESoilRule Rule = ESoilRule::OutsideGrid;
     std::optional<ESoilTexture> Texture;
-    int64_t UnitCell = -1;          ///< the soil-unit grid cell read (rules 4 to 7), -1 for none
 };
 /// The texture group at a point by the rules that give one (option, custom soil, soil unit); nullopt otherwise.
 std::optional<ESoilTexture> SoilTextureAt(const FSoilSelectionContext& Context, double X, double Y);
-/// The soil class at a point: the first true rule of the spec's table.
-FSoilClassAt SoilLibraryClassAt(const FSoilSelectionContext& Context, double X, double Y);
+/// The soil class at a point: the first true rule of the spec's table. UnitCell, when given, gets the soil-unit grid
+/// cell read (rules 4 to 7; -1 for none): the caller's cursor for FU8Grid::PrefetchCell.
+FSoilClassAt SoilLibraryClassAt(const FSoilSelectionContext& Context, double X, double Y, int64_t* UnitCell = nullptr);
 
 /// The density of undisturbed ground: the first value > 0 of the loose density (tilled), the density of the
 /// traffic compaction, soil.density_mg_m3, the firm density (spec, "Surface under a Wheel").

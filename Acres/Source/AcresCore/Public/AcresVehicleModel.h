@@ -24,9 +24,16 @@ namespace Acres
 /// j+ = clamp((j + dt (w r - v_x)) / (1 + dt max(|w r|, |v_x|, 0.2) / h_r), -h_r, h_r). Returns j+ [m].
 double ShearDisplacement(double ShearDisplacementM, double TreadSpeedMS, double VxMS, double RelaxationLengthM,
                          double DtS);
+/// ShearDisplacement and its slope dj+/dx for a tread speed w r with d(w r)/dx = TreadSpeedSlope (the wheel radius
+/// when x is the wheel speed): the same expressions, so Value is ShearDisplacement to the bit; the slope is 0 where
+/// the clamp holds j+ at +-h_r (test VehicleModel.AndSlopeFormsAreTheLaws).
+FValueSlope ShearDisplacementAndSlope(double ShearDisplacementM, double TreadSpeedMS, double VxMS,
+                                      double RelaxationLengthM, double DtS, double TreadSpeedSlope);
 
 /// Janosi and Hanamoto (1961) at the middle of the contact: sign(s_t) H (1 - exp(-|s_t| l / (2 K))) [N].
 double JanosiForce(double ShearCapacityN, double SlipT, double ContactLengthM, double ShearModulusM);
+/// JanosiForce and its slope dF/ds_t = H l / (2 K) exp(-|s_t| l / (2 K)), with one exp; Value is JanosiForce's bits.
+FValueSlope JanosiForceAndSlope(double ShearCapacityN, double SlipT, double ContactLengthM, double ShearModulusM);
 
 /// Which force law a contact uses.
 enum class EContactLaw
@@ -48,6 +55,9 @@ struct FTyreForceInput
 };
 /// F_s of the law, then clamped to +-F_lim (function TyreForce of the spec) [N].
 double TyreForce(const FTyreForceInput& In);
+/// TyreForce and its slope dF/ds_t (JanosiForceAndSlope or HardSurfaceForceAndSlope; 0 where the clamp to +-F_lim
+/// holds). Value is TyreForce's bits.
+FValueSlope TyreForceAndSlope(const FTyreForceInput& In);
 
 /// R_eff = clamp(R tanh(v_x / 0.1), -N_0 |v_x| / (g dt), N_0 |v_x| / (g dt)) [N]: the motion resistance on the axle,
 /// zero at standstill and never large enough to reverse the wheel's motion in one step.
@@ -173,51 +183,14 @@ struct FWheelParams
     double WaterDragCd = 1.1;           ///< [-]
 };
 
-/// The flexible-mode constants of PrepareWheel's bisection for the last inputs (bit-identical reuse only).
-struct FSinkageCache
-{
-    double Kc = NAN, Kphi = NAN, N = NAN, GroundPressurePa = NAN, WidthM = NAN, RadiusM = NAN;
-    double FlatSinkageM = 0.0, ThresholdN = INFINITY; ///< z_f = (p_g / k)^(1/n) and N* (with its 1e-9 margin)
-    /// The cache holds this soil's and tyre's values (NaN keys, before the first fill, never match).
-    bool Matches(const FSoilState& S, const FTyreParams& T) const
-    {
-        return Kc == S.BekkerKc && Kphi == S.BekkerKphi && N == S.BekkerN && GroundPressurePa == T.GroundPressurePa() &&
-               WidthM == T.WidthM && RadiusM == T.RadiusM;
-    }
-};
-
-/// The shear force and displacement of the driveline solve's last trial of a wheel, for SettleWheels, which needs
-/// them at the solved speed: the same inputs, so the same bits (test Optimisations.SettleReusesTheSolvesShear).
-/// Not state: PrepareWheel clears it, so it only ever holds a trial of this step's prepared wheel.
-struct FShearMemo
-{
-    uint64_t SpeedBits = 0, ShearBits = 0, DtBits = 0;
-    bool bValid = false;
-    double ForceN = 0.0, ShearDisplacementM = 0.0;
-
-    void Keep(double SpeedRadS, double ShearBeforeM, double DtS, double InForceN, double InShearDisplacementM)
-    {
-        *this = {std::bit_cast<uint64_t>(SpeedRadS), std::bit_cast<uint64_t>(ShearBeforeM), std::bit_cast<uint64_t>(DtS),
-                 true, InForceN, InShearDisplacementM};
-    }
-    /// It holds the trial at this speed, from this shear displacement, with this step (every bit).
-    bool Holds(double SpeedRadS, double ShearBeforeM, double DtS) const
-    {
-        return bValid && SpeedBits == std::bit_cast<uint64_t>(SpeedRadS) &&
-               ShearBits == std::bit_cast<uint64_t>(ShearBeforeM) && DtBits == std::bit_cast<uint64_t>(DtS);
-    }
-};
-
-/// The state a wheel keeps from step to step.
+/// The state a wheel keeps from step to step: what a save, a replay or a state hash needs, and nothing else (the
+/// stepper's caches are in FWheelScratch, AcresVehicleStep.h).
 struct FWheelState
 {
     double SpeedRadS = 0.0;             ///< [rad/s] omega
     double ShearDisplacementM = 0.0;    ///< [m] j
     double SlipLag = 0.0;               ///< [-] s~
     double LateralForceN = 0.0;         ///< [N] F_y (to the wheel's right, as v_y)
-    FSinkageCache SinkageCache;         ///< not state: a cache of PrepareWheel, rebuilt when an input changes
-    FShearMemo ShearMemo;               ///< not state: the driveline solve's last trial, for SettleWheels
-    FCompactionMemo CompactionMemo;     ///< not state: TyreOnSoil's last compaction powers
 };
 
 /// The motion of the wheel's contact point and its suspension in this step.
@@ -267,14 +240,10 @@ inline constexpr double PrepareLoadRange = 6.0;
 double WheelDepthAtLoad(const FGroundSample& Ground, const FTyreParams& Tyre, double LoadN, double SlipLag);
 
 /// The load of PrepareWheel: the N in 0 .. 6 N_0 with SuspensionLoad(c - z_w(N), c') = N, bisection in 18 steps;
-/// 0 off the ground. bFast skips the sinkage evaluation where the flexible mode makes it constant (same result).
+/// 0 off the ground (spec, "Pressure and Sinkage", Load and sinkage together). The plain bisection: the fast step's
+/// (AcresVehicleStep.cpp) makes the same decisions, bit for bit.
 double WheelLoadBisection(const FWheelParams& Wheel, const FGroundSample& Ground, const FWheelKinematics& Motion,
-                          double SlipLag, bool bFast, FSinkageCache* Cache = nullptr);
-
-/// The bisections of many wheels at once, their 18 steps interleaved; each load is that of WheelLoadBisection.
-void WheelLoadBisectionBatch(std::span<const FWheelParams* const> Wheels, std::span<const FGroundSample* const> Grounds,
-                             std::span<const FWheelKinematics* const> Motions, std::span<FWheelState* const> States,
-                             std::span<double> LoadsN);
+                          double SlipLag);
 
 /// Load and sinkage solved together, the contact, the lateral force and the friction circle (spec, PrepareWheel).
 /// The load is the N in 0 .. 6 N_0 for which SuspensionLoad(c - z_w(N), c') = N, by bisection in 18 steps.
@@ -284,19 +253,41 @@ FPreparedWheel PrepareWheel(const FWheelParams& Wheel, const FGroundSample& Grou
 /// PrepareWheel after its bisection: the contact, the lateral force and the friction circle at the load N.
 FPreparedWheel PrepareWheelWithLoad(const FWheelParams& Wheel, const FGroundSample& Ground,
                                     const FWheelKinematics& Motion, FWheelState& State, double DtS, double LoadN);
-/// The same, written in place (a vehicle step's output, without a copy of the prepared wheel).
-void PrepareWheelWithLoad(const FWheelParams& Wheel, const FGroundSample& Ground, const FWheelKinematics& Motion,
-                          FWheelState& State, double DtS, double LoadN, FPreparedWheel& Out);
+/// The same at a soil sinkage already found at this load (TyreSinkage at LoadN and State.SlipLag, or
+/// FlexibleTyreSinkage where the mode is known; used only on the soil library), written in place: the fast step's
+/// form, without a copy of the prepared wheel.
+void PrepareWheelAtSinkage(const FWheelParams& Wheel, const FGroundSample& Ground, const FWheelKinematics& Motion,
+                           FWheelState& State, double DtS, double LoadN, const FTyreSinkage& Sinkage,
+                           FPreparedWheel& Out);
 /// The Polaris calls the same function with the wheel parameters of polaris.json (spec, "Shared Use by the Polaris").
 FPreparedWheel PrepareUtvWheel(const FWheelParams& Wheel, const FGroundSample& Ground, const FWheelKinematics& Motion,
                                FWheelState& State, double DtS);
 
 // ---- The implicit wheel-speed solve -------------------------------------------------------------------------
 
-/// The shear force of a prepared wheel at an end-of-step wheel speed: j+ by backward Euler, then TyreForce [N].
-/// The legacy model uses the steady slip. Also returns j+ through ShearDisplacementOut when given.
+/// The shear force of a prepared wheel at an end-of-step wheel speed: j+ by backward Euler (ShearDisplacement),
+/// then TyreForce [N]; the legacy model uses the steady slip (Slip). Also returns j+ through ShearDisplacementOut.
 double ShearForceAtSpeed(const FPreparedWheel& Wheel, const FWheelState& State, double SpeedRadS, double DtS,
                          double* ShearDisplacementOut = nullptr);
+/// The same with its slope dF_s/dw, from ShearDisplacementAndSlope (or SlipAndSlope) and TyreForceAndSlope.
+FValueSlope ShearForceAndSlope(const FPreparedWheel& Wheel, const FWheelState& State, double SpeedRadS, double DtS,
+                               double* ShearDisplacementOut = nullptr);
+
+/// What the driveline solve found for each wheel at the speed it returned: F_s and j+ of its last trial there
+/// (bKnown false where the last trial was at another speed, or none was made). An output of one solve for its own
+/// prepared wheels, states and step, which SettleWheels of the same step may take instead of a fifth evaluation: the
+/// same inputs, so the same bits (test VehicleModel.SettleWithTheSolvesShearIsSettle).
+struct FSolvedShear
+{
+    struct FWheel
+    {
+        bool bKnown = false;
+        double SpeedRadS = 0.0;         ///< [rad/s] the trial speed
+        double ForceN = 0.0;            ///< [N] F_s at it
+        double ShearDisplacementM = 0.0;///< [m] j+ at it
+    };
+    std::array<FWheel, 4> Wheels{}; ///< FL, FR, RL, RR
+};
 
 /// The end-of-step speed of a wheel driven by an axle torque, with a Coulomb brake of capacity BrakeTorqueNm:
 /// exactly 0 when the brake can hold it [rad/s].
@@ -371,11 +362,18 @@ inline bool IsFrontWheel(int Index) { return Index < 2; }
 void SolveDriveline(const FDrivelineParameters& Params, const FDriveControls& Controls,
                     std::span<const FPreparedWheel, WheelCount> Wheels, std::span<FWheelState, WheelCount> States,
                     FDrivelineState& Driveline, double DtS);
+/// The same, also handing back the shear force of each wheel's last trial (FSolvedShear; the same speeds).
+void SolveDriveline(const FDrivelineParameters& Params, const FDriveControls& Controls,
+                    std::span<const FPreparedWheel, WheelCount> Wheels, std::span<FWheelState, WheelCount> States,
+                    FDrivelineState& Driveline, double DtS, FSolvedShear& Solved);
 /// The Polaris: constant-power CVT-style drive limited by the low ratio and the top speed, hydraulic brakes
 /// (line pressure times a torque gain per wheel), all-wheel drive without lead.
 void SolveUtvDriveline(const FDrivelineParameters& Params, const FDriveControls& Controls,
                        std::span<const FPreparedWheel, WheelCount> Wheels, std::span<FWheelState, WheelCount> States,
                        FDrivelineState& Driveline, double DtS);
+void SolveUtvDriveline(const FDrivelineParameters& Params, const FDriveControls& Controls,
+                       std::span<const FPreparedWheel, WheelCount> Wheels, std::span<FWheelState, WheelCount> States,
+                       FDrivelineState& Driveline, double DtS, FSolvedShear& Solved);
 
 /// The forces of one wheel after the wheel speeds are known (spec, SettleWheels).
 struct FWheelForces
@@ -392,6 +390,9 @@ struct FWheelForces
 /// Applies the shear displacement step, F_s, R_eff, F_x = F_s - R_eff and the slip lag to each wheel.
 void SettleWheels(std::span<const FPreparedWheel, WheelCount> Wheels, std::span<FWheelState, WheelCount> States,
                   std::span<FWheelForces, WheelCount> Forces, double DtS);
+/// The same, taking F_s and j+ from the driveline solve of this step where it knows them at the solved speed.
+void SettleWheels(std::span<const FPreparedWheel, WheelCount> Wheels, std::span<FWheelState, WheelCount> States,
+                  const FSolvedShear& Solved, std::span<FWheelForces, WheelCount> Forces, double DtS);
 
 // ---- Standstill hold (this project's brake design; the page Maxxum 150 Dynamics is not available) ---------------
 

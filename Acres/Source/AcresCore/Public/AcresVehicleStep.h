@@ -1,5 +1,12 @@
 // AcresVehicleStep.h: one physics step of the four wheels of a vehicle, in the order the pawn runs it:
 // PrepareWheel (load, sinkage, contact, lateral force) for each wheel, the driveline solve, SettleWheels.
+//
+// Two steps behind one interface, which give the same bits (test VehicleStep.ReferenceAndFastStepsAgree: a 64-bit
+// hash of the whole state after every step, F21, the drawbar sweep, the Polaris, rain, a second pass in the ruts):
+//   StepWheelsReference  the plain sequence of the spec's law calls: read it as the documentation of the step order;
+//   StepWheels           the fast step: the load bisection's flexible-mode shortcut (z_f and N* kept in the
+//                        stepper's FVehicleStepScratch), z_0 and p_gcr skipped above N*, the driveline solve's last
+//                        shear trials handed to SettleWheels; StepWheelsBatch interleaves many vehicles' bisections.
 // The game pawn, the headless host (terramechanics drive) and the test stand (VehicleBench.h) all call StepWheels.
 #pragma once
 
@@ -11,12 +18,39 @@
 
 namespace Acres
 {
-/// The four wheels of one vehicle: parameters from FVehicleParameters, and their state.
+/// z_f = FlexibleSinkageM(p_g, k, n) and N* = FlexibleThresholdLoadN (times 1 + 1e-9, a margin far beyond its
+/// rounding) of the soil and the tyre a wheel stood on last, kept while the moduli and the tyre keep their bits:
+/// the fast step's load bisection answers every trial load above N* with the constant flexible depth.
+struct FSinkageCache
+{
+    double Kc = NAN, Kphi = NAN, N = NAN, GroundPressurePa = NAN, WidthM = NAN, RadiusM = NAN; ///< the keys
+    double FlatSinkageM = 0.0;      ///< [m] z_f
+    double ThresholdN = INFINITY;   ///< [N] N* (1 + 1e-9)
+    /// The cache holds this soil's and tyre's values (NaN keys, before the first fill, never match).
+    bool Matches(const FSoilState& S, const FTyreParams& T) const
+    {
+        return Kc == S.BekkerKc && Kphi == S.BekkerKphi && N == S.BekkerN && GroundPressurePa == T.GroundPressurePa() &&
+               WidthM == T.WidthM && RadiusM == T.RadiusM;
+    }
+    /// z_f and N* of this soil and tyre, from the laws.
+    void Fill(const FSoilState& S, const FTyreParams& T);
+};
+
+/// The fast step's caches of one vehicle: never state (a save, a replay or a hash ignores them, and a fresh scratch
+/// gives the same bits), owned by whoever steps the vehicle.
+struct FVehicleStepScratch
+{
+    std::array<FSinkageCache, WheelCount> Sinkage;
+};
+
+/// The four wheels of one vehicle: parameters from FVehicleParameters (constant after MakeVehicleWheels), their
+/// state, and the stepper's scratch.
 struct FVehicleWheels
 {
     std::array<FWheelParams, WheelCount> Params;
     std::array<FWheelState, WheelCount> States;
     FDrivelineState Driveline;
+    FVehicleStepScratch Scratch;    ///< not state: the caches of StepWheels
 };
 
 /// The wheel parameters of a vehicle: tyres, static loads, the series rate of suspension and tyre with its damping
@@ -42,9 +76,37 @@ struct FWheelStepOutput
     std::array<FWheelForces, WheelCount> Forces;
 };
 
-/// One step of the four wheels: prepare, solve the driveline (Maxxum or Polaris by the driveline kind), settle.
+/// One step of the four wheels, the reference: the spec's functions in the spec's order, no cache, no shortcut.
+/// Wheels.Scratch is neither read nor written.
+void StepWheelsReference(const FVehicleParameters& Vehicle, FVehicleWheels& Wheels, const FWheelStepInput& In,
+                         FWheelStepOutput& Out);
+/// One step of the four wheels: prepare, solve the driveline (Maxxum or Polaris by the driveline kind), settle. The
+/// fast step: the bits of StepWheelsReference, with the caches of Wheels.Scratch.
 void StepWheels(const FVehicleParameters& Vehicle, FVehicleWheels& Wheels, const FWheelStepInput& In,
                 FWheelStepOutput& Out);
+
+/// Which of the two steps a caller runs (terramechanics drive --step reference|fast).
+enum class EStepPath
+{
+    Fast,       ///< StepWheels (and StepWheelsBatch)
+    Reference,  ///< StepWheelsReference
+};
+/// StepWheels or StepWheelsReference.
+void StepWheels(EStepPath Path, const FVehicleParameters& Vehicle, FVehicleWheels& Wheels, const FWheelStepInput& In,
+                FWheelStepOutput& Out);
+
+/// The fast step's load bisection: the decisions of WheelLoadBisection, bit for bit, with trial loads above the
+/// cached N* answered by the constant flexible depth (the cache is filled for this soil and tyre first).
+double WheelLoadBisectionFast(const FWheelParams& Wheel, const FGroundSample& Ground, const FWheelKinematics& Motion,
+                              double SlipLag, FSinkageCache& Cache);
+/// The bisections of many wheels at once, their 18 steps interleaved; each load is that of WheelLoadBisection.
+void WheelLoadBisectionBatch(std::span<const FWheelParams* const> Wheels, std::span<const FGroundSample* const> Grounds,
+                             std::span<const FWheelKinematics* const> Motions, std::span<const double> SlipLags,
+                             std::span<FSinkageCache* const> Caches, std::span<double> LoadsN);
+/// The soil sinkage of the fast step at a bisected load: FlexibleTyreSinkage above the cache's N* (the mode is known),
+/// else TyreSinkage; the same bits as TyreSinkage but z_0 and p_gcr, which decide nothing there.
+FTyreSinkage FastTyreSinkage(const FGroundSample& Ground, const FTyreParams& Tyre, double LoadN, double SlipLag,
+                             const FSinkageCache& Cache);
 
 /// One vehicle of a batch.
 struct FWheelBatchItem

@@ -37,6 +37,8 @@ if(ACRES_BUILD_TESTS)
     physics_tests.cpp
     Tests/AcresRouteFollowerTests.cpp
     Tests/AcresVehicleRuntimeTests.cpp
+    Tests/AcresVehicleModelTests.cpp
+    Tests/AcresVehicleStepTests.cpp
     Tests/CliTests.cpp
     Tests/CliOptionTests.cpp
     Tests/DeterminismTests.cpp
@@ -64,6 +66,9 @@ if(ACRES_BUILD_TESTS)
     string(APPEND Toolchain "-asan")
   endif()
   target_compile_definitions(physics_tests PRIVATE ACRES_TOOLCHAIN="${Toolchain}")
+  # Every test is a CTest test too (ctest --preset default, ctest -R Suite): listed at build time, run one by one.
+  include(GoogleTest)
+  gtest_discover_tests(physics_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endif()
 
 if(ACRES_BUILD_TOOLS)

@@ -20,6 +20,7 @@ FDriveHost::FDriveHost(const FVehicleConfig& Config, const FMapFiles& InMap, FAc
     : FAcresVehicleRuntime(Config, InMap, InFarm, RuntimeOptionsOf(InOptions)), X(InX), Y(InY), Yaw(InYaw),
       Options(InOptions)
 {
+    StepPath = InOptions.Step;
     const FVehicleParameters& Vp = Config.Vehicle;
     YawInertiaKgM2 = Vp.MassKg * (Vp.WheelbaseM * Vp.WheelbaseM + Vp.Rear.TrackM * Vp.Rear.TrackM) / 12.0 * 1.6;
 }
@@ -83,6 +84,19 @@ uint64_t FDriveHost::StateHash() const
     for (const FWheelState& S : Wheels.States)
         for (double Value : {S.SpeedRadS, S.ShearDisplacementM, S.SlipLag, S.LateralForceN})
             H = HashDouble(H, Value);
+    return H;
+}
+
+uint64_t FDriveHost::WholeStateHash(bool bWithFarm) const
+{
+    uint64_t H = StateHash();
+    H = HashDouble(H, Wheels.Driveline.EngineSpeedRadS);
+    H = HashDouble(H, Wheels.Driveline.AxleTorqueNm);
+    H = HashDouble(H, Wheels.Driveline.bClutchLocked ? 1.0 : 0.0);
+    const FAcresFarmRuntime* TheFarm = FarmRuntime();
+    H = HashDouble(H, static_cast<double>((TheFarm ? TheFarm->Ruts() : OwnRuts).Hash()));
+    if (TheFarm && bWithFarm)
+        H = HashDouble(H, static_cast<double>(TheFarm->Hash()));
     return H;
 }
 

@@ -27,6 +27,9 @@ struct FHostOptions
     double FarmStepS = 1.0;                 ///< the water model advances every second
     bool bAdvanceFarm = true;               ///< false when the farm is shared and advanced by its owner
     FFarmWeather Weather;
+    /// --step: the fast step (StepWheels, UpdateGroundUnderWheel with the wheel's scratch, the rut hints and press
+    /// memos), or the reference (StepWheelsReference, GroundUnderWheel afresh, plain presses). The same bits.
+    EStepPath Step = EStepPath::Fast;
 };
 
 /// The host: the vehicle runtime (AcresVehicleRuntime.h: kinematics, ground, wheels, standstill hold, forces, ruts,
@@ -58,6 +61,9 @@ public:
     double X = 0, Y = 0, Yaw = 0, U = 0, V = 0, R = 0, Z = 0, W = 0, Pitch = 0, Q = 0, TimeS = 0;
     const FVehicleConfig& Config() const { return VehicleConfig(); }
     uint64_t StateHash() const;
+    /// StateHash plus the driveline state and the ruts (the farm's, or the vehicle's own) and, with WithFarm, the
+    /// farm's whole state (FAcresFarmRuntime::Hash): the bits a save or a replay needs.
+    uint64_t WholeStateHash(bool bWithFarm = true) const;
 
 private:
     FHostOptions Options;

@@ -59,6 +59,7 @@ FVehicleBench::FVehicleBench(const FVehicleConfig& InConfig, const FSoilConditio
                              const FBenchOptions& InOptions)
     : Detail::FBenchSetup{InConfig, InSoil, InOptions}, FAcresVehicleRuntime(Config, *this)
 {
+    StepPath = Options.Step;
     // Ruts of earlier passes: bands of the tyre width along both tracks, from 10 m behind to 400 m ahead.
     if (Options.bRuts && Options.InitialRutM > 0.0)
         for (int I : {RL, RR})

@@ -60,6 +60,7 @@ struct FBenchOptions
     double ConvergeWindowS = 0.5;       ///< [s]
     double MinSettleS = 0.5;            ///< [s] no check before this (the chassis drops onto its tyres)
     double AverageS = 0.25;             ///< [s] averaging window after convergence
+    EStepPath Step = EStepPath::Fast;   ///< StepWheels or StepWheelsReference (the same bits)
 };
 
 namespace Detail

@@ -25,6 +25,7 @@ namespace
 struct FDriveArgs
 {
     std::string Vehicle = "maxxum", RouteFile, Scenario, Surface, FarmState, SaveFarmState, Log, RutMap;
+    std::string Step = "fast";
     std::string Map = "Content/Simulation/ACRE";
     double MaxTimeS = 600.0, SpeedMS = 2.0, RainMmH = 0.0;
     std::string Gear = "config";            ///< N, auto, or config (driveline.gear when it holds the speed)
@@ -250,6 +251,9 @@ int RunDrive(const FDriveArgs& A, const FEngineOptions& Engine)
     Host::FHostOptions O;
     O.DtS = DtS;
     O.Weather.RainMmH = A.RainMmH;
+    if (A.Step != "fast" && A.Step != "reference")
+        throw FUsageError("--step " + A.Step + ": valid: fast, reference");
+    O.Step = A.Step == "reference" ? EStepPath::Reference : EStepPath::Fast;
     const std::string SurfaceName = !A.Surface.empty() ? A.Surface : Engine.VehicleSurface;
     if (!SurfaceName.empty())
     {
@@ -564,8 +568,16 @@ int RunDrive(const FDriveArgs& A, const FEngineOptions& Engine)
                                          RouteName, A.SpeedMS, Conditions));
         fmt::print(Info, "wrote {}\n", Png);
     }
+    // The whole state at the end (vehicle, driveline, ruts, farm): the same bits for both --step paths. The last line
+    // of stdout, or a key of the JSON object with --json.
+    const std::string StateHash = fmt::format("0x{:016x}", H.WholeStateHash());
     if (A.bJson)
+    {
+        J["state_hash"] = StateHash;
         fmt::print("{}\n", J.dump(2));
+    }
+    else
+        fmt::print("state hash {}\n", StateHash);
     if (!Failure.empty())
     {
         fmt::print(stderr, "terramechanics: drive: {}\n", Failure);
@@ -594,6 +606,7 @@ void AddDriveCommand(CLI::App& App, std::vector<FCommand>& Commands, const FEngi
     D->add_option("--dt", A.Dt, "physics step [s] (1/120), a number or a fraction such as 1/240");
     D->add_option("--rain-mm-h", A.RainMmH, "rain during the drive [mm/h]");
     D->add_option("--max-time", A.MaxTimeS, "stop after this time [s] (600)");
+    D->add_option("--step", A.Step, "fast (default) or reference: StepWheels or StepWheelsReference (the same bits)");
     D->add_flag("--no-farm", A.bNoFarm, "without the farm runtime: the vehicle keeps its own rut map");
     D->add_option("--theta", A.Theta, "water content of the field at the start [m^3/m^3]");
     D->add_option("--condition", A.Condition, "field state at the start: firm, tilled, wet, saturated, fc, dry, loose");

@@ -85,6 +85,9 @@ void FAcresVehicleRuntime::Begin(const FVehicleBodyState& InBody, const FVehicle
                                           WheelFootprint(Last.Prepared[I], 0.0));
         if (Source)
             Source->SampleWheel(I, ContactPoints[I], Read, LastGround[I]);
+        else if (StepPath == EStepPath::Reference)
+            LastGround[I] = GroundUnderWheel(Context, ContactPoints[I].X, ContactPoints[I].Y, Read.X, Read.Y,
+                                             SharedConfig.MaxSinkageM()); // afresh: no reuse of the soil state
         else
             UpdateGroundUnderWheel(Context, ContactPoints[I].X, ContactPoints[I].Y, Read.X, Read.Y,
                                    SharedConfig.MaxSinkageM(), SoilInputs[I], LastGround[I]);
@@ -166,12 +169,15 @@ void FAcresVehicleRuntime::Finish()
         const FFootprint F = WheelFootprint(P, Dt * In.Motion[I].VxMS);
         const FSinCos& Heading = PressMemo[I].Of(StepBody.YawRad + Steer[I]);
         const double Width = Wheels.Params[I].Tyre.WidthM;
+        const bool bPlain = StepPath == EStepPath::Reference; // every press walked, no hint
+        FRutMap::FHint* Hint = bPlain ? nullptr : &PressHints[I];
+        FRutMap::FPressMemo* Memo = bPlain ? nullptr : &PressMemos[I];
         if (Farm)
-            Farm->Wheel(ContactPoints[I].X, ContactPoints[I].Y, Heading, F.BackM, F.AheadM, Width, P.WheelDepthM,
-                        &PressHints[I], &PressMemos[I]);
+            Farm->Wheel(ContactPoints[I].X, ContactPoints[I].Y, Heading, F.BackM, F.AheadM, Width, P.WheelDepthM, Hint,
+                        Memo);
         else
             OwnRuts.PressFootprint(ContactPoints[I].X, ContactPoints[I].Y, Heading, F.BackM, F.AheadM, Width,
-                                   P.WheelDepthM, &PressHints[I], &PressMemos[I]);
+                                   P.WheelDepthM, Hint, Memo);
     }
     // The farm's water model, when this vehicle owns the farm.
     FarmClock += Dt;

@@ -111,7 +111,7 @@ public:
     /// The step in three parts, so that a fleet can step the wheels of many vehicles in one StepWheelsBatch.
     void Begin(const FVehicleBodyState& Body, const FVehicleStepCommand& Command);
     FWheelBatchItem BatchItem() { return {&SharedConfig.Vehicle, &Wheels, &In, &Last}; }
-    void StepWheelsAlone() { StepWheels(SharedConfig.Vehicle, Wheels, In, Last); }
+    void StepWheelsAlone() { StepWheels(StepPath, SharedConfig.Vehicle, Wheels, In, Last); }
     void Finish();
 
     /// Asks the cache for the ground the next Begin reads (PrefetchGroundUnderWheel): a hint, no result changes.
@@ -147,6 +147,10 @@ public:
     bool bLastHeld = false;                             ///< the standstill hold acted in the last step
     FRutMap OwnRuts;
     // Per-wheel scratch of the ground look-ups and the rut presses (hints and memos: no result depends on them).
+    /// The fast step (StepWheels, UpdateGroundUnderWheel with the wheel's scratch, the rut hints and press memos),
+    /// or the reference (StepWheelsReference, GroundUnderWheel afresh, plain presses): the same bits
+    /// (terramechanics drive --step).
+    EStepPath StepPath = EStepPath::Fast;
     std::array<FSoilInputs, WheelCount> SoilInputs;
     std::array<FRutMap::FHint, WheelCount> PressHints;
     std::array<FRutMap::FPressMemo, WheelCount> PressMemos;

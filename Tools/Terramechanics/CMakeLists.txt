@@ -88,7 +88,8 @@ endif()
 if(ACRES_BUILD_TESTS AND ACRES_BUILD_TOOLS)
   # The command-line tests run the tool that this build made.
   add_dependencies(physics_tests terramechanics)
-  target_compile_definitions(physics_tests PRIVATE TERRAMECHANICS_BIN="$<TARGET_FILE:terramechanics>")
+  target_compile_definitions(physics_tests PRIVATE TERRAMECHANICS_BIN="$<TARGET_FILE:terramechanics>"
+    ACRES_PROJECT_VERSION="${PROJECT_VERSION}")
 endif()
 
 if(ACRES_BUILD_BENCH)

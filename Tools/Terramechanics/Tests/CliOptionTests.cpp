@@ -6,7 +6,6 @@
 #include <fstream>
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
-#include <regex>
 #include <sstream>
 
 namespace
@@ -36,8 +35,13 @@ TEST(CliVocabulary, VersionNamesTheProjectVersionAndTheCommit)
     const FToolRun R = RunTerramechanics("--version");
     EXPECT_EQ(R.Status, 0) << R.Out;
     // "terramechanics 0.13.0 (commit 0123abcd4567)", "-dirty" for a changed tree, "unknown" outside git.
-    EXPECT_TRUE(std::regex_search(R.Out, std::regex(R"(^terramechanics \d+\.\d+\.\d+ \(commit ([0-9a-f]{12}(-dirty)?|unknown)\))")))
-        << R.Out;
+    // (checked by hand: GCC 12 warns inside <regex> under the sanitizers, and the warnings are errors)
+    const std::string Prefix = std::string("terramechanics ") + ACRES_PROJECT_VERSION + " (commit ";
+    ASSERT_EQ(R.Out.rfind(Prefix, 0), 0u) << R.Out;
+    const std::string Commit = R.Out.substr(Prefix.size(), R.Out.find(')') - Prefix.size());
+    const std::string Hex = Commit.substr(0, Commit.find('-'));
+    const bool bHex = Hex.size() == 12 && Hex.find_first_not_of("0123456789abcdef") == std::string::npos;
+    EXPECT_TRUE((bHex && (Commit.size() == 12 || Commit.substr(12) == "-dirty")) || Commit == "unknown") << R.Out;
 }
 
 TEST(CliVocabulary, EverySubcommandHelpListsTheEngineOptions)

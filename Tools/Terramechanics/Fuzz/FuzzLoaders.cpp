@@ -2,12 +2,14 @@
 // Every input must give a clean accept or a clean error: no crash, no sanitizer report, no NaN in what is accepted.
 #include "AcresConfig.h"
 #include "AcresFarmRuntime.h"
+#include "AcresSimModel.h"
 #include "AcresSurfaceMap.h"
 #include "SoilLibraryFile.h"
 
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
+#include <cstring>
 #include <string>
 
 using namespace Acres;
@@ -76,8 +78,24 @@ void FuzzU8Grid(const std::string& Bytes)
         Check(!Error.empty());
 }
 
-void FuzzFarmState(const std::string& Bytes)
+// A farm state with its header made consistent: the payload size and the FNV-1a checksum recomputed (FNV is easy
+// to recompute, so a crafted save gets past them; issue 18, item 9), so that the fuzzer reaches the content checks.
+std::string WithValidChecksum(const std::string& In)
 {
+    constexpr size_t HeaderBytes = 32; // "ACRESFRM", u32 version, u32 reserved, u64 payload bytes, u64 FNV-1a
+    if (In.size() < HeaderBytes || In.compare(0, 8, "ACRESFRM") != 0)
+        return In;
+    std::string Out = In;
+    const uint64_t Size = Out.size() - HeaderBytes;
+    const uint64_t Sum = Fnv1a(Out.data() + HeaderBytes, Size);
+    std::memcpy(Out.data() + 16, &Size, sizeof Size);
+    std::memcpy(Out.data() + 24, &Sum, sizeof Sum);
+    return Out;
+}
+
+void FuzzFarmState(const std::string& Raw)
+{
+    const std::string Bytes = WithValidChecksum(Raw);
     static FAcresFarmRuntime Base = [] {
         FAcresFarmRuntime F;
         FFarmLayout L;

@@ -206,8 +206,11 @@ std::map<std::string, std::string> SweepOptionsFromJson(const std::string& Text,
     if (!J.is_object())
         Fail(fmt::format("{}: must be an object of sweep options, e.g. {{\"class\": [\"loam\", \"clay\"]}}", FileName));
     std::map<std::string, std::string> O;
-    for (const auto& [Key, Value] : J.items())
+    for (const auto& Item : J.items())
     {
+        // (no structured binding: clang 14, the fuzz preset's, cannot capture one in the lambda below)
+        const std::string Key = Item.key();
+        const nlohmann::json& Value = Item.value();
         // "front_inflation_kpa" and "front-inflation-kpa" alike.
         std::string Name = Key;
         std::replace(Name.begin(), Name.end(), '_', '-');

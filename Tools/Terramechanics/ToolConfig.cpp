@@ -1,5 +1,7 @@
 #include "ToolConfig.h"
 
+#include <cstdio>
+
 #include "AcresFileIO.h"
 
 #include <filesystem>
@@ -21,6 +23,8 @@ FVehicleConfig Require(const FConfigResult& R)
 {
     if (!R.Config)
         throw FConfigError(R.ErrorText());
+    for (const std::string& W : R.Warnings) // accepted, without effect: said, never silent
+        std::fprintf(stderr, "terramechanics: warning: %s\n", W.c_str());
     return *R.Config;
 }
 

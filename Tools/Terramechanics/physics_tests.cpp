@@ -1,9 +1,11 @@
 // physics_tests: every test of the project (GoogleTest underneath; --gtest_filter works).
 // The last line is exactly "N passed, M failed"; the exit status is non-zero when M > 0.
 //   physics_tests --export-soils PATH   writes the soil library copy and exits.
+//   physics_tests --export-config-reference Docs/Config.md   rewrites its generated key tables and exits.
 #include "AcresConfig.h"
 #include "AcresFileIO.h"
 #include "SoilLibraryFile.h"
+#include "TestSupport.h"
 
 #include <cstdio>
 #include <cstring>
@@ -28,6 +30,21 @@ int main(int Argc, char** Argv)
                 return 1;
             }
             std::printf("wrote %s/tractor.json and %s/polaris.json\n", Dir.c_str(), Dir.c_str());
+            return 0;
+        }
+        if (std::strcmp(Argv[I], "--export-config-reference") == 0 && I + 1 < Argc)
+        {
+            // Rewrites the generated key tables of Docs/Config.md (between its markers) from the loader's tables.
+            std::string Error;
+            const std::optional<std::string> Doc = Acres::ReadWholeFile(Argv[I + 1], Error);
+            std::string Out;
+            if (!Doc || !Acres::Tests::ReplaceGeneratedSection(*Doc, Acres::ConfigKeyReference(), Out, Error) ||
+                !Acres::WriteFileAtomic(Argv[I + 1], Out, Error))
+            {
+                std::fprintf(stderr, "physics_tests: %s\n", Error.c_str());
+                return 1;
+            }
+            std::printf("wrote %s\n", Argv[I + 1]);
             return 0;
         }
         if (std::strcmp(Argv[I], "--export-soils") == 0)

@@ -1,6 +1,7 @@
 // Tests of AcresConfig: the shipped tractor.json and polaris.json, and every kind of bad input, through the real
 // loader with inline fixtures.
 #include "AcresConfig.h"
+#include "AcresFileIO.h"
 #include "TestSupport.h"
 
 #include <gtest/gtest.h>
@@ -135,6 +136,37 @@ TEST(Config, ShippedFilesAreTheBuiltInDefaults)
     EXPECT_EQ(VehicleConfigJson(Shipped(), false), VehicleConfigJson(DefaultMaxxumConfig(), false));
     EXPECT_DOUBLE_EQ(P.Config->MaxSinkageM(), 0.2); // the Polaris sinkage limit of the spec
     EXPECT_EQ(P.Config->Vehicle.Driveline.Kind, EDrivelineKind::Cvt);
+}
+
+TEST(Config, ReferenceInDocsIsTheLoadersTable)
+{
+    // Docs/Config.md's key tables are ConfigKeyReference, the loader's own tables (issue 15, point 6): a key added,
+    // renamed or given another range changes this text, and the doc must be regenerated with
+    // physics_tests --export-config-reference Docs/Config.md.
+    std::string Regenerated, Error;
+    const std::optional<std::string> Text = ReadWholeFile(Tests::RepoPath("Docs/Config.md"), Error);
+    ASSERT_TRUE(Text) << Error;
+    const std::string& Doc = *Text;
+    ASSERT_TRUE(Tests::ReplaceGeneratedSection(Doc, ConfigKeyReference(), Regenerated, Error)) << Error;
+    EXPECT_EQ(Doc, Regenerated) << "Docs/Config.md is out of date: physics_tests --export-config-reference Docs/Config.md";
+    // The table carries each key once, with the loader's range: two samples.
+    const std::string Ref = ConfigKeyReference();
+    EXPECT_NE(Ref.find("| `rear_inflation_kpa` | inflation p_i of the rear tyres; 0 selects the fixed-rate tyre | kPa | "),
+              std::string::npos);
+    EXPECT_NE(Ref.find("| `pitch_inertia_kg_m2` | "), std::string::npos);
+}
+
+TEST(Config, LegacySoilKeysBesideAClassAreAcceptedWithAWarning)
+{
+    // Issue 15: soil.bekker_kc had no effect with "class": "auto", and nothing said so.
+    const FConfigResult R = WithChange([](auto& J) { J["soil"]["bekker_kc"] = 12345.0; });
+    ASSERT_TRUE(R.Config.has_value()) << R.ErrorText();
+    ASSERT_EQ(R.Warnings.size(), 1u);
+    EXPECT_NE(R.Warnings[0].find("soil.bekker_kc = 12345 has no effect: with soil.class = \"auto\""), std::string::npos)
+        << R.Warnings[0];
+    EXPECT_TRUE(WithChange([](auto&) {}).Warnings.empty()); // the shipped values: nothing to say
+    // Without a class the legacy model runs, and the key acts: no warning.
+    EXPECT_TRUE(WithChange([](auto& J) { J["soil"].erase("class"); J["soil"]["bekker_kc"] = 12345.0; }).Warnings.empty());
 }
 
 TEST(Config, MissingSoilClassSelectsTheLegacyModel)

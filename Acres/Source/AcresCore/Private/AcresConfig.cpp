@@ -33,6 +33,7 @@ struct FNumberKey
     const char* Unit;
     double (*Get)(const T&);
     void (*Set)(T&, double);
+    const char* Meaning;    ///< for Docs/Config.md (ConfigKeyReference)
 };
 
 template <typename T>
@@ -142,54 +143,54 @@ private:
 // ---- Key tables ------------------------------------------------------------------------------------------
 
 using VehicleT = FVehicleParameters;
-#define ACRES_KEY(T, Key, Scale, Min, Max, Unit, Field)                                                          \
-    FNumberKey<T> { Key, Scale, Min, Max, Unit, [](const T& X) { return X.Field; }, [](T& X, double Value) { X.Field = Value; } }
-#define ACRES_SHARED_TYRE_KEY(Key, Scale, Min, Max, Unit, Field)                                                 \
+#define ACRES_KEY(T, Key, Scale, Min, Max, Unit, Field, Meaning)                                                 \
+    FNumberKey<T> { Key, Scale, Min, Max, Unit, [](const T& X) { return X.Field; }, [](T& X, double Value) { X.Field = Value; }, Meaning }
+#define ACRES_SHARED_TYRE_KEY(Key, Scale, Min, Max, Unit, Field, Meaning)                                        \
     FNumberKey<VehicleT>                                                                                                \
     {                                                                                                            \
         Key, Scale, Min, Max, Unit, [](const VehicleT& X) { return X.Front.Tyre.Field; },                               \
-            [](VehicleT& X, double Value) { X.Front.Tyre.Field = Value; X.Rear.Tyre.Field = Value; }                                \
+            [](VehicleT& X, double Value) { X.Front.Tyre.Field = Value; X.Rear.Tyre.Field = Value; }, Meaning           \
     }
 
 const std::vector<FNumberKey<VehicleT>>& VehicleKeys()
 {
     static const std::vector<FNumberKey<VehicleT>> Keys = {
         // The spec's tyre keys (spec, "Tyre Keys in tractor.json").
-        ACRES_KEY(VehicleT, "front_radius_m", 1, 0.05, 3, "m", Front.Tyre.RadiusM),
-        ACRES_KEY(VehicleT, "rear_radius_m", 1, 0.05, 3, "m", Rear.Tyre.RadiusM),
-        ACRES_KEY(VehicleT, "front_width_m", 1, 0.05, 2, "m", Front.Tyre.WidthM),
-        ACRES_KEY(VehicleT, "rear_width_m", 1, 0.05, 2, "m", Rear.Tyre.WidthM),
-        ACRES_KEY(VehicleT, "front_inflation_kpa", KPa, 0, 1000, "kPa", Front.Tyre.InflationPa),
-        ACRES_KEY(VehicleT, "rear_inflation_kpa", KPa, 0, 1000, "kPa", Rear.Tyre.InflationPa),
-        ACRES_SHARED_TYRE_KEY("tyre_carcass_kpa", KPa, 0, 500, "kPa", CarcassPa),
-        ACRES_KEY(VehicleT, "front_aspect_ratio", 1, 0.1, 2, "", Front.Tyre.AspectRatio),
-        ACRES_KEY(VehicleT, "rear_aspect_ratio", 1, 0.1, 2, "", Rear.Tyre.AspectRatio),
-        ACRES_SHARED_TYRE_KEY("tyre_hysteresis", 1, 0, 2, "", Hysteresis),
-        ACRES_SHARED_TYRE_KEY("tyre_lug_height_m", 1, 0, 0.2, "m", LugHeightM),
-        ACRES_SHARED_TYRE_KEY("tyre_lug_area_ratio", 1, 0.01, 1, "", LugAreaRatio),
-        ACRES_SHARED_TYRE_KEY("tyre_tread_k_m", 1, 0, 0.5, "m", TreadKM),
-        ACRES_KEY(VehicleT, "cornering_stiffness_per_load", 1, 0, 50, "1/rad", CorneringStiffnessPerLoad),
-        ACRES_KEY(VehicleT, "lateral_relaxation_m", 1, 0.01, 10, "m", LateralRelaxationM),
-        ACRES_KEY(VehicleT, "water_drag_cd", 1, 0, 5, "", WaterDragCd),
-        ACRES_KEY(VehicleT, "front_tire_stiffness_n_m", 1, 1000, 1e8, "N/m", Front.Tyre.FixedRateNM),
-        ACRES_KEY(VehicleT, "rear_tire_stiffness_n_m", 1, 1000, 1e8, "N/m", Rear.Tyre.FixedRateNM),
+        ACRES_KEY(VehicleT, "front_radius_m", 1, 0.05, 3, "m", Front.Tyre.RadiusM, "unloaded radius r of the front tyres (spec, Tyre Keys)"),
+        ACRES_KEY(VehicleT, "rear_radius_m", 1, 0.05, 3, "m", Rear.Tyre.RadiusM, "unloaded radius r of the rear tyres"),
+        ACRES_KEY(VehicleT, "front_width_m", 1, 0.05, 2, "m", Front.Tyre.WidthM, "section width b of the front tyres"),
+        ACRES_KEY(VehicleT, "rear_width_m", 1, 0.05, 2, "m", Rear.Tyre.WidthM, "section width b of the rear tyres"),
+        ACRES_KEY(VehicleT, "front_inflation_kpa", KPa, 0, 1000, "kPa", Front.Tyre.InflationPa, "inflation p_i of the front tyres; 0 selects the fixed-rate tyre (front_tire_stiffness_n_m)"),
+        ACRES_KEY(VehicleT, "rear_inflation_kpa", KPa, 0, 1000, "kPa", Rear.Tyre.InflationPa, "inflation p_i of the rear tyres; 0 selects the fixed-rate tyre"),
+        ACRES_SHARED_TYRE_KEY("tyre_carcass_kpa", KPa, 0, 500, "kPa", CarcassPa, "carcass stiffness p_c added to the inflation in the ground pressure p_g = p_i + p_c (both axles)"),
+        ACRES_KEY(VehicleT, "front_aspect_ratio", 1, 0.1, 2, "", Front.Tyre.AspectRatio, "section height over width of the front tyres (the section height h = ratio b)"),
+        ACRES_KEY(VehicleT, "rear_aspect_ratio", 1, 0.1, 2, "", Rear.Tyre.AspectRatio, "section height over width of the rear tyres"),
+        ACRES_SHARED_TYRE_KEY("tyre_hysteresis", 1, 0, 2, "", Hysteresis, "hysteresis share of the carcass's deflection work in the rolling resistance (both axles)"),
+        ACRES_SHARED_TYRE_KEY("tyre_lug_height_m", 1, 0, 0.2, "m", LugHeightM, "lug height h_l of the tread (both axles)"),
+        ACRES_SHARED_TYRE_KEY("tyre_lug_area_ratio", 1, 0.01, 1, "", LugAreaRatio, "share of the tread area that the lugs cover (both axles)"),
+        ACRES_SHARED_TYRE_KEY("tyre_tread_k_m", 1, 0, 0.5, "m", TreadKM, "shear deformation modulus K of the tread on a hard surface (both axles)"),
+        ACRES_KEY(VehicleT, "cornering_stiffness_per_load", 1, 0, 50, "1/rad", CorneringStiffnessPerLoad, "cornering stiffness over the wheel load, C_alpha / N"),
+        ACRES_KEY(VehicleT, "lateral_relaxation_m", 1, 0.01, 10, "m", LateralRelaxationM, "relaxation length of the lateral force"),
+        ACRES_KEY(VehicleT, "water_drag_cd", 1, 0, 5, "", WaterDragCd, "drag coefficient of a wheel in standing water (spec, Standing Water)"),
+        ACRES_KEY(VehicleT, "front_tire_stiffness_n_m", 1, 1000, 1e8, "N/m", Front.Tyre.FixedRateNM, "vertical rate of the front tyres when inflation is 0 (the fixed-rate tyre)"),
+        ACRES_KEY(VehicleT, "rear_tire_stiffness_n_m", 1, 1000, 1e8, "N/m", Rear.Tyre.FixedRateNM, "vertical rate of the rear tyres when inflation is 0"),
         // This project's chassis keys (Docs/Vehicles.md).
-        ACRES_KEY(VehicleT, "mass_kg", 1, 50, 100000, "kg", MassKg),
-        ACRES_KEY(VehicleT, "wheelbase_m", 1, 0.5, 10, "m", WheelbaseM),
-        ACRES_KEY(VehicleT, "cg_behind_front_axle_m", 1, 0, 10, "m", CgBehindFrontAxleM),
-        ACRES_KEY(VehicleT, "cg_height_m", 1, 0.1, 5, "m", CgHeightM),
-        ACRES_KEY(VehicleT, "pitch_inertia_kg_m2", 1, 1, 1e6, "kg m^2", PitchInertiaKgM2),
-        ACRES_KEY(VehicleT, "hitch_height_m", 1, 0, 3, "m", HitchHeightM),
-        ACRES_KEY(VehicleT, "hitch_behind_rear_axle_m", 1, 0, 5, "m", HitchBehindRearAxleM),
-        ACRES_KEY(VehicleT, "front_track_m", 1, 0.3, 5, "m", Front.TrackM),
-        ACRES_KEY(VehicleT, "rear_track_m", 1, 0.3, 5, "m", Rear.TrackM),
-        ACRES_KEY(VehicleT, "front_suspension_rate_n_m", 1, 0, 1e8, "N/m", Front.SuspensionRateNM),
-        ACRES_KEY(VehicleT, "rear_suspension_rate_n_m", 1, 0, 1e8, "N/m", Rear.SuspensionRateNM),
-        ACRES_KEY(VehicleT, "front_damping_ratio", 1, 0, 2, "", Front.DampingRatio),
-        ACRES_KEY(VehicleT, "rear_damping_ratio", 1, 0, 2, "", Rear.DampingRatio),
-        ACRES_KEY(VehicleT, "front_wheel_inertia_kg_m2", 1, 0.01, 1e4, "kg m^2", Front.WheelInertiaKgM2),
-        ACRES_KEY(VehicleT, "rear_wheel_inertia_kg_m2", 1, 0.01, 1e4, "kg m^2", Rear.WheelInertiaKgM2),
-        ACRES_KEY(VehicleT, "max_sinkage_m", 1, 0, 2, "m", MaxSinkageM),
+        ACRES_KEY(VehicleT, "mass_kg", 1, 50, 100000, "kg", MassKg, "vehicle mass with ballast"),
+        ACRES_KEY(VehicleT, "wheelbase_m", 1, 0.5, 10, "m", WheelbaseM, "distance from the front to the rear axle"),
+        ACRES_KEY(VehicleT, "cg_behind_front_axle_m", 1, 0, 10, "m", CgBehindFrontAxleM, "centre of gravity behind the front axle (0 .. wheelbase_m)"),
+        ACRES_KEY(VehicleT, "cg_height_m", 1, 0.1, 5, "m", CgHeightM, "height of the centre of gravity above the ground"),
+        ACRES_KEY(VehicleT, "pitch_inertia_kg_m2", 1, 1, 1e6, "kg m^2", PitchInertiaKgM2, "pitch moment of inertia about the centre of gravity (at least the stability bound below)"),
+        ACRES_KEY(VehicleT, "hitch_height_m", 1, 0, 3, "m", HitchHeightM, "height of the drawbar hitch"),
+        ACRES_KEY(VehicleT, "hitch_behind_rear_axle_m", 1, 0, 5, "m", HitchBehindRearAxleM, "hitch behind the rear axle"),
+        ACRES_KEY(VehicleT, "front_track_m", 1, 0.3, 5, "m", Front.TrackM, "front track width"),
+        ACRES_KEY(VehicleT, "rear_track_m", 1, 0.3, 5, "m", Rear.TrackM, "rear track width"),
+        ACRES_KEY(VehicleT, "front_suspension_rate_n_m", 1, 0, 1e8, "N/m", Front.SuspensionRateNM, "front axle spring rate in series with the tyre; 0: no suspension"),
+        ACRES_KEY(VehicleT, "rear_suspension_rate_n_m", 1, 0, 1e8, "N/m", Rear.SuspensionRateNM, "rear axle spring rate; 0: no suspension"),
+        ACRES_KEY(VehicleT, "front_damping_ratio", 1, 0, 2, "", Front.DampingRatio, "damping ratio of the front wheel's vertical mode"),
+        ACRES_KEY(VehicleT, "rear_damping_ratio", 1, 0, 2, "", Rear.DampingRatio, "damping ratio of the rear wheel's vertical mode"),
+        ACRES_KEY(VehicleT, "front_wheel_inertia_kg_m2", 1, 0.01, 1e4, "kg m^2", Front.WheelInertiaKgM2, "spin inertia of a front wheel"),
+        ACRES_KEY(VehicleT, "rear_wheel_inertia_kg_m2", 1, 0.01, 1e4, "kg m^2", Rear.WheelInertiaKgM2, "spin inertia of a rear wheel"),
+        ACRES_KEY(VehicleT, "max_sinkage_m", 1, 0, 2, "m", MaxSinkageM, "sinkage limit z_max; in vehicle: this vehicle's (0: the soil block's); in soil: both soil models'"),
     };
     return Keys;
 }
@@ -198,12 +199,12 @@ using DL = FDrivelineParameters;
 const std::vector<FNumberKey<DL>>& PowershiftKeys()
 {
     static const std::vector<FNumberKey<DL>> Keys = {
-        ACRES_KEY(DL, "engine_idle_rpm", Rpm, 300, 3000, "rpm", IdleSpeedRadS),
-        ACRES_KEY(DL, "engine_rated_rpm", Rpm, 500, 5000, "rpm", RatedSpeedRadS),
-        ACRES_KEY(DL, "engine_high_idle_rpm", Rpm, 500, 6000, "rpm", HighIdleSpeedRadS),
-        ACRES_KEY(DL, "engine_inertia_kg_m2", 1, 0.01, 100, "kg m^2", EngineInertiaKgM2),
-        ACRES_KEY(DL, "driveline_efficiency", 1, 0.1, 1, "", Efficiency),
-        ACRES_KEY(DL, "front_drive_lead", 1, -0.1, 0.2, "", FrontDriveLead),
+        ACRES_KEY(DL, "engine_idle_rpm", Rpm, 300, 3000, "rpm", IdleSpeedRadS, "engine idle speed"),
+        ACRES_KEY(DL, "engine_rated_rpm", Rpm, 500, 5000, "rpm", RatedSpeedRadS, "engine rated speed (idle < rated < high idle)"),
+        ACRES_KEY(DL, "engine_high_idle_rpm", Rpm, 500, 6000, "rpm", HighIdleSpeedRadS, "governor's high idle: full throttle without load"),
+        ACRES_KEY(DL, "engine_inertia_kg_m2", 1, 0.01, 100, "kg m^2", EngineInertiaKgM2, "engine and flywheel inertia"),
+        ACRES_KEY(DL, "driveline_efficiency", 1, 0.1, 1, "", Efficiency, "mechanical efficiency from the engine to the wheels"),
+        ACRES_KEY(DL, "front_drive_lead", 1, -0.1, 0.2, "", FrontDriveLead, "front axle overspeed of the mechanical front drive (lead)"),
     };
     return Keys;
 }
@@ -211,13 +212,13 @@ const std::vector<FNumberKey<DL>>& PowershiftKeys()
 const std::vector<FNumberKey<DL>>& CvtKeys()
 {
     static const std::vector<FNumberKey<DL>> Keys = {
-        ACRES_KEY(DL, "engine_power_kw", KPa, 1, 2000, "kW", EnginePowerW),
-        ACRES_KEY(DL, "max_axle_torque_nm", 1, 1, 1e6, "N m", MaxAxleTorqueNm),
-        ACRES_KEY(DL, "top_speed_m_s", 1, 1, 100, "m/s", TopSpeedMS),
-        ACRES_KEY(DL, "driveline_efficiency", 1, 0.1, 1, "", Efficiency),
-        ACRES_KEY(DL, "brake_max_pressure_mpa", 1e6, 0.1, 50, "MPa", BrakeMaxPressurePa),
-        ACRES_KEY(DL, "front_brake_gain_nm_per_mpa", 1e-6, 0, 1e5, "N m/MPa", FrontBrakeGainNmPerPa),
-        ACRES_KEY(DL, "rear_brake_gain_nm_per_mpa", 1e-6, 0, 1e5, "N m/MPa", RearBrakeGainNmPerPa),
+        ACRES_KEY(DL, "engine_power_kw", KPa, 1, 2000, "kW", EnginePowerW, "engine power of the CVT vehicle"),
+        ACRES_KEY(DL, "max_axle_torque_nm", 1, 1, 1e6, "N m", MaxAxleTorqueNm, "largest axle torque of the CVT"),
+        ACRES_KEY(DL, "top_speed_m_s", 1, 1, 100, "m/s", TopSpeedMS, "top speed of the CVT vehicle"),
+        ACRES_KEY(DL, "driveline_efficiency", 1, 0.1, 1, "", Efficiency, "mechanical efficiency from the engine to the wheels"),
+        ACRES_KEY(DL, "brake_max_pressure_mpa", 1e6, 0.1, 50, "MPa", BrakeMaxPressurePa, "brake line pressure at full brake"),
+        ACRES_KEY(DL, "front_brake_gain_nm_per_mpa", 1e-6, 0, 1e5, "N m/MPa", FrontBrakeGainNmPerPa, "front brake torque per line pressure"),
+        ACRES_KEY(DL, "rear_brake_gain_nm_per_mpa", 1e-6, 0, 1e5, "N m/MPa", RearBrakeGainNmPerPa, "rear brake torque per line pressure"),
     };
     return Keys;
 }
@@ -236,22 +237,22 @@ using SoilT = FSoilConfig;
 const std::vector<FNumberKey<SoilT>>& SoilKeys()
 {
     static const std::vector<FNumberKey<SoilT>> Keys = {
-        ACRES_KEY(SoilT, "density_mg_m3", MgM3, 0, 2.65, "Mg/m^3", DensityKgM3),
-        ACRES_KEY(SoilT, "compaction_layer_m", 1, 0.01, 2, "m", CompactionLayerM),
-        ACRES_KEY(SoilT, "max_sinkage_m", 1, 0, 2, "m", MaxSinkageM),
-        ACRES_KEY(SoilT, "bekker_kc", 1, 0, 1e8, "N/m^(n+1)", Legacy.BekkerKc),
-        ACRES_KEY(SoilT, "bekker_kphi", 1, 1, 1e10, "N/m^(n+2)", Legacy.BekkerKphi),
-        ACRES_KEY(SoilT, "bekker_n", 1, 0.1, 2, "", Legacy.BekkerN),
-        ACRES_KEY(SoilT, "saturated_bekker_ratio", 1, 0.01, 2, "", Legacy.SaturatedBekkerRatio),
-        ACRES_KEY(SoilT, "cohesion_pa", 1, 0, 1e6, "Pa", Legacy.CohesionPa),
-        ACRES_KEY(SoilT, "friction_degrees", 1, 0, 60, "deg", Legacy.FrictionDeg),
-        ACRES_KEY(SoilT, "janosi_k_m", 1, 0.001, 1, "m", Legacy.JanosiKM),
-        ACRES_KEY(SoilT, "theta_residual", 1, 0, 0.5, "m^3/m^3", Legacy.ThetaResidual),
-        ACRES_KEY(SoilT, "theta_saturated", 1, 0.05, 0.9, "m^3/m^3", Legacy.ThetaSaturated),
-        ACRES_KEY(SoilT, "vg_alpha_m_inv", 1, 0.01, 100, "1/m", Legacy.VgAlphaPerM),
-        ACRES_KEY(SoilT, "vg_n", 1, 1.01, 10, "", Legacy.VgN),
-        ACRES_KEY(SoilT, "suction_cap_pa", 1, 0, 1e7, "Pa", Legacy.SuctionCapPa),
-        ACRES_KEY(SoilT, "tire_deflection_ratio", 1, 0, 1, "", Legacy.TireDeflectionRatio),
+        ACRES_KEY(SoilT, "density_mg_m3", MgM3, 0, 2.65, "Mg/m^3", DensityKgM3, "dry density of the soil, step 3 of the spec's density list; 0: the class's firm density"),
+        ACRES_KEY(SoilT, "compaction_layer_m", 1, 0.01, 2, "m", CompactionLayerM, "layer H_c below a rut that the rut compacts (spec, Ruts and Compaction)"),
+        ACRES_KEY(SoilT, "max_sinkage_m", 1, 0, 2, "m", MaxSinkageM, "sinkage limit z_max; in vehicle: this vehicle's (0: the soil block's); in soil: both soil models'"),
+        ACRES_KEY(SoilT, "bekker_kc", 1, 0, 1e8, "N/m^(n+1)", Legacy.BekkerKc, "legacy model: cohesive modulus k_c (with a class it has no effect, and the tools warn)"),
+        ACRES_KEY(SoilT, "bekker_kphi", 1, 1, 1e10, "N/m^(n+2)", Legacy.BekkerKphi, "legacy model: frictional modulus k_phi"),
+        ACRES_KEY(SoilT, "bekker_n", 1, 0.1, 2, "", Legacy.BekkerN, "legacy model: sinkage exponent n"),
+        ACRES_KEY(SoilT, "saturated_bekker_ratio", 1, 0.01, 2, "", Legacy.SaturatedBekkerRatio, "legacy model: k at saturation over k when dry"),
+        ACRES_KEY(SoilT, "cohesion_pa", 1, 0, 1e6, "Pa", Legacy.CohesionPa, "legacy model: cohesion c"),
+        ACRES_KEY(SoilT, "friction_degrees", 1, 0, 60, "deg", Legacy.FrictionDeg, "legacy model: internal friction angle phi"),
+        ACRES_KEY(SoilT, "janosi_k_m", 1, 0.001, 1, "m", Legacy.JanosiKM, "legacy model: shear deformation modulus K"),
+        ACRES_KEY(SoilT, "theta_residual", 1, 0, 0.5, "m^3/m^3", Legacy.ThetaResidual, "legacy model: residual water content"),
+        ACRES_KEY(SoilT, "theta_saturated", 1, 0.05, 0.9, "m^3/m^3", Legacy.ThetaSaturated, "legacy model: saturated water content"),
+        ACRES_KEY(SoilT, "vg_alpha_m_inv", 1, 0.01, 100, "1/m", Legacy.VgAlphaPerM, "legacy model: van Genuchten alpha"),
+        ACRES_KEY(SoilT, "vg_n", 1, 1.01, 10, "", Legacy.VgN, "legacy model: van Genuchten n"),
+        ACRES_KEY(SoilT, "suction_cap_pa", 1, 0, 1e7, "Pa", Legacy.SuctionCapPa, "legacy model: largest matric suction that adds strength"),
+        ACRES_KEY(SoilT, "tire_deflection_ratio", 1, 0, 1, "", Legacy.TireDeflectionRatio, "legacy model: tyre deflection over section height"),
     };
     return Keys;
 }
@@ -260,14 +261,14 @@ using SurfaceT = FSurfaceTemplate;
 const std::vector<FNumberKey<SurfaceT>>& SurfaceKeys()
 {
     static const std::vector<FNumberKey<SurfaceT>> Keys = {
-        ACRES_KEY(SurfaceT, "friction", 1, 0, 3, "", Friction),
-        ACRES_KEY(SurfaceT, "rolling", 1, 0, 0.45, "", Rolling),
-        ACRES_KEY(SurfaceT, "theta", 1, 0, 1, "m^3/m^3", Theta),
-        ACRES_KEY(SurfaceT, "wetness", 1, 0, 1, "", Wetness),
-        ACRES_KEY(SurfaceT, "water_depth_m", 1, 0, 5, "m", WaterDepthM),
-        ACRES_KEY(SurfaceT, "traffic_compaction", 1, 0, 1, "", TrafficCompaction),
-        ACRES_KEY(SurfaceT, "root_cohesion_pa", 1, 0, 50000, "Pa", RootCohesionPa),
-        ACRES_KEY(SurfaceT, "wet_to_dry_ratio", 1, 0, 1, "", WetToDryRatio),
+        ACRES_KEY(SurfaceT, "friction", 1, 0, 3, "", Friction, "dry friction coefficient mu of a hard template (spec, Hard Surfaces)"),
+        ACRES_KEY(SurfaceT, "rolling", 1, 0, 0.45, "", Rolling, "rolling resistance coefficient of a hard template"),
+        ACRES_KEY(SurfaceT, "theta", 1, 0, 1, "m^3/m^3", Theta, "water content of a deformable template's soil"),
+        ACRES_KEY(SurfaceT, "wetness", 1, 0, 1, "", Wetness, "surface wetness xi (0 dry .. 1 wet): lowers a hard surface's friction"),
+        ACRES_KEY(SurfaceT, "water_depth_m", 1, 0, 5, "m", WaterDepthM, "standing water over the template"),
+        ACRES_KEY(SurfaceT, "traffic_compaction", 1, 0, 1, "", TrafficCompaction, "traffic compaction t_c (step 2 of the density list when > 0)"),
+        ACRES_KEY(SurfaceT, "root_cohesion_pa", 1, 0, 50000, "Pa", RootCohesionPa, "root cohesion of sod added to the soil's cohesion"),
+        ACRES_KEY(SurfaceT, "wet_to_dry_ratio", 1, 0, 1, "", WetToDryRatio, "this project's q_w: wet over dry friction of a hard template"),
     };
     return Keys;
 }
@@ -681,6 +682,19 @@ FConfigResult ParseVehicleConfig(std::string_view Text, const std::string& FileN
     {
         ReadSoil(J["soil"], FileName, C.Soil, Errors);
         ReadSurfaces(J["surfaces"], FileName, C.Surfaces, Errors);
+        // The legacy keys act only without soil.class (spec, "Block soil in tractor.json"): one that differs from
+        // its default beside a class is accepted and has no effect, which the tools say.
+        if (C.Soil.bHasClass && J["soil"].is_object())
+        {
+            const FSoilConfig Default = DefaultMaxxumConfig().Soil;
+            for (const FNumberKey<SoilT>& K : SoilKeys())
+                if (std::string_view(K.Meaning).rfind("legacy model", 0) == 0 && J["soil"].contains(K.Key) &&
+                    K.Get(C.Soil) != K.Get(Default))
+                    Result.Warnings.push_back(FileName + ": soil." + K.Key + " = " + FormatNumber(K.Get(C.Soil) / K.Scale) +
+                                              " has no effect: with soil.class = \"" + C.Soil.ClassId +
+                                              "\" the soil library's class gives the soil; the legacy keys act only "
+                                              "without a class");
+        }
         if (J.contains("fields"))
         {
             if (!J["fields"].is_object())
@@ -885,5 +899,49 @@ std::string VehicleConfigJson(const FVehicleConfig& C, bool bVehicleOnly)
         }
     }
     return J.dump(2) + "\n";
+}
+namespace
+{
+std::string RangeText(double Min, double Max)
+{
+    return FormatNumber(Min) + " .. " + FormatNumber(Max);
+}
+
+template <typename T>
+void KeyTable(std::string& Out, const char* Title, const std::vector<FNumberKey<T>>& Keys, const T* Maxxum,
+              const T* Polaris)
+{
+    Out += std::string("### ") + Title + "\n\n| Key | Meaning | Unit | Maxxum | Polaris | Range |\n|---|---|---|---|---|---|\n";
+    for (const FNumberKey<T>& K : Keys)
+        Out += std::string("| `") + K.Key + "` | " + K.Meaning + " | " + K.Unit + " | " +
+               (Maxxum ? FormatNumber(K.Get(*Maxxum) / K.Scale) : std::string("-")) + " | " +
+               (Polaris ? FormatNumber(K.Get(*Polaris) / K.Scale) : std::string("-")) + " | " +
+               RangeText(K.Min, K.Max) + " |\n";
+    Out += "\n";
+}
+} // namespace
+
+std::string ConfigKeyReference()
+{
+    const FVehicleConfig Maxxum = DefaultMaxxumConfig();
+    const FVehicleParameters Polaris = DefaultPolarisParameters();
+    std::string Out;
+    KeyTable(Out, "vehicle", VehicleKeys(), &Maxxum.Vehicle, &Polaris);
+    KeyTable(Out, "driveline (kind powershift: the Maxxum)", PowershiftKeys(), &Maxxum.Vehicle.Driveline,
+             static_cast<const DL*>(nullptr));
+    KeyTable(Out, "driveline (kind cvt: the Polaris)", CvtKeys(), static_cast<const DL*>(nullptr), &Polaris.Driveline);
+    Out += "Booleans of the driveline (true or false): ";
+    for (const FBoolKey<DL>& K : DrivelineBools())
+        Out += std::string("`") + K.Key + "` (Maxxum " + (K.Get(Maxxum.Vehicle.Driveline) ? "true" : "false") +
+               ", Polaris " + (K.Get(Polaris.Driveline) ? "true" : "false") + ") ";
+    Out += "\n\n";
+    KeyTable(Out, "soil (tractor.json; the Polaris shares it)", SoilKeys(), &Maxxum.Soil,
+             static_cast<const SoilT*>(nullptr));
+    Out += "### surfaces (each template; the defaults are the shipped templates' in tractor.json)\n\n"
+           "| Key | Meaning | Unit | Range |\n|---|---|---|---|\n";
+    for (const FNumberKey<SurfaceT>& K : SurfaceKeys())
+        Out += std::string("| `") + K.Key + "` | " + K.Meaning + " | " + K.Unit + " | " + RangeText(K.Min, K.Max) +
+               " |\n";
+    return Out;
 }
 } // namespace Acres

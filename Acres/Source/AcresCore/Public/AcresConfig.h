@@ -129,8 +129,16 @@ struct FConfigResult
 {
     std::optional<FVehicleConfig> Config;
     std::vector<std::string> Errors;
+    /// Accepted keys that have no effect, and why (the legacy soil keys beside soil.class): the tools print them.
+    std::vector<std::string> Warnings;
     std::string ErrorText() const; ///< the errors, one per line
 };
+
+/// The reference of every numeric and boolean key of tractor.json and polaris.json as Markdown tables: the key, its
+/// meaning, unit, the shipped defaults (Maxxum, Polaris) and the range the loader accepts, from the loader's own key
+/// tables, so that Docs/Config.md cannot drift (physics_tests --export-config-reference, test
+/// Config.ReferenceInDocsIsTheLoadersTable).
+std::string ConfigKeyReference();
 
 /// Parses a configuration text. FileName prefixes every message. With Shared (polaris.json), the blocks soil and
 /// surfaces are taken from Shared and must not be in the text; without it they are required.

@@ -1,6 +1,9 @@
 // TestSupport.h: helpers shared by the test files.
 #pragma once
 
+#include "AcresConfig.h"
+#include "AcresWheelGround.h"
+
 #include <array>
 #include <cstdio>
 #include <filesystem>
@@ -14,6 +17,23 @@ namespace Acres::Tests
 /// The repository root (compile-time path of the checkout that built the tests).
 inline std::string RepoPath(const std::string& Relative) { return std::string(ACRES_SOURCE_DIR) + "/" + Relative; }
 
+/// The shipped tractor.json and ACRE map, loaded once per test process (they load without error: Config tests).
+inline const FVehicleConfig& ShippedTractor()
+{
+    static const FVehicleConfig C = *LoadVehicleConfig(RepoPath("Content/Simulation/tractor.json")).Config;
+    return C;
+}
+inline const FMapFiles& ShippedAcre()
+{
+    static const FMapFiles M = [] {
+        FMapFiles F;
+        std::vector<std::string> E;
+        LoadMapFiles(RepoPath("Content/Simulation/ACRE"), F, E);
+        return F;
+    }();
+    return M;
+}
+
 /// What a run of the terramechanics tool gave: the exit status and stdout with stderr.
 struct FToolRun
 {
@@ -21,13 +41,12 @@ struct FToolRun
     std::string Out;
 };
 
-#ifdef TERRAMECHANICS_BIN
-/// Runs the terramechanics of this build with Args (a test's own fixed words, quoted by the test where needed).
-inline FToolRun RunTerramechanics(const std::string& Args)
+/// Runs a command line of a test's own fixed words (never user input) through the shell; stdout, with stderr
+/// unless bMergeStderr is false (the command then redirects it itself).
+inline FToolRun RunShell(const std::string& Command, bool bMergeStderr = true)
 {
-    const std::string Command = std::string(TERRAMECHANICS_BIN) + " " + Args + " 2>&1";
     FToolRun R;
-    FILE* Pipe = ::popen(Command.c_str(), "r");
+    FILE* Pipe = ::popen((bMergeStderr ? Command + " 2>&1" : Command).c_str(), "r");
     if (!Pipe)
         return R;
     std::array<char, 4096> Buffer{};
@@ -37,6 +56,28 @@ inline FToolRun RunTerramechanics(const std::string& Args)
     const int Raw = ::pclose(Pipe);
     R.Status = WIFEXITED(Raw) ? WEXITSTATUS(Raw) : -1;
     return R;
+}
+
+/// A folder of this test process under the system's temporary folder (the tests write nowhere else), created.
+inline std::string TestOutDir(const std::string& Name)
+{
+    const std::filesystem::path P =
+        std::filesystem::temp_directory_path() / ("acres-tests-" + std::to_string(::getpid())) / Name;
+    std::filesystem::create_directories(P);
+    return P.string();
+}
+
+#ifdef TERRAMECHANICS_BIN
+/// Runs the terramechanics of this build with Args (a test's own fixed words, quoted by the test where needed).
+inline FToolRun RunTerramechanics(const std::string& Args)
+{
+    return RunShell(std::string(TERRAMECHANICS_BIN) + " " + Args);
+}
+
+/// The same in the folder Dir (its default outputs under out/ land there).
+inline FToolRun RunTerramechanicsIn(const std::string& Dir, const std::string& Args)
+{
+    return RunShell("cd '" + Dir + "' && " + std::string(TERRAMECHANICS_BIN) + " " + Args);
 }
 #endif
 

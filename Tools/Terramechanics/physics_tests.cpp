@@ -9,8 +9,10 @@
 
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <gtest/gtest.h>
 #include <string>
+#include <unistd.h>
 
 int main(int Argc, char** Argv)
 {
@@ -66,6 +68,8 @@ int main(int Argc, char** Argv)
     }
     testing::InitGoogleTest(&Argc, Argv);
     const int Result = RUN_ALL_TESTS();
+    std::error_code Ec; // the tests' outputs (TestOutDir): nothing of a run stays behind
+    std::filesystem::remove_all(std::filesystem::temp_directory_path() / ("acres-tests-" + std::to_string(::getpid())), Ec);
 #ifdef GTEST_FLAG_GET
     const bool bListOnly = GTEST_FLAG_GET(list_tests);
 #else

@@ -12,11 +12,7 @@ using namespace Acres;
 
 namespace
 {
-const FVehicleConfig& Tractor()
-{
-    static const FVehicleConfig C = *LoadVehicleConfig(Tests::RepoPath("Content/Simulation/tractor.json")).Config;
-    return C;
-}
+const FVehicleConfig& Tractor() { return Acres::Tests::ShippedTractor(); }
 
 /// One ground for every wheel: a hard surface or a soil class, with standing water; ruts pressed when asked.
 class FFixedGround : public IWheelGroundSource

@@ -14,11 +14,7 @@ using namespace Acres;
 
 namespace
 {
-const FVehicleConfig& Maxxum()
-{
-    static const FVehicleConfig C = *LoadVehicleConfig(Tests::RepoPath("Content/Simulation/tractor.json")).Config;
-    return C;
-}
+const FVehicleConfig& Maxxum() { return Acres::Tests::ShippedTractor(); }
 
 const FVehicleConfig& Polaris()
 {

@@ -15,11 +15,7 @@
 
 namespace
 {
-struct FRun
-{
-    int Status;
-    std::string Out;
-};
+using FRun = Acres::Tests::FToolRun;
 
 // The temporary directory of this run (the system's, one per process), made on first use.
 const std::string& TempDir()
@@ -34,21 +30,7 @@ const std::string& TempDir()
 }
 
 // Runs terramechanics with ARGS in TempDir() (its default outputs under out/ land there); stdout and stderr together.
-FRun RunTool(const std::string& Args)
-{
-    const std::string Command = "cd '" + TempDir() + "' && " + std::string(TERRAMECHANICS_BIN) + " " + Args + " 2>&1";
-    FILE* Pipe = ::popen(Command.c_str(), "r");
-    FRun R{-1, {}};
-    if (!Pipe)
-        return R;
-    std::array<char, 4096> Buffer{};
-    size_t N = 0;
-    while ((N = std::fread(Buffer.data(), 1, Buffer.size(), Pipe)) > 0)
-        R.Out.append(Buffer.data(), N);
-    const int Raw = ::pclose(Pipe);
-    R.Status = WIFEXITED(Raw) ? WEXITSTATUS(Raw) : -1;
-    return R;
-}
+FRun RunTool(const std::string& Args) { return Acres::Tests::RunTerramechanicsIn(TempDir(), Args); }
 
 nlohmann::json Json(const FRun& R)
 {

@@ -16,37 +16,17 @@
 
 namespace
 {
-struct FRun
-{
-    int Status;
-    std::string Out;
-};
+using FRun = Acres::Tests::FToolRun;
 
 // Runs terramechanics in the folder Dir() with ARGS (fixed text of the test); stdout and stderr together.
 FRun Tool(const std::string& Args);
 
 std::string Dir()
 {
-    const std::string D = std::string(ACRES_SOURCE_DIR) + "/build/test-out/ground";
-    std::filesystem::create_directories(D);
-    return D;
+    return Acres::Tests::TestOutDir("ground");
 }
 
-FRun Tool(const std::string& Args)
-{
-    const std::string Command = "cd " + Dir() + " && " + std::string(TERRAMECHANICS_BIN) + " " + Args + " 2>&1";
-    FILE* Pipe = ::popen(Command.c_str(), "r");
-    FRun R{-1, {}};
-    if (!Pipe)
-        return R;
-    std::array<char, 4096> Buffer{};
-    size_t N = 0;
-    while ((N = std::fread(Buffer.data(), 1, Buffer.size(), Pipe)) > 0)
-        R.Out.append(Buffer.data(), N);
-    const int Raw = ::pclose(Pipe);
-    R.Status = WIFEXITED(Raw) ? WEXITSTATUS(Raw) : -1;
-    return R;
-}
+FRun Tool(const std::string& Args) { return Acres::Tests::RunTerramechanicsIn(Dir(), Args); }
 
 std::vector<std::string> Fields(const std::string& Line)
 {

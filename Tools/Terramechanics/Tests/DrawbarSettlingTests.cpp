@@ -13,11 +13,7 @@ using namespace Acres::Bench;
 
 namespace
 {
-const FVehicleConfig& Maxxum()
-{
-    static const FVehicleConfig C = *LoadVehicleConfig(Tests::RepoPath("Content/Simulation/tractor.json")).Config;
-    return C;
-}
+const FVehicleConfig& Maxxum() { return Acres::Tests::ShippedTractor(); }
 
 const FVehicleConfig& Polaris()
 {

@@ -55,16 +55,10 @@ FRun Drive(const FTempDir& Dir, const std::string& Args)
     const std::string Err = Dir / "stderr.txt";
     const std::string Command =
         "cd '" + Dir.Path.string() + "' && " + std::string(TERRAMECHANICS_BIN) + " " + Args + " 2>'" + Err + "'";
-    FILE* Pipe = ::popen(Command.c_str(), "r");
+    const Acres::Tests::FToolRun Run = Acres::Tests::RunShell(Command, false);
     FRun R;
-    if (!Pipe)
-        return R;
-    std::array<char, 4096> Buffer{};
-    size_t N = 0;
-    while ((N = std::fread(Buffer.data(), 1, Buffer.size(), Pipe)) > 0)
-        R.Out.append(Buffer.data(), N);
-    const int Raw = ::pclose(Pipe);
-    R.Status = WIFEXITED(Raw) ? WEXITSTATUS(Raw) : -1;
+    R.Status = Run.Status;
+    R.Out = Run.Out;
     R.Err = ReadAll(Err);
     return R;
 }

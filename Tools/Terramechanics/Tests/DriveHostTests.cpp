@@ -21,22 +21,9 @@ using namespace Acres::Host;
 
 namespace
 {
-const FVehicleConfig& Tractor()
-{
-    static const FVehicleConfig C = *LoadVehicleConfig(Tests::RepoPath("Content/Simulation/tractor.json")).Config;
-    return C;
-}
+const FVehicleConfig& Tractor() { return Acres::Tests::ShippedTractor(); }
 
-const FMapFiles& Acre()
-{
-    static FMapFiles M = [] {
-        FMapFiles F;
-        std::vector<std::string> E;
-        LoadMapFiles(Tests::RepoPath("Content/Simulation/ACRE"), F, E);
-        return F;
-    }();
-    return M;
-}
+const FMapFiles& Acre() { return Acres::Tests::ShippedAcre(); }
 
 FSoilSelectionContext SoilContext()
 {

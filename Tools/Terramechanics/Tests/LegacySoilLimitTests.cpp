@@ -18,11 +18,7 @@ using namespace Acres::Bench;
 
 namespace
 {
-const FVehicleConfig& Maxxum()
-{
-    static const FVehicleConfig C = *LoadVehicleConfig(Tests::RepoPath("Content/Simulation/tractor.json")).Config;
-    return C;
-}
+const FVehicleConfig& Maxxum() { return Acres::Tests::ShippedTractor(); }
 
 // The wheel depth of the left rear wheel after 4 s at 10 % slip on the stand, with the ground the selection gives:
 // the ground sample is built by GroundUnderWheel (the path of the game), then the stand runs on that soil.
@@ -85,26 +81,8 @@ TEST(LegacySinkageLimit, PolarisLimitOfTwentyCentimetresAppliesToTheLegacySoil)
 
 namespace
 {
-struct FRun
-{
-    int Status;
-    std::string Out;
-};
-FRun RunTool(const std::string& Args)
-{
-    const std::string Command = std::string(TERRAMECHANICS_BIN) + " " + Args + " 2>&1";
-    FILE* Pipe = ::popen(Command.c_str(), "r");
-    FRun R{-1, {}};
-    if (!Pipe)
-        return R;
-    std::array<char, 4096> Buffer{};
-    size_t N = 0;
-    while ((N = std::fread(Buffer.data(), 1, Buffer.size(), Pipe)) > 0)
-        R.Out.append(Buffer.data(), N);
-    const int Raw = ::pclose(Pipe);
-    R.Status = WIFEXITED(Raw) ? WEXITSTATUS(Raw) : -1;
-    return R;
-}
+using FRun = Acres::Tests::FToolRun;
+FRun RunTool(const std::string& Args) { return Acres::Tests::RunTerramechanics(Args); }
 
 // The soil_class column (the 7th) of every row of a session log.
 std::set<std::string> SoilColumn(const std::string& Csv)
@@ -128,7 +106,7 @@ std::set<std::string> SoilColumn(const std::string& Csv)
 
 TEST(SessionLog, LegacySoilIsLabelledLegacyAndHardGroundHard)
 {
-    const std::string Dir = std::string(ACRES_SOURCE_DIR) + "/build/test-out";
+    const std::string Dir = Acres::Tests::TestOutDir("LegacySoilLimitTests");
     std::filesystem::create_directories(Dir);
     FVehicleConfig Legacy = Maxxum();
     Legacy.Soil.bHasClass = false;

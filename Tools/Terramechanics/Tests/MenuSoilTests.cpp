@@ -42,16 +42,7 @@ bool HasError(const FConfigResult& R, const std::string& Text)
     return false;
 }
 
-const FMapFiles& Acre()
-{
-    static FMapFiles M = [] {
-        FMapFiles F;
-        std::vector<std::string> E;
-        LoadMapFiles(Tests::RepoPath("Content/Simulation/ACRE"), F, E);
-        return F;
-    }();
-    return M;
-}
+const FMapFiles& Acre() { return Acres::Tests::ShippedAcre(); }
 
 // The class a wheel gets at the centre of F21, and the class of the farm's water cell there.
 struct FClassOnF21
@@ -87,26 +78,8 @@ FClassOnF21 ClassOnF21(const FVehicleConfig& Config)
     return R;
 }
 
-struct FRun
-{
-    int Status;
-    std::string Out;
-};
-FRun RunTool(const std::string& Args)
-{
-    const std::string Command = std::string(TERRAMECHANICS_BIN) + " " + Args + " 2>&1";
-    FILE* Pipe = ::popen(Command.c_str(), "r");
-    FRun R{-1, {}};
-    if (!Pipe)
-        return R;
-    std::array<char, 4096> Buffer{};
-    size_t N = 0;
-    while ((N = std::fread(Buffer.data(), 1, Buffer.size(), Pipe)) > 0)
-        R.Out.append(Buffer.data(), N);
-    const int Raw = ::pclose(Pipe);
-    R.Status = WIFEXITED(Raw) ? WEXITSTATUS(Raw) : -1;
-    return R;
-}
+using FRun = Acres::Tests::FToolRun;
+FRun RunTool(const std::string& Args) { return Acres::Tests::RunTerramechanics(Args); }
 
 // The soil_class column of a session log's rows of one wheel.
 std::set<std::string> LoggedClasses(const std::string& Csv, const std::string& Wheel)
@@ -232,7 +205,7 @@ TEST(MenuSoil, CustomSoilOfAFieldGivesTheClassOfItsWiltingPointEndToEnd)
 
 TEST(MenuSoil, DriveCommandLineSetsBothRows)
 {
-    const std::string Dir = std::string(ACRES_SOURCE_DIR) + "/build/test-out";
+    const std::string Dir = Acres::Tests::TestOutDir("MenuSoilTests");
     std::filesystem::create_directories(Dir);
     const std::string Quiet = " --max-time 2 --log " + Dir + "/menu.csv --rut-map " + Dir + "/menu.png";
     FRun R = RunTool("drive --field-texture-preset F21=clay" + Quiet);

@@ -47,11 +47,7 @@ const FMapFiles& Acre()
     return M;
 }
 
-const FVehicleConfig& Tractor()
-{
-    static const FVehicleConfig C = *LoadVehicleConfig(Tests::RepoPath("Content/Simulation/tractor.json")).Config;
-    return C;
-}
+const FVehicleConfig& Tractor() { return Acres::Tests::ShippedTractor(); }
 
 bool HasError(const std::vector<std::string>& Errors, const std::string& Text)
 {

@@ -17,27 +17,10 @@ using namespace Acres;
 
 namespace
 {
-struct FRun
-{
-    int Status;
-    std::string Out;
-};
+using FRun = Acres::Tests::FToolRun;
 
 // Runs a command line (fixed text of the test, no user input); stdout and stderr together.
-FRun Shell(const std::string& Command)
-{
-    FILE* Pipe = ::popen((Command + " 2>&1").c_str(), "r");
-    FRun R{-1, {}};
-    if (!Pipe)
-        return R;
-    std::array<char, 4096> Buffer{};
-    size_t N = 0;
-    while ((N = std::fread(Buffer.data(), 1, Buffer.size(), Pipe)) > 0)
-        R.Out.append(Buffer.data(), N);
-    const int Raw = ::pclose(Pipe);
-    R.Status = WIFEXITED(Raw) ? WEXITSTATUS(Raw) : -1;
-    return R;
-}
+FRun Shell(const std::string& Command) { return Acres::Tests::RunShell(Command); }
 
 FRun Tool(const std::string& Args) { return Shell(std::string(TERRAMECHANICS_BIN) + " " + Args); }
 
@@ -51,7 +34,7 @@ std::string Slurp(const std::string& Path)
 
 std::string Dir()
 {
-    const std::string D = std::string(ACRES_SOURCE_DIR) + "/build/test-out/sweep";
+    const std::string D = Acres::Tests::TestOutDir("sweep");
     std::filesystem::create_directories(D);
     return D;
 }

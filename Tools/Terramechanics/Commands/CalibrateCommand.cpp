@@ -509,7 +509,8 @@ void AddCalibrateCommand(CLI::App& App, std::vector<FCommand>& Commands, const F
     C->add_option("--states", A.States, "soil states, comma list of dry, field_capacity, wet, saturated, tilled, "
                                         "compacted (all six)")->delimiter(',');
     C->add_option("--pulls-kn", A.PullsKn, "drawbar pulls [kN], comma list (4,8,12,16)")->delimiter(',');
-    C->add_option("--table-pull-kn", A.TablePullKn, "the pull of the report's table [kN], one of --pulls-kn (12)");
+    CLI::Option* TablePull = C->add_option("--table-pull-kn", A.TablePullKn,
+                                           "the pull of the report's table [kN], one of --pulls-kn (the one nearest 12)");
     C->add_option("--gear", A.Gear, "gear (3)");
     C->add_option("--run-s", A.RunS, "duration of each pass [s] (25)");
     C->add_option("--average-s", A.AverageS, "the means are over the last this many seconds (13)");
@@ -520,7 +521,16 @@ void AddCalibrateCommand(CLI::App& App, std::vector<FCommand>& Commands, const F
     C->add_option("--criterion-pp", A.CriterionPp, "largest rear slip difference that passes [pp] (0.3); exit 1 above");
     C->add_option("--out", A.Out, "output folder: report, CSV and plots (Calibration/Tractor)");
     C->add_flag("--json", A.bJson, "print a JSON summary instead of the line");
-    Commands.push_back({C, [&Engine] { return RunCalibrate(A, Engine); },
+    Commands.push_back({C, [&Engine, TablePull] {
+                            // Not given: the pull of the list nearest 12 kN (the default list has 12 itself).
+                            FCalibrateArgs Run = A;
+                            if (TablePull->count() == 0 && !Run.PullsKn.empty())
+                                Run.TablePullKn = *std::min_element(Run.PullsKn.begin(), Run.PullsKn.end(),
+                                                                    [](double X, double Y) {
+                                                                        return std::abs(X - 12.0) < std::abs(Y - 12.0);
+                                                                    });
+                            return RunCalibrate(Run, Engine);
+                        },
                         {VehicleConfigUse(), "the soil class of the field instead of its soil unit", "",
                          "the class of the texture group fine, medium or coarse for the field"}});
 }

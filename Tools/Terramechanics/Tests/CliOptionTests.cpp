@@ -168,6 +168,17 @@ TEST(CliCalibrate, TheReportNamesTheConfiguredTyre)
     EXPECT_NE(Md.find("tractor160.json"), std::string::npos);
 }
 
+TEST(CliCalibrate, WithoutTableTheReportTakesThePullNearestTwelve)
+{
+    // --pulls-kn 8,17 without --table-pull-kn: the table is at 8 kN (|8 - 12| < |17 - 12|), not an error.
+    FTempDir Dir("acres-calibrate-table");
+    const FToolRun R = RunTerramechanics("calibrate --states field_capacity --pulls-kn 8,17 --run-s 10 --average-s 5 "
+                                         "--loads-kn 17.12 --criterion-pp 50 --out " + (Dir / "out"));
+    ASSERT_EQ(R.Status, 0) << R.Out;
+    const std::string Md = ReadFile(Dir / "out/soil_weather_results.md");
+    EXPECT_NE(Md.find("## Results at a pull of 8 kN"), std::string::npos) << Md;
+}
+
 TEST(CliCalibrate, BadStudiesAreRefusedWithTheRange)
 {
     for (const char* Args : {"calibrate --states muddy", "calibrate --pulls-kn 4,8 --table-pull-kn 12",

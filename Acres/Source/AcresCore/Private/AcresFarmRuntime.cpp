@@ -133,23 +133,34 @@ void FAcresFarmRuntime::PrefetchCell(int64_t Cell) const
     PrefetchBytes(&Classes[Above], sizeof(const FSoilClass*));
 }
 
-double FAcresFarmRuntime::BlendTheta(double X, double Y) const
+FAcresFarmRuntime::FBlendCells FAcresFarmRuntime::BlendCellsAt(double X, double Y) const
 {
-    // Bilinear between the centres of the four nearest cells; hard cells take their soil neighbours' value.
+    // Bilinear between the centres of the four nearest cells, clamped at the grid's edges, in the order of the sums:
+    // (0, 0), (1, 0), (0, 1), (1, 1).
+    FBlendCells B;
     const double U = (X - OriginX) * (1.0 / WaterCellM) - 0.5, V = (Y - OriginY) * (1.0 / WaterCellM) - 0.5;
     if (!(std::abs(U) < 1e12 && std::abs(V) < 1e12))
-        return 0.2;
+        return B;
+    B.bInside = true;
     const double U0 = static_cast<double>(FloorToInt(U)), V0 = static_cast<double>(FloorToInt(V));
     const double Fu = U - U0, Fv = V - V0;
-    // The four cells, clamped at the grid's edges, in the order of the sum: (0, 0), (1, 0), (0, 1), (1, 1).
-    size_t Cells[4];
     for (int Dv = 0; Dv <= 1; ++Dv)
         for (int Du = 0; Du <= 1; ++Du)
         {
             const int64_t C = std::clamp<int64_t>(static_cast<int64_t>(U0) + Du, 0, GridWidth - 1);
             const int64_t R = std::clamp<int64_t>(static_cast<int64_t>(V0) + Dv, 0, GridHeight - 1);
-            Cells[2 * Dv + Du] = Index(static_cast<uint32_t>(C), static_cast<uint32_t>(R));
+            B.Cells[2 * Dv + Du] = Index(static_cast<uint32_t>(C), static_cast<uint32_t>(R));
+            B.Weights[2 * Dv + Du] = (Du ? Fu : 1.0 - Fu) * (Dv ? Fv : 1.0 - Fv);
         }
+    return B;
+}
+
+double FAcresFarmRuntime::BlendTheta(const FBlendCells& B) const
+{
+    // Hard cells take their soil neighbours' value.
+    if (!B.bInside)
+        return 0.2;
+    const size_t* Cells = B.Cells;
     // Four soil cells of one water content (a field between rains): the value the sum below returns for them.
     const float T0 = Theta[Cells[0]];
     if (Classes[Cells[0]] && Classes[Cells[1]] && Classes[Cells[2]] && Classes[Cells[3]] && T0 == Theta[Cells[1]] &&
@@ -158,53 +169,44 @@ double FAcresFarmRuntime::BlendTheta(double X, double Y) const
     double Sum = 0.0, Weight = 0.0;
     float First = NAN;
     bool bAllEqual = true;
-    for (int Dv = 0; Dv <= 1; ++Dv)
-        for (int Du = 0; Du <= 1; ++Du)
-        {
-            const size_t I = Cells[2 * Dv + Du];
-            if (!Classes[I])
-                continue;
-            const double W = (Du ? Fu : 1.0 - Fu) * (Dv ? Fv : 1.0 - Fv);
-            Sum += W * Theta[I];
-            Weight += W;
-            if (std::isnan(First))
-                First = Theta[I];
-            bAllEqual = bAllEqual && Theta[I] == First;
-        }
+    for (int K = 0; K < 4; ++K)
+    {
+        const size_t I = Cells[K];
+        if (!Classes[I])
+            continue;
+        Sum += B.Weights[K] * Theta[I];
+        Weight += B.Weights[K];
+        if (std::isnan(First))
+            First = Theta[I];
+        bAllEqual = bAllEqual && Theta[I] == First;
+    }
     if (bAllEqual && !std::isnan(First))
         return First; // equal neighbours: the blend is their value, exactly
     return Weight > 0.0 ? Sum / Weight : 0.2;
 }
 
-double FAcresFarmRuntime::BlendRutFill(double X, double Y) const
+double FAcresFarmRuntime::BlendRutFill(const FBlendCells& B) const
 {
     // The share of their depth to which standing water fills the ruts, min(1, pond / rut volume) per cell (1 where a
-    // cell has water and no rut yet: its first rut fills at once), blended bilinearly like the water content, so that
-    // it has no jump where a wheel goes from one 4 m cell to the next. Hard cells are left out, as in BlendTheta.
-    const double U = (X - OriginX) * (1.0 / WaterCellM) - 0.5, V = (Y - OriginY) * (1.0 / WaterCellM) - 0.5;
-    if (!(std::abs(U) < 1e12 && std::abs(V) < 1e12))
+    // cell has water and no rut yet: its first rut fills at once), blended over the cells of the water content, so
+    // that it has no jump where a wheel goes from one 4 m cell to the next. Hard cells are left out, as in BlendTheta.
+    if (!B.bInside)
         return 0.0;
-    const double U0 = static_cast<double>(FloorToInt(U)), V0 = static_cast<double>(FloorToInt(V));
-    const double Fu = U - U0, Fv = V - V0;
     double Sum = 0.0, Weight = 0.0;
-    for (int Dv = 0; Dv <= 1; ++Dv)
-        for (int Du = 0; Du <= 1; ++Du)
+    for (int K = 0; K < 4; ++K)
+    {
+        const size_t I = B.Cells[K];
+        if (!Classes[I])
+            continue;
+        double Fill = 0.0;
+        if (Pond[I] > 0.0f)
         {
-            const int64_t C = std::clamp<int64_t>(static_cast<int64_t>(U0) + Du, 0, GridWidth - 1);
-            const int64_t R = std::clamp<int64_t>(static_cast<int64_t>(V0) + Dv, 0, GridHeight - 1);
-            const size_t I = Index(static_cast<uint32_t>(C), static_cast<uint32_t>(R));
-            if (!Classes[I])
-                continue;
-            const double W = (Du ? Fu : 1.0 - Fu) * (Dv ? Fv : 1.0 - Fv);
-            double Fill = 0.0;
-            if (Pond[I] > 0.0f)
-            {
-                const double RutVolume = RutVolumeM3(static_cast<uint32_t>(C), static_cast<uint32_t>(R));
-                Fill = RutVolume > Pond[I] ? Pond[I] / RutVolume : 1.0;
-            }
-            Sum += W * Fill;
-            Weight += W;
+            const double RutVolume = RutVolumeM3(static_cast<uint32_t>(I % GridWidth), static_cast<uint32_t>(I / GridWidth));
+            Fill = RutVolume > Pond[I] ? Pond[I] / RutVolume : 1.0;
         }
+        Sum += B.Weights[K] * Fill;
+        Weight += B.Weights[K];
+    }
     return Weight > 0.0 ? Sum / Weight : 0.0;
 }
 
@@ -246,7 +248,8 @@ FFarmSample FAcresFarmRuntime::Sample(double X, double Y, const FSoilClass* Clas
         S.Wetness = std::min(1.0, S.WaterDepthM / FullWetnessWaterM);
         return S;
     }
-    S.Theta = BlendTheta(X, Y);
+    const FBlendCells Blend = BlendCellsAt(X, Y); // once, for the water content and the ruts' fill
+    S.Theta = BlendTheta(Blend);
     const double ThetaS = SaturatedThetaAtDensity(*Class, std::clamp(DensityKgM3, 0.7 * Class->LooseDensityKgM3,
                                                                       Class->MaxDensityKgM3));
     // Sub-grid value of the wheel tracks (Docs/SoilWater.md): the water standing in the rut the wheel runs in, taken
@@ -257,7 +260,7 @@ FFarmSample FAcresFarmRuntime::Sample(double X, double Y, const FSoilClass* Clas
     const double TrackRut = TrackRutDepthM >= 0.0 ? TrackRutDepthM : S.RutDepthM;
     if (TrackRut > 0.0)
     {
-        const double TrackWaterM = BlendRutFill(X, Y) * TrackRut;
+        const double TrackWaterM = BlendRutFill(Blend) * TrackRut;
         S.Theta += std::min(std::max(0.0, ThetaS - S.Theta), TrackWaterM / SoilLayerM);
     }
     const double ThetaFc = FieldCapacityThetaAt(*Class, DensityKgM3);

@@ -129,8 +129,16 @@ private:
                     std::string& Error) const;
     size_t Index(uint32_t C, uint32_t R) const { return static_cast<size_t>(R) * GridWidth + C; }
     bool CellOf(double X, double Y, uint32_t& C, uint32_t& R) const;
-    double BlendTheta(double X, double Y) const;
-    double BlendRutFill(double X, double Y) const;
+    /// The four water cells around a point and their bilinear weights (bInside false far outside the grid).
+    struct FBlendCells
+    {
+        bool bInside = false;
+        size_t Cells[4] = {};
+        double Weights[4] = {};
+    };
+    FBlendCells BlendCellsAt(double X, double Y) const;
+    double BlendTheta(const FBlendCells& Blend) const;
+    double BlendRutFill(const FBlendCells& Blend) const;
     double RutVolumeM3(uint32_t C, uint32_t R) const;
 
     double OriginX = 0, OriginY = 0, Time = 0;

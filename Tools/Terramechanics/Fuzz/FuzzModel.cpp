@@ -5,6 +5,7 @@
 #include "AcresSoilModel.h"
 #include "AcresVehicleModel.h"
 #include "AcresVehicleStep.h"
+#include "AcresVehicleStepFast.h" // the fast kernels, checked against the laws
 
 #include <cmath>
 #include <cstdlib>

@@ -5,6 +5,7 @@
 #include "DriveHost.h"
 #include "VehicleBench.h"
 #include "TestSupport.h"
+#include "AcresVehicleStepFast.h" // the fast kernels, checked against the laws
 
 #include <bit>
 #include <cstdio>
@@ -416,7 +417,8 @@ TEST(Optimisations, RutHintsChangeNothing)
     // A wheel's hints (the chunk of its last press and read) against plain hash look-ups: the same depths read and
     // the same map, byte for byte, over a random drive that crosses negative coordinates, with tillage and a Clear.
     FRutMap Hinted, Plain;
-    FRutMap::FHint PressHint, ReadHint;
+    FRutPresser Presser;
+    FRutMap::FHint ReadHint;
     std::mt19937_64 Rng(5);
     std::uniform_real_distribution<double> U(0.0, 1.0);
     double X = -6.0, Y = 3.0, Heading = 0.3;
@@ -426,7 +428,7 @@ TEST(Optimisations, RutHintsChangeNothing)
         X += 0.05 * std::cos(Heading), Y += 0.05 * std::sin(Heading);
         const double Depth = 0.005 + 0.06 * U(Rng);
         const double Back = 0.15 + 0.05 * U(Rng);
-        Hinted.PressFootprint(X, Y, Heading, Back, 0.2, 0.65, Depth, &PressHint);
+        Presser.Press(Hinted, X, Y, FSinCos::Of(Heading), Back, 0.2, 0.65, Depth);
         Plain.PressFootprint(X, Y, Heading, Back, 0.2, 0.65, Depth);
         if (Step % 997 == 0)
             Hinted.Till(X - 1.0, Y), Plain.Till(X - 1.0, Y);
@@ -474,8 +476,7 @@ TEST(Optimisations, PressMemoSkipsOnlyPressesThatChangeNothing)
     {
         SCOPED_TRACE(C.Name);
         FRutMap Memoed, Plain;
-        FRutMap::FHint Hint;
-        FRutMap::FPressMemo Memo;
+        FRutPresser Presser;
         std::mt19937_64 Rng(11);
         std::uniform_real_distribution<double> U(0.0, 1.0);
         constexpr double Dt = 1.0 / 120.0;
@@ -491,10 +492,10 @@ TEST(Optimisations, PressMemoSkipsOnlyPressesThatChangeNothing)
             // Mostly a steady depth with noise; now and then deeper, shallower or none.
             const double R = U(Rng);
             const double Depth = R < 0.02 ? 0.0 : (R < 0.05 ? 0.09 : (R < 0.08 ? 0.005 : 0.03 + 0.004 * U(Rng)));
-            Memoed.PressFootprint(X, Y, H, Back, Ahead, 0.65, Depth, &Hint, &Memo);
+            Presser.Press(Memoed, X, Y, H, Back, Ahead, 0.65, Depth);
             Plain.PressFootprint(X, Y, H, Back, Ahead, 0.65, Depth);
             if (Depth > 0.0)
-                (Memo.XM == X && Memo.YM == Y ? Pressed : Skipped) += 1;
+                (Presser.LastWalk().XM == X && Presser.LastWalk().YM == Y ? Pressed : Skipped) += 1;
             if (Step % 301 == 300) // tillage under the wheel: the cells the memo vouches for become shallower
                 Memoed.Till(X, Y), Plain.Till(X, Y), Memoed.Till(X - 0.2 * H.Cos, Y - 0.2 * H.Sin),
                     Plain.Till(X - 0.2 * H.Cos, Y - 0.2 * H.Sin);

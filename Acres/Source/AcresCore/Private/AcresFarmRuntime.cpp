@@ -271,15 +271,15 @@ FFarmSample FAcresFarmRuntime::Sample(double X, double Y, const FSoilClass* Clas
 }
 
 void FAcresFarmRuntime::Wheel(double X, double Y, double HeadingRad, double BackM, double AheadM, double WidthM,
-                              double WheelDepthM, FRutMap::FHint* Hint)
+                              double WheelDepthM)
 {
-    RutMap.PressFootprint(X, Y, HeadingRad, BackM, AheadM, WidthM, WheelDepthM, Hint);
+    RutMap.PressFootprint(X, Y, HeadingRad, BackM, AheadM, WidthM, WheelDepthM);
 }
 
 void FAcresFarmRuntime::Wheel(double X, double Y, const FSinCos& Heading, double BackM, double AheadM, double WidthM,
-                              double WheelDepthM, FRutMap::FHint* Hint, FRutMap::FPressMemo* Memo)
+                              double WheelDepthM)
 {
-    RutMap.PressFootprint(X, Y, Heading, BackM, AheadM, WidthM, WheelDepthM, Hint, Memo);
+    RutMap.PressFootprint(X, Y, Heading, BackM, AheadM, WidthM, WheelDepthM);
 }
 
 void FAcresFarmRuntime::Till(double X, double Y, double HeadingRad, double WidthM, double LengthM)

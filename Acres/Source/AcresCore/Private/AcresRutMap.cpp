@@ -285,9 +285,15 @@ bool FRutMap::IsTilled(double XM, double YM) const
 }
 
 void FRutMap::PressFootprint(double XM, double YM, double HeadingRad, double BackM, double AheadM, double WidthM,
-                             double WheelDepthM, FHint* Hint)
+                             double WheelDepthM)
 {
-    PressFootprint(XM, YM, FSinCos::Of(HeadingRad), BackM, AheadM, WidthM, WheelDepthM, Hint);
+    PressFootprintWith(XM, YM, FSinCos::Of(HeadingRad), BackM, AheadM, WidthM, WheelDepthM, nullptr, nullptr);
+}
+
+void FRutMap::PressFootprint(double XM, double YM, const FSinCos& Heading, double BackM, double AheadM, double WidthM,
+                             double WheelDepthM)
+{
+    PressFootprintWith(XM, YM, Heading, BackM, AheadM, WidthM, WheelDepthM, nullptr, nullptr);
 }
 
 namespace
@@ -313,8 +319,8 @@ bool FRutMap::PressChangesNothing(double XM, double YM, const FSinCos& Heading, 
     return Dx + Sx < M.UpX && Sx - Dx < M.DownX && Dy + Sy < M.UpY && Sy - Dy < M.DownY;
 }
 
-void FRutMap::PressFootprint(double XM, double YM, const FSinCos& Heading, double BackM, double AheadM, double WidthM,
-                             double WheelDepthM, FHint* Hint, FPressMemo* Memo)
+void FRutMap::PressFootprintWith(double XM, double YM, const FSinCos& Heading, double BackM, double AheadM,
+                                 double WidthM, double WheelDepthM, FHint* Hint, FPressMemo* Memo)
 {
     if (!(WheelDepthM > 0.0) || !FootprintInRange(XM, YM, Heading, BackM, AheadM, WidthM))
         return;

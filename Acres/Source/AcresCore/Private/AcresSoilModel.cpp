@@ -65,12 +65,30 @@ double UndrainedShareOf(const FSoilClass& Class, double Se)
     return Smoothstep((Se - 0.8) / 0.2) * (Ip / (Ip + 0.05)) * (10.0 / (10.0 + KsMmH));
 }
 
+// BearingFactors with tan phi given (the soil state has it): the same expressions, so the same bits.
+FBearingFactors BearingFactorsWithTan(double PhiRad, double TanPhi);
+
 // The part of the state that the reference state shares: everything up to Q_state.
 struct FStrengthCore
 {
     double DensityKgM3, P, Lambda, PhiDeg, CPrimePa, JanosiKM, ThetaS, Se, W, Gamma, GammaBuoyant;
     double Psi, SigmaS, Cd, LI, Cu, Fu, QState;
+    double TanPhi; // tan phi', once for the state (c_d, the representative pair, TanDrainedFriction)
 };
+
+// The undrained friction of 4 deg (spec, "Soil Strength"): its tangent and bearing factors are constants, computed
+// once rather than in every soil state (the same expressions, so the same bits).
+// (Function statics: a soil state computed in another unit's static initialisation finds them initialised.)
+double TanUndrainedFriction()
+{
+    static const double T = std::tan(DegToRad(UndrainedFrictionDeg));
+    return T;
+}
+const FBearingFactors& UndrainedBearingFactors()
+{
+    static const FBearingFactors F = BearingFactors(DegToRad(UndrainedFrictionDeg));
+    return F;
+}
 
 FStrengthCore StrengthCore(const FSoilClass& Class, double Theta, double DensityKgM3, double RootCohesionPa)
 {
@@ -95,7 +113,8 @@ FStrengthCore StrengthCore(const FSoilClass& Class, double Theta, double Density
     const double PhiRad = DegToRad(S.PhiDeg);
     S.Psi = std::min(SuctionLimitPa, VanGenuchtenSuctionPa(S.Se, Class.VgAlphaPerM, Class.VgN));
     S.SigmaS = LuLikosSuctionStressPa(S.Se, S.Psi);
-    S.Cd = S.CPrimePa + S.SigmaS * std::tan(PhiRad) + RootCohesionPa;
+    S.TanPhi = std::tan(PhiRad);
+    S.Cd = S.CPrimePa + S.SigmaS * S.TanPhi + RootCohesionPa;
 
     const double Ip = Plasticity(Class);
     S.LI = Ip > 0.0 ? (S.W - Class.PlasticLimit) / Ip : 0.0; // 0/0 for non-plastic soils: 0 (convention)
@@ -103,8 +122,8 @@ FStrengthCore StrengthCore(const FSoilClass& Class, double Theta, double Density
     S.Fu = UndrainedShareOf(Class, S.Se);
 
     // Q_state = (1 - f_u) Q(c_d, phi', gamma') + f_u min(Q(c_d, phi', gamma'), Q(c_u, 4 deg, gamma')).
-    const double QDrained = BearingCapacityPa(S.Cd, PhiRad, S.GammaBuoyant);
-    const double QUndrained = S.Fu > 0.0 ? BearingCapacityPa(S.Cu, DegToRad(UndrainedFrictionDeg), S.GammaBuoyant)
+    const double QDrained = BearingCapacityPa(S.Cd, BearingFactorsWithTan(PhiRad, S.TanPhi), S.GammaBuoyant);
+    const double QUndrained = S.Fu > 0.0 ? BearingCapacityPa(S.Cu, UndrainedBearingFactors(), S.GammaBuoyant)
                                          : QDrained;
     S.QState = (1.0 - S.Fu) * QDrained + S.Fu * std::min(QDrained, QUndrained);
     return S;
@@ -242,9 +261,12 @@ double WrothWoodUndrainedStrengthPa(double LiquidityIndex, double StructureFacto
     return StructureFactor * 170e3 * std::pow(100.0, -std::max(0.0, LiquidityIndex)) + RootCohesionPa;
 }
 
-FBearingFactors BearingFactors(double PhiRad)
+FBearingFactors BearingFactors(double PhiRad) { return BearingFactorsWithTan(PhiRad, std::tan(PhiRad)); }
+
+namespace
 {
-    const double T = std::tan(PhiRad);
+FBearingFactors BearingFactorsWithTan(double PhiRad, double T)
+{
     const double Tq = std::tan(Pi / 4.0 + PhiRad / 2.0);
     FBearingFactors F{};
     F.Nq = std::exp(Pi * T) * Tq * Tq;
@@ -252,10 +274,15 @@ FBearingFactors BearingFactors(double PhiRad)
     F.Ngamma = 2.0 * (F.Nq + 1.0) * T;
     return F;
 }
+} // namespace
 
 double BearingCapacityPa(double CohesionPa, double PhiRad, double UnitWeightNM3)
 {
-    const FBearingFactors F = BearingFactors(PhiRad);
+    return BearingCapacityPa(CohesionPa, BearingFactors(PhiRad), UnitWeightNM3);
+}
+
+double BearingCapacityPa(double CohesionPa, const FBearingFactors& F, double UnitWeightNM3)
+{
     return CohesionPa * F.Nc + 0.5 * UnitWeightNM3 * BearingFootingWidthM * F.Ngamma;
 }
 
@@ -318,7 +345,7 @@ FSoilState SoilStateAt(const FSoilClass& Class, double Theta, double DensityKgM3
     St.DensityPosition = S.P;
     St.Looseness = S.Lambda;
     St.DrainedFrictionDeg = S.PhiDeg;
-    St.TanDrainedFriction = std::tan(DegToRad(S.PhiDeg));
+    St.TanDrainedFriction = S.TanPhi;
     St.DrainedCohesionPa = S.CPrimePa;
     St.JanosiKM = S.JanosiKM;
     St.ThetaSaturated = S.ThetaS;
@@ -334,8 +361,8 @@ FSoilState SoilStateAt(const FSoilClass& Class, double Theta, double DensityKgM3
     St.UndrainedShare = S.Fu;
 
     // Representative pair for 100 kPa: c = (1-f_u) c_d + f_u min(c_u, c_d + 100 kPa (tan phi' - tan 4 deg)).
-    const double TanPhi = std::tan(DegToRad(S.PhiDeg));
-    const double Tan4 = std::tan(DegToRad(UndrainedFrictionDeg));
+    const double TanPhi = S.TanPhi;
+    const double Tan4 = TanUndrainedFriction();
     St.CohesionPa = (1.0 - S.Fu) * S.Cd + S.Fu * std::min(S.Cu, S.Cd + RepresentativeStressPa * (TanPhi - Tan4));
     St.FrictionDeg = RadToDeg(std::atan((1.0 - S.Fu) * TanPhi + S.Fu * Tan4));
 
@@ -372,7 +399,7 @@ double SoilShearStrengthPa(const FSoilState& State, double NormalStressPa)
     const double TauD = State.CohesionWithSuctionPa + NormalStressPa * State.TanDrainedFriction;
     if (State.UndrainedShare <= 0.0)
         return TauD;
-    const double TauU = State.UndrainedStrengthPa + NormalStressPa * std::tan(DegToRad(UndrainedFrictionDeg));
+    const double TauU = State.UndrainedStrengthPa + NormalStressPa * TanUndrainedFriction();
     return (1.0 - State.UndrainedShare) * TauD + State.UndrainedShare * std::min(TauD, TauU);
 }
 

@@ -434,6 +434,14 @@ struct FSystem
     std::span<FWheelState, WheelCount> States;
     double DtS;
     FSolvedShear* Solved; // nullptr: the reference solve keeps nothing
+    /// Per open axle (by its left wheel), its last trial of this solve: the difference D [rad/s] it found at the
+    /// carrier speed [rad/s], and dD/dc there, -(L' - R') / (L' + R') [-]. The next trial starts from D moved to
+    /// first order with the carrier. Part of the solve (both steps run it), not a cache; D is NaN before the first.
+    struct FAxleTrial
+    {
+        double DifferenceRadS = NAN, CarrierRadS = 0.0, Slope = 0.0;
+    };
+    mutable std::array<FAxleTrial, WheelCount> LastTrial{};
 
     FValueSlope Side(int I, double Speed, double Brake) const
     {
@@ -462,10 +470,16 @@ struct FSystem
             LastD = D;
             return FValueSlope{L.Value - R.Value, L.Slope + R.Slope};
         };
-        const double Guess = 0.5 * (States[A.Left].SpeedRadS - States[A.Right].SpeedRadS);
+        // The first trial of the solve starts from the step's own difference, every later one from its previous
+        // trial's (the carrier moves little between trials: two evaluations, not three).
+        FAxleTrial& Trial = LastTrial[A.Left];
+        const double Guess = std::isnan(Trial.DifferenceRadS)
+                                 ? 0.5 * (States[A.Left].SpeedRadS - States[A.Right].SpeedRadS)
+                                 : Trial.DifferenceRadS + Trial.Slope * (Carrier - Trial.CarrierRadS);
         const double D = SolveMonotone(G, Guess, 0.01 * (std::abs(Carrier) + 1.0));
         if (D != LastD)
             G(D);
+        Trial = {D, Carrier, L.Slope + R.Slope > 0.0 ? -(L.Slope - R.Slope) / (L.Slope + R.Slope) : 0.0};
         if (SpeedL)
             *SpeedL = Carrier + D, *SpeedR = Carrier - D;
         // dA/dc with the difference following: the harmonic combination 4 L' R' / (L' + R').

@@ -169,15 +169,12 @@ void FAcresVehicleRuntime::Finish()
         const FFootprint F = WheelFootprint(P, Dt * In.Motion[I].VxMS);
         const FSinCos& Heading = PressMemo[I].Of(StepBody.YawRad + Steer[I]);
         const double Width = Wheels.Params[I].Tyre.WidthM;
-        const bool bPlain = StepPath == EStepPath::Reference; // every press walked, no hint
-        FRutMap::FHint* Hint = bPlain ? nullptr : &PressHints[I];
-        FRutMap::FPressMemo* Memo = bPlain ? nullptr : &PressMemos[I];
-        if (Farm)
-            Farm->Wheel(ContactPoints[I].X, ContactPoints[I].Y, Heading, F.BackM, F.AheadM, Width, P.WheelDepthM, Hint,
-                        Memo);
+        FRutMap& Ruts = Farm ? Farm->Ruts() : OwnRuts;
+        if (StepPath == EStepPath::Reference) // every press walked, no cursor
+            Ruts.PressFootprint(ContactPoints[I].X, ContactPoints[I].Y, Heading, F.BackM, F.AheadM, Width, P.WheelDepthM);
         else
-            OwnRuts.PressFootprint(ContactPoints[I].X, ContactPoints[I].Y, Heading, F.BackM, F.AheadM, Width,
-                                   P.WheelDepthM, Hint, Memo);
+            Pressers[I].Press(Ruts, ContactPoints[I].X, ContactPoints[I].Y, Heading, F.BackM, F.AheadM, Width,
+                              P.WheelDepthM);
     }
     // The farm's water model, when this vehicle owns the farm.
     FarmClock += Dt;

@@ -1,5 +1,6 @@
 // AcresVehicleStep.cpp: the reference step, the fast step and its batch. See AcresVehicleStep.h.
 #include "AcresVehicleStep.h"
+#include "AcresVehicleStepFast.h"
 
 #include <cmath>
 #include <vector>

@@ -82,10 +82,10 @@ public:
 
     /// A wheel pass: presses the footprint (BackM behind to AheadM ahead of the point, over the width) with the
     /// wheel depth z_w, by the rut rule.
-    void Wheel(double X, double Y, double HeadingRad, double BackM, double AheadM, double WidthM, double WheelDepthM,
-               FRutMap::FHint* Hint = nullptr);
+    void Wheel(double X, double Y, double HeadingRad, double BackM, double AheadM, double WidthM, double WheelDepthM);
+    /// The same with the heading's cosine and sine (a stepper with a wheel's cursor presses Ruts() by FRutPresser).
     void Wheel(double X, double Y, const FSinCos& Heading, double BackM, double AheadM, double WidthM,
-               double WheelDepthM, FRutMap::FHint* Hint = nullptr, FRutMap::FPressMemo* Memo = nullptr);
+               double WheelDepthM);
 
     /// Tillage over a rectangle of the implement (centre, heading, working width, length): removes the ruts of the
     /// worked cells and marks them tilled.

@@ -112,10 +112,10 @@ public:
     /// Walks the footprint of a tyre: along the heading from BackM behind the point to AheadM ahead of it, and
     /// across the width, in steps of 0.125 m, pressing every cell it touches with the wheel depth.
     void PressFootprint(double XM, double YM, double HeadingRad, double BackM, double AheadM, double WidthM,
-                        double WheelDepthM, FHint* Hint = nullptr);
-    /// The same with the heading's cosine and sine; with a memo, a press that provably changes nothing is skipped.
+                        double WheelDepthM);
+    /// The same with the heading's cosine and sine (FRutPresser::Press: the same with a wheel's cursor).
     void PressFootprint(double XM, double YM, const FSinCos& Heading, double BackM, double AheadM, double WidthM,
-                        double WheelDepthM, FHint* Hint = nullptr, FPressMemo* Memo = nullptr);
+                        double WheelDepthM);
 
     size_t ChunkCount() const { return Chunks.size(); }
     /// FNV-1a of every chunk's key, depths and tillage bits in key order (the content, not the history).
@@ -147,6 +147,10 @@ public:
                                double WidthM, bool bVector, std::vector<std::pair<int64_t, int64_t>>& Cells);
 
 private:
+    friend class FRutPresser;
+    /// PressFootprint with a wheel's chunk hint and press memo (either may be nullptr): FRutPresser::Press.
+    void PressFootprintWith(double XM, double YM, const FSinCos& Heading, double BackM, double AheadM, double WidthM,
+                            double WheelDepthM, FHint* Hint, FPressMemo* Memo);
     const FChunk* Find(int64_t CellX, int64_t CellY, int& Index) const;
     const FChunk* FindHinted(int64_t CellX, int64_t CellY, int& Index, FHint& Hint) const;
     /// The hint's chunk when it remembers this key of this generation of the map, else nullptr.
@@ -167,5 +171,24 @@ private:
     std::unordered_map<uint64_t, FChunk> Chunks;
     uint64_t Generation;
     uint64_t Lowerings = 0; ///< counts the writes that made a cell shallower (SetDepth, RestoreChunk; FPressMemo)
+};
+
+/// A wheel's press cursor, kept by the stepper (FAcresVehicleRuntime, one per wheel): the wheel's last rut chunks
+/// and its press memo. Press is FRutMap::PressFootprint with them: the same cells and depths, the map's bits; only
+/// the look-ups and the walks that provably change nothing are saved.
+class FRutPresser
+{
+public:
+    void Press(FRutMap& Map, double XM, double YM, const FSinCos& Heading, double BackM, double AheadM, double WidthM,
+               double WheelDepthM)
+    {
+        Map.PressFootprintWith(XM, YM, Heading, BackM, AheadM, WidthM, WheelDepthM, &Hint, &Memo);
+    }
+    /// The memo of the last walked press (XM, YM are that press's point): which presses were skipped.
+    const FRutMap::FPressMemo& LastWalk() const { return Memo; }
+
+private:
+    FRutMap::FHint Hint;
+    FRutMap::FPressMemo Memo;
 };
 } // namespace Acres

@@ -36,6 +36,9 @@ inline double Smoothstep(double T)
 }
 
 /// FNV-1a, 64 bit: the checksum of a saved farm state, the farm's layout hash and the state hashes of the tests.
+/// The offset basis lacks the last digit of the published one (14695981039346656037): an early typo. Any non-zero
+/// basis hashes as well, and the saved farm states, their checksums and the goldens were all made with this one, so
+/// it stays; a hash compared with another FNV-1a implementation will differ (found 2026-12-19, Docs/Testing.md).
 inline constexpr uint64_t FnvOffsetBasis = 1469598103934665603ull;
 inline uint64_t Fnv1a(const void* Data, size_t Size, uint64_t Hash = FnvOffsetBasis)
 {

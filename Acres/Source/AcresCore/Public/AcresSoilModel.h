@@ -106,6 +106,8 @@ struct FBearingFactors
 FBearingFactors BearingFactors(double PhiRad);
 /// Bearing capacity Q = c N_c + 1/2 gamma B N_gamma of a strip of width B = 0.5 m [Pa] (spec, "Bekker Moduli").
 double BearingCapacityPa(double CohesionPa, double PhiRad, double UnitWeightNM3);
+/// The same with the factors given (the undrained 4 deg's are a constant).
+double BearingCapacityPa(double CohesionPa, const FBearingFactors& Factors, double UnitWeightNM3);
 
 /// Ayers and Perumpral (1982) cone index with the spec's shape exponent, before the undrained limit [Pa].
 double AyersPerumpralConeIndexPa(const FSoilClass& Class, double DensityKgM3, double GravimetricWater);

@@ -152,8 +152,7 @@ public:
     /// (terramechanics drive --step).
     EStepPath StepPath = EStepPath::Fast;
     std::array<FSoilInputs, WheelCount> SoilInputs;
-    std::array<FRutMap::FHint, WheelCount> PressHints;
-    std::array<FRutMap::FPressMemo, WheelCount> PressMemos;
+    std::array<FRutPresser, WheelCount> Pressers; ///< each wheel's rut press cursor (the fast step)
 
 private:
     void Init();

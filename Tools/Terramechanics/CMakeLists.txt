@@ -35,32 +35,42 @@ if(ACRES_BUILD_TESTS)
   find_package(GTest REQUIRED)
   add_executable(physics_tests
     physics_tests.cpp
+    Tests/AcreMapTests.cpp
+    Tests/AcresConfigTests.cpp
+    Tests/AcresEngineBoundaryTests.cpp
+    Tests/AcresFarmRuntimeTests.cpp
+    Tests/AcresFileIOTests.cpp
+    Tests/AcresMapConfigTests.cpp
     Tests/AcresRouteFollowerTests.cpp
+    Tests/AcresRutMapTests.cpp
+    Tests/AcresSimModelTests.cpp
+    Tests/AcresSoilModelTests.cpp
+    Tests/AcresSurfaceMapTests.cpp
     Tests/AcresVehicleRuntimeTests.cpp
     Tests/AcresVehicleModelTests.cpp
     Tests/AcresVehicleStepTests.cpp
+    Tests/AcresWheelGroundTests.cpp
     Tests/CliTests.cpp
     Tests/CliOptionTests.cpp
+    Tests/CliOptionCoverageTests.cpp
     Tests/DeterminismTests.cpp
     Tests/DriveCommandTests.cpp
     Tests/LayoutTests.cpp
-    Tests/ConfigTests.cpp
     Tests/DrawbarGroundTests.cpp
     Tests/DrawbarSettlingTests.cpp
     Tests/DriveHostTests.cpp
-    Tests/FarmRuntimeTests.cpp
     Tests/HostileInputTests.cpp
-    Tests/SoilModelTests.cpp
-    Tests/SurfaceMapTests.cpp
     Tests/SweepTests.cpp
-    Tests/TyreModelTests.cpp
     Tests/VehicleBenchTests.cpp
     Tests/LegacySoilLimitTests.cpp
     Tests/MenuSoilTests.cpp
     Tests/RainContinuityTests.cpp
+    Tests/SoilLibraryFileTests.cpp
     Tests/VerificationFigureTests.cpp
   )
   target_link_libraries(physics_tests PRIVATE TerramechanicsTooling GTest::gtest fmt::fmt acres_warnings)
+  # The fast step's kernels (AcresVehicleStepFast.h), checked against the laws.
+  target_include_directories(physics_tests PRIVATE ${PROJECT_SOURCE_DIR}/Acres/Source/AcresCore/Private)
   set(Toolchain "${CMAKE_CXX_COMPILER_ID}-${CMAKE_CXX_COMPILER_VERSION}-${CMAKE_BUILD_TYPE}")
   if(ACRES_SANITIZE)
     string(APPEND Toolchain "-asan")
@@ -126,4 +136,5 @@ if(ACRES_BUILD_FUZZERS)
   target_compile_options(fuzz_model PRIVATE -fsanitize=fuzzer)
   target_link_options(fuzz_model PRIVATE -fsanitize=fuzzer)
   target_link_libraries(fuzz_model PRIVATE AcresCore)
+  target_include_directories(fuzz_model PRIVATE ${PROJECT_SOURCE_DIR}/Acres/Source/AcresCore/Private)
 endif()

@@ -14,6 +14,15 @@
 
 namespace Acres::Tests
 {
+/// A configuration's result holds an error containing Text.
+inline bool HasError(const FConfigResult& R, const std::string& Text)
+{
+    for (const std::string& E : R.Errors)
+        if (E.find(Text) != std::string::npos)
+            return true;
+    return false;
+}
+
 /// The repository root (compile-time path of the checkout that built the tests).
 inline std::string RepoPath(const std::string& Relative) { return std::string(ACRES_SOURCE_DIR) + "/" + Relative; }
 

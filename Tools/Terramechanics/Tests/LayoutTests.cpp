@@ -1,10 +1,12 @@
 // The layout rules: the core includes no engine header (only its own, the standard library's, POSIX's and the
-// compiler's SSE2 intrinsics), and only the loaders include nlohmann-json.
+// compiler's SSE2 intrinsics), only the loaders include nlohmann-json, and the tests mirror the sources (each core
+// source X.cpp has its test file Tests/XTests.cpp in physics_tests; Docs/Testing.md).
 #include "TestSupport.h"
 
 #include <filesystem>
 #include <fstream>
 #include <gtest/gtest.h>
+#include <iterator>
 #include <set>
 #include <string>
 
@@ -66,4 +68,44 @@ TEST(EngineFree, NoEngineHeader)
         }
     }
     EXPECT_GT(Files, 10);
+}
+
+TEST(Layout, EveryCoreSourceHasItsTestFile)
+{
+    // Docs/Testing.md, "Tests mirror the sources": Acres/Source/AcresCore/Private/X.cpp has Tests/XTests.cpp, built
+    // into physics_tests and holding tests; and every Tests/Acres*Tests.cpp is the file of a core source.
+    namespace fs = std::filesystem;
+    const fs::path Private = Acres::Tests::RepoPath("Acres/Source/AcresCore/Private");
+    const fs::path TestDir = Acres::Tests::RepoPath("Tools/Terramechanics/Tests");
+    std::ifstream CMake(Acres::Tests::RepoPath("Tools/Terramechanics/CMakeLists.txt"));
+    const std::string Lists((std::istreambuf_iterator<char>(CMake)), std::istreambuf_iterator<char>());
+    std::set<std::string> Sources;
+    for (const auto& Entry : fs::directory_iterator(Private))
+        if (Entry.path().extension() == ".cpp")
+            Sources.insert(Entry.path().stem().string());
+    EXPECT_GE(Sources.size(), 14u);
+    for (const std::string& S : Sources)
+    {
+        const fs::path File = TestDir / (S + "Tests.cpp");
+        if (!fs::is_regular_file(File))
+        {
+            ADD_FAILURE() << S << ".cpp has no test file " << File;
+            continue;
+        }
+        EXPECT_NE(Lists.find("Tests/" + S + "Tests.cpp"), std::string::npos) << File << " is not in physics_tests";
+        std::ifstream In(File);
+        const std::string Text((std::istreambuf_iterator<char>(In)), std::istreambuf_iterator<char>());
+        EXPECT_NE(Text.find("\nTEST("), std::string::npos) << File << " holds no test";
+    }
+    for (const auto& Entry : fs::directory_iterator(TestDir))
+    {
+        const std::string Name = Entry.path().filename().string();
+        const std::string Suffix = "Tests.cpp";
+        if (Name.rfind("Acres", 0) == 0 && Name.size() > Suffix.size() &&
+            Name.compare(Name.size() - Suffix.size(), Suffix.size(), Suffix) == 0)
+        {
+            EXPECT_EQ(Sources.count(Name.substr(0, Name.size() - Suffix.size())), 1u)
+                << Name << " is named after no core source";
+        }
+    }
 }

@@ -9,6 +9,8 @@
 
 using namespace Acres;
 
+using Acres::Tests::HasError;
+
 namespace
 {
 FVehicleConfig Shipped()
@@ -26,13 +28,6 @@ FConfigResult WithChange(const std::function<void(nlohmann::ordered_json&)>& Cha
     return ParseVehicleConfig(J.dump(), "tractor.json");
 }
 
-bool HasError(const FConfigResult& R, const std::string& Text)
-{
-    for (const std::string& E : R.Errors)
-        if (E.find(Text) != std::string::npos)
-            return true;
-    return false;
-}
 } // namespace
 
 TEST(Config, ShippedTractorMatchesTheSpecDefaults)
@@ -236,24 +231,3 @@ TEST(ConfigBadInput, MalformedAndMissingFiles)
     EXPECT_TRUE(HasError(P, "polaris.json: soil: unknown block (the Polaris shares the soil block")) << P.ErrorText();
 }
 
-TEST(Sod, FieldVergeAndLaneSinkage)
-{
-    // Spec, "Verification": 1.8 cm on field soil, 1.0 cm on a grass lane, 1.2 cm on a grass verge. The test soil is
-    // not given (clarifications). Ours: loam at theta 0.3, the rear tyre at 17.12 kN; field soil at the firm density,
-    // the lane and the verge with the traffic compaction and root cohesion of the templates sod_lane and sod.
-    // Measured 1.79, 0.84 and 1.00 cm: the order and the size of the effect of the spec.
-    const FVehicleConfig C = Shipped();
-    const FSoilClass& Loam = *FindSoilClass("loam");
-    auto Sinkage = [&](const FSurfaceTemplate* T) {
-        const double Rho = T ? DensityFromCompaction(Loam, T->TrafficCompaction) : Loam.FirmDensityKgM3;
-        const FSoilState S = SoilStateAt(Loam, 0.3, Rho, 0.0, T ? T->RootCohesionPa : 0.0);
-        return TyreOnSoil(S, C.Vehicle.Rear.Tyre, 17120.0).SinkageNoSlipM * 100.0;
-    };
-    const double Field = Sinkage(nullptr), Lane = Sinkage(C.FindSurface("sod_lane")), Verge = Sinkage(C.FindSurface("sod"));
-    EXPECT_NEAR(Field, 1.8, 0.05);
-    EXPECT_GT(Field, Verge);
-    EXPECT_GT(Verge, Lane);
-    EXPECT_NEAR(Lane, 1.0, 0.25);   // 0.84
-    EXPECT_NEAR(Verge, 1.2, 0.25);  // 1.00
-    EXPECT_NEAR(Verge / Lane, 1.2 / 1.0, 0.05);
-}

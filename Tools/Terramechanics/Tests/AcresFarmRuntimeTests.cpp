@@ -1,5 +1,5 @@
-// Tests of AcresFarmRuntime and AcresRutMap: the blend, the wetness rules, the ruts, tillage, the water model and the
-// saves (round trip, truncated, corrupt, a crash in the middle of a save).
+// Tests of AcresFarmRuntime: the blend, the wetness rules, tillage, the water model and the saves (round trip,
+// truncated, corrupt, a crash in the middle of a save). The rut map itself: AcresRutMapTests.cpp.
 #include "AcresFarmRuntime.h"
 #include "AcresFileIO.h"
 #include "AcresRutMap.h"
@@ -74,51 +74,6 @@ TEST(FarmSample, WetnessOnSoilAndOnHardSurfaces)
     EXPECT_NEAR(F.Sample(36, 10, nullptr, 0.0).Wetness, 0.5, 1e-6);
     F.AddPondM(36, 10, 0.010);
     EXPECT_DOUBLE_EQ(F.Sample(36, 10, nullptr, 0.0).Wetness, 1.0);
-}
-
-TEST(Ruts, RuleCapAndCells)
-{
-    FRutMap M;
-    M.Press(1.1, 1.1, 0.10);
-    EXPECT_NEAR(M.DepthAt(1.1, 1.1), 0.065, 1e-5);          // 0.65 z_w
-    M.Press(1.1, 1.1, 0.05);
-    EXPECT_NEAR(M.DepthAt(1.1, 1.1), 0.065, 1e-5);          // never shallower
-    M.Press(1.1, 1.1, 1.00);
-    EXPECT_NEAR(M.DepthAt(1.1, 1.1), 0.35, 1e-5);           // the 0.35 m cap
-    EXPECT_NEAR(M.DepthAt(1.0, 1.249), 0.35, 1e-5);         // same 0.25 m cell
-    EXPECT_DOUBLE_EQ(M.DepthAt(1.26, 1.1), 0.0);            // the next cell
-    EXPECT_DOUBLE_EQ(M.DepthAt(-0.01, 1.1), 0.0);
-    M.Press(-0.01, -0.01, 0.1);                              // negative coordinates: cell -1
-    EXPECT_NEAR(M.DepthAt(-0.2, -0.2), 0.065, 1e-5);
-    EXPECT_DOUBLE_EQ(M.DepthAt(0.01, 0.01), 0.0);
-    // The footprint walk in 0.125 m steps over the length and the width.
-    FRutMap F;
-    F.PressFootprint(10.0, 10.0, 0.0, 0.2, 0.3, 0.5, 0.02);
-    EXPECT_NEAR(F.DepthAt(9.85, 10.0), 0.013, 1e-5);
-    EXPECT_NEAR(F.DepthAt(10.29, 9.76), 0.013, 1e-5);
-    EXPECT_DOUBLE_EQ(F.DepthAt(10.6, 10.0), 0.0);
-    EXPECT_DOUBLE_EQ(F.DepthAt(10.0, 10.5), 0.0);
-    EXPECT_EQ(F.CellCountDriven(), 3u * 3u); // 0.5 m x 0.5 m over 0.25 m cells, from 9.8 .. 10.3 and 9.75 .. 10.25
-}
-
-TEST(Ruts, MemoryGrowsWithTheAreaDriven)
-{
-    FRutMap M;
-    EXPECT_EQ(M.ChunkCount(), 0u);
-    for (double X = 0; X < 100.0; X += 0.02)
-        M.PressFootprint(X, 50.0, 0.0, 0.1, 0.2, 0.65, 0.02);
-    const size_t After100 = M.MemoryBytes();
-    for (double X = 100; X < 200.0; X += 0.02)
-        M.PressFootprint(X, 50.0, 0.0, 0.1, 0.2, 0.65, 0.02);
-    const size_t After200 = M.MemoryBytes();
-    EXPECT_NEAR(static_cast<double>(After200) / static_cast<double>(After100), 2.0, 0.15);
-    // Per square metre of track (0.65 m wide): a 4 m chunk of 548 bytes holds 4 m of track.
-    const double PerM2 = static_cast<double>(After200) / (200.0 * 0.65);
-    EXPECT_LT(PerM2, 300.0);
-    // Pressing with no depth makes no chunk.
-    FRutMap Empty;
-    Empty.PressFootprint(0, 0, 0, 1, 1, 1, 0.0);
-    EXPECT_EQ(Empty.ChunkCount(), 0u);
 }
 
 TEST(Tillage, RemovesRutsAndMarksCells)

@@ -1,15 +1,12 @@
-// Tests of AcresSurfaceMap and AcresWheelGround's selection: polygons, grids, SampleSurface, SoilLibraryClassAt, the
-// density chain, the map loaders, and the shipped ACRE stand-in.
+// Tests of AcresSurfaceMap: polygons and their buckets, the u8 grids, SampleSurface and SoilLibraryClassAt. The
+// parsers of the map files: AcresMapConfigTests.cpp; the map loader and the ground under a wheel:
+// AcresWheelGroundTests.cpp.
 #include "AcreMap.h"
 #include "AcresConfig.h"
-#include "AcresEngineBoundary.h"
-#include "AcresFileIO.h"
 #include "AcresSurfaceMap.h"
 #include "AcresWheelGround.h"
 #include "TestSupport.h"
 
-#include <filesystem>
-#include <fstream>
 #include <gtest/gtest.h>
 #include <random>
 
@@ -27,15 +24,6 @@ FSurfacePolygon Poly(const char* Id, ESurfaceClass C, std::vector<FPoint2> Point
     return P;
 }
 
-std::string TempDir(const std::string& Name)
-{
-    const std::filesystem::path P = std::filesystem::temp_directory_path() / ("acres-test-" + Name + "-" +
-                                                                              std::to_string(::getpid()));
-    std::filesystem::remove_all(P);
-    std::filesystem::create_directories(P);
-    return P.string();
-}
-
 const FMapFiles& Acre()
 {
     static FMapFiles M = [] {
@@ -49,13 +37,6 @@ const FMapFiles& Acre()
 
 const FVehicleConfig& Tractor() { return Acres::Tests::ShippedTractor(); }
 
-bool HasError(const std::vector<std::string>& Errors, const std::string& Text)
-{
-    for (const std::string& E : Errors)
-        if (E.find(Text) != std::string::npos)
-            return true;
-    return false;
-}
 } // namespace
 
 // ---- Polygons --------------------------------------------------------------------------------------------------
@@ -130,49 +111,6 @@ TEST(SurfaceMap, BucketBordersAgreeWithBruteForce)
     EXPECT_GT(Roads, 10);
 }
 
-TEST(SurfaceMap, MalformedFilesGiveClearErrors)
-{
-    FSurfaceMap M;
-    std::vector<std::string> E;
-    EXPECT_FALSE(M.Parse("{ \"polygons\": [ ", "surface_polygons.json", E));
-    EXPECT_TRUE(HasError(E, "surface_polygons.json: not valid JSON"));
-    E.clear();
-    EXPECT_FALSE(M.Parse(R"({"polygons": [{"class": "asphalt", "points": [[0,0],[1,0]]}]})", "map.json", E));
-    EXPECT_TRUE(HasError(E, "map.json: polygons[0].points (2 points): must be a list of 3 .. 1024 [x, y] points in metres")) << E[0];
-    E.clear();
-    EXPECT_FALSE(M.Parse(R"({"polygons": [{"class": "lava", "points": [[0,0],[1,0],[1,1]]}]})", "map.json", E));
-    EXPECT_TRUE(HasError(E, "map.json: polygons[0].class = \"lava\": must be one of field, asphalt")) << E[0];
-    E.clear();
-    EXPECT_FALSE(M.Parse(R"({"polygons": [{"class": "gravel", "points": [[0,0],[1,1],[2,2]]}]})", "map.json", E));
-    EXPECT_TRUE(HasError(E, "polygons[0].points: the polygon has no area (malformed)"));
-    E.clear();
-    EXPECT_FALSE(M.Parse(R"({"polygons": [{"class": "gravel", "points": [[0,0],[1,"a"],[2,2]]}]})", "map.json", E));
-    EXPECT_TRUE(HasError(E, "polygons[0].points[1] = [1,\"a\"]: must be [x, y], finite, within 10000 km"));
-    E.clear();
-    EXPECT_FALSE(M.Parse(R"({"polygons": [{"class": "gravel", "priority": -3, "points": [[0,0],[1,0],[1,1]]}]})", "m.json", E));
-    EXPECT_TRUE(HasError(E, "polygons[0].priority = -3: must be an integer in 0 .. 1000"));
-    E.clear();
-    EXPECT_FALSE(M.Parse(R"({"polygons": [{"class": "gravel", "colour": 1, "points": [[0,0],[1,0],[1,1]]}]})", "m.json", E));
-    EXPECT_TRUE(HasError(E, "polygons[0].colour: unknown key"));
-    // A map far larger than a farm, or polygons whose boxes overlap without end, would take gigabytes of buckets
-    // (the fuzzer's out-of-memory input): an error that names the file and the limit, and no allocation.
-    E.clear();
-    EXPECT_FALSE(M.Parse(R"({"polygons": [{"class": "grass", "points": [[0,0],[9e6,0],[9e6,9e6]]}]})", "big.json", E));
-    EXPECT_TRUE(HasError(E, "big.json: polygons: the polygons span 9000000 m x 9000000 m: the map must fit in "
-                            "4,194,304 buckets of 2 m")) << (E.empty() ? "" : E[0]);
-    E.clear();
-    std::string Many = R"({"polygons": [)";
-    for (int I = 0; I < 20; ++I)
-        Many += std::string(I ? "," : "") + R"({"class": "grass", "points": [[0,0],[4000,0],[4000,4000],[0,4000]]})";
-    EXPECT_FALSE(M.Parse(Many + "]}", "overlap.json", E));
-    EXPECT_TRUE(HasError(E, "overlap.json: polygons: the polygons' boxes cover 80080020 buckets of 2 m in all "
-                            "(overlaps counted): at most 16,777,216")) << (E.empty() ? "" : E[0]);
-    // A missing file names itself.
-    E.clear();
-    EXPECT_FALSE(M.Load("/nonexistent/surface_polygons.json", E));
-    EXPECT_TRUE(HasError(E, "/nonexistent/surface_polygons.json: cannot open"));
-}
-
 TEST(SurfaceMap, GridFormatAndBadGrids)
 {
     FU8Grid G;
@@ -192,37 +130,6 @@ TEST(SurfaceMap, GridFormatAndBadGrids)
     EXPECT_NE(Error.find("x.u8: not an ACRESU8 grid"), std::string::npos);
     EXPECT_FALSE(Back.Load("/nonexistent/surfaces.u8", Error));
     EXPECT_NE(Error.find("/nonexistent/surfaces.u8: cannot open"), std::string::npos);
-}
-
-TEST(SurfaceMap, SurveyGridWithoutThePolygonFileAndRoadMaskElsewhere)
-{
-    // Without surface_polygons.json the survey grid gives the class.
-    const std::string Dir = TempDir("survey");
-    for (const char* F : {"surfaces.u8", "soil_units.u8", "soils.json"})
-        std::filesystem::copy_file(Tests::RepoPath("Content/Simulation/ACRE/") + F, Dir + "/" + F);
-    FMapFiles M;
-    std::vector<std::string> E;
-    ASSERT_TRUE(LoadMapFiles(Dir, M, E));
-    EXPECT_FALSE(M.bHasPolygons);
-    EXPECT_TRUE(M.bHasSurvey);
-    const FSurfaceSource S = M.Source();
-    EXPECT_EQ(S.ClassAt(1210.0, 600.0), ESurfaceClass::Asphalt); // the north-south county road
-    EXPECT_EQ(S.ClassAt(200.0, 600.0), ESurfaceClass::Field);
-    EXPECT_EQ(SampleSurface(Tractor(), {}, S, 1210.0, 600.0).Template->Name, "asphalt");
-    // Another map: a road mask selects gravel or dry_soil.
-    const std::string Other = TempDir("other");
-    FU8Grid Mask;
-    Mask.Reset(10, 10, 1.0, 0.0, 0.0, 0);
-    Mask.At(3, 3) = 1;
-    std::string Error;
-    ASSERT_TRUE(WriteFileAtomic(Other + "/road_mask.u8", Mask.Serialize(), Error));
-    FMapFiles O;
-    ASSERT_TRUE(LoadMapFiles(Other, O, E));
-    EXPECT_TRUE(O.Source().bRoadMaskMap());
-    EXPECT_EQ(SampleSurface(Tractor(), {}, O.Source(), 3.5, 3.5).Template->Name, "gravel");
-    EXPECT_EQ(SampleSurface(Tractor(), {}, O.Source(), 5.5, 3.5).Template->Name, "dry_soil");
-    std::filesystem::remove_all(Dir);
-    std::filesystem::remove_all(Other);
 }
 
 // ---- SampleSurface ------------------------------------------------------------------------------------------------
@@ -264,7 +171,7 @@ TEST(SampleSurface, UserOverMappedOverMapAndTheTemplateTable)
         << Error;
 }
 
-// ---- Soil class at a point and the density chain ------------------------------------------------------------------
+// ---- Soil class at a point ----------------------------------------------------------------------------------------
 
 TEST(SoilLibraryClassAt, EveryRowOfTheRuleTable)
 {
@@ -324,73 +231,4 @@ TEST(SoilLibraryClassAt, EveryRowOfTheRuleTable)
     // -VehicleSoilClass= overrides soil.class.
     Ctx.OptionClass = "sand";
     EXPECT_STREQ(SoilLibraryClassAt(Ctx, 1000, 1000).Class->Id, "sand");
-}
-
-TEST(DensityChain, TilledCompactionConfiguredFirm)
-{
-    const FSoilClass& C = *FindSoilClass("silt_loam");
-    EXPECT_DOUBLE_EQ(UndisturbedDensityKgM3(C, true, 0.6, 1500.0), 1150.0);       // 1. loose when tilled
-    EXPECT_NEAR(UndisturbedDensityKgM3(C, false, 0.6, 1500.0), 1630.0, 1e-9);     // 2. traffic compaction
-    EXPECT_DOUBLE_EQ(UndisturbedDensityKgM3(C, false, 0.0, 1500.0), 1500.0);      // 3. soil.density_mg_m3
-    EXPECT_DOUBLE_EQ(UndisturbedDensityKgM3(C, false, 0.0, 0.0), 1450.0);         // 4. firm
-    // On the map: a grass lane (sod_lane, t_c 0.6, c_R 3 kPa) versus the field.
-    const FGroundContext G = MakeGroundContext(Tractor(), Acre(), nullptr, nullptr, FGroundOptions{});
-    EXPECT_EQ(G.Soil.Map, &Acre().Polygons);
-    EXPECT_EQ(G.Soil.Units, &Acre().SoilUnits);
-    EXPECT_FALSE(G.bLegacy); // soil.class "auto"
-    EXPECT_EQ(G.Templates, MappedTemplates(Tractor()));
-    // Without a farm the vehicle's own ruts are read; with one, the farm's.
-    FRutMap Own;
-    EXPECT_EQ(MakeGroundContext(Tractor(), Acre(), nullptr, &Own, FGroundOptions{}).VehicleRuts, &Own);
-    FAcresFarmRuntime Farm;
-    EXPECT_EQ(MakeGroundContext(Tractor(), Acre(), &Farm, &Own, FGroundOptions{}).VehicleRuts, nullptr);
-    const FWheelGround Lane = GroundUnderWheel(G, 813.0, 615.0, 813.0, 615.0, 0.35); // the lane beside dirt track k=2
-    ASSERT_EQ(Lane.Surface.Template->Name, "sod_lane");
-    EXPECT_NEAR(Lane.UndisturbedDensityKgM3, DensityFromCompaction(*Lane.Class, 0.6), 1e-9);
-    EXPECT_DOUBLE_EQ(Lane.Sample.Soil.RootCohesionPa, 3000.0);
-    const FWheelGround Field = GroundUnderWheel(G, 200.0, 600.0, 200.0, 600.0, 0.35);
-    EXPECT_EQ(Field.Surface.Template->Name, "dry_soil");
-    EXPECT_DOUBLE_EQ(Field.UndisturbedDensityKgM3, Field.Class->FirmDensityKgM3);
-}
-
-// ---- The shipped stand-in --------------------------------------------------------------------------------------------
-
-TEST(AcreMap, ShippedContentIsTheGeneratorOutput)
-{
-    const AcreMap::FContent C = AcreMap::Generate();
-    std::string Error;
-    for (const auto& [Name, Bytes] : {std::pair{"surface_polygons.json", &C.SurfacePolygonsJson},
-                                      std::pair{"surfaces.u8", &C.SurfacesU8}, std::pair{"soil_units.u8", &C.SoilUnitsU8},
-                                      std::pair{"soils.json", &C.SoilsJson}})
-    {
-        const auto Shipped = ReadWholeFile(Tests::RepoPath("Content/Simulation/ACRE/") + Name, Error);
-        ASSERT_TRUE(Shipped.has_value()) << Error;
-        EXPECT_TRUE(*Shipped == *Bytes) << Name << " differs from Tools/AcreMap; re-run build/Tools/AcreMap/acre_map_generator";
-    }
-    EXPECT_EQ(Acre().Polygons.Polygons().size(), 521u); // as the surveyed file of the spec
-    // Every map class is present.
-    std::set<ESurfaceClass> Seen;
-    for (const FSurfacePolygon& P : Acre().Polygons.Polygons())
-        Seen.insert(P.Class);
-    EXPECT_EQ(Seen.size(), static_cast<size_t>(SurfaceClassCount));
-    EXPECT_LT(Acre().Polygons.MemoryBytes(), 40u << 20);
-    FSurfaceMap Rebuilt;
-    EXPECT_TRUE(Rebuilt.Build(Acre().Polygons.Polygons())); // well inside the limits
-}
-
-TEST(EngineBoundary, RoundTripAndAxes)
-{
-    const FEngineVector E{123.0, -456.0, 78.9};
-    const FCoreVector C = ToCore(E);
-    EXPECT_DOUBLE_EQ(C.X, 1.23);
-    EXPECT_DOUBLE_EQ(C.Y, 4.56); // engine right is core right = -left
-    EXPECT_DOUBLE_EQ(C.Z, 0.789);
-    const FEngineVector Back = ToEngine(C);
-    EXPECT_NEAR(Back.X, E.X, 1e-12);
-    EXPECT_NEAR(Back.Y, E.Y, 1e-12);
-    EXPECT_NEAR(Back.Z, E.Z, 1e-12);
-    EXPECT_NEAR(YawToEngine(YawToCore(37.5)), 37.5, 1e-12);
-    EXPECT_NEAR(YawToCore(90.0), -Pi / 2.0, 1e-15);
-    EXPECT_DOUBLE_EQ(ForceToEngine({10.0, 1.0, 0.0}).X, 1000.0);
-    EXPECT_DOUBLE_EQ(ForceToEngine({10.0, 1.0, 0.0}).Y, -100.0);
 }

@@ -3,7 +3,9 @@
 // drawbar (the drawbar CSV), sweep (the sweep CSV). The computations are the tools' own (SoilLibraryFile.h,
 // TyreRun.h, DrawbarRun.h, SweepGrid.h); this file only converts. Bad arguments raise ValueError with the CLI's
 // message.
+#include "Commands/Commands.h"
 #include "DrawbarRun.h"
+#include "OptionChecks.h"
 #include "SoilLibraryFile.h"
 #include "SweepGrid.h"
 #include "ToolConfig.h"
@@ -103,6 +105,10 @@ template <typename F> auto Checked(F&& Body)
         throw py::value_error(E.what());
     }
     catch (const Tools::FTyreInputError& E)
+    {
+        throw py::value_error(E.what());
+    }
+    catch (const Cli::FUsageError& E)
     {
         throw py::value_error(E.what());
     }
@@ -338,17 +344,10 @@ PYBIND11_MODULE(acres, M)
             const FSoilClass* C = FindSoilClass(Cls);
             if (!C)
                 Fail(fmt::format("unknown soil class '{}'; valid classes: {}", Cls, SoilClassIdList()));
-            if (!Theta && !Se)
-                Fail("soil-state needs --theta X or --se X");
-            if (Theta && Se)
-                Fail("--theta excludes --se");
-            const double Rho = DensityMgM3 ? *DensityMgM3 * 1000.0 : C->FirmDensityKgM3;
-            if (Se && !(std::isfinite(*Se) && *Se >= 0.0 && *Se <= 1.0))
-                Fail(fmt::format("--se = {}: must be a finite effective saturation in 0 .. 1", *Se));
-            const double T = Theta ? *Theta : ThetaAtSaturation(*C, *Se, Rho);
-            if (auto Error = CheckSoilInputs(T, Rho, Wetness, RootCohesionPa))
-                Fail(*Error);
-            return FromJson(Tools::SoilStateJson(SoilStateAt(*C, T, Rho, Wetness, RootCohesionPa)));
+            return Checked([&] {
+                return FromJson(Tools::SoilStateJson(
+                    Cli::CheckedSoilState(*C, Theta, Se, DensityMgM3, Wetness, RootCohesionPa)));
+            });
         },
         "cls"_a, "theta"_a = py::none(), "density_mg_m3"_a = py::none(), "wetness"_a = 0.0,
         "root_cohesion_pa"_a = 0.0, "se"_a = py::none(),

@@ -244,7 +244,7 @@ FResolvedDrawbar ResolveDrawbar(const FDrawbarRequest& Q, const FVehicleConfig* 
     if (Q.bRuts)
         Stem += "_ruts";
     if (Q.Mode == EDrawbarMode::SetPull)
-        Stem += fmt::format("_setpull_gear{}", R.Gear);
+        Stem += V.Driveline.Kind == EDrivelineKind::Powershift ? fmt::format("_setpull_gear{}", R.Gear) : "_setpull";
     if (!Q.ConfigPath.empty())
     {
         std::string Name = std::filesystem::path(Q.ConfigPath).stem().string();

@@ -132,6 +132,17 @@ FSweepGrid BuildSweepGrid(const std::map<std::string, std::string>& O)
     G.Ballasts = ParseNumberList(Text("ballast-kg", "0"), "--ballast-kg");
     G.Speeds = ParseNumberList(Text("speed", "2"), "--speed");
     G.Slopes = ParseNumberList(Text("slope-pct", "0"), "--slope-pct");
+    // In set-pull a powershift vehicle's speed follows its gear at full throttle; only a CVT (the Polaris) holds a
+    // set speed. A grid of only Polaris configs may give --speed there (the configs' kinds are checked when loaded).
+    const bool bOnlyPolaris = !G.Vehicles.empty() && std::all_of(G.Vehicles.begin(), G.Vehicles.end(),
+                                                                   [](const std::string& V) { return V == "polaris"; });
+    if (O.count("speed") && G.Mode == EDrawbarMode::SetPull && !bOnlyPolaris)
+        Fail("--speed: with --mode set-pull only for --vehicle polaris (a CVT holds the set speed; a powershift "
+             "vehicle drives at full throttle in --gear, so its speed follows)");
+    if (O.count("gear") && G.Mode == EDrawbarMode::SetSlip)
+        Fail("--gear: only with --mode set-pull (set-slip sets the wheel speeds, no gear is engaged)");
+    if (O.count("gear") && bOnlyPolaris)
+        Fail("--gear: the polaris has a CVT and no gears (its set-pull holds --speed)");
     if (O.count("gear"))
     {
         const std::vector<double> Gear = ParseNumberList(O.at("gear"), "--gear");

@@ -108,10 +108,18 @@ void FVehicleBench::SampleWheel(int, const FPoint2&, const FPoint2& Read, FWheel
     G.Soil = SoilStateAt(*Soil.Class, Soil.Theta, Rho, Soil.Wetness, Soil.RootCohesionPa);
 }
 
-void FVehicleBench::Step(const FDriveControls& Controls, double DrawbarN, double SetSlip)
+void FVehicleBench::SetSlipSpeeds(double SetSlip, double& FrontRadS, double& RearRadS) const
 {
     const FVehicleParameters& V = Config.Vehicle;
-    const double Dt = Options.DtS, M = V.MassKg;
+    const double Rr = V.Rear.Tyre.RadiusM, Rf = V.Front.Tyre.RadiusM;
+    RearRadS = U / (Rr * (1.0 - SetSlip));
+    FrontRadS = (1.0 + V.Driveline.FrontDriveLead) * RearRadS * Rr / Rf;
+}
+
+FVehicleBench::FStandForces FVehicleBench::StepForces(const FDriveControls& Controls, double DrawbarN, double SetSlip)
+{
+    const FVehicleParameters& V = Config.Vehicle;
+    const double M = V.MassKg;
     const double SinB = std::sin(Options.SlopeRad), CosB = std::cos(Options.SlopeRad);
     const double Gravity = -M * GravityMS2 * SinB;
     // The body in the runtime's frame (pitch and its rate right-handed: the stand's are nose up); no yaw, no roll.
@@ -121,14 +129,13 @@ void FVehicleBench::Step(const FDriveControls& Controls, double DrawbarN, double
     Body.AngularVelocityRadS = {0.0, -Q, 0.0};
     FVehicleStepCommand Command;
     Command.Controls = Controls;
-    Command.DtS = Dt;
+    Command.DtS = Options.DtS;
     Command.ExternalForwardN = Gravity - DrawbarN;
     Command.bPrescribedSpeeds = SetSlip >= 0.0;
     if (Command.bPrescribedSpeeds)
     {
-        const double Rr = V.Rear.Tyre.RadiusM, Rf = V.Front.Tyre.RadiusM;
-        const double Rear = U / (Rr * (1.0 - SetSlip));
-        const double Front = (1.0 + V.Driveline.FrontDriveLead) * Rear * Rr / Rf;
+        double Front = 0.0, Rear = 0.0;
+        SetSlipSpeeds(SetSlip, Front, Rear);
         Command.PrescribedSpeedRadS = {Front, Front, Rear, Rear};
     }
     StepVehicle(Body, Command);
@@ -137,19 +144,70 @@ void FVehicleBench::Step(const FDriveControls& Controls, double DrawbarN, double
     const double Fx = Resultant.ForceN.X, Fz = Resultant.ForceN.Z;
     const double Pull = Command.bPrescribedSpeeds ? Fx + Gravity : DrawbarN;
     LastPullN = Pull;
-    const double My = -Resultant.MomentNm.Y - (V.CgHeightM + Z - V.HitchHeightM) * Pull; // nose up
+    FStandForces F;
+    F.ForwardN = Command.bPrescribedSpeeds ? 0.0 : Fx + Gravity - Pull;
+    F.NormalN = Fz - M * GravityMS2 * CosB;
+    F.PitchUpNm = -Resultant.MomentNm.Y - (V.CgHeightM + Z - V.HitchHeightM) * Pull;
+    return F;
+}
 
+void FVehicleBench::Step(const FDriveControls& Controls, double DrawbarN, double SetSlip)
+{
+    const FVehicleParameters& V = Config.Vehicle;
+    const double Dt = Options.DtS, M = V.MassKg;
+    const FStandForces F = StepForces(Controls, DrawbarN, SetSlip);
     // Semi-implicit Euler.
-    if (!Command.bPrescribedSpeeds)
-        U += Dt * (Fx + Gravity - Pull) / M;
+    U += Dt * F.ForwardN / M;
     if (bLastHeld)
         U = 0.0;
-    W += Dt * (Fz - M * GravityMS2 * CosB) / M;
-    Q += Dt * My / V.PitchInertiaKgM2;
+    W += Dt * F.NormalN / M;
+    Q += Dt * F.PitchUpNm / V.PitchInertiaKgM2;
     X += Dt * U;
     Z += Dt * W;
     Pitch += Dt * Q;
     TimeS += Dt;
+}
+
+void FVehicleBench::StepStatic(const FDriveControls& Controls, double DrawbarN, double SetSlip)
+{
+    W = 0.0, Q = 0.0;
+    const FStandForces F = StepForces(Controls, DrawbarN, SetSlip);
+    double HeaveRate = 0.0, PitchRate = 0.0; // [N/m], [Nm/rad] sum k and sum k x^2 of the springs
+    for (int I = 0; I < WheelCount; ++I)
+    {
+        const double K = Wheels.Params[I].Suspension.RateNM, Xi = WheelX(I);
+        HeaveRate += K;
+        PitchRate += K * Xi * Xi;
+    }
+    Z += F.NormalN / HeaveRate;
+    Pitch += F.PitchUpNm / PitchRate;
+    X += Options.DtS * U;
+    TimeS += Options.DtS;
+}
+
+void FVehicleBench::StartAtStaticSinkage(double SetSlip)
+{
+    double Front = 0.0, Rear = 0.0;
+    SetSlipSpeeds(SetSlip, Front, Rear);
+    double DepthM[WheelCount];
+    for (int I = 0; I < WheelCount; ++I)
+    {
+        // The slip of the set wheel speed on the undisturbed surface, s = 1 - v / (omega r) (spec, "Slip").
+        const double RadiusM = Wheels.Params[I].Tyre.RadiusM;
+        const double Slip = 1.0 - U / ((IsFrontWheel(I) ? Front : Rear) * RadiusM);
+        Wheels.States[I].SlipLag = std::clamp(std::abs(Slip), 0.0, 0.9);
+        FWheelGround Ground;
+        SampleWheel(I, {WheelX(I), WheelY(I)}, {WheelX(I), WheelY(I)}, Ground);
+        DepthM[I] = WheelDepthAtLoad(Ground.Sample, Wheels.Params[I].Tyre, Wheels.Params[I].StaticLoadN,
+                                     Wheels.States[I].SlipLag);
+    }
+    // Each spring at its static compression on the sunk wheel: -z - a sin(theta) = z_w,front (the fronts a ahead of
+    // the CG) and -z + b sin(theta) = z_w,rear (the rears b behind it).
+    const double A = WheelX(FL), B = -WheelX(RL);
+    const double ZFront = 0.5 * (DepthM[FL] + DepthM[FR]), ZRear = 0.5 * (DepthM[RL] + DepthM[RR]);
+    const double SinPitch = (ZRear - ZFront) / (A + B);
+    Pitch = std::asin(SinPitch);
+    Z = -ZFront - A * SinPitch;
 }
 
 uint64_t FVehicleBench::StateHash() const
@@ -170,6 +228,9 @@ FDrawbarPoint RunSetSlip(const FVehicleConfig& Config, const FSoilCondition& Soi
     B.U = Options.SpeedMS;
     const FDriveControls Controls;
     const double Dt = Options.DtS, Weight = Config.Vehicle.WeightN();
+    const int StaticSteps = Options.bConverge ? static_cast<int>(std::lround(Options.StaticStartS / Dt)) : 0;
+    if (StaticSteps > 0)
+        B.StartAtStaticSinkage(SetSlip);
     const int MaxSteps = static_cast<int>(std::lround(DurationS / Dt));
     const int FixedAverage = static_cast<int>(std::lround(1.0 / Dt));
     // The settling: the pull (relative to the weight) and the front slip within ConvergeTolerance over the last
@@ -185,7 +246,10 @@ FDrawbarPoint RunSetSlip(const FVehicleConfig& Config, const FSoilCondition& Soi
     int N = 0, S = 0;
     for (; S < AverageEnd; ++S)
     {
-        B.Step(Controls, 0.0, SetSlip);
+        if (S < StaticSteps)
+            B.StepStatic(Controls, 0.0, SetSlip);
+        else
+            B.Step(Controls, 0.0, SetSlip);
         if (AverageFrom < 0)
         {
             const size_t K = static_cast<size_t>(S % Window);
@@ -312,11 +376,22 @@ FSetPullResult RunSetPull(const FVehicleConfig& Config, const FSoilCondition& So
     Controls.Gear = Gear;
     const int Steps = static_cast<int>(std::lround(DurationS / Options.DtS));
     const int Average = static_cast<int>(std::lround(2.0 / Options.DtS));
+    // A CVT has no gear to set the speed at full throttle: its throttle holds Options.SpeedMS, as a CVT tractor is
+    // tested at a set travel speed (PI on the speed error; the integral is limited to the throttle's range).
+    const bool bHoldSpeed = Config.Vehicle.Driveline.Kind == EDrivelineKind::Cvt;
+    constexpr double ThrottlePerMS = 0.5, ThrottlePerM = 0.5; // [1/(m/s)], [1/m]
+    double SpeedErrorIntegralM = 0.0;
     FSetPullResult R;
     double SpeedStart = 0.0;
     int N = 0;
     for (int S = 0; S < Steps; ++S)
     {
+        if (bHoldSpeed)
+        {
+            const double Error = Options.SpeedMS - B.U;
+            SpeedErrorIntegralM = std::clamp(SpeedErrorIntegralM + Error * Options.DtS, 0.0, 1.0 / ThrottlePerM);
+            Controls.Throttle = std::clamp(ThrottlePerMS * Error + ThrottlePerM * SpeedErrorIntegralM, 0.0, 1.0);
+        }
         // Ramp the pull over the first 2 s so the launch does not stall on the drawbar.
         B.Step(Controls, DrawbarN * std::min(1.0, B.TimeS / 2.0));
         if (S == Steps - Average)

@@ -60,6 +60,10 @@ struct FBenchOptions
     double ConvergeWindowS = 0.5;       ///< [s]
     double MinSettleS = 0.5;            ///< [s] no check before this (the chassis drops onto its tyres)
     double AverageS = 0.25;             ///< [s] averaging window after convergence
+    /// The converged run's start (Docs/TestStand.md, "Settling"): the chassis at the static sinkage of its tyres and
+    /// each wheel's slip lag at its slip; for the first StaticStartS the chassis is held at rest and moved to the
+    /// balance of its forces each step (StepStatic), then released. 0: the chassis drops from the surface.
+    double StaticStartS = 0.5;          ///< [s]
     EStepPath Step = EStepPath::Fast;   ///< StepWheels or StepWheelsReference (the same bits)
 };
 
@@ -84,6 +88,13 @@ public:
     /// One step. DrawbarN pulls back at the hitch. With SetSlip >= 0 the rear wheels turn at v / (r (1 - s)), the
     /// fronts with the drive lead, and the travel speed is held (the drawbar takes the pull).
     void Step(const FDriveControls& Controls, double DrawbarN, double SetSlip = -1.0);
+    /// One step of static relaxation: the same forces at the pose with no heave or pitch rate, then the pose moved
+    /// toward their balance by a Newton step on the springs' stiffness, dz = F_z / sum k, dtheta = M_y / sum k x^2
+    /// (the soil in series only softens the springs, so the step never overshoots). The travel and the clock advance.
+    void StepStatic(const FDriveControls& Controls, double DrawbarN, double SetSlip);
+    /// The start of a set-slip point at rest on the ground: each wheel's slip lag at its set slip, the heave and
+    /// pitch at which every wheel carries its static load N_0 at its static depth z_w(N_0) (WheelDepthAtLoad).
+    void StartAtStaticSinkage(double SetSlip);
 
     // Chassis state, in the plane's frame.
     double X = 0, Z = 0, Pitch = 0;     ///< [m], [m], [rad] nose up
@@ -99,6 +110,14 @@ public:
     uint64_t StateHash() const;
 
 private:
+    /// The runtime's step at the pose, and what the stand's constraint makes of it.
+    struct FStandForces
+    {
+        double ForwardN = 0, NormalN = 0, PitchUpNm = 0; ///< [N], [N], [Nm] net on the chassis, along the plane
+    };
+    FStandForces StepForces(const FDriveControls& Controls, double DrawbarN, double SetSlip);
+    /// [rad/s] the rear wheels' speed at a set slip and the fronts' with the drive lead
+    void SetSlipSpeeds(double SetSlip, double& FrontRadS, double& RearRadS) const;
     /// The stand's ground: the condition's soil state at the density below the rut (read ahead of the contact).
     void SampleWheel(int Wheel, const FPoint2& Contact, const FPoint2& Read, FWheelGround& Out) override;
 };
@@ -144,7 +163,8 @@ struct FWheelSums
 };
 
 /// The set pull: the driveline at full throttle in a gear pulls DrawbarN until the speed is steady (the means of the
-/// last 2 s).
+/// last 2 s). A CVT (the Polaris) has no gear: its throttle holds Options.SpeedMS (Gear is not used), up to full
+/// throttle, beyond which the speed falls as the pull rises.
 struct FSetPullResult : FWheelSums
 {
     double SpeedMS = 0, EngineSpeedRadS = 0, NetTractionRatio = 0;

@@ -152,6 +152,9 @@ def test_bad_arguments_raise_value_error_with_the_cli_message():
     with pytest.raises(ValueError) as e:
         acres.soil_state("loam", 0.2, wetness=3)
     assert str(e.value) == cli_error("soil-state", "--class", "loam", "--theta", "0.2", "--wetness", "3")
+    with pytest.raises(ValueError) as e:  # above the class's saturation (issue 15, plausibility)
+        acres.soil_state("loam", 0.9)
+    assert str(e.value) == cli_error("soil-state", "--class", "loam", "--theta", "0.9")
     with pytest.raises(ValueError) as e:
         acres.tyre("loam", 0.2, 1000, radius_m=0.8, width_m=0, inflation_kpa=80)
     assert str(e.value) == cli_error("tyre", "--class", "loam", "--theta", "0.2", "--load-n", "1000",

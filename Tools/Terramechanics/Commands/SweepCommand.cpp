@@ -160,8 +160,10 @@ int RunSweepCommand(FSweepArgs A, const FEngineOptions& Engine)
             throw FUsageError("-VehicleSurface=mapped: the stand has no map; give a template (asphalt, mud, ...)");
         Engine1("config", Engine.VehicleConfig, "-VehicleConfig=");
         Engine1("surface", Engine.VehicleSurface, "-VehicleSurface=");
-        if (Engine.VehicleSoilClass != "auto")
-            Engine1("class", Engine.VehicleSoilClass, "-VehicleSoilClass=");
+        if (Engine.VehicleSoilClass == "auto")
+            throw FUsageError("-VehicleSoilClass=auto reads the class of the mapped soil unit below a wheel; the stand "
+                              "has no map position: give a class id");
+        Engine1("class", Engine.VehicleSoilClass, "-VehicleSoilClass=");
         if (!Engine.VehicleSoilTexture.empty())
         {
             const auto Texture = ParseSoilTexture(Engine.VehicleSoilTexture);
@@ -320,7 +322,11 @@ void AddSweepCommands(CLI::App& App, std::vector<FCommand>& Commands, const FEng
                                 if (S->count("--" + Name) > 0)
                                     A.Options[Name] = Values[Name];
                             return RunSweepCommand(A, Engine);
-                        }});
+                        },
+                        {"the vehicle configuration of every point (as --config)",
+                         "the soil class of every point (as --class; auto has no meaning here)",
+                         "the surface template of every point (as --surface; mapped has no meaning here)",
+                         "the class of the texture group fine, medium or coarse (as --class)"}});
 
     static std::string MergeCsv;
     static std::vector<std::string> Shards;

@@ -43,9 +43,6 @@ struct FCase
 };
 } // namespace
 
-// Steps per point of the test below, for the known difference after it.
-static double KnownDifferenceSteps = 0.0;
-
 TEST(DrawbarSettling, EveryShippedFigureMovesLessThanATenthOfAPercentOfTheWeight)
 {
     // The shipped figures: the spec's four soils (README, Docs/TestStand.md), the tractive-efficiency grid on firm
@@ -86,23 +83,11 @@ TEST(DrawbarSettling, EveryShippedFigureMovesLessThanATenthOfAPercentOfTheWeight
         }
     std::printf("converged settling: %d points, %.1f steps per point (fixed: 960), largest |dNTR| %.2e\n", Points,
                 double(Steps) / Points, Worst);
-    // Issue 16's target is 4 times fewer steps (240 per point); see KnownDifferenceSettling below.
-    EXPECT_LT(Steps, 960 * Points / 2);
-    KnownDifferenceSteps = double(Steps) / Points;
-}
-
-TEST(KnownDifferenceSettling, StepsPerPointAreNotYetAQuarterOfTheFixedRun)
-{
-    // Target (issue 16): at least 4 times fewer steps than the fixed 960, i.e. at most 240 per point. Measured over
-    // the 57 shipped points above: 348.8 (2.75 times fewer). The settling runs until the pull and the front slip
-    // stay within 1e-4 over 0.5 s, then averages 0.25 s; a looser test (3e-4 over 0.25 s: 265.9 steps, 1e-3: 265.3)
-    // does not reach 240 either, because the soft grounds (tilled loam, wet clay, saturated silt loam) sink for
-    // 2 to 3 s before the pull is steady. Reaching the target needs a better start (the static sinkage and the
-    // wheel speed of the set slip from the first step), not a looser test. Regression golden: 348.8.
-    if (KnownDifferenceSteps == 0.0)
-        GTEST_SKIP() << "needs DrawbarSettling.EveryShippedFigureMovesLessThanATenthOfAPercentOfTheWeight first";
-    EXPECT_NEAR(KnownDifferenceSteps, 348.8, 0.1);
-    EXPECT_GT(KnownDifferenceSteps, 240.0); // fails when the target is met: then turn this into the target's test
+    // Issue 16's target: at least 4 times fewer steps than the fixed 960, at most 240 per point. With the static
+    // start (the chassis at its static sinkage, held at the balance of its forces for 0.5 s) the 57 points take
+    // 168.6 on average (regression golden, 5.7 times fewer); before it, 348.8.
+    EXPECT_LE(double(Steps) / Points, 240.0);
+    EXPECT_NEAR(double(Steps) / Points, 168.6, 0.1);
 }
 
 TEST(DrawbarSettling, ConvergedPointIsTheSameAtEveryStep)
@@ -129,6 +114,7 @@ TEST(DrawbarSettling, AnUnconvergedRunFallsBackToTheFixedAverage)
     // A tolerance no run meets: the point runs its whole DurationS and averages the last second, as before.
     FBenchOptions O;
     O.ConvergeTolerance = 0.0;
+    O.StaticStartS = 0.0; // the fixed run's start: the chassis drops from the surface
     const FDrawbarPoint P = RunSetSlip(Maxxum(), Condition("loam", "firm"), 0.15, O, 3.0);
     const FDrawbarPoint Q = RunSetSlip(Maxxum(), Condition("loam", "firm"), 0.15, [] {
         FBenchOptions F;

@@ -3,7 +3,8 @@
 // on firm loam, per toolchain. A change of the model or of its arithmetic changes them: update them in the same
 // commit, with the reason. The toolchain key is COMPILER-VERSION-BUILDTYPE[-asan], from CMake. Last change: the
 // drawbar sweep settles until converged (issue 16) instead of a fixed 8 s, and the stand takes its forces and
-// moments from FAcresVehicleRuntime (r x F summed in 3D: the same physics, other rounding).
+// moments from FAcresVehicleRuntime (r x F summed in 3D: the same physics, other rounding); then (2026-12-19) the
+// converged run starts at the static sinkage and balances its chassis for 0.5 s (VehicleBench StaticStartS).
 #pragma once
 
 #include <cstdint>
@@ -19,8 +20,8 @@ struct FGoldenHashes
 };
 
 inline constexpr FGoldenHashes GoldenHashes[] = {
-    {"GNU-12.2.0-RelWithDebInfo", 0x3d754ba2e75c4247ull, 0xd57f84c67ba2acc0ull},
-    {"GNU-12.2.0-RelWithDebInfo-asan", 0x3d754ba2e75c4247ull, 0xd57f84c67ba2acc0ull},
+    {"GNU-12.2.0-RelWithDebInfo", 0x3d754ba2e75c4247ull, 0x561e4fd84a1d2756ull},
+    {"GNU-12.2.0-RelWithDebInfo-asan", 0x3d754ba2e75c4247ull, 0x561e4fd84a1d2756ull},
 };
 
 inline const FGoldenHashes* GoldenHashesFor(std::string_view Toolchain)

@@ -258,10 +258,25 @@ TEST(Driveline, PolarisOnTheSameSoils)
             EXPECT_NEAR(Q.FrontLoadN + Q.RearLoadN, Polaris().Vehicle.WeightN(), 0.01 * Polaris().Vehicle.WeightN());
         }
     }
-    // Under full throttle it drives away on firm loam.
-    const FSetPullResult R = RunSetPull(Polaris(), Condition("loam", "firm"), 1000.0, 0, FBenchOptions{}, 10.0);
-    EXPECT_GT(R.SpeedMS, 5.0);
-    EXPECT_LT(R.RearSlip, 0.1);
+}
+
+TEST(Driveline, PolarisSetPullHoldsItsSpeedAndGivesTheSlipOfTheSetSlipTest)
+{
+    // A CVT has no gear: in set-pull its throttle holds the set speed (2 m/s) against the pull, and the slip it
+    // measures is the one at which the set-slip test pulls the same (to 1 %), as for the Maxxum above.
+    const FSoilCondition S = Condition("loam", "firm");
+    const double Pull = 0.3 * Polaris().Vehicle.WeightN();
+    const FSetPullResult R = RunSetPull(Polaris(), S, Pull, 0, FBenchOptions{});
+    ASSERT_TRUE(R.bSteady) << R.SpeedMS;
+    EXPECT_NEAR(R.SpeedMS, 2.0, 0.01);
+    const FDrawbarPoint P = RunSetSlip(Polaris(), S, R.RearSlip, FBenchOptions{});
+    EXPECT_NEAR(P.PullN / Pull, 1.0, 0.01);
+    // A light pull at 4 m/s: the speed asked for, not the top speed of full throttle.
+    FBenchOptions Fast;
+    Fast.SpeedMS = 4.0;
+    const FSetPullResult Light = RunSetPull(Polaris(), S, 1000.0, 0, Fast, 10.0);
+    EXPECT_NEAR(Light.SpeedMS, 4.0, 0.01);
+    EXPECT_LT(Light.RearSlip, 0.1);
 }
 
 TEST(Driveline, LegacyModelRunsWithoutASoilClass)

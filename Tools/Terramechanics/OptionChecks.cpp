@@ -92,4 +92,23 @@ double ParseStepS(const std::string& Option, const std::string& Text)
         throw FUsageError(Option + " " + Text + ": must be a step in 0.0005 .. 0.05 s, as a number or a fraction (1/240)");
     return Value;
 }
+FSoilState CheckedSoilState(const FSoilClass& Class, std::optional<double> Theta, std::optional<double> Se,
+                            std::optional<double> DensityMgM3, double Wetness, double RootCohesionPa)
+{
+    if (!Theta && !Se)
+        throw FUsageError("soil-state needs --theta X or --se X");
+    if (Theta && Se)
+        throw FUsageError("--theta excludes --se");
+    const double Rho = DensityMgM3 ? *DensityMgM3 * 1000.0 : Class.FirmDensityKgM3;
+    if (Se && !(std::isfinite(*Se) && *Se >= 0.0 && *Se <= 1.0))
+        throw FUsageError(fmt::format("--se = {}: must be a finite effective saturation in 0 .. 1", Shown(*Se)));
+    CheckOption("--wetness", Wetness, 0.0, 1.0, "");
+    CheckOption("--root-cohesion-pa", RootCohesionPa, 0.0, 50000.0, "Pa");
+    const double T = Theta ? *Theta : ThetaAtSaturation(Class, *Se, Rho);
+    if (auto Error = CheckSoilInputs(T, Rho, Wetness, RootCohesionPa))
+        throw FUsageError(*Error);
+    if (Theta)
+        CheckTheta("--theta", T, Class, Rho); // plausibility: residual .. saturated
+    return SoilStateAt(Class, T, Rho, Wetness, RootCohesionPa);
+}
 } // namespace Acres::Cli

@@ -6,6 +6,7 @@
 
 #include "AcresSoilModel.h"
 
+#include <optional>
 #include <string>
 
 namespace Acres::Cli
@@ -23,4 +24,9 @@ double CheckWheelLoad(const std::string& Name, double LoadN, double WeightN, con
 double CheckInflationKpa(const std::string& Name, double Kpa);
 /// A physics step as a number or a fraction ("0.004", "1/240") [s], in 0.0005 .. 0.05; refused with the range.
 double ParseStepS(const std::string& Option, const std::string& Text);
+/// The state of soil-state's options, checked as the command checks them (the command and acres.soil_state call
+/// this one function, so both give the same messages): --theta or --se, --density [Mg/m^3] (default the class's firm
+/// density), --wetness 0 .. 1, --root-cohesion-pa 0 .. 50 kPa, and --theta within the class's range at the density.
+FSoilState CheckedSoilState(const FSoilClass& Class, std::optional<double> Theta, std::optional<double> Se,
+                            std::optional<double> DensityMgM3, double Wetness, double RootCohesionPa);
 } // namespace Acres::Cli

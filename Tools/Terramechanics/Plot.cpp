@@ -1,5 +1,7 @@
 #include "Plot.h"
 
+#include <algorithm>
+
 #include <cerrno>
 #include <cstdio>
 #include <cstdlib>
@@ -175,7 +177,13 @@ bool RenderPlot(const FPlot& Plot, const std::string& PngPath, std::string& Erro
         std::ofstream S(Script);
         S << "set terminal pngcairo size " << Plot.WidthPx << "," << Plot.HeightPx << " noenhanced font 'DejaVu Sans,11'\n";
         S << "set output " << *GnuplotQuote(PngPath) << "\n";
-        S << "set title " << GnuplotQuoteText(Plot.Title) << "\n";
+        // A title wider than the chart is cut at both ends: at 11 pt a character takes about 8 px of the plot
+        // area's width, so a longer title gets a smaller font (not below 7 pt) instead.
+        const size_t Fits = static_cast<size_t>(std::max(20, (Plot.WidthPx - 60) / 8));
+        S << "set title " << GnuplotQuoteText(Plot.Title);
+        if (Plot.Title.size() > Fits)
+            S << " font '," << std::max<size_t>(7, 11 * Fits / Plot.Title.size()) << "'";
+        S << "\n";
         S << "set xlabel " << GnuplotQuoteText(Plot.XLabel) << "\nset ylabel " << GnuplotQuoteText(Plot.YLabel) << "\n";
         if (!Plot.Y2Label.empty())
             S << "set y2label " << GnuplotQuoteText(Plot.Y2Label) << "\nset y2tics\nset ytics nomirror\n";

@@ -53,7 +53,7 @@ FVehicleConfig LoadToolVehicle(const std::string& Vehicle, const std::string& Co
     if (Vehicle == "maxxum")
         return Require(LoadVehicleConfig(ConfigPath.empty() ? ShippedTractor : ContentPath(ConfigPath)));
     if (Vehicle != "polaris")
-        throw FConfigError("unknown vehicle '" + Vehicle + "': valid vehicles: maxxum, polaris");
+        throw FConfigError("--vehicle " + Vehicle + ": unknown vehicle; valid vehicles: maxxum, polaris");
 
     // The Polaris takes the soil and the surfaces of a tractor.json (spec, "Shared Use by the Polaris").
     std::string Tractor = ShippedTractor, Polaris = ContentPath("Content/Simulation/polaris.json");

@@ -45,7 +45,11 @@ struct FCalibrateArgs
     std::vector<double> Ratios = {0.25, 0.35};                ///< ... at these net traction ratios
     double CriterionPp = 0.3;      ///< spec: the rear slips agree to 0.3 percentage points
     std::string Out = "Calibration/Tractor";
+    std::string Csv;               ///< also the results CSV here (--csv)
+    std::string PlotPath;          ///< also the game-against-stand chart here (--plot)
     bool bJson = false;
+    bool bEarlierGiven = false;    ///< --earlier-passes or --earlier-pull-kn given
+    bool bGearGiven = false;       ///< --gear given
 };
 
 struct FState
@@ -179,6 +183,9 @@ void CheckArgs(const FCalibrateArgs& A)
             throw FUsageError(fmt::format("--ratios {}: each net traction ratio must be in (0, 0.9)", R));
     if (!std::isfinite(A.CriterionPp) || A.CriterionPp <= 0.0 || A.CriterionPp > 100.0)
         throw FUsageError(fmt::format("--criterion-pp {}: must be in (0, 100] percentage points", A.CriterionPp));
+    if (!A.PlotPath.empty())
+        if (const auto Why = Tools::CheckPlotPath(A.PlotPath))
+            throw FUsageError("--plot " + A.PlotPath + ": " + *Why);
 }
 
 std::string Percent(std::optional<double> Slip) { return Slip ? fmt::format("{:.2f}", 100 * *Slip) : "over 90"; }
@@ -190,6 +197,8 @@ int RunCalibrate(const FCalibrateArgs& A, const FEngineOptions& Engine)
     if (!Config.Soil.bHasClass)
         throw FUsageError("calibrate compares the soil-library model with the stand: the configuration has no "
                           "soil.class (the legacy soil model)");
+    if (A.bGearGiven && Config.Vehicle.Driveline.Kind != EDrivelineKind::Powershift)
+        throw FUsageError(fmt::format("--gear {}: the {} has a CVT and no gears (leave --gear out)", A.Gear, A.Vehicle));
     FMapFiles Map;
     std::vector<std::string> Errors;
     if (!LoadMapFiles(Tools::ContentPath("Content/Simulation/ACRE"), Map, Errors))
@@ -216,6 +225,9 @@ int RunCalibrate(const FCalibrateArgs& A, const FEngineOptions& Engine)
         throw FUsageError(fmt::format("-VehicleSoilClass={}: valid: auto, {}", Soil.OptionClass, SoilClassIdList()));
     const FSoilClassAt At = SoilLibraryClassAt(Soil, 0.5 * (Box.MinX + Box.MaxX), 0.5 * (Box.MinY + Box.MaxY));
     const FSoilClass& Cls = *At.Class;
+    if (std::find(A.States.begin(), A.States.end(), "compacted") == A.States.end() && A.bEarlierGiven)
+        throw FUsageError("--earlier-passes / --earlier-pull-kn without the state compacted in --states: the earlier "
+                          "passes are run only before the compacted state's pass");
     std::vector<FState> States;
     for (const std::string& Id : A.States)
     {
@@ -228,6 +240,9 @@ int RunCalibrate(const FCalibrateArgs& A, const FEngineOptions& Engine)
     if (const auto Why = Tools::CheckPlotPath(OutDir + "/x.png")) // before the long run, not after it
         throw FUsageError("--out " + OutDir + ": " + *Why);
     std::filesystem::create_directories(OutDir);
+    for (const std::string& Path : {A.Csv, A.PlotPath}) // the folders of --csv and --plot, as the other commands do
+        if (const std::filesystem::path Dir = std::filesystem::path(Path).parent_path(); !Path.empty() && !Dir.empty())
+            std::filesystem::create_directories(Dir);
     const FVehicleParameters& V = Config.Vehicle;
     const double WeightN = V.WeightN();
     const std::string ConfigName = Engine.VehicleConfig.empty() ? std::string("the shipped configuration")
@@ -291,17 +306,25 @@ int RunCalibrate(const FCalibrateArgs& A, const FEngineOptions& Engine)
                                          Tools::VersionLine(), Tools::CommandLine(), V.Name, ConfigName, A.Field,
                                          Cls.Id);
     {
-        auto Csv = Tools::OutputFile(OutDir + "/soil_weather_results.csv");
-        Csv.print("{}", Meta);
-        Csv.print("state,pull_n,game_rear_slip,stand_rear_slip,game_front_slip,stand_front_slip,game_rear_sinkage_m,"
-                  "stand_rear_sinkage_m,game_rolling_resistance_n,stand_rolling_resistance_n,game_rear_load_n,"
-                  "stand_rear_load_n,net_traction_ratio,brixius_rear_slip\n");
+        std::string Text = Meta;
+        Text += "state,pull_n,game_rear_slip,stand_rear_slip,game_front_slip,stand_front_slip,game_rear_sinkage_m,"
+                "stand_rear_sinkage_m,game_rolling_resistance_n,stand_rolling_resistance_n,game_rear_load_n,"
+                "stand_rear_load_n,net_traction_ratio,brixius_rear_slip\n";
         for (const FRow& R : Rows)
-            Csv.print("{},{},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f},{:.1f},{:.1f},{:.1f},{:.1f},{:.4f},{:.6f}\n",
-                      R.State, R.PullN, R.Game.RearSlip, R.Stand.RearSlip, R.Game.FrontSlip, R.Stand.FrontSlip,
-                      R.Game.RearSinkageM, R.Stand.RearSinkageM, R.Game.RollingResistanceN, R.Stand.RollingResistanceN,
-                      R.Game.RearLoadN, R.Stand.RearLoadN, R.PullN / WeightN, R.BrixiusSlip);
-        Csv.close(); // a failed write is an error (exit 1), not an abort
+            Text += fmt::format("{},{},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f},{:.1f},{:.1f},{:.1f},{:.1f},{:.4f},{:.6f}\n",
+                                R.State, R.PullN, R.Game.RearSlip, R.Stand.RearSlip, R.Game.FrontSlip,
+                                R.Stand.FrontSlip, R.Game.RearSinkageM, R.Stand.RearSinkageM,
+                                R.Game.RollingResistanceN, R.Stand.RollingResistanceN, R.Game.RearLoadN,
+                                R.Stand.RearLoadN, R.PullN / WeightN, R.BrixiusSlip);
+        // The report links the file in --out by its name; --csv writes the same rows where the user asks.
+        for (const std::string& Path : {OutDir + "/soil_weather_results.csv", A.Csv})
+        {
+            if (Path.empty())
+                continue;
+            auto Csv = Tools::OutputFile(Path);
+            Csv.print("{}", Text);
+            Csv.close(); // a failed write is an error (exit 1), not an abort
+        }
     }
     // Plots: slip against pull, game and stand; model and Brixius.
     const std::string Dat = OutDir + "/soil_weather_slips.dat";
@@ -351,6 +374,8 @@ int RunCalibrate(const FCalibrateArgs& A, const FEngineOptions& Engine)
              "game", 3, "stand");
     MakePlot(OutDir + "/slip_vs_pull_model_brixius.png", Where + ": rear slip, model (stand) against Brixius", 3,
              "model", 4, "Brixius");
+    if (!A.PlotPath.empty()) // the study's criterion chart, where the user asks
+        MakePlot(A.PlotPath, Where + ": rear slip, game path against the test stand", 2, "game", 3, "stand");
 
     // The open question: one rear tyre at rising loads on the field at field capacity, the slip for a net
     // traction ratio, model against Brixius.
@@ -521,9 +546,13 @@ void AddCalibrateCommand(CLI::App& App, std::vector<FCommand>& Commands, const F
     C->add_option("--criterion-pp", A.CriterionPp, "largest rear slip difference that passes [pp] (0.3); exit 1 above");
     C->add_option("--out", A.Out, "output folder: report, CSV and plots (Calibration/Tractor)");
     C->add_flag("--json", A.bJson, "print a JSON summary instead of the line");
-    Commands.push_back({C, [&Engine, TablePull] {
+    C->add_option("--csv", A.Csv, "also write the results CSV (OUT/soil_weather_results.csv) to this file");
+    C->add_option("--plot", A.PlotPath, "also draw the game-against-stand chart (OUT/slip_vs_pull_game_stand.png) here");
+    Commands.push_back({C, [C, &Engine, TablePull] {
                             // Not given: the pull of the list nearest 12 kN (the default list has 12 itself).
                             FCalibrateArgs Run = A;
+                            Run.bEarlierGiven = C->count("--earlier-passes") + C->count("--earlier-pull-kn") > 0;
+                            Run.bGearGiven = C->count("--gear") > 0;
                             if (TablePull->count() == 0 && !Run.PullsKn.empty())
                                 Run.TablePullKn = *std::min_element(Run.PullsKn.begin(), Run.PullsKn.end(),
                                                                     [](double X, double Y) {

@@ -2,17 +2,20 @@
 // The computation is DrawbarRun.h (shared with sweep and the Python module); this file is the options, the table,
 // the CSV and the plot.
 #include "Commands.h"
+#include "TableOutputs.h"
 #include "OptionChecks.h"
 #include "OutputFile.h"
 #include "DrawbarRun.h"
 #include "Plot.h"
 #include "ToolConfig.h"
 
+#include <algorithm>
 #include <filesystem>
 #include <fmt/core.h>
 #include <fmt/os.h>
 #include <fstream>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <sstream>
 
 namespace Acres::Cli
@@ -24,8 +27,14 @@ struct FDrawbarArgs
     Tools::FDrawbarRequest Request;
     std::string Mode = "set-slip", Slips = "0.05:0.30:0.05", Pulls = "0.1:0.8:0.05", Inflation, AxleLoads;
     std::string Csv, PlotPath, Overlay, Dt = "1/120";
-    bool bNoPlot = false;
+    bool bNoPlot = false, bJson = false;
+    std::vector<std::string> Given; ///< the options given on the command line (to refuse those without effect)
 };
+
+bool Given(const FDrawbarArgs& A, const std::string& Option)
+{
+    return std::find(A.Given.begin(), A.Given.end(), Option) != A.Given.end();
+}
 
 std::vector<std::string> SplitComma(const std::string& Text)
 {
@@ -201,8 +210,30 @@ int RunOverlay(const FDrawbarArgs& A)
     return 0;
 }
 
+// Options that would have no effect on this run are refused, never ignored.
+void RefuseOptionsWithoutEffect(const FDrawbarArgs& A)
+{
+    if (!A.Overlay.empty())
+    {
+        for (const std::string& O : A.Given)
+            if (O != "--overlay" && O != "--plot")
+                throw FUsageError(O + " with --overlay: the overlay only plots the CSVs of earlier runs (give --plot)");
+        return;
+    }
+    const bool bSetPull = A.Mode == "set-pull";
+    if (!bSetPull && Given(A, "--gear"))
+        throw FUsageError("--gear without --mode set-pull: set-slip sets the wheel speeds, no gear is engaged");
+    if (!bSetPull && Given(A, "--pulls"))
+        throw FUsageError("--pulls without --mode set-pull: set-slip sets the slips (--slips)");
+    if (bSetPull && Given(A, "--slips"))
+        throw FUsageError("--slips with --mode set-pull: set-pull sets the pulls (--pulls) and measures the slip");
+    if (A.bNoPlot && !A.PlotPath.empty())
+        throw FUsageError("--no-plot with --plot: one asks for the plot, the other for none");
+}
+
 int RunDrawbar(FDrawbarArgs A, const FEngineOptions& Engine)
 {
+    RefuseOptionsWithoutEffect(A);
     if (!A.Overlay.empty())
         return RunOverlay(A);
     Tools::FDrawbarRequest& Q = A.Request;
@@ -223,20 +254,32 @@ int RunDrawbar(FDrawbarArgs A, const FEngineOptions& Engine)
     {
         throw FUsageError(E.what());
     }
+    // With --json, stdout holds the JSON object only; the table and the rest go to stderr.
+    std::FILE* Info = A.bJson ? stderr : stdout;
+    const bool bCvt = Run.Config.Vehicle.Driveline.Kind != EDrivelineKind::Powershift;
+    if (Given(A, "--gear") && bCvt)
+        throw FUsageError(fmt::format("--gear {}: the {} has a CVT and no gears (leave --gear out)", Q.Gear, Q.Vehicle));
+    if (bSetPull && Given(A, "--speed") && !bCvt)
+        throw FUsageError("--speed with --mode set-pull: the speed follows from the gear at full throttle (--gear); "
+                          "only a CVT (the Polaris) holds a set speed");
+    if (Q.bRuts && Run.Soil.Model == EGroundModel::Hard)
+        throw FUsageError("--ruts on " + Run.Ground + ": a hard surface takes no ruts (the rears run as the fronts)");
     const bool bBrixius = Run.BrixiusOutsideRange.empty();
     const bool bSoil = Run.Soil.Model == EGroundModel::SoilLibrary;
-    fmt::print("Drawbar test: {} ({}) on {}", Q.Vehicle, Run.ConfigFile, Run.Ground);
+    fmt::print(Info, "Drawbar test: {} ({}) on {}", Q.Vehicle, Run.ConfigFile, Run.Ground);
     if (bSoil)
-        fmt::print(" (theta {:.4f}, S_e {:.3f}, {:.3f} Mg/m^3, CI {:.2f} MPa)", Run.Theta, Run.EffectiveSaturation,
+        fmt::print(Info, " (theta {:.4f}, S_e {:.3f}, {:.3f} Mg/m^3, CI {:.2f} MPa)", Run.Theta, Run.EffectiveSaturation,
                    Run.DensityKgM3 / 1000.0, Run.ConeIndexPa / 1e6);
     else
-        fmt::print(" (hard surface, wetness {:.2f})", Run.Soil.Wetness);
-    fmt::print(", {:.0f}/{:.0f} kPa, {:.0f} kg, {}, slope {:.1f} %, dt {:.5f} s\n", Run.FrontInflationKpa,
+        fmt::print(Info, " (hard surface, wetness {:.2f})", Run.Soil.Wetness);
+    fmt::print(Info, ", {:.0f}/{:.0f} kPa, {:.0f} kg, {}, slope {:.1f} %, dt {:.5f} s\n", Run.FrontInflationKpa,
                Run.RearInflationKpa, Run.Config.Vehicle.MassKg,
-               bSetPull ? fmt::format("set pull in gear {}", Run.Gear) : fmt::format("set slip at {:.1f} m/s", Q.SpeedMS),
+               !bSetPull ? fmt::format("set slip at {:.1f} m/s", Q.SpeedMS)
+               : bCvt    ? fmt::format("set pull at {:.1f} m/s (the CVT's throttle holds the speed)", Q.SpeedMS)
+                         : fmt::format("set pull in gear {}", Run.Gear),
                Q.SlopePct, Q.DtS);
     if (!bBrixius)
-        fmt::print("Brixius: outside its range ({})\n", Run.BrixiusOutsideRange);
+        fmt::print(Info, "Brixius: outside its range ({})\n", Run.BrixiusOutsideRange);
 
     std::optional<size_t> Stopped;
     const std::vector<Bench::FDrawbarPoint> Points = Tools::RunDrawbarSeries(
@@ -247,32 +290,32 @@ int RunDrawbar(FDrawbarArgs A, const FEngineOptions& Engine)
         &Stopped);
     // Set pull (Nebraska): up to the maximum pull -- the first pull the vehicle cannot hold steady ends it.
     if (Stopped)
-        fmt::print("pull {:.3f} of the weight is not held steady: the maximum pull is reached\n", Inputs[*Stopped]);
-    fmt::print("{:>5} {:>8} {:>6} {:>6} {:>7} {:>7} {:>7} {:>7} {:>6} {:>6} {:>8} {:>6}\n", "slip", "pull", "NTR", "TE",
+        fmt::print(Info, "pull {:.3f} of the weight is not held steady: the maximum pull is reached\n", Inputs[*Stopped]);
+    fmt::print(Info, "{:>5} {:>8} {:>6} {:>6} {:>7} {:>7} {:>7} {:>7} {:>6} {:>6} {:>8} {:>6}\n", "slip", "pull", "NTR", "TE",
                "N_f", "N_r", "z_f", "z_r", "s_f", "s_r", "Brixius", "dist");
-    fmt::print("{:>5} {:>8} {:>6} {:>6} {:>7} {:>7} {:>7} {:>7} {:>6} {:>6} {:>8} {:>6}\n", "-", "kN", "-", "-", "kN",
+    fmt::print(Info, "{:>5} {:>8} {:>6} {:>6} {:>7} {:>7} {:>7} {:>7} {:>6} {:>6} {:>8} {:>6}\n", "-", "kN", "-", "-", "kN",
                "kN", "cm", "cm", "-", "-", "NTR", "-");
     double MaxDistance = 0.0;
     for (const Bench::FDrawbarPoint& P : Points)
     {
-        fmt::print("{:5.3f} {:8.2f} {:6.3f} {:6.3f} {:7.2f} {:7.2f} {:7.2f} {:7.2f} {:6.3f} {:6.3f} ", P.Slip,
+        fmt::print(Info, "{:5.3f} {:8.2f} {:6.3f} {:6.3f} {:7.2f} {:7.2f} {:7.2f} {:7.2f} {:6.3f} {:6.3f} ", P.Slip,
                    P.PullN / 1e3, P.NetTractionRatio, P.TractiveEfficiency, P.FrontLoadN / 1e3, P.RearLoadN / 1e3,
                    P.FrontSinkageM * 100, P.RearSinkageM * 100, P.FrontSlip, P.Slip);
         if (bSoil)
-            fmt::print("{:8.3f}{} {:6.4f}\n", P.BrixiusNetTractionRatio, bBrixius ? " " : "*", P.Distance);
+            fmt::print(Info, "{:8.3f}{} {:6.4f}\n", P.BrixiusNetTractionRatio, bBrixius ? " " : "*", P.Distance);
         else
-            fmt::print("{:>8} {:>6}\n", "-", "-");
+            fmt::print(Info, "{:>8} {:>6}\n", "-", "-");
         MaxDistance = std::max(MaxDistance, P.Distance);
     }
     if (bBrixius)
-        fmt::print("maximum distance to Brixius: {:.4f} in net traction ratio\n", MaxDistance);
+        fmt::print(Info, "maximum distance to Brixius: {:.4f} in net traction ratio\n", MaxDistance);
     else if (bSoil)
-        fmt::print("maximum distance to Brixius: {:.4f} (* Brixius outside its range: not a check of the model)\n",
+        fmt::print(Info, "maximum distance to Brixius: {:.4f} (* Brixius outside its range: not a check of the model)\n",
                    MaxDistance);
     else
-        fmt::print("no Brixius figure: {}\n", Run.BrixiusOutsideRange);
+        fmt::print(Info, "no Brixius figure: {}\n", Run.BrixiusOutsideRange);
     if (bSetPull && !Points.empty())
-        fmt::print("maximum pull held: {:.2f} kN ({:.3f} of the weight) at {:.3f} slip, {:.2f} m/s\n",
+        fmt::print(Info, "maximum pull held: {:.2f} kN ({:.3f} of the weight) at {:.3f} slip, {:.2f} m/s\n",
                    Points.back().PullN / 1e3, Points.back().NetTractionRatio, Points.back().Slip,
                    Points.back().SpeedMS);
 
@@ -285,7 +328,41 @@ int RunDrawbar(FDrawbarArgs A, const FEngineOptions& Engine)
         Out.print("{}", Tools::DrawbarCsv(Run, Points));
         Out.close(); // a full disk is an error naming the file (exit 1), not an abort
     }
-    fmt::print("wrote {}\n", Csv);
+    fmt::print(Info, "wrote {}\n", Csv);
+    if (A.bJson)
+    {
+        // The CSV's columns as keys: the condition once, one object per point.
+        nlohmann::json J{{"vehicle", Q.Vehicle},
+                         {"config_file", Run.ConfigFile},
+                         {"ground", Run.Ground},
+                         {"class", Run.ClassId},
+                         {"theta", Run.Theta},
+                         {"density_kg_m3", Run.DensityKgM3},
+                         {"cone_index_pa", Run.ConeIndexPa},
+                         {"front_inflation_kpa", Run.FrontInflationKpa},
+                         {"rear_inflation_kpa", Run.RearInflationKpa},
+                         {"speed_m_s", Run.Options.SpeedMS},
+                         {"mode", bSetPull ? "set-pull" : "set-slip"},
+                         {"slope_pct", Q.SlopePct},
+                         {"mass_kg", Run.Config.Vehicle.MassKg},
+                         {"dt_s", Q.DtS},
+                         {"brixius_outside_range", Run.BrixiusOutsideRange},
+                         {"max_distance_to_brixius", MaxDistance},
+                         {"csv", Csv},
+                         {"points", nlohmann::json::array()}};
+        if (bSetPull && !bCvt)
+            J["gear"] = Run.Gear;
+        const std::vector<std::string> Columns = SplitComma(Tools::DrawbarPointHeader());
+        for (const Bench::FDrawbarPoint& P : Points)
+        {
+            const std::vector<std::string> Values = SplitComma(Tools::DrawbarPointRow(P));
+            nlohmann::json Point;
+            for (size_t I = 0; I < Columns.size() && I < Values.size(); ++I)
+                Point[Columns[I]] = std::stod(Values[I]); // CsvNumber: finite, the shortest text of the double
+            J["points"].push_back(Point);
+        }
+        fmt::print("{}\n", J.dump(2));
+    }
     if (A.bNoPlot)
         return 0;
     if (A.PlotPath.empty() && !Tools::HaveGnuplot())
@@ -294,10 +371,7 @@ int RunDrawbar(FDrawbarArgs A, const FEngineOptions& Engine)
         return 0; // the plot was not asked for by name
     }
     const std::string Png = A.PlotPath.empty() ? Stem + ".png" : A.PlotPath;
-    if (const auto Why = Tools::CheckPlotPath(Png))
-        throw FUsageError("--plot " + Png + ": " + *Why);
-    if (const auto Dir = std::filesystem::path(Png).parent_path(); !Dir.empty())
-        std::filesystem::create_directories(Dir);
+    PreparePlotPath(Png);
     const std::string Data = Png + ".dat";
     {
         auto Out = Tools::OutputFile(Data);
@@ -329,7 +403,7 @@ int RunDrawbar(FDrawbarArgs A, const FEngineOptions& Engine)
         fmt::print(stderr, "terramechanics: no plot: {}\n", Error);
         return 1;
     }
-    fmt::print("wrote {}\n", Png);
+    fmt::print(Info, "wrote {}\n", Png);
     return 0;
 }
 } // namespace
@@ -362,10 +436,18 @@ void AddDrawbarCommand(CLI::App& App, std::vector<FCommand>& Commands, const FEn
     D->add_option("--overlay", A.Overlay, "A.csv,B.csv: plot the net traction ratio of earlier runs on one chart "
                                           "(with --plot)");
     D->add_flag("--no-plot", A.bNoPlot, "no plot");
+    D->add_flag("--json", A.bJson, "the condition and the points (the CSV's columns) as one JSON object on stdout; "
+                                   "the table on stderr");
     D->add_flag("--ruts", Q.bRuts, "with the vehicle's rut map: the rears run in the front ruts (off for Brixius)");
     D->add_option("--dt", A.Dt, "physics step [s] (1/120), a number or a fraction such as 1/240");
     D->add_option("--speed", Q.SpeedMS, "travel speed [m/s] (2)");
-    Commands.push_back({D, [&Engine] { return RunDrawbar(A, Engine); },
+    Commands.push_back({D, [D, &Engine] {
+                            A.Given.clear();
+                            for (const CLI::Option* O : D->get_options())
+                                if (O->count() > 0 && !O->get_lnames().empty())
+                                    A.Given.push_back("--" + O->get_lnames().front());
+                            return RunDrawbar(A, Engine);
+                        },
                         {VehicleConfigUse(), "the soil class of the stand (as --class)",
                          "a surface template of the config (as --surface)",
                          "the class of the texture group fine, medium or coarse (as --class)"}});

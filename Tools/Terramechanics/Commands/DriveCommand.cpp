@@ -34,6 +34,7 @@ struct FDriveArgs
     std::optional<double> Theta;
     double RainBeforeH = 0.0, RainBeforeMmH = 5.0, DrawbarN = 0.0, TillWidthM = 0.0, LogHz = 10.0, RutScaleCm = 5.0;
     bool bTill = false, bNoLog = false, bNoRutMap = false, bJson = false;
+    bool bLogHzGiven = false, bRutScaleGiven = false;
     std::vector<std::string> FieldPresets, FieldCustomSoils; ///< FIELD=VALUE: the menu's settings of a field
 };
 
@@ -229,6 +230,11 @@ int RunDrive(const FDriveArgs& A, const FEngineOptions& Engine)
         throw FUsageError("--no-rut-map with --plot/--rut-map: one asks for the rut map, the other for none");
     if (A.bNoLog && !A.Log.empty())
         throw FUsageError("--no-log with --csv/--log: one asks for the session log, the other for none");
+    if (A.bNoLog && A.bLogHzGiven)
+        throw FUsageError("--log-hz with --no-log: the rate is of the session log, and --no-log asks for none");
+    if (A.bRutScaleGiven && A.bNoRutMap && A.FarmMap != "ruts")
+        throw FUsageError("--rut-scale-cm with --no-rut-map and no --farm-map ruts: the scale is of the rut maps, and "
+                          "none is drawn");
     if (A.RainBeforeMmH != 5.0 && A.RainBeforeH <= 0.0)
         throw FUsageError("--rain-before-mm-h without --rain-before-h: say how long it rained");
     if (A.TillWidthM > 0.0 && !A.bTill)
@@ -236,6 +242,8 @@ int RunDrive(const FDriveArgs& A, const FEngineOptions& Engine)
 
     FVehicleConfig Config = Tools::LoadToolVehicle(A.Vehicle, Engine.VehicleConfig);
     ApplyFieldOptions(A, Config.FieldSoils);
+    if (!std::filesystem::is_directory(Tools::ContentPath(A.Map)))
+        throw FUsageError(fmt::format("--map {}: no such map folder ({})", A.Map, Tools::ContentPath(A.Map)));
     FMapFiles Map;
     std::vector<std::string> Errors;
     if (LoadMapFiles(Tools::ContentPath(A.Map), Map, Errors))
@@ -254,6 +262,9 @@ int RunDrive(const FDriveArgs& A, const FEngineOptions& Engine)
     if (A.Step != "fast" && A.Step != "reference")
         throw FUsageError("--step " + A.Step + ": valid: fast, reference");
     O.Step = A.Step == "reference" ? EStepPath::Reference : EStepPath::Fast;
+    if (!A.Surface.empty() && !Engine.VehicleSurface.empty() && A.Surface != Engine.VehicleSurface)
+        throw FUsageError(fmt::format("--surface {} and -VehicleSurface={} disagree: give one", A.Surface,
+                                      Engine.VehicleSurface));
     const std::string SurfaceName = !A.Surface.empty() ? A.Surface : Engine.VehicleSurface;
     if (!SurfaceName.empty())
     {
@@ -285,7 +296,7 @@ int RunDrive(const FDriveArgs& A, const FEngineOptions& Engine)
         const std::string Name = A.Scenario.empty() ? "f21" : A.Scenario;
         Scenario = Host::FindScenario(Name);
         if (!Scenario)
-            throw FUsageError(fmt::format("unknown scenario '{}'; valid scenarios: f21", Name));
+            throw FUsageError(fmt::format("--scenario {}: unknown scenario; valid scenarios: f21", Name));
         for (const FPoint2& P : Scenario->Route.Points)
             Points.push_back({P.X, P.Y});
     }
@@ -394,8 +405,8 @@ int RunDrive(const FDriveArgs& A, const FEngineOptions& Engine)
                                      ? fmt::format("gear {} ({})", Gear, GearSource)
                                      : std::string("CVT");
     fmt::print(Info, "Drive: {} on {} from ({:.1f}, {:.1f}), {} points ({:.0f} m) at {:.1f} m/s in {}, dt {:.5f} s, "
-                     "farm {}{}\n",
-               A.Vehicle, A.Map, X0, Y0, Route.Points.size(), Route.LengthM(), A.SpeedMS, GearText, DtS,
+                     "{} step, farm {}{}\n",
+               A.Vehicle, A.Map, X0, Y0, Route.Points.size(), Route.LengthM(), A.SpeedMS, GearText, DtS, A.Step,
                bFarm ? "on" : "off (the vehicle keeps its own ruts)", Conditions);
     double NextReport = 10.0, NextLog = 0.0, SpeedSum = 0.0, Distance = 0.0;
     int SpeedN = 0;
@@ -491,6 +502,9 @@ int RunDrive(const FDriveArgs& A, const FEngineOptions& Engine)
     J["config"] = Config.SourcePath;
     J["route"] = RouteName;
     J["speed_asked_m_s"] = A.SpeedMS;
+    J["step"] = A.Step; // fast or reference: the same bits by design (the state hash), the path named here
+    J["dt_s"] = DtS;
+    J["farm"] = bFarm;
     J["gear"] = Gear;
     J["time_s"] = H.TimeS;
     J["distance_m"] = Distance;
@@ -629,7 +643,11 @@ void AddDriveCommand(CLI::App& App, std::vector<FCommand>& Commands, const FEngi
     D->footer("Reads -VehicleConfig=PATH (default Content/Simulation/tractor.json; --vehicle polaris reads polaris.json "
               "beside it), the map folder (--map), and -VehicleSurface=, -VehicleSoilClass=, -VehicleSoilTexture=. "
               "Outputs and their columns: Docs/Outputs.md.");
-    Commands.push_back({D, [&Engine] { return RunDrive(A, Engine); },
+    Commands.push_back({D, [D, &Engine] {
+                            A.bLogHzGiven = D->count("--log-hz") > 0;
+                            A.bRutScaleGiven = D->count("--rut-scale-cm") > 0;
+                            return RunDrive(A, Engine);
+                        },
                         {VehicleConfigUse(), "the soil class of every wheel, or auto (the mapped soil unit)",
                          "the surface template of every wheel, or mapped (as --surface)",
                          "the class of the texture group fine, medium or coarse for every wheel"}});

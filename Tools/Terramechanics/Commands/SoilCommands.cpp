@@ -3,9 +3,11 @@
 #include "Commands.h"
 #include "OptionChecks.h"
 #include "SoilLibraryFile.h"
+#include "TableOutputs.h"
 
 #include <cmath>
 #include <fmt/core.h>
+#include <nlohmann/json.hpp>
 #include <optional>
 
 namespace Acres::Cli
@@ -27,6 +29,7 @@ struct FSoilArgs
     double Wetness = 0.0;
     double RootCohesionPa = 0.0;
     bool bJson = false;
+    std::string Csv, PlotPath; ///< --csv, --plot (soil-table)
 };
 
 void AddSoilOptions(CLI::App* Sub, FSoilArgs& A, bool bWithWater)
@@ -41,6 +44,13 @@ void AddSoilOptions(CLI::App* Sub, FSoilArgs& A, bool bWithWater)
         Sub->add_option("--wetness", A.Wetness, "surface wetness xi [0..1]");
         Sub->add_option("--root-cohesion-pa", A.RootCohesionPa, "root cohesion c_R [Pa], 0 .. 50000");
         Sub->add_flag("--json", A.bJson, "one JSON object in SI");
+        Sub->add_option("--csv", A.Csv, "also write the state as a CSV of one row, the --json keys as its header");
+    }
+    else
+    {
+        Sub->add_flag("--json", A.bJson, "the table as one JSON object in SI (rows: the CSV's columns)");
+        Sub->add_option("--csv", A.Csv, "also write the table as a CSV in SI");
+        Sub->add_option("--plot", A.PlotPath, "also plot cohesion, cone index and rubber friction over theta (PNG)");
     }
     Sub->add_option("--density", A.DensityMgM3, "dry density [Mg/m^3]; default the firm density of the class");
 }
@@ -48,20 +58,15 @@ void AddSoilOptions(CLI::App* Sub, FSoilArgs& A, bool bWithWater)
 int RunSoilState(const FSoilArgs& A)
 {
     const FSoilClass& C = RequireClass(A.ClassId, "soil-state");
-    if (!A.Theta && !A.Se)
-        throw FUsageError("soil-state needs --theta X or --se X");
-    const double Rho = A.DensityMgM3 ? *A.DensityMgM3 * 1000.0 : C.FirmDensityKgM3;
-    if (A.Se && !(std::isfinite(*A.Se) && *A.Se >= 0.0 && *A.Se <= 1.0))
-        throw FUsageError(fmt::format("--se = {}: must be a finite effective saturation in 0 .. 1", *A.Se));
-    const double Theta = A.Theta ? *A.Theta : ThetaAtSaturation(C, *A.Se, Rho);
-    if (auto Error = CheckSoilInputs(Theta, Rho, A.Wetness, A.RootCohesionPa))
-        throw FUsageError(*Error);
-    if (A.Theta)
-        CheckTheta("--theta", Theta, C, Rho); // plausibility: residual .. saturated (OptionChecks.h)
-    const FSoilState S = SoilStateAt(C, Theta, Rho, A.Wetness, A.RootCohesionPa);
+    const FSoilState S = CheckedSoilState(C, A.Theta, A.Se, A.DensityMgM3, A.Wetness, A.RootCohesionPa);
+    auto Files = [&] {
+        if (!A.Csv.empty())
+            WriteOutput(A.Csv, JsonObjectCsv(Tools::SoilStateJson(S)), A.bJson ? stderr : stdout);
+    };
     if (A.bJson)
     {
         fmt::print("{}\n", Tools::SoilStateJson(S).dump(2));
+        Files();
         return 0;
     }
     fmt::print("Soil state: {} ({})\n", C.Name, C.Id);
@@ -100,6 +105,7 @@ int RunSoilState(const FSoilArgs& A)
     Row("bulldozing share beta", S.BulldozingShare, "-", 3);
     Row("field capacity (33 kPa, firm)", FieldCapacityTheta(C), "m^3/m^3", 4);
     Row("wilting point (1500 kPa, firm)", WiltingTheta(C), "m^3/m^3", 4);
+    Files();
     return 0;
 }
 
@@ -113,18 +119,61 @@ int RunSoilTable(const FSoilArgs& A, int Steps)
         throw FUsageError(fmt::format("--steps = {}: must be 1 .. 1000", Steps));
     const double ThetaWp = SoilThetaAtSuction(C, WiltingSuctionPa, Rho);
     const double ThetaSat = SaturatedThetaAtDensity(C, std::clamp(Rho, 0.7 * C.LooseDensityKgM3, C.MaxDensityKgM3));
-    fmt::print("{} ({}) at {:.3f} Mg/m^3, from the wilting point to saturation\n", C.Name, C.Id, Rho / 1000.0);
-    fmt::print("{:>7} {:>6} {:>8} {:>6} {:>10} {:>10} {:>7} {:>5}\n", "theta", "S_e", "c", "phi", "k_c", "k_phi", "CI",
-               "mu_r");
-    fmt::print("{:>7} {:>6} {:>8} {:>6} {:>10} {:>10} {:>7} {:>5}\n", "m3/m3", "-", "kPa", "deg", "kN/m^n+1",
-               "kN/m^n+2", "MPa", "-");
+    // The rows in SI: the columns of --csv and the keys of --json's rows.
+    const std::vector<std::string> Columns = {"theta", "se", "cohesion_pa", "friction_deg", "kc", "kphi",
+                                              "cone_index_pa", "rubber_friction"};
+    std::vector<std::vector<double>> Rows;
     for (int I = 0; I <= Steps; ++I)
     {
         const double Theta = ThetaWp + (ThetaSat - ThetaWp) * I / Steps;
         const FSoilState S = SoilStateAt(C, Theta, Rho);
-        fmt::print("{:7.4f} {:6.3f} {:8.1f} {:6.1f} {:10.1f} {:10.0f} {:7.2f} {:5.2f}\n", Theta, S.EffectiveSaturation,
-                   S.CohesionPa / 1000.0, S.FrictionDeg, S.BekkerKc / 1000.0, S.BekkerKphi / 1000.0,
-                   S.ConeIndexPa / 1e6, S.RubberFriction);
+        Rows.push_back({Theta, S.EffectiveSaturation, S.CohesionPa, S.FrictionDeg, S.BekkerKc, S.BekkerKphi,
+                        S.ConeIndexPa, S.RubberFriction});
+    }
+    std::FILE* Info = A.bJson ? stderr : stdout;
+    if (A.bJson)
+    {
+        nlohmann::json J{{"class", C.Id}, {"density_kg_m3", Rho}, {"theta_wilting", ThetaWp},
+                         {"theta_saturated", ThetaSat}, {"rows", nlohmann::json::array()}};
+        for (const std::vector<double>& R : Rows)
+        {
+            nlohmann::json Row;
+            for (size_t K = 0; K < Columns.size(); ++K)
+                Row[Columns[K]] = R[K];
+            J["rows"].push_back(Row);
+        }
+        fmt::print("{}\n", J.dump(2));
+    }
+    else
+    {
+        fmt::print("{} ({}) at {:.3f} Mg/m^3, from the wilting point to saturation\n", C.Name, C.Id, Rho / 1000.0);
+        fmt::print("{:>7} {:>6} {:>8} {:>6} {:>10} {:>10} {:>7} {:>5}\n", "theta", "S_e", "c", "phi", "k_c", "k_phi",
+                   "CI", "mu_r");
+        fmt::print("{:>7} {:>6} {:>8} {:>6} {:>10} {:>10} {:>7} {:>5}\n", "m3/m3", "-", "kPa", "deg", "kN/m^n+1",
+                   "kN/m^n+2", "MPa", "-");
+        for (const std::vector<double>& R : Rows)
+            fmt::print("{:7.4f} {:6.3f} {:8.1f} {:6.1f} {:10.1f} {:10.0f} {:7.2f} {:5.2f}\n", R[0], R[1], R[2] / 1000.0,
+                       R[3], R[4] / 1000.0, R[5] / 1000.0, R[6] / 1e6, R[7]);
+    }
+    if (!A.Csv.empty())
+        WriteOutput(A.Csv, TableCsv(Columns, Rows), Info);
+    if (!A.PlotPath.empty())
+    {
+        // Cohesion and cone index in kPa on a log scale on the left (c of tens of kPa, CI of hundreds to thousands),
+        // the rubber friction on the right; the key below the chart, off the curves.
+        std::vector<std::vector<double>> Plotted;
+        for (const std::vector<double>& R : Rows)
+            Plotted.push_back({R[0], R[2] / 1000.0, R[6] / 1000.0, R[7]});
+        Tools::FPlot Plot;
+        Plot.Title = fmt::format("{} ({}) at {:.3f} Mg/m^3, wilting point to saturation", C.Name, C.Id, Rho / 1000.0);
+        Plot.XLabel = "water content theta [m^3/m^3]";
+        Plot.YLabel = "cohesion c, cone index CI [kPa] (log scale)";
+        Plot.Y2Label = "rubber friction mu_r [-]";
+        Plot.Series = {{"cohesion c [kPa]", 1, 2, "linespoints lw 2 pt 7", "x1y1", ""},
+                       {"cone index CI [kPa]", 1, 3, "linespoints lw 2 pt 5", "x1y1", ""},
+                       {"rubber friction mu_r (right)", 1, 4, "linespoints lw 2 pt 6 dt 2", "x1y2", ""}};
+        Plot.Extra = "set logscale y\nset y2range [0:*]\nset key outside bottom center horizontal";
+        PlotTable(A.PlotPath, Plot, {"theta", "cohesion_kpa", "cone_index_kpa", "rubber_friction"}, Plotted, Info);
     }
     return 0;
 }

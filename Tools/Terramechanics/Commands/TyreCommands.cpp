@@ -5,6 +5,7 @@
 #include "Commands.h"
 #include "OptionChecks.h"
 #include "ToolConfig.h"
+#include "TableOutputs.h"
 #include "TyreRun.h"
 
 #include <cmath>
@@ -22,7 +23,8 @@ struct FTyreArgs
     std::optional<double> Theta, DensityMgM3, LoadN, RadiusM, WidthM, InflationKpa, CarcassKpa, AspectRatio, LugHeightM,
         LugAreaRatio, TreadKM, Hysteresis, MaxSinkageM;
     double RutM = 0.0, SlipLag = 0.0, Wetness = 0.0, RootCohesionPa = 0.0;
-    bool bJson = false;
+    bool bJson = false, bAxleGiven = false;
+    std::string Csv, PlotPath;
 };
 
 struct FHardArgs
@@ -31,6 +33,7 @@ struct FHardArgs
     double Wetness = 0.0;
     double LoadN = 10000.0;
     bool bJson = false;
+    std::string Csv, PlotPath;
 };
 
 double RequireFinite(const char* Name, double V, double Min, double Max, const char* Unit)
@@ -41,6 +44,8 @@ double RequireFinite(const char* Name, double V, double Min, double Max, const c
 int RunTyre(const FTyreArgs& A, const FEngineOptions& Engine)
 {
     // The computation is TyreRun.h, shared with the Python module acres.
+    if (A.bAxleGiven && A.Vehicle.empty())
+        throw FUsageError("tyre: --axle " + A.Axle + " chooses the tyre of a vehicle: give --vehicle maxxum|polaris");
     Tools::FTyreRequest Q;
     Q.ClassId = ResolveClassId(A.ClassId, Engine, "tyre"), Q.Vehicle = A.Vehicle, Q.Axle = A.Axle, Q.ConfigPath = Engine.VehicleConfig;
     Q.Theta = A.Theta, Q.DensityMgM3 = A.DensityMgM3, Q.LoadN = A.LoadN, Q.RadiusM = A.RadiusM, Q.WidthM = A.WidthM;
@@ -63,9 +68,31 @@ int RunTyre(const FTyreArgs& A, const FEngineOptions& Engine)
     const FTyreContact& Ct = R.Contact;
     const FTyreDeflection& Hard = R.Hard;
     const double N = R.LoadN, Bn = R.MobilityNumber;
+    std::FILE* Info = A.bJson ? stderr : stdout;
+    // The slip table: the CSV's rows and the plot's points.
+    const std::vector<std::string> Columns = {"slip", "traction_ratio", "brixius_net_traction_ratio"};
+    std::vector<std::vector<double>> Rows;
+    for (size_t I = 0; I < R.Slips.size(); ++I)
+        Rows.push_back({R.Slips[I], R.Ratios[I], R.Brixius[I]});
+    auto Files = [&] {
+        if (!A.Csv.empty())
+            WriteOutput(A.Csv, TableCsv(Columns, Rows), Info);
+        if (!A.PlotPath.empty())
+        {
+            Tools::FPlot Plot;
+            Plot.Title = fmt::format("Tyre r {:.3f} m, b {:.3f} m, {:.0f} kPa, {:.1f} kN on {} at theta {:.3f}",
+                                     T.RadiusM, T.WidthM, T.InflationPa / 1e3, N / 1e3, C->Id, S.Theta);
+            Plot.XLabel = "slip";
+            Plot.YLabel = "traction / load";
+            Plot.Series = {{"model F_s/N", 1, 2, "linespoints lw 2 pt 7", "x1y1", ""},
+                           {"Brixius NT/W (ASABE D497.7)", 1, 3, "linespoints lw 2 pt 5 dt 2", "x1y1", ""}};
+            PlotTable(A.PlotPath, Plot, Columns, Rows, Info);
+        }
+    };
     if (A.bJson)
     {
         fmt::print("{}\n", Tools::TyreJson(R).dump(2));
+        Files();
         return 0;
     }
     fmt::print("Tyre r {:.4f} m, b {:.3f} m, p_i {:.0f} kPa on {} at theta {:.4f} (S_e {:.3f}), {:.3f} Mg/m^3\n",
@@ -100,6 +127,7 @@ int RunTyre(const FTyreArgs& A, const FEngineOptions& Engine)
     fmt::print("  {:>6} {:>10} {:>14}\n", "slip", "F_s/N", "Brixius NT/W");
     for (size_t I = 0; I < 4; ++I)
         fmt::print("  {:>6.2f} {:>10.3f} {:>14.3f}\n", R.Slips[I], R.Ratios[I], R.Brixius[I]);
+    Files();
     return 0;
 }
 
@@ -124,6 +152,7 @@ int RunHard(FHardArgs A, const FEngineOptions& Engine)
     const double Mu = HardSurfaceFriction(T->Friction, T->WetToDryRatio, A.Wetness);
     const double Ks = Config.Vehicle.HardSlipStiffness;
     nlohmann::json Curve = nlohmann::json::array();
+    std::vector<std::vector<double>> Rows;
     if (!A.bJson)
     {
         fmt::print("{}: dry friction {:.3f}, wet-to-dry {:.3f}, wetness {:.2f}: mu = {:.3f}, rolling {:.3f}\n",
@@ -135,6 +164,7 @@ int RunHard(FHardArgs A, const FEngineOptions& Engine)
         const double S = I * 0.025;
         const double F = HardSurfaceForce(Mu, A.LoadN, S, Ks);
         Curve.push_back({{"slip", S}, {"force_n", F}});
+        Rows.push_back({S, F, Mu * A.LoadN > 0 ? F / (Mu * A.LoadN) : 0.0});
         if (!A.bJson)
             fmt::print("  {:>6.3f} {:>10.1f} {:>8.3f}\n", S, F, Mu * A.LoadN > 0 ? F / (Mu * A.LoadN) : 0.0);
     }
@@ -144,6 +174,20 @@ int RunHard(FHardArgs A, const FEngineOptions& Engine)
                          {"wet_to_dry_ratio", T->WetToDryRatio}, {"rolling", T->Rolling}, {"load_n", A.LoadN},
                          {"slip_stiffness", Ks}, {"curve", Curve}};
         fmt::print("{}\n", J.dump(2));
+    }
+    std::FILE* Info = A.bJson ? stderr : stdout;
+    const std::vector<std::string> Columns = {"slip", "force_n", "force_over_mu_n"};
+    if (!A.Csv.empty())
+        WriteOutput(A.Csv, TableCsv(Columns, Rows), Info);
+    if (!A.PlotPath.empty())
+    {
+        Tools::FPlot Plot;
+        Plot.Title = fmt::format("{}: wetness {:.2f}, mu {:.3f}, load {:.0f} N", T->Name, A.Wetness, Mu, A.LoadN);
+        Plot.XLabel = "slip";
+        Plot.YLabel = "force F_s [N]";
+        Plot.Series = {{"F_s", 1, 2, "linespoints lw 2 pt 7", "x1y1", ""}};
+        Plot.Extra = "set yrange [0:*]";
+        PlotTable(A.PlotPath, Plot, Columns, Rows, Info);
     }
     return 0;
 }
@@ -174,7 +218,12 @@ void AddTyreCommands(CLI::App& App, std::vector<FCommand>& Commands, const FEngi
     Tyre->add_option("--wetness", TA.Wetness, "surface wetness [0 .. 1]");
     Tyre->add_option("--root-cohesion-pa", TA.RootCohesionPa, "root cohesion [Pa]");
     Tyre->add_flag("--json", TA.bJson, "one JSON object in SI");
-    Commands.push_back({Tyre, [&Engine] { return RunTyre(TA, Engine); },
+    Tyre->add_option("--csv", TA.Csv, "also write the slip table (slip, F_s/N, Brixius NT/W) as a CSV");
+    Tyre->add_option("--plot", TA.PlotPath, "also plot the slip table, model against Brixius (PNG)");
+    Commands.push_back({Tyre, [&Engine, Tyre] {
+                            TA.bAxleGiven = Tyre->count("--axle") > 0;
+                            return RunTyre(TA, Engine);
+                        },
                         {"with --vehicle: " + VehicleConfigUse(), "the soil class (as --class; auto has no meaning here)",
                          "", "the class of the texture group fine, medium or coarse (as --class)"}});
 
@@ -184,6 +233,8 @@ void AddTyreCommands(CLI::App& App, std::vector<FCommand>& Commands, const FEngi
     Hard->add_option("--wetness", HA.Wetness, "surface wetness [0 .. 1]");
     Hard->add_option("--load-n", HA.LoadN, "wheel load [N] (10000)");
     Hard->add_flag("--json", HA.bJson, "one JSON object");
+    Hard->add_option("--csv", HA.Csv, "also write the curve (slip, F_s, F_s/muN) as a CSV");
+    Hard->add_option("--plot", HA.PlotPath, "also plot the force over the slip (PNG)");
     Commands.push_back({Hard, [&Engine] { return RunHard(HA, Engine); },
                         {"the surface templates of tractor.json (default Content/Simulation/tractor.json)", "",
                          "the hard surface template (as --surface)", ""}});

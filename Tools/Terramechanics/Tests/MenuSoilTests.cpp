@@ -19,6 +19,8 @@
 using namespace Acres;
 using namespace Acres::Host;
 
+using Acres::Tests::HasError;
+
 namespace
 {
 std::string ShippedText()
@@ -32,14 +34,6 @@ FConfigResult WithFields(const nlohmann::json& Fields)
     nlohmann::ordered_json J = nlohmann::ordered_json::parse(ShippedText());
     J["fields"] = Fields;
     return ParseVehicleConfig(J.dump(), "tractor.json");
-}
-
-bool HasError(const FConfigResult& R, const std::string& Text)
-{
-    for (const std::string& E : R.Errors)
-        if (E.find(Text) != std::string::npos)
-            return true;
-    return false;
 }
 
 const FMapFiles& Acre() { return Acres::Tests::ShippedAcre(); }

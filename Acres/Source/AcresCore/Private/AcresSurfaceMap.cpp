@@ -206,27 +206,38 @@ void FSurfaceMap::BuildTable(FBucketTable& Table, const std::vector<uint32_t>& O
         }
     }
     // Buckets answered without a search: empty ones, and those inside the first rectangle of their list.
-    Table.Uniform.assign(Count, -2);
-    for (size_t B = 0; B < Count; ++B)
+    // Whether a polygon is an axis-aligned rectangle is a property of the polygon: found once, not per bucket.
+    std::vector<unsigned char> bAxisRectangle(Items.size(), 0);
+    for (size_t I = 0; I < Items.size(); ++I)
     {
-        if (Table.Start[B] == Table.Start[B + 1])
-        {
-            Table.Uniform[B] = -1;
-            continue;
-        }
-        const FSurfacePolygon& P = Items[Table.Items[Table.Start[B]]];
-        const double X0 = OriginX + static_cast<double>(B % static_cast<size_t>(Columns)) * BucketM;
-        const double Y0 = OriginY + static_cast<double>(B / static_cast<size_t>(Columns)) * BucketM;
-        bool bRectangle = P.Points.size() == 4;
+        const std::vector<FPoint2>& Points = Items[I].Points;
+        bool bRectangle = Points.size() == 4;
         for (size_t K = 0; bRectangle && K < 4; ++K)
         {
-            const FPoint2& A = P.Points[K];
-            const FPoint2& C = P.Points[(K + 1) % 4];
+            const FPoint2& A = Points[K];
+            const FPoint2& C = Points[(K + 1) % 4];
             bRectangle = A.X == C.X || A.Y == C.Y;
         }
-        if (bRectangle && P.MinX <= X0 && P.MaxX >= X0 + BucketM && P.MinY <= Y0 && P.MaxY >= Y0 + BucketM)
-            Table.Uniform[B] = Table.Items[Table.Start[B]];
+        bAxisRectangle[I] = bRectangle ? 1 : 0;
     }
+    Table.Uniform.assign(Count, -2);
+    for (int64_t R = 0; R < Rows; ++R)
+        for (int64_t C = 0; C < Columns; ++C)
+        {
+            const size_t B = static_cast<size_t>(R * Columns + C);
+            if (Table.Start[B] == Table.Start[B + 1])
+            {
+                Table.Uniform[B] = -1;
+                continue;
+            }
+            const uint16_t First = Table.Items[Table.Start[B]];
+            const FSurfacePolygon& P = Items[First];
+            const double X0 = OriginX + static_cast<double>(C) * BucketM;
+            const double Y0 = OriginY + static_cast<double>(R) * BucketM;
+            if (bAxisRectangle[First] && P.MinX <= X0 && P.MaxX >= X0 + BucketM && P.MinY <= Y0 &&
+                P.MaxY >= Y0 + BucketM)
+                Table.Uniform[B] = First;
+        }
 }
 
 int64_t FSurfaceMap::BucketIndex(double X, double Y) const

@@ -286,14 +286,16 @@ bool MakeFarmOfMap(const FVehicleConfig& Config, const FMapFiles& Map, const FSo
     L.Height = static_cast<uint32_t>(std::ceil(MaxY / WaterCellM));
     // The deepest rut a vehicle sharing this soil block can make: min(0.35, 0.65 z_max) (the loader's check).
     L.MaxRutDepthM = std::max(RutAfterPass(0.0, std::max(Config.Vehicle.MaxSinkageM, Config.Soil.MaxSinkageM)), 1e-3);
+    // The class templates once for the whole grid, not by name per cell sample (two thirds of a drive's start-up).
+    const FClassTemplates Templates = MappedTemplates(Config);
     L.ClassAt = [&](double X, double Y) -> const FSoilClass* {
-        const FSurfaceSelection S = SampleSurface(Config, FSurfaceChoice{}, Source, X, Y);
+        const FSurfaceSelection S = SampleSurface(Config, Templates, FSurfaceChoice{}, Source, X, Y);
         if (!S.Template || !S.Template->bDeformable)
             return nullptr;
         return SoilLibraryClassAt(Soil, X, Y).Class;
     };
     L.TrafficCompactionAt = [&](double X, double Y) {
-        const FSurfaceSelection S = SampleSurface(Config, FSurfaceChoice{}, Source, X, Y);
+        const FSurfaceSelection S = SampleSurface(Config, Templates, FSurfaceChoice{}, Source, X, Y);
         return S.Template ? S.Template->TrafficCompaction : 0.0;
     };
     return Farm.Init(L, Error);

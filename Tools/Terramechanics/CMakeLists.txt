@@ -35,6 +35,7 @@ if(ACRES_BUILD_TESTS)
   find_package(GTest REQUIRED)
   add_executable(physics_tests
     physics_tests.cpp
+    TestShards.cpp
     Tests/AcreMapTests.cpp
     Tests/AcresConfigTests.cpp
     Tests/AcresEngineBoundaryTests.cpp

@@ -34,8 +34,10 @@ jobs=$(nproc 2>/dev/null || echo 2)
 generator=""
 command -v ninja >/dev/null 2>&1 && generator="-G Ninja"
 if [ ! -f "$build/CMakeCache.txt" ]; then
+  # -g1: line tables only (stack traces keep files and lines); GCC emits the same machine code as with -g.
   # shellcheck disable=SC2086
-  cmake -S "$root" -B "$build" $generator -DCMAKE_BUILD_TYPE=RelWithDebInfo "$@"
+  cmake -S "$root" -B "$build" $generator -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+    "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O2 -g1 -DNDEBUG" "$@"
 elif [ $# -gt 0 ]; then
   cmake -S "$root" -B "$build" "$@"
 fi

@@ -5,11 +5,14 @@
 #include "AcresConfig.h"
 #include "AcresFileIO.h"
 #include "SoilLibraryFile.h"
+#include "TestShards.h"
 #include "TestSupport.h"
 
 #include <cstdio>
 #include <cstring>
+#include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <gtest/gtest.h>
 #include <string>
 #include <unistd.h>
@@ -66,6 +69,8 @@ int main(int Argc, char** Argv)
             return 0;
         }
     }
+    if (Acres::Tests::ShouldRunAsShards(Argc))
+        return Acres::Tests::RunAsShards(Argv[0]); // one GoogleTest shard per core (TestShards.h)
     testing::InitGoogleTest(&Argc, Argv);
     const int Result = RUN_ALL_TESTS();
     std::error_code Ec; // the tests' outputs (TestOutDir): nothing of a run stays behind
@@ -80,6 +85,12 @@ int main(int Argc, char** Argv)
     const testing::UnitTest& Unit = *testing::UnitTest::GetInstance();
     const int Failed = Unit.failed_test_count();
     std::fflush(stdout);
+    if (const char* ResultPath = std::getenv("ACRES_TEST_SHARD_RESULT"))
+    {
+        // A shard of RunAsShards: the counts go to the parent, which prints the one summary line.
+        std::ofstream(ResultPath) << Unit.successful_test_count() << ' ' << Failed << '\n';
+        return (Failed > 0 || Result != 0) ? 1 : 0;
+    }
     std::printf("%d passed, %d failed\n", Unit.successful_test_count(), Failed);
     return (Failed > 0 || Result != 0) ? 1 : 0;
 }

@@ -133,12 +133,12 @@ std::string ConfigErrors(const std::string& Text)
 }
 
 // A small farm of silt loam: 8 x 8 cells of 4 m from the origin.
-FAcresFarmRuntime SmallFarm(double MaxRutDepthM = MaxRutDepthM)
+FAcresFarmRuntime SmallFarm(double RutLimitM = MaxRutDepthM)
 {
     FFarmLayout L;
     L.Width = 8;
     L.Height = 8;
-    L.MaxRutDepthM = MaxRutDepthM;
+    L.MaxRutDepthM = RutLimitM;
     const FSoilClass* Silt = FindSoilClass("silt_loam");
     L.ClassAt = [Silt](double, double) { return Silt; };
     FAcresFarmRuntime Farm;

@@ -15,6 +15,8 @@ add_library(AcresCore STATIC
   Private/AcresVehicleRuntime.cpp
   Private/AcresVehicleStep.cpp
   Private/AcresWheelGround.cpp
+  Private/Platform/AcresPlatformFilePosix.cpp   # compiles to nothing on Windows
+  Private/Platform/AcresPlatformFileWindows.cpp # compiles to nothing elsewhere
 )
 target_include_directories(AcresCore PUBLIC Public)
 target_link_libraries(AcresCore PRIVATE acres_warnings nlohmann_json::nlohmann_json)

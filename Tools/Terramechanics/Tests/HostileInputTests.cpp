@@ -296,8 +296,12 @@ TEST(HostileSave, StaleTemporaryFilesOfOurPatternAreRemoved)
 {
     const std::string Dir = TempDir("stale");
     const std::string Save = Dir + "/state.frm";
-    const std::string Stale = Dir + "/.state.frm.acres-tmp-AbC123", Fresh = Dir + "/.state.frm.acres-tmp-XyZ789";
-    const std::string Other = Dir + "/.other.frm.acres-tmp-AbC123";
+    const auto TempOf = [](const std::string& Target, const std::string& Random) {
+        const std::string Pattern = AtomicTempPattern(Target);
+        return Pattern.substr(0, Pattern.size() - 6) + Random;
+    };
+    const std::string Stale = TempOf(Save, "AbC123"), Fresh = TempOf(Save, "XyZ789");
+    const std::string Other = TempOf(Dir + "/other.frm", "AbC123");
     for (const std::string& P : {Stale, Fresh, Other})
         std::ofstream(P) << "left by a killed save";
     const utimbuf Old{std::time(nullptr) - 3600, std::time(nullptr) - 3600};
@@ -310,7 +314,7 @@ TEST(HostileSave, StaleTemporaryFilesOfOurPatternAreRemoved)
     EXPECT_TRUE(fs::exists(Other)) << "another target's temporary files are not ours to remove";
     size_t Files = 0;
     for (const auto& E : fs::directory_iterator(Dir))
-        Files += E.path().filename().string().find("acres-tmp") != std::string::npos;
+        Files += E.path().filename().string().rfind(".acres-", 0) == 0;
     EXPECT_EQ(Files, 2u); // the fresh one and the other target's: the save left none of its own
     fs::remove_all(Dir);
 }
@@ -341,9 +345,11 @@ TEST(HostileSave, ASecondWriterWaitsForTheLockOrSaysItLost)
     const std::string Save = Dir + "/state.frm";
     std::string Error;
     ASSERT_TRUE(WriteFileAtomic(Save, "first", Error)) << Error;
-    const int Held = ::open(Dir.c_str(), O_RDONLY | O_DIRECTORY);
+    const int Held = ::open(Save.c_str(), O_WRONLY);
     ASSERT_GE(Held, 0);
-    ASSERT_EQ(::flock(Held, LOCK_EX), 0); // another writer holds the lock
+    struct flock WriteLock{};
+    WriteLock.l_type = F_WRLCK; // the whole file
+    ASSERT_EQ(::fcntl(Held, F_OFD_SETLK, &WriteLock), 0); // another writer holds the lock
     EXPECT_FALSE(WriteFileAtomic(Save, "second", Error, 0.2));
     EXPECT_NE(Error.find("lost"), std::string::npos) << Error;
     EXPECT_EQ(ReadAll(Save), "first");

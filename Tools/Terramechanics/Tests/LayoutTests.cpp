@@ -57,9 +57,12 @@ TEST(EngineFree, NoEngineHeader)
             const bool bProject = H.rfind("Acres", 0) == 0;
             const bool bStandard = H.find('.') == std::string::npos && H.find('/') == std::string::npos;
             const bool bPosix = H == "fcntl.h" || H == "unistd.h" || H == "sys/stat.h" || H == "sys/file.h"; // flock
+            // The Windows file layer (AcresPlatformFile.h) is the one file that includes the Windows API.
+            const bool bWindows = H == "windows.h" && Entry.path().filename() == "AcresPlatformFileWindows.cpp";
+            const bool bPlatformInterface = H == "../AcresPlatformFile.h";
             const bool bJson = H == "nlohmann/json.hpp";
             const bool bIntrinsics = H == "emmintrin.h"; // the compiler's SSE2 intrinsics (the rut footprint)
-            EXPECT_TRUE(bProject || bStandard || bPosix || bJson || bIntrinsics) << Entry.path() << " includes " << H;
+            EXPECT_TRUE(bProject || bStandard || bPosix || bWindows || bPlatformInterface || bJson || bIntrinsics) << Entry.path() << " includes " << H;
             if (bJson)
             {
                 EXPECT_NE(Entry.path().filename().string().find("Config"), std::string::npos)

@@ -1,90 +1,151 @@
 #include "AcresFileIO.h"
 
+#include "AcresPlatformFile.h"
+
 #include <cerrno>
 #include <chrono>
 #include <cstdio>
-#include <cstdlib>
 #include <cstring>
-#include <fcntl.h>
 #include <filesystem>
 #include <fstream>
+#include <functional>
+#include <random>
 #include <sstream>
-#include <sys/file.h>
-#include <sys/stat.h>
+#include <string_view>
 #include <thread>
-#include <unistd.h>
 #include <vector>
 
 namespace Acres
 {
 namespace
 {
+namespace PF = PlatformFile;
+
+#if defined(_WIN32)
+constexpr const char* Separators = "/\\";
+#else
+constexpr const char* Separators = "/";
+#endif
+
 std::string FolderOf(const std::string& Path)
 {
-    const std::string::size_type Slash = Path.find_last_of('/');
+    const std::string::size_type Slash = Path.find_last_of(Separators);
     return Slash == std::string::npos ? "." : (Slash == 0 ? "/" : Path.substr(0, Slash));
 }
 
 std::string BaseOf(const std::string& Path)
 {
-    const std::string::size_type Slash = Path.find_last_of('/');
+    const std::string::size_type Slash = Path.find_last_of(Separators);
     return Slash == std::string::npos ? Path : Path.substr(Slash + 1);
 }
 
+// ".acres-HHHHHHHH-": the start of every temporary name of one target. HHHHHHHH is a hash of the target's name, so a
+// temporary name is 22 characters whatever the target's length (a name at the system's limit still saves) and a save
+// removes only its own target's stale temporary files.
+std::string TempPrefix(const std::string& Path)
+{
+    const std::string Base = BaseOf(Path);
+    char Hex[9];
+    std::snprintf(Hex, sizeof(Hex), "%08x",
+                  static_cast<unsigned>(std::hash<std::string_view>{}(Base) & 0xFFFFFFFFu));
+    return ".acres-" + std::string(Hex) + "-";
+}
+constexpr std::size_t RandomChars = 6;
+
+std::string KindName(PF::EKind Kind)
+{
+    switch (Kind)
+    {
+    case PF::EKind::Folder:
+        return "a folder";
+    case PF::EKind::Fifo:
+        return "a FIFO";
+    case PF::EKind::CharDevice:
+        return "a character device";
+    case PF::EKind::BlockDevice:
+        return "a block device";
+    default:
+        return "a special file";
+    }
+}
+
 // A temporary file is "stale" when no save holds it: older than a minute (a save writes its temporary file and
-// renames it within that time; the lock keeps two saves of one target apart).
+// renames it within that time). A folder that cannot be listed is not cleaned, and the save goes on.
 void RemoveStaleTemps(const std::string& Path)
 {
     const std::string Folder = FolderOf(Path);
-    const std::string Prefix = "." + BaseOf(Path) + ".acres-tmp-";
+    const std::string Prefix = TempPrefix(Path);
     std::vector<std::string> Stale;
-    const auto Now = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
     std::error_code Ec;
-    for (const auto& E : std::filesystem::directory_iterator(Folder, Ec))
+    for (std::filesystem::directory_iterator It(Folder, Ec), End; !Ec && It != End; It.increment(Ec))
     {
-        const std::string Name = E.path().filename().string();
-        if (Name.size() != Prefix.size() + 6 || Name.compare(0, Prefix.size(), Prefix) != 0)
+        const std::string Name = It->path().filename().string();
+        if (Name.size() != Prefix.size() + RandomChars || Name.compare(0, Prefix.size(), Prefix) != 0)
             continue;
         const std::string Full = Folder + "/" + Name;
-        struct stat St{};
-        if (::lstat(Full.c_str(), &St) == 0 && S_ISREG(St.st_mode) && Now - St.st_mtime > 60)
+        if (PF::AgeS(Full) > 60.0)
             Stale.push_back(Full);
     }
     for (const std::string& S : Stale)
-        ::unlink(S.c_str());
+        PF::Remove(S);
 }
 
-// flock on the target's folder, waiting up to WaitS: saves into one folder take turns (a lock on the target itself
-// would not do: the rename replaces its inode; a lock file would litter the folder). -1 with a message when the lock
-// is not taken.
-int TakeLock(const std::string& Path, double WaitS, std::string& Error)
+// The target's lock, waiting up to WaitS: two saves of one file take turns. The lock is on the target itself, open
+// for writing (PlatformFile::TryLockTarget), so that only a user who can write the target can hold it; a new target
+// has no old file to protect and needs none (the rename is still atomic). False with a message when not taken.
+bool TakeLock(const std::string& Path, double WaitS, PF::FFile& Lock, std::string& Error)
 {
-    const std::string Lock = FolderOf(Path);
-    const int Fd = ::open(Lock.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
-    if (Fd < 0)
-    {
-        Error = Path + ": cannot open its folder " + Lock + ": " + std::strerror(errno);
-        return -1;
-    }
     const auto Until = std::chrono::steady_clock::now() + std::chrono::duration<double>(WaitS);
-    while (::flock(Fd, LOCK_EX | LOCK_NB) != 0)
+    for (;;)
     {
-        if (errno != EWOULDBLOCK && errno != EINTR)
+        std::string Why;
+        switch (PF::TryLockTarget(Path, Lock, Why))
         {
-            Error = Lock + ": cannot lock: " + std::strerror(errno);
-            ::close(Fd);
-            return -1;
+        case PF::ELock::NoTarget:
+            return true;
+        case PF::ELock::Failed:
+            Error = Path + ": " + Why + " (the old file is kept)";
+            return false;
+        case PF::ELock::Taken:
+            if (PF::LockIsOnTarget(Lock, Path))
+                return true;
+            PF::Close(Lock, Why); // another save replaced the file meanwhile: lock the new one
+            continue;
+        case PF::ELock::Busy:
+            break;
         }
         if (std::chrono::steady_clock::now() >= Until)
         {
             Error = Path + ": another save of this file held its lock for " + std::to_string(static_cast<int>(WaitS)) +
                     " s; this save lost and wrote nothing";
-            ::close(Fd);
-            return -1;
+            return false;
         }
         std::this_thread::sleep_for(std::chrono::milliseconds(20));
     }
-    return Fd;
+}
+
+// A fresh temporary file beside the target: exclusive creation (never an existing file or a link) under a random name.
+bool CreateTemp(const std::string& Path, PF::FFile& File, std::string& Temp, std::string& Error)
+{
+    static constexpr char Alphabet[] = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789";
+    std::random_device Seed;
+    std::mt19937 Random(Seed());
+    std::uniform_int_distribution<std::size_t> Pick(0, sizeof(Alphabet) - 2);
+    const std::string Start = FolderOf(Path) + "/" + TempPrefix(Path);
+    std::string Why;
+    for (int Try = 0; Try < 100; ++Try)
+    {
+        Temp = Start;
+        for (std::size_t I = 0; I < RandomChars; ++I)
+            Temp.push_back(Alphabet[Pick(Random)]);
+        bool bExists = false;
+        if (PF::CreateNew(Temp, File, bExists, Why))
+            return true;
+        if (!bExists)
+            break;
+    }
+    Error = Path + ": cannot create a temporary file in " + FolderOf(Path) + ": " + Why + " (the old file is kept)";
+    return false;
 }
 } // namespace
 
@@ -108,109 +169,72 @@ std::optional<std::string> ReadWholeFile(const std::string& Path, std::string& E
 
 std::string AtomicTempPattern(const std::string& Path)
 {
-    return FolderOf(Path) + "/." + BaseOf(Path) + ".acres-tmp-XXXXXX";
+    return FolderOf(Path) + "/" + TempPrefix(Path) + std::string(RandomChars, 'X');
 }
 
 bool WriteFileAtomic(const std::string& Path, const std::string& Contents, std::string& Error, double LockWaitS)
 {
-    if (Path.empty() || Path.back() == '/')
+    if (Path.empty() || std::strchr(Separators, Path.back()) != nullptr)
     {
         Error = (Path.empty() ? std::string("(empty path)") : Path) + ": not a file name";
         return false;
     }
     // Only onto a regular file or a new name: never replace a device, a FIFO or a folder, never follow a link.
-    struct stat St{};
-    if (::lstat(Path.c_str(), &St) == 0)
+    PF::EKind Kind = PF::EKind::Missing;
+    std::string Why;
+    if (!PF::KindOf(Path, Kind, Why))
     {
-        if (S_ISLNK(St.st_mode))
-        {
-            Error = Path + ": is a symbolic link: refused (a save replaces only a regular file)";
-            return false;
-        }
-        if (!S_ISREG(St.st_mode))
-        {
-            Error = Path + ": is not a regular file (" +
-                    std::string(S_ISDIR(St.st_mode) ? "a folder" : S_ISFIFO(St.st_mode) ? "a FIFO"
-                                : S_ISCHR(St.st_mode)   ? "a character device"
-                                : S_ISBLK(St.st_mode)   ? "a block device"
-                                                        : "a special file") +
-                    "): refused";
-            return false;
-        }
-    }
-    else if (errno != ENOENT)
-    {
-        Error = Path + ": cannot check the target: " + std::strerror(errno);
+        Error = Path + ": cannot check the target: " + Why;
         return false;
     }
-    const int LockFd = TakeLock(Path, LockWaitS, Error);
-    if (LockFd < 0)
+    if (Kind == PF::EKind::Link)
+    {
+        Error = Path + ": is a symbolic link: refused (a save replaces only a regular file)";
+        return false;
+    }
+    if (Kind != PF::EKind::Regular && Kind != PF::EKind::Missing)
+    {
+        Error = Path + ": is not a regular file (" + KindName(Kind) + "): refused";
+        return false;
+    }
+    PF::FFile Lock;
+    if (!TakeLock(Path, LockWaitS, Lock, Error))
         return false;
     struct FUnlock
     {
-        int Fd;
-        ~FUnlock() { ::close(Fd); } // closing releases the flock
-    } Unlock{LockFd};
-    RemoveStaleTemps(Path);
-    std::string Temp = AtomicTempPattern(Path);
-    const int Fd = ::mkostemp(Temp.data(), O_CLOEXEC); // O_CREAT | O_EXCL, mode 0600, a fresh random name
-    if (Fd < 0)
-    {
-        Error = Path + ": cannot create a temporary file in " + FolderOf(Path) + ": " + std::strerror(errno);
-        return false;
-    }
-    ::fchmod(Fd, 0644); // mkstemp makes 0600; a save is readable like any file the tools write
-    const char* Data = Contents.data();
-    size_t Left = Contents.size();
-    while (Left > 0)
-    {
-        const ssize_t Written = ::write(Fd, Data, Left);
-        if (Written < 0)
+        PF::FFile& File;
+        ~FUnlock()
         {
-            if (errno == EINTR)
-                continue;
-            Error = Path + ": write failed: " + std::strerror(errno) + " (the old file is kept)";
-            ::close(Fd);
-            ::unlink(Temp.c_str());
-            return false;
+            std::string Ignored;
+            PF::Close(File, Ignored); // closing releases the lock
         }
-        Data += Written;
-        Left -= static_cast<size_t>(Written);
-    }
-    if (::fsync(Fd) != 0)
-    {
-        Error = Path + ": flush failed: " + std::strerror(errno) + " (the old file is kept)";
-        ::close(Fd);
-        ::unlink(Temp.c_str());
+    } Unlock{Lock};
+    RemoveStaleTemps(Path);
+    PF::FFile File;
+    std::string Temp;
+    if (!CreateTemp(Path, File, Temp, Error))
         return false;
-    }
-    if (::close(Fd) != 0)
-    {
-        Error = Path + ": flush failed: " + std::strerror(errno) + " (the old file is kept)";
-        ::unlink(Temp.c_str());
+    const auto Fail = [&](const std::string& What) {
+        std::string Ignored;
+        PF::Close(File, Ignored);
+        PF::Remove(Temp);
+        Error = Path + ": " + What + ": " + Why + " (the old file is kept)";
         return false;
-    }
+    };
+    if (!PF::WriteAll(File, Contents.data(), Contents.size(), Why))
+        return Fail("write failed");
+    if (!PF::FlushToDisk(File, Why) || !PF::Close(File, Why))
+        return Fail("flush failed");
     // The target may have changed since the check: check again just before the rename (the lock keeps our own
     // writers apart; this catches a link or a FIFO planted meanwhile).
-    if (::lstat(Path.c_str(), &St) == 0 && !S_ISREG(St.st_mode))
+    if (PF::KindOf(Path, Kind, Why) && Kind != PF::EKind::Regular && Kind != PF::EKind::Missing)
     {
-        Error = Path + ": became a link or a special file during the save: refused";
-        ::unlink(Temp.c_str());
-        return false;
+        Why = "refused";
+        return Fail("became a link or a special file during the save");
     }
-    if (::rename(Temp.c_str(), Path.c_str()) != 0)
-    {
-        Error = Path + ": rename failed: " + std::strerror(errno);
-        ::unlink(Temp.c_str());
-        return false;
-    }
-    // Make the rename itself durable.
-    const int DirFd = ::open(FolderOf(Path).c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
-    if (DirFd >= 0)
-    {
-        ::fsync(DirFd);
-        ::close(DirFd);
-    }
+    if (!PF::ReplaceWith(Temp, Path, Lock, Why))
+        return Fail("rename failed");
+    PF::SyncFolder(FolderOf(Path)); // make the rename itself durable
     return true;
 }
 } // namespace Acres

@@ -1,4 +1,4 @@
-// AcresFileIO.h: reading whole files and writing them atomically (temporary file, flush, fsync, rename).
+// AcresFileIO.h: reading whole files and writing them atomically (temporary file, flush, fsync, rename), portably.
 #pragma once
 
 #include <optional>
@@ -9,18 +9,24 @@ namespace Acres
 /// The whole file, or nullopt with a message in Error ("PATH: cannot open: REASON").
 std::optional<std::string> ReadWholeFile(const std::string& Path, std::string& Error);
 
-/// Writes Contents to Path so that a crash at any point leaves either the old file or the new one:
+/// Writes Contents to Path so that a crash at any point leaves either the old file or the new one, on POSIX and on
+/// Windows alike (the system calls are behind Private/AcresPlatformFile.h):
 ///   - the target must be a regular file or not exist yet (a FIFO, a device, a folder or a symlink to one of those
 ///     is refused; a symlink target is refused too, so that a planted link cannot redirect the save);
-///   - an advisory lock (flock) on the target's folder serialises writers: a second writer waits up to LockWaitS
-///     seconds for the first, then gives up with a message that it lost;
-///   - temporary files of this pattern (.NAME.acres-tmp-XXXXXX) that a killed save left behind are removed;
-///   - the new contents go to a fresh temporary file made by mkstemp (O_EXCL: never an existing file or a link) in
-///     the target's folder, are flushed and fsync'ed, renamed over PATH, and the folder is fsync'ed.
-/// False with a message on failure; the old file is then untouched.
+///   - a lock on the target, open for writing, serialises writers of one file: a second writer waits up to
+///     LockWaitS seconds for the first, then gives up with a message that it lost. Only a user who can write the
+///     target can hold it (a reader's lock does not count); a new target needs none;
+///   - the target's stale temporary files (over a minute old, left by a killed save) are removed;
+///   - the new contents go to a fresh temporary file created exclusively (never an existing file or a link) in the
+///     target's folder under a short name (AtomicTempPattern), with mode 0666 & ~umask like any new file, are
+///     flushed to the disk, renamed over PATH in one step (rename; MoveFileExW with MOVEFILE_REPLACE_EXISTING |
+///     MOVEFILE_WRITE_THROUGH), and the folder is flushed where it can be opened.
+/// A folder that can be written but not listed or read is no obstacle. False with a message on failure; the old
+/// file is then untouched.
 bool WriteFileAtomic(const std::string& Path, const std::string& Contents, std::string& Error,
                      double LockWaitS = 10.0);
 
-/// The name pattern of the temporary files of WriteFileAtomic for a target (the XXXXXX of mkstemp at the end).
+/// The name pattern of the temporary files of WriteFileAtomic for a target: FOLDER/.acres-HHHHHHHH-XXXXXX, 22
+/// characters beside the folder whatever the name's length (HHHHHHHH: a hash of the name; XXXXXX as for mkstemp).
 std::string AtomicTempPattern(const std::string& Path);
 } // namespace Acres

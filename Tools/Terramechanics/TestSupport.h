@@ -9,8 +9,12 @@
 #include <filesystem>
 #include <string>
 #include <cstdint>
+#if defined(_WIN32) // the windows preset builds the core's tests, which start no command (RunShell is POSIX only)
+#include <process.h>
+#else
 #include <sys/wait.h>
 #include <unistd.h>
+#endif
 
 namespace Acres::Tests
 {
@@ -50,6 +54,7 @@ struct FToolRun
     std::string Out;
 };
 
+#if !defined(_WIN32)
 /// Runs a command line of a test's own fixed words (never user input) through the shell; stdout, with stderr
 /// unless bMergeStderr is false (the command then redirects it itself).
 inline FToolRun RunShell(const std::string& Command, bool bMergeStderr = true)
@@ -66,6 +71,7 @@ inline FToolRun RunShell(const std::string& Command, bool bMergeStderr = true)
     R.Status = WIFEXITED(Raw) ? WEXITSTATUS(Raw) : -1;
     return R;
 }
+#endif
 
 /// A folder of this test process under the system's temporary folder (the tests write nowhere else), created.
 inline std::string TestOutDir(const std::string& Name)

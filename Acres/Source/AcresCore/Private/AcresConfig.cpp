@@ -5,6 +5,7 @@
 #include "AcresFileIO.h"
 #include "AcresJson.h"
 #include "AcresSimModel.h"
+#include "AcresUnits.h"
 #include "AcresSurfaceMap.h"
 #include "AcresVehicleStep.h"
 
@@ -19,8 +20,6 @@ namespace
 {
 using Json = nlohmann::ordered_json;
 
-constexpr double KPa = 1e3;
-constexpr double MgM3 = 1e3;
 constexpr double Rpm = 2.0 * Pi / 60.0;
 
 // One numeric key: name, factor from the JSON unit to SI, range in JSON units, unit text, accessors.

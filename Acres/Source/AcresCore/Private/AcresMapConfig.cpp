@@ -12,11 +12,11 @@ namespace Acres
 {
 namespace
 {
-using Json = nlohmann::json;
+using MapJson = nlohmann::json;
 
-std::optional<Json> ParseJson(const std::string& Text, const std::string& FileName, std::vector<std::string>& Errors)
+std::optional<MapJson> ParseJson(const std::string& Text, const std::string& FileName, std::vector<std::string>& Errors)
 {
-    Json J;
+    MapJson J;
     std::string Error;
     if (!ParseJsonStrict(Text, FileName, J, Error))
     {
@@ -27,7 +27,7 @@ std::optional<Json> ParseJson(const std::string& Text, const std::string& FileNa
 }
 
 // "format" and "version", where a file has them, name this kind of file and version 1.
-void CheckFormat(const Json& J, const std::string& FileName, const char* Format, bool bRequired,
+void CheckFormat(const MapJson& J, const std::string& FileName, const char* Format, bool bRequired,
                  std::vector<std::string>& Errors)
 {
     if (J.contains("format") ? !(J["format"].is_string() && J["format"] == Format) : bRequired)
@@ -105,11 +105,11 @@ bool FSurfaceMap::Parse(const std::string& Text, const std::string& FileName, st
         if (It.key() != "polygons" && It.key() != "format" && It.key() != "version" && It.key() != "note")
             Errors.push_back(FileName + ": " + It.key() + ": unknown key");
     CheckFormat(*J, FileName, "acres-surface-polygons", false, Errors);
-    const Json& List = (*J)["polygons"];
+    const MapJson& List = (*J)["polygons"];
     if (List.size() > 65535)
         Errors.push_back(FileName + ": polygons: " + std::to_string(List.size()) + " polygons: at most 65535");
     size_t TotalPoints = 0;
-    for (const Json& E : List)
+    for (const MapJson& E : List)
         if (E.is_object() && E.contains("points") && E["points"].is_array())
             TotalPoints += E["points"].size();
     if (TotalPoints > MaxMapPoints)
@@ -118,7 +118,7 @@ bool FSurfaceMap::Parse(const std::string& Text, const std::string& FileName, st
     std::vector<FSurfacePolygon> Polygons;
     for (size_t I = 0; I < List.size() && Errors.size() == Before; ++I)
     {
-        const Json& E = List[I];
+        const MapJson& E = List[I];
         const std::string Path = FileName + ": polygons[" + std::to_string(I) + "]";
         if (!E.is_object())
         {
@@ -148,7 +148,7 @@ bool FSurfaceMap::Parse(const std::string& Text, const std::string& FileName, st
             }
             P.Priority = E["priority"].get<int>();
         }
-        const Json* Points = E.contains("points") ? &E["points"] : nullptr;
+        const MapJson* Points = E.contains("points") ? &E["points"] : nullptr;
         if (!Points || !Points->is_array() || Points->size() < 3 || Points->size() > MaxPolygonPoints)
         {
             Errors.push_back(Path + ".points" + (Points && Points->is_array() ? " (" + std::to_string(Points->size()) + " points)" : std::string()) +
@@ -158,7 +158,7 @@ bool FSurfaceMap::Parse(const std::string& Text, const std::string& FileName, st
         bool bGood = true;
         for (size_t K = 0; K < Points->size() && bGood; ++K)
         {
-            const Json& Q = (*Points)[K];
+            const MapJson& Q = (*Points)[K];
             if (!Q.is_array() || Q.size() != 2 || !Q[0].is_number() || !Q[1].is_number() ||
                 !std::isfinite(Q[0].get<double>()) || !std::isfinite(Q[1].get<double>()) ||
                 std::abs(Q[0].get<double>()) > 1e7 || std::abs(Q[1].get<double>()) > 1e7)
@@ -214,13 +214,13 @@ bool FSoilUnits::Parse(const std::string& Text, const std::string& FileName, std
             Errors.push_back(FileName + ": " + It.key() + ": unknown key");
     CheckFormat(*J, FileName, "acres-soils", true, Errors);
     Units.clear();
-    const Json& List = (*J)["units"];
+    const MapJson& List = (*J)["units"];
     if (List.size() > 255)
         Errors.push_back(FileName + ": units: " + std::to_string(List.size()) + " units: at most 255 (ids 0 .. 254)");
     std::set<int64_t> Ids;
     for (size_t I = 0; I < List.size() && I < 255; ++I)
     {
-        const Json& E = List[I];
+        const MapJson& E = List[I];
         const std::string Path = FileName + ": units[" + std::to_string(I) + "]";
         if (E.is_object())
             for (auto K = E.begin(); K != E.end(); ++K)

@@ -1,6 +1,8 @@
 // AcresRouteFollower.cpp: pure pursuit on a polyline, the speed held by throttle in a chosen gear (AcresRouteFollower.h).
 #include "AcresRouteFollower.h"
 
+#include "AcresSimModel.h" // Pi
+
 #include <algorithm>
 #include <cmath>
 
@@ -8,8 +10,6 @@ namespace Acres
 {
 namespace
 {
-constexpr double Pi = 3.14159265358979323846;
-
 double WrapAngle(double A)
 {
     return std::remainder(A, 2.0 * Pi);

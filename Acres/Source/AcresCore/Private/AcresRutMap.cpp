@@ -210,7 +210,7 @@ FRutMap::FChunk& FRutMap::Get(int64_t CellX, int64_t CellY, int& Index)
 
 namespace
 {
-constexpr double CellAreaM2 = RutCellM * RutCellM;
+constexpr double RutCellAreaM2 = RutCellM * RutCellM;
 uint16_t Quantize(double DepthM)
 {
     // Round to the nearest 10 um; the depth is in 0 .. 0.35 m, so + 0.5 and truncation is the rounding.
@@ -222,7 +222,7 @@ void FRutMap::SetDepth(FChunk& C, int Index, uint16_t Depth)
 {
     if (Depth < C.Depth[Index])
         ++Lowerings;
-    C.VolumeM3 += static_cast<float>((static_cast<double>(Depth) - C.Depth[Index]) * FRutMap::DepthUnitM * CellAreaM2);
+    C.VolumeM3 += static_cast<float>((static_cast<double>(Depth) - C.Depth[Index]) * FRutMap::DepthUnitM * RutCellAreaM2);
     C.Depth[Index] = Depth;
 }
 

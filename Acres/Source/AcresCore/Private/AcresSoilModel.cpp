@@ -2,6 +2,7 @@
 #include "AcresSoilModel.h"
 
 #include "AcresSimModel.h"
+#include "AcresUnits.h"
 
 #include <algorithm>
 #include <array>
@@ -11,8 +12,6 @@ namespace Acres
 {
 namespace
 {
-constexpr double KPa = 1e3;
-constexpr double MgM3 = 1e3;          // Mg/m^3 -> kg/m^3
 constexpr double Cm = 1e-2;
 constexpr double MmH = 1e-3 / 3600.0; // mm/h -> m/s
 constexpr double Kilo = 1e3;          // kN/m^(n+1) -> N/m^(n+1)

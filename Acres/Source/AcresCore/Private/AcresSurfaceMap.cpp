@@ -43,7 +43,7 @@ constexpr char U8Magic[8] = {'A', 'C', 'R', 'E', 'S', 'U', '8', '\0'};
 constexpr size_t U8HeaderBytes = 64;
 
 template <typename T>
-void Put(std::string& Out, T Value)
+void PutU8(std::string& Out, T Value)
 {
     char B[sizeof(T)];
     std::memcpy(B, &Value, sizeof(T));
@@ -384,13 +384,13 @@ bool FU8Grid::Load(const std::string& Path, std::string& Error)
 std::string FU8Grid::Serialize() const
 {
     std::string Out(U8Magic, 8);
-    Put<uint32_t>(Out, 1);
-    Put<uint32_t>(Out, Width);
-    Put<uint32_t>(Out, Height);
-    Put<uint32_t>(Out, 0);
-    Put<double>(Out, CellM);
-    Put<double>(Out, OriginXM);
-    Put<double>(Out, OriginYM);
+    PutU8<uint32_t>(Out, 1);
+    PutU8<uint32_t>(Out, Width);
+    PutU8<uint32_t>(Out, Height);
+    PutU8<uint32_t>(Out, 0);
+    PutU8<double>(Out, CellM);
+    PutU8<double>(Out, OriginXM);
+    PutU8<double>(Out, OriginYM);
     Out.append(16, '\0');
     Out.append(reinterpret_cast<const char*>(Cells.data()), Cells.size());
     return Out;

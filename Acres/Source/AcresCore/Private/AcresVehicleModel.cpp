@@ -130,9 +130,9 @@ FLegacyContact SoilContact(const FLegacySoilParams& S, double Theta, double Load
         C.ContactAreaM2 * (S.CohesionPa + (C.PressurePa + Se * C.SuctionPa) * std::tan(DegToRad(S.FrictionDeg)));
     // The soil resistance is part of the rolling coefficient in this model.
     const double Z = C.SinkageM, Np1 = S.BekkerN + 1.0;
-    const double RutShare = Z > 0.0 ? std::clamp(RutDepthM / Z, 0.0, 1.0) : 1.0;
-    const double SoilPart = N > 0.0 ? B * C.BekkerKPaM * std::pow(Z, Np1) / (Np1 * N) * (1.0 - std::pow(RutShare, Np1))
-                                    : 0.0;
+    const double RutDepthShare = Z > 0.0 ? std::clamp(RutDepthM / Z, 0.0, 1.0) : 1.0;
+    const double SoilPart =
+        N > 0.0 ? B * C.BekkerKPaM * std::pow(Z, Np1) / (Np1 * N) * (1.0 - std::pow(RutDepthShare, Np1)) : 0.0;
     C.RollingCoefficient = 0.01 + SoilPart;
     return C;
 }

@@ -14,5 +14,3 @@ set(CMAKE_FIND_ROOT_PATH_MODE_INCLUDE ONLY)
 set(CMAKE_FIND_ROOT_PATH_MODE_PACKAGE ONLY)
 # Static runtime: the test binary runs under Wine without the MinGW DLLs beside it.
 set(CMAKE_EXE_LINKER_FLAGS_INIT "-static -static-libgcc -static-libstdc++")
-# Wine runs the tests that CTest would (cmake --build; ctest is not used here).
-set(CMAKE_CROSSCOMPILING_EMULATOR /usr/lib/wine/wine64)

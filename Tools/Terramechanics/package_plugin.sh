@@ -15,7 +15,7 @@ if [ $# -ne 1 ] || [ -z "$1" ]; then
   exit 2
 fi
 here=$(cd "$(dirname "$0")" && pwd)
-root=$(cd "$here/../.." && pwd)
+root=$(cd "$here/../.." && pwd -P)
 json=${NLOHMANN_JSON_DIR:-/usr/include/nlohmann}
 licence=${NLOHMANN_JSON_COPYRIGHT:-/usr/share/doc/nlohmann-json3-dev/copyright}
 for f in "$json/json.hpp" "$licence"; do
@@ -25,7 +25,7 @@ for f in "$json/json.hpp" "$licence"; do
   fi
 done
 mkdir -p -- "$1"
-out=$(cd -- "$1" && pwd)/Acres
+out=$(cd -- "$1" && pwd -P)/Acres
 case "$out" in
   "$root"/Acres) echo "package_plugin.sh: DIR must not be the repository root (it would replace Acres/)" >&2; exit 2 ;;
 esac

@@ -32,16 +32,17 @@ linux=$!
 x86_64-w64-mingw32-g++-posix $flags $includes -c "$unity" -o "$work/windows.o" > "$work/windows.log" 2>&1 &
 windows=$!
 failed=0
-for build in linux windows; do
-  eval pid=\$$build
-  if wait "$pid"; then
-    echo "plugin_checks.sh: the staged core compiles as one unit for $build"
+check() { # check NAME PID: the status of one compile
+  if wait "$2"; then
+    echo "plugin_checks.sh: the staged core compiles as one unit for $1"
   else
-    cat "$work/$build.log"
-    echo "plugin_checks.sh: the staged core does NOT compile as one unit for $build" >&2
+    cat "$work/$1.log"
+    echo "plugin_checks.sh: the staged core does NOT compile as one unit for $1" >&2
     failed=1
   fi
-done
+}
+check linux "$linux"
+check windows "$windows"
 # The Linux compile read nlohmann-json from the staged copy, not from the system's /usr/include.
 if [ -f "$work/linux.d" ]; then
   if grep -q "/usr/include/nlohmann" "$work/linux.d" || ! grep -q "$json/nlohmann/json.hpp" "$work/linux.d"; then

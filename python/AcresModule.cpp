@@ -274,6 +274,7 @@ Tools::FDrawbarRequest DrawbarRequest(const py::kwargs& Keywords, std::vector<do
         else if (K == "slope_pct") Q.SlopePct = Number();
         else if (K == "dt") Q.DtS = Number();
         else if (K == "gear") Q.Gear = static_cast<int>(Number());
+        else if (K == "stall_slip") Q.StallSlip = Number();
         else if (K == "ruts") Q.bRuts = Value.cast<bool>();
         else if (K == "mode")
         {
@@ -384,8 +385,8 @@ PYBIND11_MODULE(acres, M)
         "drawbar_csv", [](const py::kwargs& K) { return DrawbarCsvOf(K); },
         "The drawbar test: the text of `terramechanics drawbar --csv`, byte for byte. Keywords as the options: "
         "vehicle, config, surface, cls, condition, theta, density_mg_m3, wetness, inflation_kpa (F or (F, R)), "
-        "ballast_kg, axle_loads_n ((F, R)), mode ('set-slip' or 'set-pull'), slips, pulls, gear, slope_pct, speed, "
-        "dt, ruts.");
+        "ballast_kg, axle_loads_n ((F, R)), mode ('set-slip' or 'set-pull'), slips, pulls, gear, stall_slip, "
+        "slope_pct, speed, dt, ruts. Without the CLI's '#' lines; every row has held, steady and not_held.");
     M.def(
         "drawbar", [](const py::kwargs& K) { return Table(DrawbarCsvOf(K)); },
         "The drawbar test as a table (pandas DataFrame, or a dict of numpy arrays without pandas): the columns of "

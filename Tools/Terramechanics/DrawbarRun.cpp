@@ -65,11 +65,9 @@ FResolvedDrawbar ResolveDrawbar(const FDrawbarRequest& Q, const FVehicleConfig* 
     if (Q.Vehicle != "maxxum" && Q.Vehicle != "polaris")
         Fail(fmt::format("--vehicle = {}: must be maxxum or polaris", Q.Vehicle));
     R.Config = Loaded ? *Loaded : LoadToolVehicle(Q.Vehicle, Q.ConfigPath);
-    // The file as given (not the absolute path of this checkout), so that runs on other machines write the same rows.
-    const std::string Tractor = Q.ConfigPath.empty() ? "Content/Simulation/tractor.json" : Q.ConfigPath;
-    R.ConfigFile = Q.Vehicle == "polaris"
-                       ? (std::filesystem::path(Tractor).parent_path() / "polaris.json").string()
-                       : Tractor;
+    // The file read, as given (not the absolute path of this checkout), so that runs on other machines write the
+    // same rows.
+    R.ConfigFile = ToolVehicleFile(Q.Vehicle, Q.ConfigPath);
     FVehicleParameters& V = R.Config.Vehicle;
 
     // The tyres: --inflation-kpa F[,R].
@@ -222,6 +220,13 @@ FResolvedDrawbar ResolveDrawbar(const FDrawbarRequest& Q, const FVehicleConfig* 
                                                     2.0 * T->RadiusM);
     }
 
+    // The stall limit of set-pull (Docs/TestStand.md, "Held"): OECD Code 2's 15 % on a hard surface, 30 % on soil.
+    if (Q.StallSlip && Q.Mode != EDrawbarMode::SetPull)
+        Fail("--stall-slip without --mode set-pull: set-slip sets the slip (the stall limit judges a measured one)");
+    R.Options.StallSlip = Q.StallSlip ? InRange("--stall-slip", *Q.StallSlip, 0.01, 0.95, "")
+                          : R.Soil.Model == EGroundModel::Hard ? 0.15
+                                                                : 0.3;
+
     // The stem names every input that differs from the default, so that runs do not overwrite each other.
     if (Q.Theta)
         Stem += "_theta" + StemNumber(*Q.Theta);
@@ -243,6 +248,8 @@ FResolvedDrawbar ResolveDrawbar(const FDrawbarRequest& Q, const FVehicleConfig* 
         Stem += "_dt" + StemNumber(Q.DtS);
     if (Q.bRuts)
         Stem += "_ruts";
+    if (Q.StallSlip)
+        Stem += "_stall" + StemNumber(*Q.StallSlip);
     if (Q.Mode == EDrawbarMode::SetPull)
         Stem += V.Driveline.Kind == EDrivelineKind::Powershift ? fmt::format("_setpull_gear{}", R.Gear) : "_setpull";
     if (!Q.ConfigPath.empty())
@@ -276,15 +283,33 @@ std::vector<Bench::FDrawbarPoint> RunDrawbarSeries(const FResolvedDrawbar& Run, 
         Bench::FDrawbarPoint P = RunDrawbarPoint(Run, bSetPull ? Inputs[I] * Weight : Inputs[I]);
         if (Progress)
             Progress(I + 1, Inputs.size());
-        if (bSetPull && !P.bConverged)
+        Points.push_back(P);
+        if (bSetPull && !P.bHeld)
         {
             if (StoppedAt)
                 *StoppedAt = I;
             break;
         }
-        Points.push_back(P);
     }
     return Points;
+}
+
+const char* DefaultInputs(EDrawbarMode Mode) { return Mode == EDrawbarMode::SetSlip ? "0.05:0.30:0.05" : "0.1:0.8:0.05"; }
+
+std::string InputsStem(EDrawbarMode Mode, const std::vector<double>& Inputs)
+{
+    const std::string Name = Mode == EDrawbarMode::SetSlip ? "slips" : "pulls";
+    if (Inputs == ParseNumberList(DefaultInputs(Mode), "--" + Name))
+        return "";
+    std::string List;
+    for (double V : Inputs)
+        List += (List.empty() ? "" : "-") + StemNumber(V);
+    if (Inputs.size() <= 8)
+        return "_" + Name + List;
+    uint64_t H = FnvOffsetBasis; // FNV-1a of the values' bits: the same list, the same name
+    for (double V : Inputs)
+        H = HashDouble(H, V);
+    return fmt::format("_{}{:016x}", Name, H);
 }
 
 void CheckDrawbarInputs(EDrawbarMode Mode, const std::vector<double>& Inputs)
@@ -368,26 +393,27 @@ std::string CsvText(const std::string& V)
 
 std::string DrawbarMetaHeader()
 {
-    return "vehicle,config_file,ground,class,theta,density_kg_m3,cone_index_pa,front_inflation_kpa,"
-           "rear_inflation_kpa,speed_m_s,mode,slope_pct,mass_kg,brixius_outside_range";
+    // (the cone index is a column of the point: cone_index_pa)
+    return "vehicle,config_file,ground,class,theta,density_kg_m3,front_inflation_kpa,"
+           "rear_inflation_kpa,speed_m_s,mode,slope_pct,mass_kg,brixius_outside_range,stall_slip";
 }
 
 std::string DrawbarMetaRow(const FResolvedDrawbar& R)
 {
     return fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{}", CsvText(R.Request.Vehicle), CsvText(R.ConfigFile),
                        CsvText(R.Ground), CsvText(R.ClassId), CsvNumber(R.Theta), CsvNumber(R.DensityKgM3),
-                       CsvNumber(R.ConeIndexPa), CsvNumber(R.FrontInflationKpa), CsvNumber(R.RearInflationKpa),
-                       CsvNumber(R.Options.SpeedMS),
+                       CsvNumber(R.FrontInflationKpa), CsvNumber(R.RearInflationKpa), CsvNumber(R.Options.SpeedMS),
                        R.Request.Mode == EDrawbarMode::SetSlip ? "set-slip" : "set-pull",
                        CsvNumber(R.Request.SlopePct), CsvNumber(R.Config.Vehicle.MassKg),
-                       CsvText(R.BrixiusOutsideRange));
+                       CsvText(R.BrixiusOutsideRange),
+                       R.Request.Mode == EDrawbarMode::SetPull ? CsvNumber(R.Options.StallSlip) : std::string());
 }
 
 std::string DrawbarPointHeader()
 {
     return "slip,pull_n,net_traction_ratio,tractive_efficiency,brixius_net_traction_ratio,front_load_n,"
            "rear_load_n,front_sinkage_m,rear_sinkage_m,front_slip,rear_slip,distance,cone_index_pa,"
-           "rolling_resistance_n,front_rut_m,rear_rut_m,speed_result_m_s,steady,steps";
+           "rolling_resistance_n,front_rut_m,rear_rut_m,speed_result_m_s,asked_speed_m_s,steady,held,steps,not_held";
 }
 
 std::string DrawbarPointRow(const Bench::FDrawbarPoint& P)
@@ -395,8 +421,8 @@ std::string DrawbarPointRow(const Bench::FDrawbarPoint& P)
     std::string Row;
     for (double V : {P.Slip, P.PullN, P.NetTractionRatio, P.TractiveEfficiency, P.BrixiusNetTractionRatio,
                      P.FrontLoadN, P.RearLoadN, P.FrontSinkageM, P.RearSinkageM, P.FrontSlip, P.Slip, P.Distance,
-                     P.ConeIndexPa, P.RollingResistanceN, P.FrontRutM, P.RearRutM, P.SpeedMS})
+                     P.ConeIndexPa, P.RollingResistanceN, P.FrontRutM, P.RearRutM, P.SpeedMS, P.AskedSpeedMS})
         Row += CsvNumber(V) + ",";
-    return Row + fmt::format("{},{}", P.bConverged ? 1 : 0, P.Steps);
+    return Row + fmt::format("{},{},{},{}", P.bConverged ? 1 : 0, P.bHeld ? 1 : 0, P.Steps, CsvText(P.NotHeld));
 }
 } // namespace Acres::Tools

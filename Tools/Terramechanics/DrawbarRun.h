@@ -48,6 +48,7 @@ struct FDrawbarRequest
     bool bRuts = false;
     EDrawbarMode Mode = EDrawbarMode::SetSlip;
     int Gear = -1;                          ///< set-pull: the gear index; -1 the configuration's driveline.gear
+    std::optional<double> StallSlip;        ///< [-] set-pull: the stall limit (0.3 on soil, 0.15 on a hard surface)
 };
 
 /// The request checked and built.
@@ -57,7 +58,7 @@ struct FResolvedDrawbar
     FVehicleConfig Config;
     Bench::FSoilCondition Soil;
     Bench::FBenchOptions Options;
-    std::string ConfigFile;                 ///< the file read (absolute or as given)
+    std::string ConfigFile;                 ///< the vehicle's file read, as given (ToolVehicleFile)
     std::string Ground;                     ///< "loam firm", "asphalt", "mud (loam)" ...
     std::string ClassId;                    ///< "" on a hard surface
     double Theta = 0.0, DensityKgM3 = 0.0, ConeIndexPa = 0.0, EffectiveSaturation = 0.0; ///< 0 on hard ground
@@ -79,8 +80,8 @@ FResolvedDrawbar ResolveDrawbar(const FDrawbarRequest& Request, const FVehicleCo
 Bench::FDrawbarPoint RunDrawbarPoint(const FResolvedDrawbar& Run, double SlipOrPullN);
 
 /// The points of one drawbar run, in the order of Inputs (slips, or pulls / weight in set-pull). Set-pull goes up to
-/// the maximum pull: the first pull the vehicle does not hold steady ends the run (*bStoppedAt gets its index).
-/// Progress(i, n) after each point.
+/// the maximum pull: the first pull that is not held (FDrawbarPoint::bHeld) is the last point, and *StoppedAt gets
+/// its index. Progress(i, n) after each point.
 std::vector<Bench::FDrawbarPoint> RunDrawbarSeries(const FResolvedDrawbar& Run, const std::vector<double>& Inputs,
                                                    const std::function<void(size_t, size_t)>& Progress = {},
                                                    std::optional<size_t>* StoppedAt = nullptr);
@@ -88,6 +89,12 @@ std::vector<Bench::FDrawbarPoint> RunDrawbarSeries(const FResolvedDrawbar& Run, 
 void CheckDrawbarInputs(EDrawbarMode Mode, const std::vector<double>& Inputs);
 /// The text of the drawbar CSV (`terramechanics drawbar --csv`): the header, then one row per point.
 std::string DrawbarCsv(const FResolvedDrawbar& Run, const std::vector<Bench::FDrawbarPoint>& Points);
+
+/// The part of a default output name that names the inputs (--slips or --pulls): "" for the mode's default list,
+/// else "_slips0.1-0.2" (a list of up to 8 values) or "_slips" and a 16-digit hash of the text.
+std::string InputsStem(EDrawbarMode Mode, const std::vector<double>& Inputs);
+/// The default list of each mode: slips 0.05:0.30:0.05, pulls / weight 0.1:0.8:0.05.
+const char* DefaultInputs(EDrawbarMode Mode);
 
 /// Parses a list option: "A,B,C" or "FROM:TO:STEP" (or a mix "0.05,0.1:0.3:0.1"); Name is the option in messages.
 std::vector<double> ParseNumberList(const std::string& Text, const std::string& Name);

@@ -2,7 +2,10 @@
 // fmt::output_file flushes in its destructor and throws there on a full disk, which ends the program by
 // std::terminate (SIGABRT) before anything else is saved. FOutputFile records the first error, stops writing, and
 // reports it by Close (a message naming the file), so that a caller can still save other things first.
+// CsvPreamble: the '#' lines that every CSV of the tools starts with.
 #pragma once
+
+#include "Version.h"
 
 #include <cerrno>
 #include <cstdio>
@@ -80,4 +83,12 @@ private:
 
 /// Opens an output like fmt::output_file, with the error handling above.
 inline FOutputFile OutputFile(const std::string& Path) { return FOutputFile(Path); }
+
+/// The '#' lines that start every CSV the tools write (the sweep's add the point count, SweepMetadata): the version,
+/// the git commit and the command as typed (Docs/Outputs.md). Readers skip lines that start with '#'.
+inline std::string CsvPreamble()
+{
+    return fmt::format("# version: terramechanics {}\n# git commit: {}\n# command: {}\n", ToolVersion(), GitCommit,
+                       CommandLine().empty() ? std::string("(none: not run from the command line)") : CommandLine());
+}
 } // namespace Acres::Tools

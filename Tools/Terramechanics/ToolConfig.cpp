@@ -47,6 +47,17 @@ std::string Beside(const std::string& Path, const char* Name)
 }
 } // namespace
 
+std::string ToolVehicleFile(const std::string& Vehicle, const std::string& ConfigPath)
+{
+    if (Vehicle != "polaris")
+        return ConfigPath.empty() ? "Content/Simulation/tractor.json" : ConfigPath;
+    if (ConfigPath.empty())
+        return "Content/Simulation/polaris.json";
+    if (!HasSharedBlocks(ContentPath(ConfigPath)))
+        return ConfigPath; // a polaris.json itself
+    return (std::filesystem::path(ConfigPath).parent_path() / "polaris.json").lexically_normal().string();
+}
+
 FVehicleConfig LoadToolVehicle(const std::string& Vehicle, const std::string& ConfigPath)
 {
     const std::string ShippedTractor = ContentPath("Content/Simulation/tractor.json");

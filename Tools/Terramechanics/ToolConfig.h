@@ -21,4 +21,7 @@ struct FConfigError : std::runtime_error
 /// of the tractor.json beside it, else of the shipped one), or a tractor.json with a polaris.json beside it.
 /// Throws FConfigError with every message of the loader.
 FVehicleConfig LoadToolVehicle(const std::string& Vehicle, const std::string& ConfigPath = "");
+/// The vehicle's file that LoadToolVehicle reads, spelt as given (relative stays relative, so that runs in other
+/// checkouts record the same text): the tractor.json for "maxxum", the polaris.json for "polaris".
+std::string ToolVehicleFile(const std::string& Vehicle, const std::string& ConfigPath = "");
 } // namespace Acres::Tools

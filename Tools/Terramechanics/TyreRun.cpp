@@ -113,6 +113,7 @@ FTyreResult ComputeTyreChecked(const FTyreRequest& A)
         Fail(*E);
     Cli::CheckTheta("--theta", *A.Theta, *C, Rho0);
     FTyreResult R;
+    R.ConfigFile = A.Vehicle.empty() ? "" : ToolVehicleFile(A.Vehicle, A.ConfigPath);
     R.Tyre = T;
     // The rut before the pass compacted the soil below it (spec, "Ruts and Compaction").
     const double Rho = CompactedDensity(*C, Rho0, A.RutM, CompactionLayer);
@@ -169,6 +170,7 @@ nlohmann::json TyreJson(const FTyreResult& R)
     J["traction_ratios"] = R.Ratios;
     J["brixius_mobility_number"] = R.MobilityNumber;
     J["brixius_net_traction_ratios"] = R.Brixius;
+    J["config_file"] = R.ConfigFile; // the vehicle's file read; "" for a tyre of the options alone
     return J;
 }
 } // namespace Acres::Tools

@@ -39,6 +39,7 @@ struct FTyreResult
     double LoadN = 0.0;
     std::array<double, 4> Slips{}, Ratios{}, Brixius{}; ///< steady F_s / N and Brixius NT / W at the slips
     double MobilityNumber = 0.0;                        ///< Brixius B_n at 10 % slip
+    std::string ConfigFile;                             ///< the vehicle's file read (ToolVehicleFile), "" with none
 };
 
 /// Checks the request (FTyreInputError, or FConfigError for the vehicle's file) and computes the tyre.

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <algorithm>
 #include <cstring>
+#include <fmt/core.h>
 
 namespace Acres::Bench
 {
@@ -194,7 +195,8 @@ void FVehicleBench::StartAtStaticSinkage(double SetSlip)
     {
         // The slip of the set wheel speed on the undisturbed surface, s = 1 - v / (omega r) (spec, "Slip").
         const double RadiusM = Wheels.Params[I].Tyre.RadiusM;
-        const double Slip = 1.0 - U / ((IsFrontWheel(I) ? Front : Rear) * RadiusM);
+        const bool bFree = IsFrontWheel(I) && !Config.Vehicle.Driveline.bFrontDriveEngaged; // 2WD: rolls free
+        const double Slip = bFree ? 0.0 : 1.0 - U / ((IsFrontWheel(I) ? Front : Rear) * RadiusM);
         Wheels.States[I].SlipLag = std::clamp(std::abs(Slip), 0.0, 0.9);
         FWheelGround Ground;
         SampleWheel(I, {WheelX(I), WheelY(I)}, {WheelX(I), WheelY(I)}, Ground);
@@ -226,6 +228,9 @@ FDrawbarPoint RunSetSlip(const FVehicleConfig& Config, const FSoilCondition& Soi
 {
     FVehicleBench B(Config, Soil, Options);
     B.U = Options.SpeedMS;
+    if (!Config.Vehicle.Driveline.bFrontDriveEngaged)
+        for (int I : {FL, FR})
+            B.Wheels.States[I].SpeedRadS = B.U / B.Wheels.Params[I].Tyre.RadiusM; // free fronts start rolling
     const FDriveControls Controls;
     const double Dt = Options.DtS, Weight = Config.Vehicle.WeightN();
     const int StaticSteps = Options.bConverge ? static_cast<int>(std::lround(Options.StaticStartS / Dt)) : 0;
@@ -295,8 +300,31 @@ FDrawbarPoint RunSetSlip(const FVehicleConfig& Config, const FSoilCondition& Soi
     P.TractiveEfficiency = Power > 0.0 ? P.PullN * Options.SpeedMS / Power : 0.0;
     P.DistanceM = B.X;
     P.SpeedMS = Options.SpeedMS;
+    P.AskedSpeedMS = Options.SpeedMS;
+    // Set slip: the speed and the slip are set, so a steady point is held.
+    P.bHeld = P.bConverged;
+    P.NotHeld = P.bHeld ? "" : "not steady";
     AddBrixius(P, Config, Soil);
     return P;
+}
+
+std::string NotHeldReason(bool bSteady, double SpeedMS, double AskedSpeedMS, double Slip, double StallSlip)
+{
+    std::string Why;
+    auto Add = [&Why](const std::string& R) { Why += (Why.empty() ? "" : "; ") + R; };
+    if (!bSteady)
+        Add("not steady");
+    if (!(SpeedMS >= 0.5 * AskedSpeedMS))
+        Add(fmt::format("speed {:.2f} m/s below half the asked {:.2f} m/s", SpeedMS, AskedSpeedMS));
+    if (!(Slip <= StallSlip))
+        Add(fmt::format("slip {:.3f} above the stall limit {:.3f}", Slip, StallSlip));
+    return Why;
+}
+
+double GearSpeedMS(const FVehicleParameters& Vehicle, int Gear)
+{
+    return Vehicle.Driveline.RatedSpeedRadS / Vehicle.Driveline.GearRatios.at(static_cast<size_t>(Gear)) *
+           Vehicle.Rear.Tyre.RadiusM;
 }
 
 void AddBrixius(FDrawbarPoint& P, const FVehicleConfig& Config, const FSoilCondition& Soil)
@@ -330,6 +358,11 @@ FDrawbarPoint RunSetPullPoint(const FVehicleConfig& Config, const FSoilCondition
     P.SpeedMS = R.SpeedMS;
     P.bConverged = R.bSteady;
     P.Steps = R.Steps;
+    // A test station's rule (Docs/TestStand.md, "Held"): steady, at half the asked speed or more, below the stall slip.
+    P.AskedSpeedMS = Config.Vehicle.Driveline.Kind == EDrivelineKind::Cvt ? Options.SpeedMS
+                                                                          : GearSpeedMS(Config.Vehicle, Gear);
+    P.NotHeld = NotHeldReason(P.bConverged, P.SpeedMS, P.AskedSpeedMS, P.Slip, Options.StallSlip);
+    P.bHeld = P.NotHeld.empty();
     AddBrixius(P, Config, Soil);
     return P;
 }

@@ -65,6 +65,9 @@ struct FBenchOptions
     /// balance of its forces each step (StepStatic), then released. 0: the chassis drops from the surface.
     double StaticStartS = 0.5;          ///< [s]
     EStepPath Step = EStepPath::Fast;   ///< StepWheels or StepWheelsReference (the same bits)
+    /// [-] set-pull: the stall limit, the highest rear slip of a held point (Docs/TestStand.md, "Held"): 0.3 on soil,
+    /// 0.15 on hard surfaces (the slip up to which OECD Code 2 reports the maximum pull).
+    double StallSlip = 0.3;
 };
 
 namespace Detail
@@ -86,7 +89,8 @@ public:
     FVehicleBench(const FVehicleConfig& Config, const FSoilCondition& Soil, const FBenchOptions& Options);
 
     /// One step. DrawbarN pulls back at the hitch. With SetSlip >= 0 the rear wheels turn at v / (r (1 - s)), the
-    /// fronts with the drive lead, and the travel speed is held (the drawbar takes the pull).
+    /// fronts with the drive lead (with front_drive_engaged false they roll free: AcresVehicleStep.h), and the
+    /// travel speed is held (the drawbar takes the pull).
     void Step(const FDriveControls& Controls, double DrawbarN, double SetSlip = -1.0);
     /// One step of static relaxation: the same forces at the pose with no heave or pitch rate, then the pose moved
     /// toward their balance by a Newton step on the springs' stiffness, dz = F_z / sum k, dtheta = M_y / sum k x^2
@@ -140,8 +144,20 @@ struct FDrawbarPoint
     double DistanceM = 0;               ///< [m] travelled
     double SpeedMS = 0;                 ///< [m/s]
     int Steps = 0;                      ///< steps run (settling and averaging)
-    bool bConverged = false;            ///< the convergence test passed before DurationS (bConverge)
+    bool bConverged = false;            ///< steady: the convergence test passed before DurationS (set-pull: the speed)
+    /// Held (Docs/TestStand.md, "Held"): set-slip, steady; set-pull, steady at no less than half the asked speed
+    /// and a rear slip no higher than the stall limit. NotHeld says why not ("" when held).
+    bool bHeld = false;
+    std::string NotHeld;
+    double AskedSpeedMS = 0;            ///< [m/s] set-slip: the set speed; set-pull: the CVT's or the gear's (GearSpeedMS)
 };
+
+/// Why a point is not held, or "" when it is (Docs/TestStand.md, "Held"): not steady, below half the asked speed, or
+/// a slip above the stall limit; the reasons that apply, joined by "; " (no comma: a CSV field as it is).
+std::string NotHeldReason(bool bSteady, double SpeedMS, double AskedSpeedMS, double Slip, double StallSlip);
+/// [m/s] the asked speed of a gear at full throttle: the rated engine speed through the gear's overall ratio on the
+/// rear tyre, w_rated / G r_r, the no-slip travel speed at which the governor gives full power.
+double GearSpeedMS(const FVehicleParameters& Vehicle, int Gear);
 
 /// Runs the stand at one set slip: until converged, then the averaging window (Options.bConverge), or for
 /// DurationS averaging the last second. DurationS caps the converging run too.

@@ -111,7 +111,11 @@ def test_drawbar_equals_the_cli_csv_bit_for_bit():
         cli("drawbar", "--class", "clay", "--condition", "wet", "--inflation-kpa", "60,120", "--slips", "0.1,0.25",
             "--no-plot", "--csv", path)
         with open(path) as f:
-            text = f.read()
+            lines = f.readlines()
+    # The CLI's CSV starts with its '#' lines (version, commit, command); the rows are the module's, byte for byte.
+    assert [line.split(":")[0] for line in lines[:3]] == ["# version", "# git commit", "# command"]
+    assert lines[2].startswith("# command: terramechanics drawbar --class clay")
+    text = "".join(line for line in lines if not line.startswith("#"))
     keywords = dict(cls="clay", condition="wet", inflation_kpa=(60, 120), slips=[0.1, 0.25])
     assert acres.drawbar_csv(**keywords) == text
     frame = acres.drawbar(**keywords)
@@ -123,6 +127,24 @@ def test_drawbar_equals_the_cli_csv_bit_for_bit():
         # float() of the CSV text is correctly rounded: equal floats are the same bits.
         assert frame[name].tolist() == [float(r[column]) for r in rows[1:]], name
     assert frame["ground"].tolist() == ["clay wet", "clay wet"]
+    assert frame["config_file"].tolist() == ["Content/Simulation/tractor.json"] * 2
+    assert frame["steady"].tolist() == [1.0, 1.0] and frame["held"].tolist() == [1.0, 1.0]
+    assert len(set(header)) == len(header), "a column appears twice"
+
+
+def test_set_pull_rows_carry_held_steady_and_the_reason():
+    # The Polaris on firm loam at 3 m/s: the CVT holds the speed up to a pull; the first pull it does not hold
+    # (below half the asked speed, or a slip above the stall limit) is the last row, with its reason.
+    frame = acres.drawbar(vehicle="polaris", mode="set-pull", pulls="0.3,0.6,0.9", speed=3)
+    held = frame["held"].tolist()
+    assert held[-1] == 0.0 and all(h == 1.0 for h in held[:-1])
+    assert frame["not_held"].tolist()[-1] != ""
+    for h, v, s in zip(held, frame["speed_result_m_s"].tolist(), frame["rear_slip"].tolist()):
+        if h == 1.0:
+            assert v >= 1.5 and s <= 0.3
+    with pytest.raises(ValueError) as e:
+        acres.drawbar(stall_slip=0.2, slips=[0.1])
+    assert "--stall-slip without --mode set-pull" in str(e.value)
 
 
 def test_sweep_equals_the_cli_csv():

@@ -245,8 +245,7 @@ int RunCalibrate(const FCalibrateArgs& A, const FEngineOptions& Engine)
             std::filesystem::create_directories(Dir);
     const FVehicleParameters& V = Config.Vehicle;
     const double WeightN = V.WeightN();
-    const std::string ConfigName = Engine.VehicleConfig.empty() ? std::string("the shipped configuration")
-                                                                : Engine.VehicleConfig;
+    const std::string ConfigName = Tools::ToolVehicleFile(A.Vehicle, Engine.VehicleConfig); // the file read
 
     std::vector<FRow> Rows;
     struct FStateInfo { double Se, Density, Ci, Rut; };
@@ -302,9 +301,8 @@ int RunCalibrate(const FCalibrateArgs& A, const FEngineOptions& Engine)
         MaxDiff = std::max(MaxDiff, std::abs(R.Game.RearSlip - R.Stand.RearSlip));
     const bool bPass = 100.0 * MaxDiff <= A.CriterionPp;
     // CSV: '#' lines first (what made it), then one row per run.
-    const std::string Meta = fmt::format("# {}\n# command: {}\n# vehicle: {}, config: {}\n# field: {}, class: {}\n",
-                                         Tools::VersionLine(), Tools::CommandLine(), V.Name, ConfigName, A.Field,
-                                         Cls.Id);
+    const std::string Meta = Tools::CsvPreamble() + fmt::format("# vehicle: {}, config: {}\n# field: {}, class: {}\n",
+                                                                V.Name, ConfigName, A.Field, Cls.Id);
     {
         std::string Text = Meta;
         Text += "state,pull_n,game_rear_slip,stand_rear_slip,game_front_slip,stand_front_slip,game_rear_sinkage_m,"

@@ -8,6 +8,7 @@
 #include "DrawbarRun.h"
 #include "Plot.h"
 #include "ToolConfig.h"
+#include "Version.h"
 
 #include <algorithm>
 #include <filesystem>
@@ -25,7 +26,8 @@ namespace
 struct FDrawbarArgs
 {
     Tools::FDrawbarRequest Request;
-    std::string Mode = "set-slip", Slips = "0.05:0.30:0.05", Pulls = "0.1:0.8:0.05", Inflation, AxleLoads;
+    std::string Mode = "set-slip", Slips = Tools::DefaultInputs(Tools::EDrawbarMode::SetSlip),
+                Pulls = Tools::DefaultInputs(Tools::EDrawbarMode::SetPull), Inflation, AxleLoads;
     std::string Csv, PlotPath, Overlay, Dt = "1/120";
     bool bNoPlot = false, bJson = false;
     std::vector<std::string> Given; ///< the options given on the command line (to refuse those without effect)
@@ -227,6 +229,9 @@ void RefuseOptionsWithoutEffect(const FDrawbarArgs& A)
         throw FUsageError("--pulls without --mode set-pull: set-slip sets the slips (--slips)");
     if (bSetPull && Given(A, "--slips"))
         throw FUsageError("--slips with --mode set-pull: set-pull sets the pulls (--pulls) and measures the slip");
+    if (!bSetPull && Given(A, "--stall-slip"))
+        throw FUsageError("--stall-slip without --mode set-pull: set-slip sets the slip (the stall limit judges a "
+                          "measured one)");
     if (A.bNoPlot && !A.PlotPath.empty())
         throw FUsageError("--no-plot with --plot: one asks for the plot, the other for none");
 }
@@ -280,6 +285,12 @@ int RunDrawbar(FDrawbarArgs A, const FEngineOptions& Engine)
                Q.SlopePct, Q.DtS);
     if (!bBrixius)
         fmt::print(Info, "Brixius: outside its range ({})\n", Run.BrixiusOutsideRange);
+    if (bSetPull)
+        fmt::print(Info, "a pull is held when steady at {:.2f} m/s or more (half the asked {:.2f} m/s{}) and a rear "
+                         "slip of {:.3f} or less (--stall-slip)\n",
+                   0.5 * (bCvt ? Q.SpeedMS : Bench::GearSpeedMS(Run.Config.Vehicle, Run.Gear)),
+                   bCvt ? Q.SpeedMS : Bench::GearSpeedMS(Run.Config.Vehicle, Run.Gear),
+                   bCvt ? "" : fmt::format(": gear {} at rated engine speed", Run.Gear), Run.Options.StallSlip);
 
     std::optional<size_t> Stopped;
     const std::vector<Bench::FDrawbarPoint> Points = Tools::RunDrawbarSeries(
@@ -288,25 +299,39 @@ int RunDrawbar(FDrawbarArgs A, const FEngineOptions& Engine)
             fmt::print(stderr, "  [{}/{}] {} {:.3f} done\n", I, N, bSetPull ? "pull/weight" : "slip", Inputs[I - 1]);
         },
         &Stopped);
-    // Set pull (Nebraska): up to the maximum pull -- the first pull the vehicle cannot hold steady ends it.
+    // Set pull (Nebraska): up to the maximum pull -- the first pull that is not held ends it (its row is the last).
     if (Stopped)
-        fmt::print(Info, "pull {:.3f} of the weight is not held steady: the maximum pull is reached\n", Inputs[*Stopped]);
-    fmt::print(Info, "{:>5} {:>8} {:>6} {:>6} {:>7} {:>7} {:>7} {:>7} {:>6} {:>6} {:>8} {:>6}\n", "slip", "pull", "NTR", "TE",
-               "N_f", "N_r", "z_f", "z_r", "s_f", "s_r", "Brixius", "dist");
-    fmt::print(Info, "{:>5} {:>8} {:>6} {:>6} {:>7} {:>7} {:>7} {:>7} {:>6} {:>6} {:>8} {:>6}\n", "-", "kN", "-", "-", "kN",
-               "kN", "cm", "cm", "-", "-", "NTR", "-");
+        fmt::print(Info, "pull {:.3f} of the weight is not held ({}): the maximum pull is reached\n", Inputs[*Stopped],
+                   Points.back().NotHeld);
+    fmt::print(Info, "{:>5} {:>8} {:>6} {:>6} {:>7} {:>7} {:>7} {:>7} {:>6} {:>6} {:>8} {:>6} {:>6} {:>4}{}\n", "slip",
+               "pull", "NTR", "TE", "N_f", "N_r", "z_f", "z_r", "s_f", "s_r", "Brixius", "dist", "v",
+               bSetPull ? "held" : "st", "");
+    fmt::print(Info, "{:>5} {:>8} {:>6} {:>6} {:>7} {:>7} {:>7} {:>7} {:>6} {:>6} {:>8} {:>6} {:>6} {:>4}\n", "-", "kN",
+               "-", "-", "kN", "kN", "cm", "cm", "-", "-", "NTR", "-", "m/s", "-");
     double MaxDistance = 0.0;
+    const Bench::FDrawbarPoint* MaxHeld = nullptr;
     for (const Bench::FDrawbarPoint& P : Points)
     {
         fmt::print(Info, "{:5.3f} {:8.2f} {:6.3f} {:6.3f} {:7.2f} {:7.2f} {:7.2f} {:7.2f} {:6.3f} {:6.3f} ", P.Slip,
                    P.PullN / 1e3, P.NetTractionRatio, P.TractiveEfficiency, P.FrontLoadN / 1e3, P.RearLoadN / 1e3,
                    P.FrontSinkageM * 100, P.RearSinkageM * 100, P.FrontSlip, P.Slip);
         if (bSoil)
-            fmt::print(Info, "{:8.3f}{} {:6.4f}\n", P.BrixiusNetTractionRatio, bBrixius ? " " : "*", P.Distance);
+            fmt::print(Info, "{:8.3f}{} {:6.4f}", P.BrixiusNetTractionRatio, bBrixius ? " " : "*", P.Distance);
         else
-            fmt::print(Info, "{:>8} {:>6}\n", "-", "-");
+            fmt::print(Info, "{:>8} {:>6}", "-", "-");
+        // Set pull: held (yes / no and why); set slip: steady (yes / NO: the point did not converge).
+        if (bSetPull)
+            fmt::print(Info, " {:6.2f} {:>4}{}\n", P.SpeedMS, P.bHeld ? "yes" : "no",
+                       P.bHeld ? "" : "  not held: " + P.NotHeld);
+        else
+            fmt::print(Info, " {:6.2f} {:>4}{}\n", P.SpeedMS, P.bConverged ? "yes" : "NO",
+                       P.bConverged ? "" : "  not steady: the pull did not converge (averaged over the last 1 s)");
         MaxDistance = std::max(MaxDistance, P.Distance);
+        if (P.bHeld && (!MaxHeld || P.PullN > MaxHeld->PullN))
+            MaxHeld = &P;
     }
+    if (!bSetPull && std::any_of(Points.begin(), Points.end(), [](const auto& P) { return !P.bConverged; }))
+        fmt::print(Info, "warning: points marked NO did not settle (steady 0 in the CSV)\n");
     if (bBrixius)
         fmt::print(Info, "maximum distance to Brixius: {:.4f} in net traction ratio\n", MaxDistance);
     else if (bSoil)
@@ -314,18 +339,20 @@ int RunDrawbar(FDrawbarArgs A, const FEngineOptions& Engine)
                    MaxDistance);
     else
         fmt::print(Info, "no Brixius figure: {}\n", Run.BrixiusOutsideRange);
-    if (bSetPull && !Points.empty())
+    if (bSetPull && MaxHeld)
         fmt::print(Info, "maximum pull held: {:.2f} kN ({:.3f} of the weight) at {:.3f} slip, {:.2f} m/s\n",
-                   Points.back().PullN / 1e3, Points.back().NetTractionRatio, Points.back().Slip,
-                   Points.back().SpeedMS);
+                   MaxHeld->PullN / 1e3, MaxHeld->NetTractionRatio, MaxHeld->Slip, MaxHeld->SpeedMS);
+    else if (bSetPull)
+        fmt::print(Info, "no pull held: the lowest pull asked, {:.3f} of the weight, is not held\n", Inputs.front());
 
-    const std::string Stem = "out/drawbar_" + Run.Stem;
+    // The default names carry the inputs too (--slips, --pulls): a short run does not replace the main job's CSV.
+    const std::string Stem = "out/drawbar_" + Run.Stem + Tools::InputsStem(Q.Mode, Inputs);
     const std::string Csv = A.Csv.empty() ? Stem + ".csv" : A.Csv;
     if (const auto Dir = std::filesystem::path(Csv).parent_path(); !Dir.empty())
         std::filesystem::create_directories(Dir);
     {
         auto Out = Tools::OutputFile(Csv);
-        Out.print("{}", Tools::DrawbarCsv(Run, Points));
+        Out.print("{}{}", Tools::CsvPreamble(), Tools::DrawbarCsv(Run, Points));
         Out.close(); // a full disk is an error naming the file (exit 1), not an abort
     }
     fmt::print(Info, "wrote {}\n", Csv);
@@ -348,17 +375,29 @@ int RunDrawbar(FDrawbarArgs A, const FEngineOptions& Engine)
                          {"dt_s", Q.DtS},
                          {"brixius_outside_range", Run.BrixiusOutsideRange},
                          {"max_distance_to_brixius", MaxDistance},
+                         {"version", Tools::ToolVersion()},
+                         {"git_commit", Tools::GitCommit},
+                         {"command", Tools::CommandLine()},
                          {"csv", Csv},
                          {"points", nlohmann::json::array()}};
         if (bSetPull && !bCvt)
             J["gear"] = Run.Gear;
+        if (bSetPull)
+        {
+            J["stall_slip"] = Run.Options.StallSlip;
+            if (MaxHeld) // absent when no pull is held (no JSON null)
+                J["max_pull_held_n"] = MaxHeld->PullN;
+        }
         const std::vector<std::string> Columns = SplitComma(Tools::DrawbarPointHeader());
         for (const Bench::FDrawbarPoint& P : Points)
         {
             const std::vector<std::string> Values = SplitComma(Tools::DrawbarPointRow(P));
             nlohmann::json Point;
             for (size_t I = 0; I < Columns.size() && I < Values.size(); ++I)
-                Point[Columns[I]] = std::stod(Values[I]); // CsvNumber: finite, the shortest text of the double
+                if (Columns[I] == "not_held")
+                    Point[Columns[I]] = P.NotHeld; // the one text column (no comma: NotHeldReason)
+                else
+                    Point[Columns[I]] = std::stod(Values[I]); // CsvNumber: finite, the shortest text of the double
             J["points"].push_back(Point);
         }
         fmt::print("{}\n", J.dump(2));
@@ -430,6 +469,8 @@ void AddDrawbarCommand(CLI::App& App, std::vector<FCommand>& Commands, const FEn
     D->add_option("--slips", A.Slips, "set-slip: FROM:TO:STEP or a comma list (0.05:0.30:0.05)");
     D->add_option("--pulls", A.Pulls, "set-pull: pulls / weight, FROM:TO:STEP or a list (0.1:0.8:0.05)");
     D->add_option("--gear", Q.Gear, "set-pull: gear index (the config's driveline.gear)");
+    D->add_option("--stall-slip", Q.StallSlip, "set-pull: the highest rear slip of a held pull (0.3 on soil, 0.15 on a "
+                                               "hard surface: OECD Code 2)");
     D->add_option("--slope-pct", Q.SlopePct, "uphill grade [%] (0)");
     D->add_option("--csv", A.Csv, "CSV file (out/drawbar_VEHICLE_GROUND[_CONDITIONS].csv)");
     D->add_option("--plot", A.PlotPath, "PNG plot (out/drawbar_VEHICLE_GROUND[_CONDITIONS].png)");

@@ -61,7 +61,7 @@ int RunSoilState(const FSoilArgs& A)
     const FSoilState S = CheckedSoilState(C, A.Theta, A.Se, A.DensityMgM3, A.Wetness, A.RootCohesionPa);
     auto Files = [&] {
         if (!A.Csv.empty())
-            WriteOutput(A.Csv, JsonObjectCsv(Tools::SoilStateJson(S)), A.bJson ? stderr : stdout);
+            WriteOutput(A.Csv, JsonObjectCsv(Tools::SoilStateJson(S)), A.bJson ? stderr : stdout, true);
     };
     if (A.bJson)
     {
@@ -156,7 +156,7 @@ int RunSoilTable(const FSoilArgs& A, int Steps)
                        R[3], R[4] / 1000.0, R[5] / 1000.0, R[6] / 1e6, R[7]);
     }
     if (!A.Csv.empty())
-        WriteOutput(A.Csv, TableCsv(Columns, Rows), Info);
+        WriteOutput(A.Csv, TableCsv(Columns, Rows), Info, true);
     if (!A.PlotPath.empty())
     {
         // Cohesion and cone index in kPa on a log scale on the left (c of tens of kPa, CI of hundreds to thousands),

@@ -16,12 +16,15 @@
 
 namespace Acres::Cli
 {
-/// Writes Text to Path (its folder created) and says so on Info ("wrote PATH").
-inline void WriteOutput(const std::string& Path, const std::string& Text, std::FILE* Info)
+/// Writes Text to Path (its folder created) and says so on Info ("wrote PATH"); a CSV (bCsv) starts with the '#'
+/// lines of CsvPreamble.
+inline void WriteOutput(const std::string& Path, const std::string& Text, std::FILE* Info, bool bCsv = false)
 {
     if (const auto Dir = std::filesystem::path(Path).parent_path(); !Dir.empty())
         std::filesystem::create_directories(Dir);
     auto Out = Tools::OutputFile(Path);
+    if (bCsv)
+        Out.print("{}", Tools::CsvPreamble());
     Out.print("{}", Text);
     Out.close(); // a full disk is an error naming the file (exit 1)
     fmt::print(Info, "wrote {}\n", Path);

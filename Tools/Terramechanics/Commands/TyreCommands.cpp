@@ -76,7 +76,7 @@ int RunTyre(const FTyreArgs& A, const FEngineOptions& Engine)
         Rows.push_back({R.Slips[I], R.Ratios[I], R.Brixius[I]});
     auto Files = [&] {
         if (!A.Csv.empty())
-            WriteOutput(A.Csv, TableCsv(Columns, Rows), Info);
+            WriteOutput(A.Csv, TableCsv(Columns, Rows), Info, true);
         if (!A.PlotPath.empty())
         {
             Tools::FPlot Plot;
@@ -98,6 +98,8 @@ int RunTyre(const FTyreArgs& A, const FEngineOptions& Engine)
     fmt::print("Tyre r {:.4f} m, b {:.3f} m, p_i {:.0f} kPa on {} at theta {:.4f} (S_e {:.3f}), {:.3f} Mg/m^3\n",
                T.RadiusM, T.WidthM, T.InflationPa / 1e3, C->Id, S.Theta, S.EffectiveSaturation,
                S.DensityKgM3 / 1000.0);
+    if (!R.ConfigFile.empty())
+        fmt::print("  the {} tyre of {} ({})\n", A.Axle, A.Vehicle, R.ConfigFile);
     auto Row = [](const char* Name, double V, const char* Unit, int Dec) {
         fmt::print("  {:<34} {:>10.{}f} {}\n", Name, V, Dec, Unit);
     };
@@ -155,8 +157,9 @@ int RunHard(FHardArgs A, const FEngineOptions& Engine)
     std::vector<std::vector<double>> Rows;
     if (!A.bJson)
     {
-        fmt::print("{}: dry friction {:.3f}, wet-to-dry {:.3f}, wetness {:.2f}: mu = {:.3f}, rolling {:.3f}\n",
-                   T->Name, T->Friction, T->WetToDryRatio, A.Wetness, Mu, T->Rolling);
+        fmt::print("{} ({}): dry friction {:.3f}, wet-to-dry {:.3f}, wetness {:.2f}: mu = {:.3f}, rolling {:.3f}\n",
+                   T->Name, Tools::ToolVehicleFile("maxxum", Engine.VehicleConfig), T->Friction, T->WetToDryRatio,
+                   A.Wetness, Mu, T->Rolling);
         fmt::print("  {:>6} {:>10} {:>8}\n", "slip", "F_s [N]", "F_s/muN");
     }
     for (int I = 0; I <= 20; ++I)
@@ -170,7 +173,8 @@ int RunHard(FHardArgs A, const FEngineOptions& Engine)
     }
     if (A.bJson)
     {
-        nlohmann::json J{{"surface", T->Name}, {"friction", Mu},       {"dry_friction", T->Friction},
+        nlohmann::json J{{"surface", T->Name}, {"config_file", Tools::ToolVehicleFile("maxxum", Engine.VehicleConfig)},
+                         {"friction", Mu},       {"dry_friction", T->Friction},
                          {"wet_to_dry_ratio", T->WetToDryRatio}, {"rolling", T->Rolling}, {"load_n", A.LoadN},
                          {"slip_stiffness", Ks}, {"curve", Curve}};
         fmt::print("{}\n", J.dump(2));
@@ -178,7 +182,7 @@ int RunHard(FHardArgs A, const FEngineOptions& Engine)
     std::FILE* Info = A.bJson ? stderr : stdout;
     const std::vector<std::string> Columns = {"slip", "force_n", "force_over_mu_n"};
     if (!A.Csv.empty())
-        WriteOutput(A.Csv, TableCsv(Columns, Rows), Info);
+        WriteOutput(A.Csv, TableCsv(Columns, Rows), Info, true);
     if (!A.PlotPath.empty())
     {
         Tools::FPlot Plot;

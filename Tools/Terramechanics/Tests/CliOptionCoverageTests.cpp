@@ -432,6 +432,7 @@ TEST(CliOptionCoverage, Drawbar)
         {"--pulls", "drawbar --mode set-pull --no-plot --csv dp.csv --json", "--pulls 0.2", "--pulls 0.4",
          "/points/0/pull_n", EChange::Up},
         {"--gear", Pull, "", "--gear 2", "/points/0/speed_result_m_s", EChange::Down},
+        {"--stall-slip", Pull, "", "--stall-slip 0.01", "/points/0/held", EChange::Down},
         {"--slope-pct", Base, "", "--slope-pct 8", "/points/0/pull_n", EChange::Down},
         {"--ruts", Base, "", "--ruts", "/points/0/rear_sinkage_m", EChange::Differs},
         {"--dt", Base, "", "--dt 1/240", "/points/0/steps", EChange::Differs},
@@ -445,7 +446,7 @@ TEST(CliOptionCoverage, Drawbar)
     CheckFiles({
         {"--csv", "drawbar --slips 0.15 --no-plot --csv d.csv", "d.csv", "slip,pull_n,net_traction_ratio"},
         {"--plot", "drawbar --slips 0.15 --plot d.png", "d.png", ""},
-        {"--no-plot", "drawbar --slips 0.15 --no-plot", "out/drawbar_maxxum_loam_firm.png", "", true},
+        {"--no-plot", "drawbar --slips 0.15 --no-plot", "out/drawbar_maxxum_loam_firm_slips0.15.png", "", true},
         {"--json", "drawbar --slips 0.15 --no-plot --json --csv d.csv", "d.csv", "0.15"},
     });
     // --overlay: two runs on one chart.
@@ -483,6 +484,7 @@ TEST(CliOptionCoverage, Drawbar)
         {"--mode", "drawbar --mode sideways --no-plot", "set-slip or set-pull"},
         {"--ruts", "drawbar --surface asphalt --slips 0.15 --no-plot --ruts", "takes no ruts"},
         {"--gear", "drawbar --vehicle polaris --mode set-pull --pulls 0.1 --no-plot --gear 2", "has a CVT and no gears"},
+        {"--stall-slip", "drawbar --slips 0.15 --no-plot --stall-slip 0.2", "the stall limit judges a measured one"},
     });
 }
 

@@ -142,7 +142,9 @@ TEST(CliCalibrate, ReportFollowsItsNumbersAndTheCriterionSetsTheExit)
     EXPECT_NE(Md.find("--criterion-pp 50"), std::string::npos) << "the report records the command";
     EXPECT_NE(Md.find("80 kPa"), std::string::npos) << "the shipped rear inflation";
     const std::string Csv = ReadFile(Dir / "soil_weather_results.csv");
-    EXPECT_EQ(Csv.rfind("# terramechanics ", 0), 0u) << Csv;
+    EXPECT_EQ(Csv.rfind("# version: terramechanics ", 0), 0u) << Csv; // the '#' lines of every CSV (CsvPreamble)
+    EXPECT_NE(Csv.find("# git commit: "), std::string::npos) << Csv;
+    EXPECT_NE(Csv.find("config: Content/Simulation/tractor.json"), std::string::npos) << "the file read";
     EXPECT_NE(Csv.find("# command: terramechanics calibrate"), std::string::npos);
     EXPECT_TRUE(std::filesystem::exists(Dir / "slip_vs_pull_game_stand.png"));
 

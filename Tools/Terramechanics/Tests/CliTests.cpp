@@ -163,7 +163,8 @@ TEST(Cli, DrawbarMainJobWritesTableCsvAndPlot)
     EXPECT_NE(R.Out.find("maximum distance to Brixius"), std::string::npos);
     std::ifstream Csv(Dir + "/d.csv");
     std::string Header;
-    std::getline(Csv, Header);
+    while (std::getline(Csv, Header) && Header.rfind("#", 0) == 0)
+        ; // the '#' lines: version, commit, command
     EXPECT_EQ(Header.rfind("slip,pull_n,net_traction_ratio,tractive_efficiency,brixius_net_traction_ratio,front_load_n,"
                            "rear_load_n,front_sinkage_m,rear_sinkage_m",
                            0),

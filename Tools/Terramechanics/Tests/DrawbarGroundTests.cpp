@@ -1,7 +1,10 @@
 // The drawbar test on every ground (issue 15, point 2): hard surfaces and templates, the options that change the
 // vehicle (inflation, ballast, axle loads), the set-pull mode, the slope, the engine options, the labels and file
 // names that say what was run, the overlay, and Brixius only where it applies.
+#include "DrawbarRun.h"
 #include "TestSupport.h"
+
+#include <fmt/core.h>
 
 #include <array>
 #include <cmath>
@@ -44,7 +47,8 @@ std::vector<std::map<std::string, std::string>> ReadCsv(const std::string& Path)
 {
     std::ifstream In(Path);
     std::string Line;
-    std::getline(In, Line);
+    while (std::getline(In, Line) && !Line.empty() && Line[0] == '#')
+        ; // the '#' lines: version, commit, command
     const std::vector<std::string> Header = Fields(Line);
     std::vector<std::map<std::string, std::string>> Rows;
     while (std::getline(In, Line))
@@ -175,26 +179,127 @@ TEST(DrawbarGround, SetPullMeasuresTheSlipUpToTheMaximumPull)
     EXPECT_LT(Num(Rows[0], "rear_slip"), 0.08);
     EXPECT_GT(Num(Rows[1], "rear_slip"), Num(Rows[0], "rear_slip"));
     EXPECT_EQ(Rows[0].at("steady"), "1");
+    // Every row says whether it is held; the first pull not held is the last row, with its reason, and "maximum
+    // pull held" names the last held one (Docs/TestStand.md, "Held").
+    for (size_t I = 0; I + 1 < Rows.size(); ++I)
+    {
+        EXPECT_EQ(Rows[I].at("held"), "1") << I;
+        EXPECT_EQ(Rows[I].at("not_held"), "") << I;
+        EXPECT_LE(Num(Rows[I], "rear_slip"), 0.3) << I;
+        EXPECT_GE(Num(Rows[I], "speed_result_m_s"), 0.5 * Num(Rows[I], "asked_speed_m_s")) << I;
+    }
+    EXPECT_EQ(Rows.back().at("held"), "0");
+    EXPECT_NE(Rows.back().at("not_held"), "");
+    EXPECT_EQ(Rows.back().at("stall_slip"), "0.3");
+    const auto& Held = Rows[Rows.size() - 2];
+    EXPECT_NE(R.Out.find(fmt::format("maximum pull held: {:.2f} kN", Num(Held, "pull_n") / 1e3)), std::string::npos)
+        << R.Out;
+    EXPECT_NE(R.Out.find("not held: " + Rows.back().at("not_held")), std::string::npos) << R.Out;
     EXPECT_EQ(Tool("drawbar --mode sideways --no-plot").Status, 2);
+    // --stall-slip: set-pull only, 0.01 .. 0.95; 0.15 by default on a hard surface (OECD Code 2).
+    EXPECT_EQ(Tool("drawbar --stall-slip 0.2 --no-plot").Status, 2);
+    EXPECT_EQ(Tool("drawbar --mode set-pull --stall-slip 0 --no-plot").Status, 2);
+    const std::string Hard = Dir() + "/setpull_concrete.csv";
+    ASSERT_EQ(Tool("drawbar --mode set-pull --surface concrete --pulls 0.3 --no-plot --csv " + Hard).Status, 0);
+    EXPECT_EQ(ReadCsv(Hard).at(0).at("stall_slip"), "0.15");
+}
+
+TEST(DrawbarGround, UphillNeverHoldsMorePullThanLevelGround)
+{
+    // The README's Nebraska example said 3 % uphill held 0.80 of the weight (a stall at 0.970 slip, 0.05 m/s) where
+    // level ground held less. A held point has a rear slip of at most 0.3 and half the asked speed, so the grade,
+    // which takes sin(atan 0.03) W from the pull, can only lower the maximum.
+    double MaxHeld[2] = {0.0, 0.0};
+    for (int K = 0; K < 2; ++K)
+    {
+        const std::string Csv = Dir() + (K ? "/uphill.csv" : "/level.csv");
+        const FRun R = Tool(std::string("drawbar --mode set-pull --pulls 0.5:0.8:0.1 --no-plot --csv ") + Csv +
+                            (K ? " --slope-pct 3" : ""));
+        ASSERT_EQ(R.Status, 0) << R.Out;
+        for (const auto& Row : ReadCsv(Csv))
+            if (Row.at("held") == "1")
+                MaxHeld[K] = std::max(MaxHeld[K], Num(Row, "net_traction_ratio"));
+            else
+                EXPECT_TRUE(Num(Row, "rear_slip") > 0.3 || Row.at("steady") == "0" ||
+                            Num(Row, "speed_result_m_s") < 0.5 * Num(Row, "asked_speed_m_s"))
+                    << Row.at("not_held");
+    }
+    EXPECT_GT(MaxHeld[0], 0.0);
+    EXPECT_LE(MaxHeld[1], MaxHeld[0]);
+}
+
+TEST(DrawbarGround, RecordsNameTheConfigReadTheRunAndTheCommand)
+{
+    // The Polaris from another folder's file: the header, the CSV and the JSON name that file, not a polaris.json
+    // beside it (the issue: -VehicleConfig=cfg2/pol2.json was recorded as cfg2/polaris.json).
+    std::filesystem::create_directories(Dir() + "/cfg2");
+    std::filesystem::copy_file(Acres::Tests::RepoPath("Content/Simulation/polaris.json"), Dir() + "/cfg2/pol2.json",
+                               std::filesystem::copy_options::overwrite_existing);
+    const std::string Csv = Dir() + "/pol2.csv";
+    const FRun R = Tool("-VehicleConfig=cfg2/pol2.json drawbar --vehicle polaris --slips 0.1 --no-plot --csv " + Csv);
+    ASSERT_EQ(R.Status, 0) << R.Out;
+    EXPECT_NE(R.Out.find("polaris (cfg2/pol2.json)"), std::string::npos) << R.Out;
+    EXPECT_EQ(ReadCsv(Csv).at(0).at("config_file"), "cfg2/pol2.json");
+    const FRun J = Tool("-VehicleConfig=cfg2/pol2.json drawbar --vehicle polaris --slips 0.1 --no-plot --json --csv " +
+                        Csv);
+    ASSERT_EQ(J.Status, 0) << J.Out;
+    EXPECT_NE(J.Out.find("\"config_file\": \"cfg2/pol2.json\""), std::string::npos) << J.Out;
+    // The '#' lines: the version, the commit, the command as typed; then a header with no column twice.
+    std::ifstream In(Csv);
+    std::string Line[4];
+    for (std::string& L : Line)
+        std::getline(In, L);
+    EXPECT_EQ(Line[0].rfind("# version: terramechanics ", 0), 0u) << Line[0];
+    EXPECT_EQ(Line[1].rfind("# git commit: ", 0), 0u) << Line[1];
+    EXPECT_EQ(Line[2], "# command: terramechanics -VehicleConfig=cfg2/pol2.json drawbar --vehicle polaris --slips 0.1 "
+                       "--no-plot --json --csv " + Csv);
+    const std::vector<std::string> Header = Fields(Line[3]);
+    for (size_t I = 0; I < Header.size(); ++I)
+        for (size_t K = I + 1; K < Header.size(); ++K)
+            EXPECT_NE(Header[I], Header[K]) << "a column appears twice";
+    // The README's short run does not replace the main job's six-point CSV: the default name carries the slips.
+    const std::string Short = Dir() + "/out/drawbar_maxxum_loam_firm_slips0.1-0.2.csv";
+    std::filesystem::remove(Short);
+    const FRun S = Tool("drawbar --slips 0.1,0.2 --json --no-plot");
+    ASSERT_EQ(S.Status, 0) << S.Out;
+    EXPECT_TRUE(std::filesystem::exists(Short)) << S.Out;
+    EXPECT_NE(S.Out.find("out/drawbar_maxxum_loam_firm_slips0.1-0.2.csv"), std::string::npos) << S.Out;
+    EXPECT_EQ(Acres::Tools::InputsStem(Acres::Tools::EDrawbarMode::SetSlip,
+                                       Acres::Tools::ParseNumberList("0.05:0.30:0.05", "--slips")), "");
+    // The other tables' CSVs start with the same lines.
+    for (const char* Args : {"soil-state --class loam --theta 0.2 --csv t1.csv", "soil-table --class loam --steps 3 --csv t2.csv",
+                             "tyre --class loam --theta 0.25 --load-n 9000 --radius-m 0.8 --width-m 0.5 --inflation-kpa 120 --csv t3.csv",
+                             "hard --surface asphalt --csv t4.csv"})
+    {
+        const FRun T = Tool(Args);
+        ASSERT_EQ(T.Status, 0) << Args << "\n" << T.Out;
+        const std::string Name = std::string(Args).substr(std::string(Args).size() - 6);
+        std::ifstream F(Dir() + "/" + Name);
+        std::string First, Second, Third;
+        std::getline(F, First), std::getline(F, Second), std::getline(F, Third);
+        EXPECT_EQ(First.rfind("# version: terramechanics ", 0), 0u) << Args;
+        EXPECT_EQ(Second.rfind("# git commit: ", 0), 0u) << Args;
+        EXPECT_EQ(Third, std::string("# command: terramechanics ") + Args);
+    }
 }
 
 TEST(DrawbarGround, LabelsAndDefaultNamesSayWhatWasRun)
 {
     // The default names differ per run condition: --theta and --density no longer overwrite firm loam.
-    for (const char* F : {"out/drawbar_maxxum_loam_firm.csv", "out/drawbar_maxxum_loam_firm_theta0.35.csv",
-                          "out/drawbar_maxxum_loam_firm_rho1.2.csv", "out/drawbar_maxxum_concrete.csv"})
+    for (const char* F : {"out/drawbar_maxxum_loam_firm_slips0.1.csv", "out/drawbar_maxxum_loam_firm_theta0.35_slips0.1.csv",
+                          "out/drawbar_maxxum_loam_firm_rho1.2_slips0.1.csv", "out/drawbar_maxxum_concrete_slips0.1.csv"})
         std::filesystem::remove(Dir() + "/" + F);
     ASSERT_EQ(Tool("drawbar --slips 0.1 --no-plot").Status, 0);
     ASSERT_EQ(Tool("drawbar --slips 0.1 --no-plot --theta 0.35").Status, 0);
     ASSERT_EQ(Tool("drawbar --slips 0.1 --no-plot --density 1.2").Status, 0);
     ASSERT_EQ(Tool("drawbar --slips 0.1 --no-plot --surface concrete").Status, 0);
-    const auto Firm = ReadCsv(Dir() + "/out/drawbar_maxxum_loam_firm.csv");
-    const auto Wet = ReadCsv(Dir() + "/out/drawbar_maxxum_loam_firm_theta0.35.csv");
-    const auto Loose = ReadCsv(Dir() + "/out/drawbar_maxxum_loam_firm_rho1.2.csv");
+    const auto Firm = ReadCsv(Dir() + "/out/drawbar_maxxum_loam_firm_slips0.1.csv");
+    const auto Wet = ReadCsv(Dir() + "/out/drawbar_maxxum_loam_firm_theta0.35_slips0.1.csv");
+    const auto Loose = ReadCsv(Dir() + "/out/drawbar_maxxum_loam_firm_rho1.2_slips0.1.csv");
     ASSERT_EQ(Firm.size(), 1u);
     ASSERT_EQ(Wet.size(), 1u);
     ASSERT_EQ(Loose.size(), 1u);
-    EXPECT_TRUE(std::filesystem::exists(Dir() + "/out/drawbar_maxxum_concrete.csv"));
+    EXPECT_TRUE(std::filesystem::exists(Dir() + "/out/drawbar_maxxum_concrete_slips0.1.csv"));
     EXPECT_EQ(Num(Wet[0], "theta"), 0.35);
     EXPECT_EQ(Num(Loose[0], "density_kg_m3"), 1200.0);
     EXPECT_EQ(Firm[0].at("vehicle"), "maxxum");

@@ -136,8 +136,11 @@ TEST(Sweep, RowsEqualTheDrawbarCsvBitForBit)
     const std::string D = Dir() + "/d.csv", S = Dir() + "/s.csv";
     ASSERT_EQ(Tool("drawbar --class clay --condition wet --inflation-kpa 60,120 --slips 0.1,0.25 --no-plot --csv " + D).Status, 0);
     ASSERT_EQ(Tool("sweep --class clay --condition wet --front-inflation-kpa 60 --rear-inflation-kpa 120 --slips 0.1,0.25 --quiet --csv " + S).Status, 0);
-    const std::vector<std::string> DL = Lines(Slurp(D)), SL = Lines(Slurp(S));
-    ASSERT_EQ(DL.size(), 3u);
+    std::vector<std::string> DL = Lines(Slurp(D));
+    const std::vector<std::string> SL = Lines(Slurp(S));
+    ASSERT_EQ(DL.size(), 6u); // the three '#' lines (version, commit, command), the header, two rows
+    ASSERT_EQ(DL[0].rfind("# version: ", 0), 0u);
+    DL.erase(DL.begin(), DL.begin() + 3);
     ASSERT_EQ(SL.size(), 7u);
     const std::string PointHeader = Tools::DrawbarPointHeader();
     ASSERT_EQ(DL[0].rfind(PointHeader, 0), 0u);

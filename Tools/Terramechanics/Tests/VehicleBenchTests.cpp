@@ -279,6 +279,73 @@ TEST(Driveline, PolarisSetPullHoldsItsSpeedAndGivesTheSlipOfTheSetSlipTest)
     EXPECT_LT(Light.RearSlip, 0.1);
 }
 
+// ---- Held: what a test station reports (Docs/TestStand.md, "Held") -----------------------------------------------
+
+TEST(SetPullHeld, SteadyAtHalfTheAskedSpeedOrMoreAndAtTheStallSlipOrLess)
+{
+    EXPECT_EQ(NotHeldReason(true, 2.0, 2.0, 0.10, 0.3), "");
+    EXPECT_EQ(NotHeldReason(true, 1.0, 2.0, 0.30, 0.3), ""); // both limits included
+    EXPECT_EQ(NotHeldReason(false, 2.0, 2.0, 0.10, 0.3), "not steady");
+    EXPECT_EQ(NotHeldReason(true, 0.99, 2.0, 0.10, 0.3), "speed 0.99 m/s below half the asked 2.00 m/s");
+    EXPECT_EQ(NotHeldReason(true, 2.0, 2.0, 0.301, 0.3), "slip 0.301 above the stall limit 0.300");
+    // The README's stalled point (45.66 kN at 0.970 slip, 0.05 m/s): all three reasons, no comma (a CSV field).
+    const std::string Stall = NotHeldReason(false, 0.05, 2.5, 0.970, 0.3);
+    EXPECT_EQ(Stall, "not steady; speed 0.05 m/s below half the asked 2.50 m/s; slip 0.970 above the stall limit 0.300");
+    EXPECT_NE(NotHeldReason(true, NAN, 2.0, 0.1, 0.3), ""); // no figure is no hold
+    EXPECT_NE(NotHeldReason(true, 2.0, 2.0, NAN, 0.3), "");
+    // The asked speed of a gear: rated engine speed through the gear on the rear tyre, w / G r.
+    const FVehicleParameters& V = Maxxum().Vehicle;
+    EXPECT_DOUBLE_EQ(GearSpeedMS(V, 3), V.Driveline.RatedSpeedRadS / V.Driveline.GearRatios[3] * V.Rear.Tyre.RadiusM);
+}
+
+TEST(SetPullHeld, ThePolarisCvtBelowHalfItsSpeedIsNotHeld)
+{
+    // The case: the Polaris asked for 3 m/s "held" its last pull at 0.10 m/s. At 0.3 of the weight it holds
+    // 3 m/s; at 0.9 (beyond its tyres on firm loam) it is not held, and says why.
+    FBenchOptions O;
+    O.SpeedMS = 3.0;
+    const FSoilCondition S = Condition("loam", "firm");
+    const double W = Polaris().Vehicle.WeightN();
+    const FDrawbarPoint Light = RunSetPullPoint(Polaris(), S, 0.3 * W, 0, O);
+    EXPECT_TRUE(Light.bHeld) << Light.NotHeld;
+    EXPECT_EQ(Light.AskedSpeedMS, 3.0);
+    const FDrawbarPoint Heavy = RunSetPullPoint(Polaris(), S, 0.9 * W, 0, O);
+    EXPECT_FALSE(Heavy.bHeld);
+    EXPECT_FALSE(Heavy.NotHeld.empty());
+    EXPECT_TRUE(Heavy.SpeedMS < 1.5 || Heavy.Slip > 0.3 || !Heavy.bConverged) << Heavy.SpeedMS << " " << Heavy.Slip;
+}
+
+// ---- Two-wheel drive on the stand ------------------------------------------------------------------------------
+
+TEST(Driveline, TwoWheelDriveSetSlipPullsLessAndAgreesWithSetPull)
+{
+    // front_drive_engaged false: in set-slip the rears turn at the set slip and the fronts roll free (no drive
+    // torque: their slip is the small skid of a towed wheel). At the same slip the 2WD pulls less than the 4WD, and
+    // each agrees with set-pull at the same pull: the set-pull's measured slip gives the set-slip's pull back (1 %).
+    FVehicleConfig TwoWd = Maxxum();
+    TwoWd.Vehicle.Driveline.bFrontDriveEngaged = false;
+    const FSoilCondition S = Condition("loam", "firm");
+    const FDrawbarPoint Four = RunSetSlip(Maxxum(), S, 0.15, FBenchOptions{});
+    const FDrawbarPoint Two = RunSetSlip(TwoWd, S, 0.15, FBenchOptions{});
+    ASSERT_TRUE(Four.bConverged && Two.bConverged);
+    EXPECT_LT(Two.NetTractionRatio, Four.NetTractionRatio - 0.05) << Two.NetTractionRatio << " " << Four.NetTractionRatio;
+    EXPECT_GT(Two.NetTractionRatio, 0.0);
+    EXPECT_LT(Two.FrontSlip, 0.0);   // towed: the tread is slower than the ground
+    EXPECT_GT(Two.FrontSlip, -0.05);
+    EXPECT_NEAR(Four.FrontSlip, 1.0 - (1.0 - 0.15) / 1.02, 0.003); // driven with the lead
+    for (const FVehicleConfig* C : {&Maxxum(), static_cast<const FVehicleConfig*>(&TwoWd)})
+    {
+        const double Pull = 0.25 * C->Vehicle.WeightN();
+        const FSetPullResult R = RunSetPull(*C, S, Pull, 3, FBenchOptions{});
+        ASSERT_TRUE(R.bSteady) << R.SpeedMS;
+        FBenchOptions O;
+        O.SpeedMS = R.SpeedMS;
+        const FDrawbarPoint P = RunSetSlip(*C, S, R.RearSlip, O);
+        EXPECT_NEAR(P.PullN / Pull, 1.0, 0.01) << (C == &TwoWd ? "2WD" : "4WD");
+        EXPECT_NEAR(P.FrontSlip, R.FrontSlip, 0.005) << (C == &TwoWd ? "2WD" : "4WD");
+    }
+}
+
 TEST(Driveline, LegacyModelRunsWithoutASoilClass)
 {
     FConfigResult R = ParseVehicleConfig(VehicleConfigJson(Maxxum(), false), "tractor.json");

@@ -240,8 +240,12 @@ void SolveSpeeds(const FVehicleParameters& Vehicle, FVehicleWheels& Wheels, cons
 {
     if (In.bPrescribedSpeeds)
     {
+        // The driven wheels at their set speeds; undriven fronts (2WD) roll free, at zero axle torque.
         for (int I = 0; I < WheelCount; ++I)
-            Wheels.States[I].SpeedRadS = In.PrescribedSpeedRadS[I];
+            Wheels.States[I].SpeedRadS =
+                IsFrontWheel(I) && !Vehicle.Driveline.bFrontDriveEngaged
+                    ? WheelSpeedForTorque(Out.Prepared[I], Wheels.States[I], 0.0, 0.0, In.DtS)
+                    : In.PrescribedSpeedRadS[I];
         return;
     }
     const bool bCvt = Vehicle.Driveline.Kind == EDrivelineKind::Cvt;

@@ -65,7 +65,8 @@ struct FWheelStepInput
     std::array<FWheelKinematics, WheelCount> Motion;
     FDriveControls Controls;
     double DtS = DefaultStepS;
-    /// Kinematic wheel speeds (the test stand's set-slip mode): the driveline solve is skipped.
+    /// Kinematic wheel speeds (the test stand's set-slip mode): the driveline solve is skipped. With
+    /// front_drive_engaged false only the rears take theirs; the fronts roll free (zero axle torque).
     bool bPrescribedSpeeds = false;
     std::array<double, WheelCount> PrescribedSpeedRadS{};
 };

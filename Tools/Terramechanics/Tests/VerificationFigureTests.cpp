@@ -256,24 +256,29 @@ TEST(VerificationScan, DISABLED_SodOverEveryClassAndWaterContent)
 
 // ==== Drawbar against Brixius: tilled loam 0.034, wet silty clay loam 0.002 ========================================
 
-TEST(KnownDifferenceDrawbar, WetSiltyClayLoamComesNoCloserThanTwoHundredthsOfTheSpecsDistance)
+TEST(KnownDifferenceDrawbar, WetSiltyClayLoamComesWithinSixTenThousandthsOfTheSpecsDistanceButNotToIt)
 {
-    // Spec: the maximum distance to Brixius (5 to 30 % slip) on wet silty clay loam is 0.002. The scan over the
-    // density (1.225 .. 1.425 Mg/m^3) and S_e (0.82 .. 0.98) in VerificationScan.DISABLED_WetSiltyClayLoam, and over
-    // the cone index that Brixius sees (the state's, the drained Ayers-Perumpral value without the undrained blend,
-    // which is the same here since 15 c_u exceeds it, and CI_ref), comes no closer than about 0.01: the model's
-    // curve has another shape than Brixius's on a wet plastic soil (it pulls more than Brixius at low slip and less
-    // at high slip), so at no state do all six slips agree within 0.002. The project's test soil (the class's
-    // reference state, 1.40 Mg/m^3, S_e 0.85) gives 0.028; the nearest state of the coarse scan (1.30 Mg/m^3,
-    // S_e 0.90) 0.0099. The radial-ply form of the Brixius equations is not tried: the spec and its clarifications
-    // fix the bias-ply equations, and this project has no source for the radial constants to cite.
+    // Spec: the maximum distance to Brixius (5 to 30 % slip) on wet silty clay loam is 0.002 (printed to one digit:
+    // 0.0015 .. 0.0025). The coarse scan (VerificationScan.DISABLED_WetSiltyClayLoam, 1.225 .. 1.425 Mg/m^3 by 25,
+    // S_e 0.82 .. 0.98 by 0.02) and the fine scans around its best cell (DISABLED_WetSiltyClayLoamFine, down to
+    // 1 kg/m^3 and 0.001 of S_e) find the nearest state at 1.325 Mg/m^3 and S_e 0.880 (theta 0.38908, CI 0.43 MPa):
+    // 0.0026, the 0.30 slip point the farthest; the neighbours of that state are farther (0.00265 .. 0.0028), so
+    // no finer state reaches 0.0025. `terramechanics drawbar --class silty_clay_loam --density 1.325 --theta
+    // 0.38908` prints it. The model's curve has another shape than Brixius's on a wet plastic soil (it pulls more at
+    // low slip and less at high slip), which no single state removes. The project's test soil (the class's reference
+    // state, 1.40 Mg/m^3, S_e 0.85) gives 0.028. The radial-ply form of the Brixius equations is not tried: the spec
+    // and its clarifications fix the bias-ply equations, and this project has no source for the radial constants.
     const FSoilClass& C = Class("silty_clay_loam");
     const double Reference = MaxDistance(DrawbarSweep(Maxxum(), At("silty_clay_loam", C.ReferenceSaturation,
                                                                    C.ReferenceDensityKgM3), SpecSlips, FBenchOptions{}));
-    const double Nearest = MaxDistance(DrawbarSweep(Maxxum(), At("silty_clay_loam", 0.90, 1300.0), SpecSlips, FBenchOptions{}));
+    const double Nearest = MaxDistance(DrawbarSweep(Maxxum(), At("silty_clay_loam", 0.88, 1325.0), SpecSlips, FBenchOptions{}));
     EXPECT_NEAR(Reference, 0.028, 0.0005);  // regression golden of the project's test soil
-    EXPECT_NEAR(Nearest, 0.0099, 0.0005);   // regression golden of the nearest state of the scan
-    EXPECT_GT(Nearest, 0.002 + 0.0005);     // the spec's figure is not reached
+    EXPECT_NEAR(Nearest, 0.0026, 0.00005);  // regression golden of the nearest state of the scans
+    EXPECT_GT(Nearest, 0.002 + 0.0005);     // the spec's figure is not reached at its printed digit
+    for (const auto& [Se, Rho] : std::vector<std::pair<double, double>>{{0.879, 1325.0}, {0.881, 1325.0},
+                                                                        {0.880, 1324.0}, {0.880, 1326.0}})
+        EXPECT_GT(MaxDistance(DrawbarSweep(Maxxum(), At("silty_clay_loam", Se, Rho), SpecSlips, FBenchOptions{})),
+                  Nearest) << Se << " " << Rho; // a minimum of the scan
 }
 
 TEST(VerificationScan, DISABLED_WetSiltyClayLoam)
@@ -305,6 +310,41 @@ TEST(VerificationScan, DISABLED_WetSiltyClayLoam)
         }
 }
 
+TEST(VerificationScan, DISABLED_WetSiltyClayLoamFine)
+{
+    // The fine scans around the coarse scan's best cell (Docs/TestStand.md): 1.300 .. 1.350 Mg/m^3 by 5 kg/m^3 and
+    // S_e 0.86 .. 0.90 by 0.005; then 1.315 .. 1.340 by 1 kg/m^3 and S_e 0.870 .. 0.890 by 0.001.
+    std::printf("Wet silty clay loam, fine: maximum distance to Brixius, 5 to 30 %% slip (the state's cone index)\n");
+    std::printf("%9s %6s %9s %8s %9s\n", "rho Mg/m3", "S_e", "theta", "CI MPa", "distance");
+    auto Row = [](double Rho, double Se) {
+        const FSoilCondition S = At("silty_clay_loam", Se, Rho);
+        std::printf("%9.3f %6.3f %9.5f %8.3f %9.5f\n", Rho / 1e3, Se, S.Theta, S.Undisturbed().ConeIndexPa / 1e6,
+                    MaxDistance(DrawbarSweep(Maxxum(), S, SpecSlips, FBenchOptions{})));
+        std::fflush(stdout);
+    };
+    for (int R = 0; R <= 10; ++R)
+        for (int K = 0; K <= 8; ++K)
+            Row(1300.0 + 5.0 * R, 0.86 + 0.005 * K);
+    for (int R = 0; R <= 25; ++R)
+        for (int K = 0; K <= 20; ++K)
+            Row(1315.0 + R, 0.870 + 0.001 * K);
+}
+
+TEST(VerificationScan, DISABLED_HalfTheBrixiusSlipPerSoil)
+{
+    // Model slip over Brixius slip, one rear tyre at 80 kPa, at 32 and 35 kN and net traction 0.25 and 0.35: F21 at
+    // field capacity and every class in its firm condition (rho_f, S_e 0.6).
+    std::printf("%-16s %8s %8s %8s %8s\n", "soil", "32/0.25", "32/0.35", "35/0.25", "35/0.35");
+    auto Row = [](const char* Name, const FSoilState& S) {
+        std::printf("%-16s %8.3f %8.3f %8.3f %8.3f\n", Name, ModelOverBrixiusSlip(S, 32000.0, 0.25),
+                    ModelOverBrixiusSlip(S, 32000.0, 0.35), ModelOverBrixiusSlip(S, 35000.0, 0.25),
+                    ModelOverBrixiusSlip(S, 35000.0, 0.35));
+    };
+    Row("F21 fc", F21FieldCapacity());
+    for (const FSoilClass& C : SoilLibrary())
+        Row(C.Id, NamedCondition(C, "firm")->Undisturbed());
+}
+
 TEST(VerificationScan, DISABLED_TilledLoamWaterContent)
 {
     std::printf("Tilled loam (1.25 Mg/m^3): maximum distance to Brixius by S_e\n%5s %8s %9s\n", "S_e", "CI MPa", "distance");
@@ -328,7 +368,9 @@ TEST(KnownDifferenceBrixiusSlip, HalfTheSlipNeedsAboutFiftyFiveKilonewtonsPerTyr
     //   - read as tyre loads (32 to 35 kN per tyre, static, as a ballasted tractor would carry them): 0.64 to 0.71;
     //   - read as rear axle loads (16 to 17.5 kN per tyre, the Maxxum's static 34.2 kN axle): 1.0 to 1.06;
     //   - under pull the Maxxum's rear tyre stays below 20.5 kN (KnownDifferenceInflation), where the two agree.
-    // About half (0.45 to 0.55) needs 45 to 60 kN per tyre. On firm loam the ratios are within 0.035 of these. The
+    // About half (0.45 to 0.55) needs 45 to 60 kN per tyre. On firm loam the ratios are within 0.035 of these; it is
+    // so on F21, loam, silt loam and the coarser loams only: on firm sand and firm silty clay loam the model does give
+    // about half at 32 to 35 kN, on firm clay less (AboutHalfTheSlipHoldsOnFirmSandAndSiltyClayLoamOnly). The
     // model's slip falls with the load (its contact grows, l_f = N / (b p_g)), Brixius's hardly does (B_n stays
     // high); which one is right needs field data, as the spec says.
     const FSoilState S = F21FieldCapacity();
@@ -352,6 +394,48 @@ TEST(KnownDifferenceBrixiusSlip, HalfTheSlipNeedsAboutFiftyFiveKilonewtonsPerTyr
     // Regression goldens of the calibration study's table (Calibration/Tractor/soil_weather_results.md).
     EXPECT_NEAR(ModelOverBrixiusSlip(S, 32000.0, 0.25), 0.709, 0.0005);
     EXPECT_NEAR(ModelOverBrixiusSlip(S, 35000.0, 0.35), 0.637, 0.0005);
+}
+
+
+TEST(KnownDifferenceBrixiusSlip, AboutHalfTheSlipHoldsOnFirmSandAndSiltyClayLoamOnly)
+{
+    // The spec's note (about half the Brixius slip at rear tyre loads of 32 to 35 kN), per soil: one rear tyre at
+    // 80 kPa, 32 and 35 kN, net traction 0.25 and 0.35, each class in its firm condition (rho_f, S_e 0.6) and F21 at
+    // field capacity (VerificationScan.DISABLED_HalfTheBrixiusSlipPerSoil prints the table). "About half" is every
+    // ratio within 0.45 .. 0.55: firm sand (0.458 .. 0.531) and firm silty clay loam (0.488 .. 0.550). Firm clay is
+    // below it (0.400 .. 0.455); loamy sand (0.547 .. 0.618), F21 (0.637 .. 0.709), silt loam, loam and sandy loam
+    // (up to 0.855) above. The ranges are regression goldens of the scan; the verdict per soil is the claim.
+    struct FSoilCase
+    {
+        const char* Name;
+        FSoilState State;
+        double Min, Max; ///< [-] model slip / Brixius slip over the four points
+        bool bAboutHalf;
+    };
+    auto Firm = [](const char* Id) { return NamedCondition(Class(Id), "firm")->Undisturbed(); };
+    const std::vector<FSoilCase> Cases = {
+        {"F21 field capacity", F21FieldCapacity(), 0.637, 0.709, false},
+        {"sand", Firm("sand"), 0.458, 0.531, true},
+        {"loamy_sand", Firm("loamy_sand"), 0.547, 0.618, false},
+        {"sandy_loam", Firm("sandy_loam"), 0.785, 0.855, false},
+        {"loam", Firm("loam"), 0.668, 0.733, false},
+        {"silt_loam", Firm("silt_loam"), 0.642, 0.709, false},
+        {"silty_clay_loam", Firm("silty_clay_loam"), 0.488, 0.550, true},
+        {"clay", Firm("clay"), 0.400, 0.455, false},
+    };
+    for (const FSoilCase& K : Cases)
+    {
+        double Lo = INFINITY, Hi = -INFINITY;
+        for (const double Load : {32000.0, 35000.0})
+            for (const double Target : {0.25, 0.35})
+            {
+                const double R = ModelOverBrixiusSlip(K.State, Load, Target);
+                Lo = std::min(Lo, R), Hi = std::max(Hi, R);
+            }
+        EXPECT_NEAR(Lo, K.Min, 0.0005) << K.Name;
+        EXPECT_NEAR(Hi, K.Max, 0.0005) << K.Name;
+        EXPECT_EQ(Lo >= 0.45 && Hi <= 0.55 + 0.0005, K.bAboutHalf) << K.Name << ": " << Lo << " .. " << Hi;
+    }
 }
 
 // ==== Step size with the driveline ==================================================================================

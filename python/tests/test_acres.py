@@ -132,6 +132,19 @@ def test_drawbar_equals_the_cli_csv_bit_for_bit():
     assert len(set(header)) == len(header), "a column appears twice"
 
 
+def test_the_records_name_the_config_file_read():
+    # A Polaris file of another name in another folder is the file named (not a polaris.json beside it).
+    with tempfile.TemporaryDirectory() as tmp:
+        path = os.path.join(tmp, "pol2.json")
+        with open(os.path.join(ROOT, "Content/Simulation/polaris.json")) as src, open(path, "w") as dst:
+            dst.write(src.read())
+        frame = acres.drawbar(vehicle="polaris", config=path, slips=[0.1])
+        assert frame["config_file"].tolist() == [path]
+        assert acres.tyre("loam", 0.25, 3000, vehicle="polaris", config=path)["config_file"] == path
+    assert acres.tyre("loam", 0.25, 3000, vehicle="polaris")["config_file"] == "Content/Simulation/polaris.json"
+    assert acres.tyre("loam", 0.25, 9000, radius_m=0.8, width_m=0.5, inflation_kpa=120)["config_file"] == ""
+
+
 def test_set_pull_rows_carry_held_steady_and_the_reason():
     # The Polaris on firm loam at 3 m/s: the CVT holds the speed up to a pull; the first pull it does not hold
     # (below half the asked speed, or a slip above the stall limit) is the last row, with its reason.

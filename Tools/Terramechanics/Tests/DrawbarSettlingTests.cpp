@@ -1,6 +1,7 @@
 // The converged settling of the drawbar stand (issue 16, point 4): a point stops settling when its pull and front
 // slip have converged, instead of after a fixed 8 s. The figures the project ships must not move.
 #include "AcresConfig.h"
+#include "DrawbarRun.h"
 #include "TestSupport.h"
 #include "VehicleBench.h"
 
@@ -124,4 +125,12 @@ TEST(DrawbarSettling, AnUnconvergedRunFallsBackToTheFixedAverage)
     EXPECT_FALSE(P.bConverged);
     EXPECT_EQ(P.Steps, 360);
     EXPECT_EQ(P.NetTractionRatio, Q.NetTractionRatio);
+    // The row says so: steady 0, held 0, not_held "not steady" (the table marks it NO).
+    EXPECT_FALSE(P.bHeld);
+    EXPECT_EQ(P.NotHeld, "not steady");
+    const std::string Row = Acres::Tools::DrawbarPointRow(P);
+    EXPECT_EQ(Row.substr(Row.size() - std::string(",0,0,360,not steady").size()), ",0,0,360,not steady") << Row;
+    const FDrawbarPoint Converged = RunSetSlip(Maxxum(), Condition("loam", "firm"), 0.15, FBenchOptions{});
+    EXPECT_TRUE(Converged.bConverged && Converged.bHeld);
+    EXPECT_EQ(Converged.NotHeld, "");
 }

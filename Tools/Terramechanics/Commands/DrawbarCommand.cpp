@@ -303,9 +303,9 @@ int RunDrawbar(FDrawbarArgs A, const FEngineOptions& Engine)
     if (Stopped)
         fmt::print(Info, "pull {:.3f} of the weight is not held ({}): the maximum pull is reached\n", Inputs[*Stopped],
                    Points.back().NotHeld);
-    fmt::print(Info, "{:>5} {:>8} {:>6} {:>6} {:>7} {:>7} {:>7} {:>7} {:>6} {:>6} {:>8} {:>6} {:>6} {:>4}{}\n", "slip",
+    fmt::print(Info, "{:>5} {:>8} {:>6} {:>6} {:>7} {:>7} {:>7} {:>7} {:>6} {:>6} {:>8} {:>6} {:>6} {:>4}\n", "slip",
                "pull", "NTR", "TE", "N_f", "N_r", "z_f", "z_r", "s_f", "s_r", "Brixius", "dist", "v",
-               bSetPull ? "held" : "st", "");
+               bSetPull ? "held" : "st");
     fmt::print(Info, "{:>5} {:>8} {:>6} {:>6} {:>7} {:>7} {:>7} {:>7} {:>6} {:>6} {:>8} {:>6} {:>6} {:>4}\n", "-", "kN",
                "-", "-", "kN", "kN", "cm", "cm", "-", "-", "NTR", "-", "m/s", "-");
     double MaxDistance = 0.0;
@@ -393,10 +393,10 @@ int RunDrawbar(FDrawbarArgs A, const FEngineOptions& Engine)
         {
             const std::vector<std::string> Values = SplitComma(Tools::DrawbarPointRow(P));
             nlohmann::json Point;
-            for (size_t I = 0; I < Columns.size() && I < Values.size(); ++I)
+            for (size_t I = 0; I < Columns.size(); ++I)
                 if (Columns[I] == "not_held")
-                    Point[Columns[I]] = P.NotHeld; // the one text column (no comma: NotHeldReason)
-                else
+                    Point[Columns[I]] = P.NotHeld; // the one text column ("" when held: SplitComma drops it)
+                else if (I < Values.size())
                     Point[Columns[I]] = std::stod(Values[I]); // CsvNumber: finite, the shortest text of the double
             J["points"].push_back(Point);
         }

@@ -244,6 +244,9 @@ TEST(DrawbarGround, RecordsNameTheConfigReadTheRunAndTheCommand)
                         Csv);
     ASSERT_EQ(J.Status, 0) << J.Out;
     EXPECT_NE(J.Out.find("\"config_file\": \"cfg2/pol2.json\""), std::string::npos) << J.Out;
+    EXPECT_NE(J.Out.find("\"held\": 1.0"), std::string::npos) << J.Out; // every point: held, steady, not_held
+    EXPECT_NE(J.Out.find("\"steady\": 1.0"), std::string::npos) << J.Out;
+    EXPECT_NE(J.Out.find("\"not_held\": \"\""), std::string::npos) << J.Out;
     // The '#' lines: the version, the commit, the command as typed; then a header with no column twice.
     std::ifstream In(Csv);
     std::string Line[4];

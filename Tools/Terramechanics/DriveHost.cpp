@@ -4,6 +4,8 @@
 
 #include <cmath>
 #include <cstring>
+#include <fmt/core.h>
+#include <stdexcept>
 
 namespace Acres::Host
 {
@@ -150,34 +152,114 @@ bool MakeFarm(const FVehicleConfig& Config, const FMapFiles& Map, const FSoilSel
     return MakeFarmOfMap(Config, Map, Soil, Farm, Error);
 }
 
-FDriverOutput FollowRoute(const FDriveHost& Host, const FRoute& Route, size_t& Next)
+bool MakeDriveSetup(const FVehicleConfig& Config, const std::vector<FRoutePoint>& Points, double SpeedMS, int Gear,
+                    double DrawbarN, double ConeIndexPa, FDriveSetup& Out, std::string& Error)
 {
-    FDriverOutput Out;
-    const FVehicleParameters& V = Host.Config().Vehicle;
-    // Advance along the route: the next point at least 6 m ahead (pure pursuit look-ahead).
-    const double LookAhead = 6.0;
-    while (Next < Route.Points.size() &&
-           std::hypot(Route.Points[Next].X - Host.X, Route.Points[Next].Y - Host.Y) < LookAhead &&
-           Next + 1 < Route.Points.size())
-        ++Next;
-    const bool bLast = Next + 1 >= Route.Points.size();
-    const FPoint2& Target = Route.Points[std::min(Next, Route.Points.size() - 1)];
-    const double Dx = Target.X - Host.X, Dy = Target.Y - Host.Y;
-    const double Distance = std::hypot(Dx, Dy);
-    // Past the last point (it lies behind the vehicle) or close to it: stop.
-    const double Ahead = Dx * std::cos(Host.Yaw) + Dy * std::sin(Host.Yaw);
-    if (bLast && (Distance < 1.0 || Ahead < 0.0))
+    Out = FDriveSetup{};
+    const FVehicleParameters& V = Config.Vehicle;
+    Out.DrawbarN = DrawbarN;
+    Out.Load = RouteLoad(V, DrawbarN, ConeIndexPa);
+    double Speed = SpeedMS;
+    if (V.Driveline.Kind == EDrivelineKind::Powershift && Gear < 0)
     {
-        Out.Controls.Brake = 1.0;
-        Out.Controls.Gear = -1;
-        Out.bDone = std::abs(Host.U) < 0.01;
-        return Out;
+        const double R = MakeRouteFollowerParams(V, SpeedMS, 0).RearRadiusM;
+        Out.GearChoice = ChooseGearForLoad(V.Driveline, R, SpeedMS, Out.Load.TotalN());
+        if (Out.GearChoice.Gear < 0)
+        {
+            Error = "no gear reaches the speed asked";
+            return false;
+        }
+        Gear = Out.GearChoice.Gear;
+        Speed = Out.GearChoice.SpeedMS;
     }
-    const double Alpha = std::atan2(Dy, Dx) - Host.Yaw;
-    Out.SteerRad = std::clamp(std::atan2(2.0 * V.WheelbaseM * std::sin(Alpha), std::max(LookAhead, Distance)), -0.6, 0.6);
-    Out.Controls.Gear = Route.Gear;
-    Out.Controls.Throttle = std::clamp(0.9 + 2.0 * (Route.SpeedMS - Host.U), 0.0, 1.0);
-    return Out;
+    Out.Follower = MakeRouteFollowerParams(V, Speed, Gear);
+    FAcresRoute Given;
+    return MakeRoute(Points, Given, Error) &&
+           PlanRouteTurns(Given, Out.Follower.TurnRadiusM, Out.Follower.TurnRadiusM, Out.Route, Error,
+                          Out.Follower.CornerAngleRad);
+}
+
+FDriveSetup MakeDriveSetup(const FVehicleConfig& Config, const FRoute& Route, double DrawbarN)
+{
+    std::vector<FRoutePoint> Points;
+    for (const FPoint2& P : Route.Points)
+        Points.push_back({P.X, P.Y});
+    FDriveSetup S;
+    std::string Error;
+    if (!MakeDriveSetup(Config, Points, Route.SpeedMS, Route.Gear, DrawbarN, 0.0, S, Error))
+        throw std::invalid_argument("route: " + Error);
+    return S;
+}
+
+double ImplementDraftN(double DrawbarN, double U)
+{
+    return DrawbarN * std::clamp(U / 0.1, -1.0, 1.0);
+}
+
+FRouteFollowerOutput UpdateDriver(const FDriveSetup& Setup, const FDriveHost& H, FRouteFollowerState& State)
+{
+    return UpdateRouteFollower(Setup.Follower, Setup.Route, {H.X, H.Y, H.Yaw, H.U, H.StepS()}, State);
+}
+
+namespace
+{
+// Why a drive makes no progress: the wheels' slip (the ground does not hold the pull), or the driveline's pull.
+std::string StuckReason(const FDriveHost& H, const FDriveSetup& S, const FRouteFollowerState& F)
+{
+    const double Slip = 0.5 * (H.Last.Forces[RL].SlipValue + H.Last.Forces[RR].SlipValue);
+    const double LoadKn = S.Load.TotalN() / 1e3;
+    std::string Why;
+    if (Slip > S.StallSlip)
+        Why = fmt::format("the rear wheels slip {:.2f} (above {:.2f}): the ground does not hold the pull of {:.1f} kN "
+                          "(draft {:.1f} + rolling {:.1f} + grade {:.1f})",
+                          Slip, S.StallSlip, LoadKn, S.Load.DraftN / 1e3, S.Load.RollingN / 1e3, S.Load.GradeN / 1e3);
+    else if (S.GearChoice.Gear >= 0 && !S.GearChoice.bHolds)
+        Why = fmt::format("no gear holds the pull of {:.1f} kN: gear {} pulls at most {:.1f} kN", LoadKn,
+                          S.GearChoice.Gear, S.GearChoice.PullN / 1e3);
+    else
+        Why = fmt::format("the vehicle makes no headway at slip {:.2f} under {:.1f} kN of load", Slip, LoadKn);
+    return fmt::format("stuck at ({:.1f}, {:.1f}) after {:.1f} s, {:.0f} m along the route's {:.0f} m: less than "
+                       "{:g} m of progress in {:g} s; {}",
+                       H.X, H.Y, H.TimeS, F.ProgressM, S.Route.LengthM(), S.Follower.StuckProgressM,
+                       S.Follower.StuckTimeS, Why);
+}
+} // namespace
+
+FDriveResult DriveRoute(FDriveHost& H, const FDriveSetup& S,
+                        const std::function<std::string(const FRouteFollowerOutput&, const FRouteFollowerState&)>& Observe)
+{
+    FDriveResult R;
+    FRouteFollowerState& F = R.Follower;
+    while (H.TimeS < S.MaxTimeS - 1e-9)
+    {
+        const FRouteFollowerOutput D = UpdateDriver(S, H, F);
+        if (F.Status == ERouteStatus::OffRoute)
+        {
+            R.Reason = fmt::format("the route cannot be followed: the vehicle is {:.1f} m from it at ({:.1f}, {:.1f}) "
+                                   "after {:.1f} s, {:.0f} m along its {:.0f} m",
+                                   std::abs(F.CrossTrackM), H.X, H.Y, H.TimeS, F.ProgressM, S.Route.LengthM());
+            break;
+        }
+        if (F.Status == ERouteStatus::Stuck)
+        {
+            R.Reason = StuckReason(H, S, F);
+            break;
+        }
+        if (F.Status == ERouteStatus::Done)
+            break;
+        const double X = H.X, Y = H.Y;
+        H.Step(D.Controls, D.SteerRad, ImplementDraftN(S.DrawbarN, H.U));
+        R.DistanceM += std::hypot(H.X - X, H.Y - Y);
+        if (Observe)
+            if (std::string Why = Observe(D, F); !Why.empty())
+            {
+                R.Reason = std::move(Why);
+                F.Status = ERouteStatus::OffRoute;
+                break;
+            }
+    }
+    R.Status = F.Status;
+    return R;
 }
 
 std::optional<FScenario> FindScenario(const std::string& Name)

@@ -6,12 +6,14 @@
 #pragma once
 
 #include "AcresFarmRuntime.h"
+#include "AcresRouteFollower.h"
 #include "AcresVehicleRuntime.h"
 #include "AcresVehicleStep.h"
 #include "AcresWheelGround.h"
 #include "LargePages.h"
 
 #include <array>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -60,6 +62,7 @@ public:
     // Rigid body: world position and yaw, body-frame velocities, heave and pitch (+ nose up), pitch rate (+ nose up).
     double X = 0, Y = 0, Yaw = 0, U = 0, V = 0, R = 0, Z = 0, W = 0, Pitch = 0, Q = 0, TimeS = 0;
     const FVehicleConfig& Config() const { return VehicleConfig(); }
+    double StepS() const { return Options.DtS; } ///< [s] the physics step
     uint64_t StateHash() const;
     /// StateHash plus the driveline state and the ruts (the farm's, or the vehicle's own) and, with WithFarm, the
     /// farm's whole state (FAcresFarmRuntime::Hash): the bits a save or a replay needs.
@@ -110,15 +113,46 @@ struct FRoute
     double SpeedMS = 2.0;
     int Gear = 3;
 };
-/// Pure pursuit on the route and a speed controller: the controls and the steering of this step. Done once the
-/// vehicle stood still after the last point.
-struct FDriverOutput
+
+/// What a drive needs: the route with its turns planned (PlanRouteTurns), the core's route follower
+/// (AcresRouteFollower.h, the one driver of the host, the tools and the tests), the implement's draft, the load
+/// and the gear chosen for it (for the reason of a stuck drive), and the time limit.
+struct FDriveSetup
 {
-    FDriveControls Controls;
-    double SteerRad = 0.0;
-    bool bDone = false;
+    FAcresRoute Route;
+    FRouteFollowerParams Follower;
+    double DrawbarN = 0.0;              ///< [N] the implement's draft at the hitch while the vehicle moves forward
+    double MaxTimeS = 600.0;            ///< [s]
+    FRouteLoad Load;                    ///< [N] draft, rolling resistance, grade (RouteLoad)
+    FLoadGearChoice GearChoice;         ///< the gear for the load (Gear < 0 for the CVT or a gear given)
+    double StallSlip = 0.3;             ///< [-] rear slip above this names the ground as the reason of a stuck drive
 };
-FDriverOutput FollowRoute(const FDriveHost& Host, const FRoute& Route, size_t& NextPoint);
+/// The setup of a drive along Points: turns planned for the vehicle's turning radius (false with the reason when
+/// the route cannot be planned); the gear chosen for the load at SpeedMS (ChooseGearForLoad, the speed falling to
+/// the gear's top speed when a slower gear is needed) unless Gear >= 0 is given; ConeIndexPa of the ground at the
+/// start for the rolling resistance (<= 0 on hard ground).
+bool MakeDriveSetup(const FVehicleConfig& Config, const std::vector<FRoutePoint>& Points, double SpeedMS, int Gear,
+                    double DrawbarN, double ConeIndexPa, FDriveSetup& Out, std::string& Error);
+FDriveSetup MakeDriveSetup(const FVehicleConfig& Config, const FRoute& Route, double DrawbarN = 0.0);
+
+struct FDriveResult
+{
+    ERouteStatus Status = ERouteStatus::Driving; ///< Driving when --max-time ended it
+    std::string Reason;                 ///< why a drive failed (stuck, off the route, or the observer's reason)
+    double DistanceM = 0.0;             ///< [m] driven
+    FRouteFollowerState Follower;
+};
+/// The draft of the implement at forward speed U [m/s]: DrawbarN x clamp(U / 0.1 m/s, -1, 1) (it resists the
+/// motion and never pulls a stopped vehicle backwards).
+double ImplementDraftN(double DrawbarN, double U);
+/// Drives the host along the setup's route until the follower ends it (done, stuck, off the route) or MaxTimeS.
+/// Observe runs after each step; a non-empty string from it ends the drive with that reason (status Stuck).
+FDriveResult DriveRoute(FDriveHost& Host, const FDriveSetup& Setup,
+                        const std::function<std::string(const FRouteFollowerOutput&, const FRouteFollowerState&)>&
+                            Observe = {});
+
+/// One step's controls for a host from a follower: the core follower's update with the host's pose and speed.
+FRouteFollowerOutput UpdateDriver(const FDriveSetup& Setup, const FDriveHost& Host, FRouteFollowerState& State);
 
 /// The shipped scenarios: "f21" drives the Maxxum 140 m east across field F21 at 2 m/s in the tutorial's state.
 struct FScenario

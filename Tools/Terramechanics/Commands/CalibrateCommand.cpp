@@ -137,12 +137,13 @@ FResult RunGame(const FVehicleConfig& Config, const FMapFiles& Map, FAcresFarmRu
     Route.Gear = A.Gear;
     Route.SpeedMS = 10.0; // full throttle: the governor sets the speed
     Host::FDriveHost H(Config, Map, &Farm, Host::FHostOptions{}, Route.Points[0].X, LaneY, 0.0);
-    size_t Next = 1;
+    const Host::FDriveSetup Driver = Host::MakeDriveSetup(Config, Route);
+    FRouteFollowerState Follow;
     FResult R;
     int N = 0;
     while (H.TimeS < DurationS)
     {
-        const Host::FDriverOutput D = Host::FollowRoute(H, Route, Next);
+        const FRouteFollowerOutput D = Host::UpdateDriver(Driver, H, Follow);
         H.Step(D.Controls, D.SteerRad, PullN * std::min(1.0, H.TimeS / 2.0));
         if (H.TimeS < DurationS - A.AverageS)
             continue;

@@ -103,73 +103,103 @@ bool Inside(const Tools::FMapBox& B, double X, double Y)
     return X >= B.MinX && X <= B.MaxX && Y >= B.MinY && Y <= B.MaxY;
 }
 
+// A route file (Docs/Outputs.md, "Route files"): a regular file of at most MaxRouteFileBytes, parsed strictly
+// (ParseRoutePoints); every point on the map.
 std::vector<FRoutePoint> ReadRoute(const std::string& Path, const Tools::FMapBox& Extent)
 {
-    std::ifstream In(Path);
+    std::error_code Ec;
+    const auto Status = std::filesystem::status(Path, Ec);
+    if (Ec || !std::filesystem::exists(Status))
+        throw FUsageError("--route " + Path + ": cannot open the route file (no such file)");
+    if (!std::filesystem::is_regular_file(Status))
+        throw FUsageError("--route " + Path + ": not a regular file (a route is a text file of x,y lines)");
+    if (std::filesystem::file_size(Path, Ec) > MaxRouteFileBytes)
+        throw FUsageError(fmt::format("--route {}: larger than {} bytes, the limit of a route file", Path,
+                                      MaxRouteFileBytes));
+    std::ifstream In(Path, std::ios::binary);
     if (!In)
-        throw FUsageError(Path + ": cannot open the route file");
+        throw FUsageError("--route " + Path + ": cannot open the route file");
+    std::string Text(MaxRouteFileBytes + 1, '\0');
+    In.read(Text.data(), static_cast<std::streamsize>(Text.size()));
+    Text.resize(static_cast<size_t>(In.gcount()));
+    if (Text.size() > MaxRouteFileBytes)
+        throw FUsageError(fmt::format("--route {}: larger than {} bytes, the limit of a route file", Path,
+                                      MaxRouteFileBytes));
     std::vector<FRoutePoint> Points;
-    std::string Line;
-    int LineNo = 0;
-    while (std::getline(In, Line))
-    {
-        ++LineNo;
-        if (Line.empty() || Line[0] == '#' || Line.rfind("x", 0) == 0)
-            continue;
-        std::replace(Line.begin(), Line.end(), ',', ' ');
-        std::istringstream S(Line);
-        double X = 0, Y = 0;
-        if (!(S >> X >> Y) || !std::isfinite(X) || !std::isfinite(Y))
-            throw FUsageError(fmt::format("{}:{}: must be \"x,y\" in metres", Path, LineNo));
-        if (!Inside(Extent, X, Y))
-            throw FUsageError(fmt::format("{}:{}: the point ({}, {}) is outside the map (x {} .. {} m, y {} .. {} m)",
-                                          Path, LineNo, X, Y, Extent.MinX, Extent.MaxX, Extent.MinY, Extent.MaxY));
-        Points.push_back({X, Y});
-    }
-    if (Points.size() < 2)
-        throw FUsageError(Path + ": a route needs at least two points");
+    std::string Error;
+    if (!ParseRoutePoints(Text, Points, Error))
+        throw FUsageError("--route " + Path + ": " + Error);
+    for (size_t I = 0; I < Points.size(); ++I)
+        if (!Inside(Extent, Points[I].XM, Points[I].YM))
+            throw FUsageError(fmt::format("--route {}: point {} ({}, {}) is outside the map (x {} .. {} m, y {} .. {} m)",
+                                          Path, I + 1, Points[I].XM, Points[I].YM, Extent.MinX, Extent.MaxX,
+                                          Extent.MinY, Extent.MaxY));
     return Points;
 }
 
-
 // The gear of the drive (Docs/Outputs.md, "drive"): --gear N, --gear auto, or by default the config's
-// driveline.gear when it holds the speed asked (else the gear auto picks, with a note).
-int ResolveGear(const FDriveArgs& A, const FVehicleConfig& Config, std::string& Source)
+// driveline.gear when it holds the speed asked and pulls the load; else the gear for the load (ChooseGearForLoad:
+// the gear that holds the speed, or a slower one that pulls the load, at its top speed), with a note.
+struct FGearPick
+{
+    int Gear = 0;
+    double SpeedMS = 0.0;               ///< [m/s] the speed driven (lower than asked when a slower gear pulls the load)
+    std::string Source;                 ///< why this gear, for the header
+    std::string LoadNote;               ///< the load and the pulls of the gears, for the log
+};
+
+FGearPick ResolveGear(const FDriveArgs& A, const FVehicleConfig& Config, const FRouteLoad& Load)
 {
     const FDrivelineParameters& D = Config.Vehicle.Driveline;
     const double R = MakeRouteFollowerParams(Config.Vehicle, A.SpeedMS, 0).RearRadiusM;
+    FGearPick Pick;
+    Pick.SpeedMS = A.SpeedMS;
     if (D.Kind != EDrivelineKind::Powershift)
     {
         if (A.Gear != "config" && A.Gear != "auto")
             throw FUsageError(fmt::format("--gear {}: the {} has a CVT and no gears (--gear auto or leave it out)",
                                           A.Gear, A.Vehicle));
-        Source = "CVT";
-        return 0;
+        Pick.Source = "CVT";
+        return Pick;
     }
-    const int Auto = ChooseGear(D, R, A.SpeedMS);
+    const double LoadN = Load.TotalN();
+    const FLoadGearChoice Choice = ChooseGearForLoad(D, R, A.SpeedMS, LoadN);
     const int Last = static_cast<int>(D.GearRatios.size()) - 1;
+    Pick.LoadNote = fmt::format("load {:.1f} kN (draft {:.1f} + rolling {:.1f} + grade {:.1f}; the ACRE map is flat)",
+                                LoadN / 1e3, Load.DraftN / 1e3, Load.RollingN / 1e3, Load.GradeN / 1e3);
     if (A.Gear == "auto" || A.Gear == "config")
     {
-        const bool bConfigHolds = A.Gear == "config" && GearTopSpeedMS(D, D.Gear, R) >= A.SpeedMS;
-        if (bConfigHolds)
-        {
-            Source = "driveline.gear of " + std::filesystem::path(Config.SourcePath).filename().string();
-            return D.Gear;
-        }
-        if (Auto < 0)
+        if (Choice.SpeedGear < 0)
             throw FUsageError(fmt::format("--speed {}: faster than the {}'s fastest gear holds ({:.2f} m/s in gear {})",
                                           A.SpeedMS, A.Vehicle, GearTopSpeedMS(D, Last, R), Last));
-        if (A.Gear == "config")
+        const double ConfigPull = GearPullN(D, D.Gear, R, A.SpeedMS);
+        if (A.Gear == "config" && GearTopSpeedMS(D, D.Gear, R) >= A.SpeedMS && ConfigPull >= 1.1 * LoadN)
         {
-            Source = fmt::format("chosen for {:.1f} m/s: driveline.gear {} holds up to {:.2f} m/s", A.SpeedMS, D.Gear,
-                                 GearTopSpeedMS(D, D.Gear, R));
-            fmt::print(stderr, "note: driveline.gear = {} of {} holds up to {:.2f} m/s; gear {} drives {:.1f} m/s "
-                               "(--gear N to choose)\n",
-                       D.Gear, Config.SourcePath, GearTopSpeedMS(D, D.Gear, R), Auto, A.SpeedMS);
+            Pick.Gear = D.Gear;
+            Pick.Source = "driveline.gear of " + std::filesystem::path(Config.SourcePath).filename().string();
+            Pick.LoadNote += fmt::format(": gear {} pulls {:.1f} kN at {:.1f} m/s", D.Gear, ConfigPull / 1e3, A.SpeedMS);
+            return Pick;
         }
-        else
-            Source = "--gear auto";
-        return Auto;
+        Pick.Gear = Choice.Gear;
+        Pick.SpeedMS = Choice.SpeedMS;
+        Pick.LoadNote += fmt::format(": gear {} for {:.1f} m/s pulls {:.1f} kN", Choice.SpeedGear, A.SpeedMS,
+                                     Choice.SpeedGearPullN / 1e3);
+        if (Choice.Gear != Choice.SpeedGear)
+            Pick.LoadNote += fmt::format("; gear {} pulls {:.1f} kN at its top speed {:.2f} m/s", Choice.Gear,
+                                         Choice.PullN / 1e3, Choice.SpeedMS);
+        if (!Choice.bHolds)
+            Pick.LoadNote += fmt::format("; no gear pulls the load with 10 % to spare (the slowest, gear {}, is used)",
+                                         Choice.Gear);
+        Pick.Source = Choice.Gear == Choice.SpeedGear
+                          ? fmt::format("{} for {:.1f} m/s and {:.1f} kN", A.Gear == "auto" ? "--gear auto" : "chosen",
+                                        A.SpeedMS, LoadN / 1e3)
+                          : fmt::format("chosen for {:.1f} kN: {:.2f} m/s instead of {:.1f}", LoadN / 1e3,
+                                        Choice.SpeedMS, A.SpeedMS);
+        if (A.Gear == "config" && Choice.Gear != D.Gear)
+            fmt::print(stderr, "note: driveline.gear = {} of {} does not hold {:.1f} m/s with {:.1f} kN of load; gear "
+                               "{} drives {:.2f} m/s (--gear N to choose)\n",
+                       D.Gear, Config.SourcePath, A.SpeedMS, LoadN / 1e3, Choice.Gear, Choice.SpeedMS);
+        return Pick;
     }
     size_t Used = 0;
     int Gear = -1;
@@ -186,9 +216,58 @@ int ResolveGear(const FDriveArgs& A, const FVehicleConfig& Config, std::string& 
     if (GearTopSpeedMS(D, Gear, R, 1.08, 1.0) < A.SpeedMS)
         throw FUsageError(fmt::format("--gear {} holds up to {:.2f} m/s at rated engine speed, slower than --speed {}; "
                                       "--gear auto takes gear {}",
-                                      Gear, GearTopSpeedMS(D, Gear, R, 1.08, 1.0), A.SpeedMS, Auto));
-    Source = "--gear";
-    return Gear;
+                                      Gear, GearTopSpeedMS(D, Gear, R, 1.08, 1.0), A.SpeedMS, Choice.Gear));
+    const double Pull = GearPullN(D, Gear, R, std::min(A.SpeedMS, GearTopSpeedMS(D, Gear, R)));
+    Pick.Gear = Gear;
+    Pick.Source = "--gear";
+    Pick.LoadNote += fmt::format(": gear {} pulls {:.1f} kN", Gear, Pull / 1e3);
+    if (Pull < LoadN)
+        fmt::print(stderr, "warning: --gear {} pulls at most {:.1f} kN, less than the load of {:.1f} kN; --gear auto "
+                           "takes gear {}\n",
+                   Gear, Pull / 1e3, LoadN / 1e3, Choice.Gear);
+    return Pick;
+}
+
+// The default name of a drive's outputs: the route or scenario, the vehicle and every option that changes the run
+// (Docs/Outputs.md), so that two different drives never write the same files.
+std::string RunName(const FDriveArgs& A, const std::string& RouteName, int Gear)
+{
+    std::string N = RouteName + "_" + A.Vehicle;
+    auto Add = [&N](const std::string& Part) { N += "_" + Part; };
+    if (A.Step != "fast")
+        Add(A.Step);
+    if (A.SpeedMS != 2.0)
+        Add(fmt::format("{:g}ms", A.SpeedMS));
+    if (A.Gear != "config")
+        Add(fmt::format("gear{}", Gear));
+    if (A.DrawbarN > 0.0)
+        Add(fmt::format("{:g}kN", A.DrawbarN / 1e3));
+    if (A.bTill)
+        Add("till");
+    if (!A.Condition.empty())
+        Add(A.Condition);
+    if (A.Theta)
+        Add(fmt::format("theta{:g}", *A.Theta));
+    if (A.RainBeforeH > 0.0)
+        Add(fmt::format("rain{:g}h", A.RainBeforeH));
+    if (A.RainMmH > 0.0)
+        Add(fmt::format("rain{:g}mmh", A.RainMmH));
+    for (const std::string& F : A.FieldPresets)
+        Add(F);
+    for (const std::string& F : A.FieldCustomSoils)
+        Add(F);
+    if (!A.Surface.empty())
+        Add(A.Surface);
+    if (!A.FarmState.empty())
+        Add("saved");
+    if (A.bNoFarm)
+        Add("nofarm");
+    if (A.Dt != "1/120")
+        Add("dt" + A.Dt);
+    for (char& C : N) // a file name: letters, digits, '.', '-' and '_' only
+        if (!std::isalnum(static_cast<unsigned char>(C)) && C != '.' && C != '-' && C != '_')
+            C = '-';
+    return N.substr(0, 160);
 }
 
 int RunDrive(const FDriveArgs& A, const FEngineOptions& Engine)
@@ -300,15 +379,21 @@ int RunDrive(const FDriveArgs& A, const FEngineOptions& Engine)
         for (const FPoint2& P : Scenario->Route.Points)
             Points.push_back({P.X, P.Y});
     }
-    FAcresRoute Route;
+    const std::string RouteLabel = A.RouteFile.empty() ? "--scenario " + Scenario->Name : "--route " + A.RouteFile;
     {
+        // The route as planned (its headland turns) must lie on the map: refused before the drive.
+        Host::FDriveSetup Trial;
         std::string Error;
-        if (!MakeRoute(Points, Route, Error))
-            throw FUsageError((A.RouteFile.empty() ? std::string("scenario") : A.RouteFile) + ": " + Error);
+        if (!Host::MakeDriveSetup(Config, Points, A.SpeedMS, 0, 0.0, 0.0, Trial, Error))
+            throw FUsageError(RouteLabel + ": " + Error);
+        for (size_t I = 0; I < Trial.Route.Points.size(); ++I)
+            if (const FRoutePoint& P = Trial.Route.Points[I]; !Inside(Extent, P.XM, P.YM))
+                throw FUsageError(fmt::format("{}: the headland turn planned for the {}'s turning radius of {:.1f} m "
+                                              "reaches ({:.1f}, {:.1f}), outside the map (x {} .. {} m, y {} .. {} m); "
+                                              "move the passes' ends inwards",
+                                              RouteLabel, A.Vehicle, Trial.Follower.TurnRadiusM, P.XM, P.YM,
+                                              Extent.MinX, Extent.MaxX, Extent.MinY, Extent.MaxY));
     }
-    std::string GearSource;
-    const int Gear = ResolveGear(A, Config, GearSource);
-    FRouteFollowerParams Driver = MakeRouteFollowerParams(Config.Vehicle, A.SpeedMS, Gear);
     // The field: the scenario's, or the route's box with 20 m around it (within the map).
     Tools::FMapBox Field;
     if (Scenario)
@@ -328,6 +413,7 @@ int RunDrive(const FDriveArgs& A, const FEngineOptions& Engine)
     const FSoilSelectionContext Soil = MakeSoilSelection(Config, Map, FGroundOptions{O.Choice, O.OptionClass, O.OptionTexture});
     const bool bFarm = !A.bNoFarm;
     std::string Conditions;
+    double StartConeIndexPa = 0.0; // [Pa] of the soil at the start (0 on hard ground or without the farm)
     const double X0 = Points.front().XM, Y0 = Points.front().YM;
     if (bFarm)
     {
@@ -368,14 +454,50 @@ int RunDrive(const FDriveArgs& A, const FEngineOptions& Engine)
         {
             FFarmWeather Rain = O.Weather;
             Rain.RainMmH = A.RainBeforeMmH;
-            for (double T = 0.0; T < A.RainBeforeH * 3600.0 - 1e-9; T += 600.0)
-                Farm.Advance(std::min(600.0, A.RainBeforeH * 3600.0 - T), Rain);
+            const double TotalS = A.RainBeforeH * 3600.0;
+            int Reported = 0;
+            for (double T = 0.0; T < TotalS - 1e-9; T += 600.0)
+            {
+                Farm.Advance(std::min(600.0, TotalS - T), Rain);
+                // Progress on stderr at each tenth of the rain (a 240 h rain takes most of a minute).
+                if (const int Tenth = static_cast<int>(10.0 * std::min(1.0, (T + 600.0) / TotalS)); Tenth > Reported)
+                {
+                    Reported = Tenth;
+                    fmt::print(stderr, "  rain before the drive: {:g} of {:g} h ({} %)\n",
+                               std::min(A.RainBeforeH, (T + 600.0) / 3600.0), A.RainBeforeH, 10 * Tenth);
+                }
+            }
             Conditions += fmt::format(", after {:g} h of rain at {:g} mm/h", A.RainBeforeH, A.RainBeforeMmH);
         }
         const FFarmSample Start = Farm.Sample(X0, Y0, StartClass, StartClass ? StartClass->FirmDensityKgM3 : 0.0);
         if (StartClass)
+        {
             Conditions = fmt::format(", {} theta {:.3f}", StartClass->Id, Start.Theta) + Conditions;
+            StartConeIndexPa = SoilStateAt(*StartClass, Start.Theta, StartClass->FirmDensityKgM3).ConeIndexPa;
+        }
     }
+    // The gear for the load (the draft, the rolling resistance on the ground at the start, the grade) and the setup.
+    const FRouteLoad Load = RouteLoad(Config.Vehicle, A.DrawbarN, StartConeIndexPa);
+    const FGearPick Pick = ResolveGear(A, Config, Load);
+    const int Gear = Pick.Gear;
+    Host::FDriveSetup Setup;
+    {
+        std::string Error;
+        if (!Host::MakeDriveSetup(Config, Points, Pick.SpeedMS, Gear, A.DrawbarN, StartConeIndexPa, Setup, Error))
+            throw FUsageError(RouteLabel + ": " + Error);
+        Setup.MaxTimeS = A.MaxTimeS;
+        if (Config.Vehicle.Driveline.Kind == EDrivelineKind::Powershift)
+        {
+            const FDrivelineParameters& D = Config.Vehicle.Driveline;
+            const double R = Setup.Follower.RearRadiusM;
+            FLoadGearChoice& C = Setup.GearChoice;
+            C.Gear = Gear;
+            C.SpeedMS = Pick.SpeedMS;
+            C.PullN = GearPullN(D, Gear, R, std::min(Pick.SpeedMS, GearTopSpeedMS(D, Gear, R)));
+            C.bHolds = C.PullN >= 1.1 * Load.TotalN();
+        }
+    }
+    const FAcresRoute& Route = Setup.Route;
     if (A.DrawbarN > 0.0)
         Conditions += fmt::format(", drawbar {:.1f} kN", A.DrawbarN / 1e3);
     if (A.bTill)
@@ -387,7 +509,7 @@ int RunDrive(const FDriveArgs& A, const FEngineOptions& Engine)
 
     const std::string RouteName =
         Scenario ? Scenario->Name : std::filesystem::path(A.RouteFile).stem().string();
-    const std::string Stem = "out/drive_" + (Scenario ? Scenario->Name : std::string("route"));
+    const std::string Stem = "out/drive_" + RunName(A, RouteName, Gear);
     // With --json, stdout holds the JSON object only; the rest goes to stderr.
     FILE* Info = A.bJson ? stderr : stdout;
     const std::string LogPath = A.bNoLog ? std::string() : A.Log.empty() ? Stem + "_session.csv" : A.Log;
@@ -402,50 +524,34 @@ int RunDrive(const FDriveArgs& A, const FEngineOptions& Engine)
     }
     static const char* Names[WheelCount] = {"FL", "FR", "RL", "RR"};
     const std::string GearText = Config.Vehicle.Driveline.Kind == EDrivelineKind::Powershift
-                                     ? fmt::format("gear {} ({})", Gear, GearSource)
+                                     ? fmt::format("gear {} ({})", Gear, Pick.Source)
                                      : std::string("CVT");
     fmt::print(Info, "Drive: {} on {} from ({:.1f}, {:.1f}), {} points ({:.0f} m) at {:.1f} m/s in {}, dt {:.5f} s, "
                      "{} step, farm {}{}\n",
-               A.Vehicle, A.Map, X0, Y0, Route.Points.size(), Route.LengthM(), A.SpeedMS, GearText, DtS, A.Step,
+               A.Vehicle, A.Map, X0, Y0, Points.size(), Route.LengthM(), Pick.SpeedMS, GearText, DtS, A.Step,
                bFarm ? "on" : "off (the vehicle keeps its own ruts)", Conditions);
-    double NextReport = 10.0, NextLog = 0.0, SpeedSum = 0.0, Distance = 0.0;
+    if (!Pick.LoadNote.empty())
+        fmt::print(Info, "gear: {}\n", Pick.LoadNote);
+    if (Route.Points.size() != Points.size())
+    {
+        int Turns = 0;
+        for (size_t I = 0; I < Route.Points.size(); ++I)
+            Turns += Route.PlannedTurn[I] && (I == 0 || !Route.PlannedTurn[I - 1]);
+        fmt::print(Info, "route: {} headland turn{} planned (run-out, Dubins path of radius {:.1f} m, run-in): "
+                         "{} points, {:.0f} m\n",
+                   Turns, Turns == 1 ? "" : "s", Setup.Follower.TurnRadiusM, Route.Points.size(), Route.LengthM());
+    }
+    double NextReport = 10.0, NextLog = 0.0, SpeedSum = 0.0;
     int SpeedN = 0;
     bool bReached = false;
     const double LogEveryS = 1.0 / A.LogHz;
     const double TillWidth = A.TillWidthM > 0.0 ? A.TillWidthM
                                                 : Config.Vehicle.Rear.TrackM + Config.Vehicle.Rear.Tyre.WidthM;
     struct FMean { double Sinkage = 0, Ci = 0, Rut = 0, Load = 0, Slip = 0, Theta = 0; int N = 0; } Mean[WheelCount];
-    FRouteFollowerState Follow;
-    std::string Failure;
-    while (H.TimeS < A.MaxTimeS - 1e-9)
-    {
-        const FRouteFollowerOutput D = UpdateRouteFollower(Driver, Route, {H.X, H.Y, H.Yaw, H.U, DtS}, Follow);
-        if (Follow.Status == ERouteStatus::OffRoute)
-        {
-            Failure = fmt::format("the route cannot be followed: the vehicle is {:.1f} m from it at ({:.1f}, {:.1f}) "
-                                  "after {:.1f} s, {:.0f} m along its {:.0f} m",
-                                  std::abs(Follow.CrossTrackM), H.X, H.Y, H.TimeS, Follow.ProgressM, Route.LengthM());
-            break;
-        }
-        if (Follow.Status == ERouteStatus::Stuck)
-        {
-            Failure = fmt::format("the vehicle is stuck at ({:.1f}, {:.1f}) after {:.1f} s: no progress for {:.0f} s at "
-                                  "full throttle, {:.0f} m along the route's {:.0f} m",
-                                  H.X, H.Y, H.TimeS, Driver.StuckTimeS, Follow.ProgressM, Route.LengthM());
-            break;
-        }
-        if (Follow.Status == ERouteStatus::Done)
-            break;
-        const double X = H.X, Y = H.Y;
-        // The implement's draft resists the motion (Coulomb, regularised below 0.1 m/s): it never pulls the vehicle
-        // backwards.
-        H.Step(D.Controls, D.SteerRad, A.DrawbarN * std::clamp(H.U / 0.1, -1.0, 1.0));
-        Distance += std::hypot(H.X - X, H.Y - Y);
+    const Host::FDriveResult Result = Host::DriveRoute(H, Setup, [&](const FRouteFollowerOutput& D,
+                                                                      const FRouteFollowerState& Follow) -> std::string {
         if (!Inside(Extent, H.X, H.Y))
-        {
-            Failure = fmt::format("the vehicle left the map at ({:.1f}, {:.1f}) after {:.1f} s", H.X, H.Y, H.TimeS);
-            break;
-        }
+            return fmt::format("the vehicle left the map at ({:.1f}, {:.1f}) after {:.1f} s", H.X, H.Y, H.TimeS);
         if (A.bTill && H.U > 0.0)
         {
             // The implement behind the hitch works the strip the vehicle just crossed (its own ruts included).
@@ -456,9 +562,9 @@ int RunDrive(const FDriveArgs& A, const FEngineOptions& Engine)
         const bool bLogRow = Log && H.TimeS >= NextLog - 1e-9;
         if (bLogRow)
             NextLog += LogEveryS;
-        const bool bSteady = H.TimeS > 5.0 && H.U > 0.5 * A.SpeedMS;
-        bReached = bReached || H.U >= 0.95 * A.SpeedMS;
-        if (D.TargetSpeedMS >= A.SpeedMS && bReached)
+        const bool bSteady = H.TimeS > 5.0 && H.U > 0.5 * Pick.SpeedMS;
+        bReached = bReached || H.U >= 0.95 * Pick.SpeedMS;
+        if (D.TargetSpeedMS >= Pick.SpeedMS && bReached)
             SpeedSum += H.U, ++SpeedN; // the speed held on the straight parts, once reached
         for (int I = 0; I < WheelCount; ++I)
         {
@@ -486,17 +592,27 @@ int RunDrive(const FDriveArgs& A, const FEngineOptions& Engine)
                        H.TimeS, H.X, H.Y, H.U, 100.0 * Follow.ProgressM / Route.LengthM());
             NextReport += 10.0;
         }
-    }
+        return {};
+    });
+    const FRouteFollowerState& Follow = Result.Follower;
+    const double Distance = Result.DistanceM;
+    const std::string Failure = Result.Reason;
     std::string LogError;
     const bool bLogWritten = !Log || Log->Close(LogError); // a failed log (a full disk) must not cost the farm state
-    const double EndErrorM = std::hypot(H.X - Points.back().XM, H.Y - Points.back().YM);
+    // From the rear axle, the driver's reference point (the CG stands a little beyond the last point).
+    const double RearBack = Setup.Follower.RearAxleBehindCgM;
+    const double EndErrorM = std::hypot(H.X - RearBack * std::cos(H.Yaw) - Points.back().XM,
+                                        H.Y - RearBack * std::sin(H.Yaw) - Points.back().YM);
     const double MeanSpeed = SpeedN ? SpeedSum / SpeedN : 0.0;
     const bool bDone = Follow.Status == ERouteStatus::Done;
+    const bool bStuck = Follow.Status == ERouteStatus::Stuck;
+    const char* StatusName = bStuck ? "stuck" : !Failure.empty() ? "failed" : bDone ? "done" : "max-time";
     const std::string Outcome =
-        !Failure.empty() ? "failed"
-        : bDone          ? fmt::format("stopped {:.2f} m from the route's last point", EndErrorM)
-                         : fmt::format("stopped by --max-time {:g} s at {:.0f} % of the route", A.MaxTimeS,
-                                       100.0 * Follow.ProgressM / Route.LengthM());
+        !Failure.empty() ? std::string(StatusName)
+        : bDone          ? fmt::format("done: stopped with the rear axle {:.2f} m from the route's last point", EndErrorM)
+                         : fmt::format("max-time: stopped by --max-time {:g} s at {:.0f} % of the route (not a "
+                                       "failure: the time asked ran out)",
+                                       A.MaxTimeS, 100.0 * Follow.ProgressM / Route.LengthM());
     nlohmann::json J;
     J["vehicle"] = A.Vehicle;
     J["config"] = Config.SourcePath;
@@ -510,18 +626,24 @@ int RunDrive(const FDriveArgs& A, const FEngineOptions& Engine)
     J["distance_m"] = Distance;
     J["route_length_m"] = Route.LengthM();
     J["end_error_m"] = EndErrorM;
-    J["status"] = !Failure.empty() ? "failed" : bDone ? "done" : "max-time";
+    J["speed_driven_m_s"] = Pick.SpeedMS;
+    J["load_n"] = Load.TotalN();
+    J["status"] = StatusName;
+    if (!Failure.empty())
+        J["reason"] = Failure;
     if (SpeedN)
         J["mean_speed_m_s"] = MeanSpeed;
     J["wheels"] = nlohmann::json::array();
     fmt::print(Info, "{} after {:.1f} s, {:.1f} m driven", Outcome, H.TimeS, Distance);
     if (SpeedN)
-        fmt::print(Info, ", {:.2f} m/s on the straight parts (asked {:.1f})", MeanSpeed, A.SpeedMS);
+        fmt::print(Info, ", {:.2f} m/s on the straight parts (asked {:.1f}{})", MeanSpeed, A.SpeedMS,
+                   Pick.SpeedMS < A.SpeedMS ? fmt::format(", {:.2f} in gear {} for the load", Pick.SpeedMS, Gear)
+                                            : std::string());
     fmt::print(Info, "\n");
     if (Mean[0].N == 0)
-        fmt::print(Info, "no means: the vehicle never drove steadily (after 5 s at half the speed asked or more); "
-                         "drive longer than --max-time {:g} s\n",
-                   A.MaxTimeS);
+        fmt::print(Info, "no means: the vehicle never drove steadily (after 5 s at half the speed driven or more){}\n",
+                   !Failure.empty() || bDone ? std::string()
+                                             : fmt::format("; drive longer than --max-time {:g} s", A.MaxTimeS));
     else
     {
         fmt::print(Info, "{:>5} {:>8} {:>9} {:>9} {:>9} {:>8} {:>8}\n", "wheel", "theta", "sinkage", "rut", "CI", "load", "slip");
@@ -606,17 +728,17 @@ void AddDriveCommand(CLI::App& App, std::vector<FCommand>& Commands, const FEngi
     static FDriveArgs A;
     CLI::App* D = App.add_subcommand("drive", "the headless game host: a vehicle driven on the ACRE map with the farm");
     D->add_option("--vehicle", A.Vehicle, "maxxum or polaris");
-    D->add_option("--route", A.RouteFile, "route file: lines x,y in metres (not with --scenario)");
+    D->add_option("--route", A.RouteFile, "route file: lines x,y in metres, Docs/Outputs.md \"Route files\" (not with --scenario)");
     D->add_option("--scenario", A.Scenario, "a shipped scenario: f21 (the default; not with --route)");
     D->add_option("--surface", A.Surface, "mapped (default) or a template name (as -VehicleSurface=)");
     D->add_option("--farm-state", A.FarmState, "load a saved farm state");
     D->add_option("--save-farm-state", A.SaveFarmState, "save the farm state at the end (atomic)");
-    D->add_option("--csv,--log", A.Log, "session log CSV (out/drive_SCENARIO_session.csv); columns: Docs/Outputs.md");
-    D->add_option("--plot,--rut-map", A.RutMap, "rut map PNG (out/drive_SCENARIO_ruts.png)");
+    D->add_option("--csv,--log", A.Log, "session log CSV (out/drive_RUN_session.csv, RUN: the route, vehicle and options); columns: Docs/Outputs.md");
+    D->add_option("--plot,--rut-map", A.RutMap, "rut map PNG (out/drive_RUN_ruts.png)");
     D->add_option("--map", A.Map, "map folder (Content/Simulation/ACRE)");
     D->add_option("--speed", A.SpeedMS, "speed asked [m/s] (2), held by throttle and gear; slower in headland turns");
-    D->add_option("--gear", A.Gear, "gear index, or auto (the slowest gear that holds --speed); default driveline.gear "
-                                    "of the config when it holds --speed, else auto");
+    D->add_option("--gear", A.Gear, "gear index, or auto (the gear that holds --speed and pulls the load, or a slower "
+                                    "one at its top speed); default driveline.gear of the config when it does, else auto");
     D->add_option("--dt", A.Dt, "physics step [s] (1/120), a number or a fraction such as 1/240");
     D->add_option("--rain-mm-h", A.RainMmH, "rain during the drive [mm/h]");
     D->add_option("--max-time", A.MaxTimeS, "stop after this time [s] (600)");
@@ -634,7 +756,7 @@ void AddDriveCommand(CLI::App& App, std::vector<FCommand>& Commands, const FEngi
     D->add_flag("--no-rut-map", A.bNoRutMap, "no rut map");
     D->add_option("--rut-scale-cm", A.RutScaleCm, "rut depth of the darkest colour of the maps [cm] (5)");
     D->add_option("--farm-map", A.FarmMap, "draw the farm after the drive: water, density, cone-index or ruts");
-    D->add_option("--farm-map-plot", A.FarmMapPlot, "its PNG (out/drive_SCENARIO_farm_KIND.png)");
+    D->add_option("--farm-map-plot", A.FarmMapPlot, "its PNG (out/drive_RUN_farm_KIND.png)");
     D->add_flag("--json", A.bJson, "the summary as one JSON object on stdout (the rest on stderr)");
     D->add_option("--field-texture-preset", A.FieldPresets,
                   "FIELD=CLASS: the menu's texture preset of a field (a class id or fine, medium, coarse); repeatable");

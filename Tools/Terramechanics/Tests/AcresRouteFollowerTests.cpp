@@ -240,24 +240,6 @@ FHostRun DriveOnF21(const std::vector<FRoutePoint>& Points, double SpeedMS, doub
 }
 } // namespace
 
-TEST(AcresRouteFollower, FourPassesOnF21StayOnTheirLinesAndEndOnTheLastPoint)
-{
-    // Issue 15: passes 6 m apart (a 6 m implement), 160 m long, joined by headland turns narrower than the
-    // Maxxum's turning circle (2 x 2.642 / tan 0.6 = 7.7 m): the straight parts (beyond 15 m of headland at each
-    // end) stay within 1.0 m, and the drive ends within 2 m of the last point.
-    const AcreMap::FBox F = AcreMap::FieldBox(2, 1);
-    const double X0 = F.MinX + 60, X1 = X0 + 160, Y = 0.5 * (F.MinY + F.MaxY);
-    const FHostRun Run = DriveOnF21({{X0, Y}, {X1, Y}, {X1, Y + 6}, {X0, Y + 6}, {X0, Y + 12}, {X1, Y + 12},
-                                     {X1, Y + 18}, {X0, Y + 18}},
-                                    2.0, 15.0);
-    EXPECT_EQ(Run.Status, ERouteStatus::Done) << RouteStatusName(Run.Status);
-    EXPECT_LT(Run.MaxStraightErrorM, 1.0);
-    EXPECT_LT(Run.EndErrorM, 2.0);
-    EXPECT_NEAR(Run.MeanSpeedMS, 2.0, 0.05);
-    std::printf("four passes: max error on the straights %.3f m, end %.3f m from the last point, %.3f m/s, %.0f s\n",
-                Run.MaxStraightErrorM, Run.EndErrorM, Run.MeanSpeedMS, Run.TimeS);
-}
-
 TEST(AcresRouteFollower, HoldsTheSpeedAskedByThrottleAndGear)
 {
     // 6 m/s (the issue's route at --speed 6 drove at 2.3 m/s): gear 10 and the throttle hold 6.0 +- 0.05.
@@ -267,4 +249,241 @@ TEST(AcresRouteFollower, HoldsTheSpeedAskedByThrottleAndGear)
     EXPECT_EQ(Run.Status, ERouteStatus::Done);
     EXPECT_NEAR(Run.MeanSpeedMS, 6.0, 0.05);
     EXPECT_LT(Run.EndErrorM, 2.0);
+}
+
+// ---- Issue 23 (drives that finish) and issue 24 (route files parsed strictly) ----------------------------------
+
+TEST(AcresRouteFollower, RouteFilesAreParsedStrictlyWithTheLineNumber)
+{
+    std::vector<FRoutePoint> P;
+    std::string Error;
+    ASSERT_TRUE(ParseRoutePoints("x,y\n# a comment\n\n60,610\r\n 120.5 , 610 \n", P, Error)) << Error;
+    ASSERT_EQ(P.size(), 2u);
+    EXPECT_DOUBLE_EQ(P[1].XM, 120.5);
+    EXPECT_DOUBLE_EQ(P[1].YM, 610.0);
+    ASSERT_TRUE(ParseRoutePoints("x_m,y_m\n1e1,2\n3,4", P, Error)) << Error; // no final newline
+    EXPECT_DOUBLE_EQ(P[0].XM, 10.0);
+    // Each refused with its line number.
+    const std::pair<std::string, const char*> Bad[] = {
+        {"60,610\n120.5.3,610\n", "line 2:"},      // was (120.5, 0.3)
+        {"60,610;120,610\n70,610\n", "line 1:"},   // was one point
+        {"60,610\n120,610m\n", "line 2:"},         // trailing letters
+        {"60,610\n120,610,5\n", "line 2:"},        // a third column
+        {"60,610\nx,y\n70,610\n", "line 2:"},      // a header below the first line
+        {"xylophone\n60,610\n70,610\n", "line 1:"}, // a first line that is not exactly the header
+        {"60,610\n70,nan\n", "line 2:"},           // not finite
+        {"60,610\n70,1e999\n", "line 2:"},         // overflows
+        {"60,610\n70 610\n", "line 2:"},           // no comma
+        {std::string("60,610\n7\0,610\n", 13), "line 2:"}, // a NUL byte
+        {"60,610\n", "at least two points"},
+    };
+    for (const auto& [Text, Expected] : Bad)
+    {
+        EXPECT_FALSE(ParseRoutePoints(Text, P, Error)) << Text;
+        EXPECT_NE(Error.find(Expected), std::string::npos) << Text << " -> " << Error;
+    }
+}
+
+TEST(AcresRouteFollower, DubinsPathsEndOnTheGoalPoseWithTheTurnRadius)
+{
+    // Invariant: every planned path starts at A, ends exactly on B, is no shorter than the straight line, and has no
+    // bend sharper than its radius allows (chord 0.5 m or less, heading change per chord <= chord / R + rounding).
+    const double R = 5.0;
+    const FRoutePose Starts[] = {{0, 0, 0}, {3, -2, 1.0}, {0, 0, 2.5}};
+    const FRoutePose Goals[] = {{0, 0, std::numbers::pi}, {0, 6, std::numbers::pi}, {20, 1, -0.5}, {2, 0, 0}};
+    for (const FRoutePose& A : Starts)
+        for (const FRoutePose& B : Goals)
+        {
+            std::vector<FRoutePoint> Path;
+            const double Length = DubinsPath(A, B, R, 0.5, Path);
+            ASSERT_GE(Path.size(), 2u);
+            EXPECT_DOUBLE_EQ(Path.back().XM, B.XM);
+            EXPECT_GE(Length + 1e-9, std::hypot(B.XM - A.XM, B.YM - A.YM));
+            double Sum = std::hypot(Path[0].XM - A.XM, Path[0].YM - A.YM), PrevYaw = A.YawRad;
+            FRoutePoint Prev = Path[0];
+            PrevYaw = std::atan2(Path[0].YM - A.YM, Path[0].XM - A.XM);
+            for (size_t I = 1; I < Path.size(); ++I)
+            {
+                const double Chord = std::hypot(Path[I].XM - Prev.XM, Path[I].YM - Prev.YM);
+                EXPECT_LE(Chord, 0.5 + 1e-6);
+                const double Yaw = std::atan2(Path[I].YM - Prev.YM, Path[I].XM - Prev.XM);
+                if (Chord > 1e-6)
+                {
+                    EXPECT_LE(std::abs(std::remainder(Yaw - PrevYaw, 2 * std::numbers::pi)), 1.0 / R + 1e-3);
+                    PrevYaw = Yaw;
+                }
+                Sum += Chord;
+                Prev = Path[I];
+            }
+            // The end heading: the last chord points along B's heading (within one chord's turn).
+            EXPECT_LE(std::abs(std::remainder(PrevYaw - B.YawRad, 2 * std::numbers::pi)), 0.5 / R + 1e-3);
+            EXPECT_NEAR(Sum, Length, 0.02 * Length + 1e-6); // chords of arcs: a little shorter than the arcs
+        }
+}
+
+TEST(AcresRouteFollower, TurnsTighterThanTheTurningCircleArePlannedAndOthersKept)
+{
+    const double R = 5.4, Run = 5.4;
+    FAcresRoute Out;
+    std::string Error;
+    // A 90 degree corner with 50 m legs: its arc (tangent R tan 45 = 5.4 m) fits: kept as drawn.
+    ASSERT_TRUE(PlanRouteTurns(Route({{0, 0}, {50, 0}, {50, 50}}), R, Run, Out, Error)) << Error;
+    EXPECT_EQ(Out.Points.size(), 3u);
+    // Passes 6 m apart (a U-turn narrower than 2 R = 10.8 m) and a route that turns back on its own line: planned,
+    // beyond the passes' ends (x > 50), and the passes themselves kept.
+    for (const std::vector<FRoutePoint>& Given : {std::vector<FRoutePoint>{{0, 0}, {50, 0}, {50, 6}, {0, 6}},
+                                                  std::vector<FRoutePoint>{{0, 0}, {50, 0}, {0, 0}}})
+    {
+        ASSERT_TRUE(PlanRouteTurns(Route(Given), R, Run, Out, Error)) << Error;
+        EXPECT_GT(Out.Points.size(), 20u);
+        double MaxX = 0;
+        size_t Planned = 0;
+        for (size_t I = 0; I < Out.Points.size(); ++I)
+            MaxX = std::max(MaxX, Out.Points[I].XM), Planned += Out.PlannedTurn[I];
+        EXPECT_GT(MaxX, 50.0 + Run - 1e-9);
+        EXPECT_GT(Planned, 10u);
+        EXPECT_DOUBLE_EQ(Out.Points.front().XM, 0.0);
+        EXPECT_DOUBLE_EQ(Out.Points.back().XM, 0.0);
+        EXPECT_DOUBLE_EQ(Out.Points.back().YM, Given.back().YM);
+    }
+}
+
+TEST(AcresRouteFollower, GearForTheLoadFromTheDrivelinesPull)
+{
+    // Maxxum, r = 0.8689 m, tread allowance 1.08, efficiency 0.88. Gear 8 (36.1) at 4 m/s: engine
+    // 36.1 x 4 x 1.08 / 0.8689 = 179.5 rad/s (1714 rpm), full-load torque 660 - 50 x 214/300 = 624.3 N m,
+    // pull 624.3 x 36.1 x 0.88 / 0.8689 = 22.83 kN. Gear 7 (48.1) at its top speed 0.9 x 230.4 / 48.1 x 0.8689 / 1.08
+    // = 3.468 m/s: engine 207.4 rad/s (1980 rpm), 565 N m, 27.53 kN.
+    const FVehicleParameters& V = Tractor().Vehicle;
+    const double R = 0.96 * V.Rear.Tyre.RadiusM;
+    EXPECT_NEAR(GearPullN(V.Driveline, 8, R, 4.0), 22830, 15);
+    EXPECT_NEAR(GearTopSpeedMS(V.Driveline, 7, R), 3.468, 0.0005);
+    EXPECT_NEAR(GearPullN(V.Driveline, 7, R, GearTopSpeedMS(V.Driveline, 7, R)), 27530, 20);
+    EXPECT_EQ(GearPullN(V.Driveline, 8, R, 6.0), 0.0); // beyond rated engine speed
+    // The README's 4 m/s with 20 kN: the load is 20 kN plus rolling resistance: gear 8 pulls too little.
+    const FRouteLoad Load = RouteLoad(V, 20000.0, 1.0e6);
+    EXPECT_GT(Load.RollingN, 0.03 * V.MassKg * GravityMS2);
+    EXPECT_LT(Load.RollingN, 0.12 * V.MassKg * GravityMS2);
+    EXPECT_EQ(Load.GradeN, 0.0);
+    const FLoadGearChoice C = ChooseGearForLoad(V.Driveline, R, 4.0, Load.TotalN());
+    EXPECT_EQ(C.SpeedGear, 8);
+    EXPECT_LT(C.Gear, 8);
+    EXPECT_TRUE(C.bHolds);
+    EXPECT_GE(C.PullN, 1.1 * Load.TotalN());
+    EXPECT_LT(C.SpeedMS, 4.0);
+    // Without a load the gear for the speed stays; a load no gear pulls: the slowest gear, not held.
+    EXPECT_EQ(ChooseGearForLoad(V.Driveline, R, 4.0, 0.0).Gear, 8);
+    const FLoadGearChoice None = ChooseGearForLoad(V.Driveline, R, 2.0, 500e3);
+    EXPECT_EQ(None.Gear, 0);
+    EXPECT_FALSE(None.bHolds);
+}
+
+namespace
+{
+struct FDriveCheck
+{
+    Host::FDriveResult Result;
+    double EndErrorM = 0, TimeS = 0;
+    std::vector<double> MaxPassErrorM; ///< per given pass: the largest distance of the CG from it while on it
+};
+
+// Drives Points on F21 (the tutorial's theta) through the tools' own DriveRoute with the gear for the load; for each
+// given segment at least MinPassM long, the CG's largest distance from it while its foot lies on it (the passes).
+FDriveCheck DriveThrough(const std::vector<FRoutePoint>& Points, double SpeedMS, double DrawbarN, double MinPassM,
+                         double MaxTimeS = 400.0)
+{
+    FAcresFarmRuntime Farm;
+    FSoilSelectionContext Soil;
+    Soil.Soil = &Tractor().Soil;
+    Soil.Map = &Acre().Polygons;
+    Soil.Units = &Acre().SoilUnits;
+    std::string Error;
+    EXPECT_TRUE(Host::MakeFarm(Tractor(), Acre(), Soil, Farm, Error)) << Error;
+    Farm.SetTheta(0.2242);
+    const FSoilClass* Class = SoilLibraryClassAt(Soil, Points[0].XM, Points[0].YM).Class;
+    const double Ci = Class ? SoilStateAt(*Class, 0.2242, Class->FirmDensityKgM3).ConeIndexPa : 0.0;
+    Host::FDriveSetup Setup;
+    EXPECT_TRUE(Host::MakeDriveSetup(Tractor(), Points, SpeedMS, -1, DrawbarN, Ci, Setup, Error)) << Error;
+    Setup.MaxTimeS = MaxTimeS;
+    const FAcresRoute Given = Route(Points);
+    const double Yaw0 = std::atan2(Points[1].YM - Points[0].YM, Points[1].XM - Points[0].XM);
+    auto H = std::make_unique<Host::FDriveHost>(Tractor(), Acre(), &Farm, Host::FHostOptions{}, Points[0].XM,
+                                                Points[0].YM, Yaw0);
+    FDriveCheck C;
+    C.MaxPassErrorM.assign(Given.Points.size() - 1, 0.0);
+    C.Result = Host::DriveRoute(*H, Setup, [&](const FRouteFollowerOutput&, const FRouteFollowerState&) {
+        for (size_t I = 0; I + 1 < Given.Points.size(); ++I)
+        {
+            if (Given.DistanceM[I + 1] - Given.DistanceM[I] < MinPassM)
+                continue;
+            // On pass I: the foot within it, the heading along it (a pass driven back the other way is another).
+            double Foot = 0;
+            const double D = DistanceToSegment(Given, I, H->X, H->Y, &Foot);
+            const double Heading = std::atan2(Given.Points[I + 1].YM - Given.Points[I].YM,
+                                              Given.Points[I + 1].XM - Given.Points[I].XM);
+            const bool bOn = Foot > Given.DistanceM[I] + 1e-6 && Foot < Given.DistanceM[I + 1] - 1e-6;
+            if (bOn && D < 3.0 && std::cos(H->Yaw - Heading) > 0.5)
+                C.MaxPassErrorM[I] = std::max(C.MaxPassErrorM[I], D);
+        }
+        return std::string();
+    });
+    C.TimeS = H->TimeS;
+    // From the rear axle, the driver's reference point.
+    const double Back = Setup.Follower.RearAxleBehindCgM;
+    C.EndErrorM = std::hypot(H->X - Back * std::cos(H->Yaw) - Points.back().XM,
+                             H->Y - Back * std::sin(H->Yaw) - Points.back().YM);
+    return C;
+}
+} // namespace
+
+TEST(AcresRouteFollower, F21WithAFiveAndATwentyKilonewtonImplementEndsDone)
+{
+    // Issue 23: "drive --scenario f21 --drawbar-n 5000" stood on the last point until --max-time (0.75 m short).
+    const auto S = Host::FindScenario("f21");
+    ASSERT_TRUE(S);
+    for (double DrawbarN : {5000.0, 20000.0})
+    {
+        std::vector<FRoutePoint> Points;
+        for (const FPoint2& P : S->Route.Points)
+            Points.push_back({P.X, P.Y});
+        const FDriveCheck C = DriveThrough(Points, 2.0, DrawbarN, 1e9);
+        EXPECT_EQ(C.Result.Status, ERouteStatus::Done) << DrawbarN << " N: " << RouteStatusName(C.Result.Status)
+                                                       << " " << C.Result.Reason;
+        EXPECT_LT(C.EndErrorM, 0.5) << DrawbarN;
+        std::printf("f21 with %.0f kN: %s after %.1f s, %.2f m from the last point\n", DrawbarN / 1e3,
+                    RouteStatusName(C.Result.Status), C.TimeS, C.EndErrorM);
+    }
+}
+
+TEST(AcresRouteFollower, FourShortPassesSixMetresApartWithTwentyKilonewtons)
+{
+    // Four 12 m passes 6 m apart (closer than the Maxxum's turning circle: bulb turns in the headland) at 3 m/s
+    // with 20 kN: each pass within 1.0 m, the drive ends done.
+    const AcreMap::FBox F = AcreMap::FieldBox(2, 1);
+    const double X0 = F.MinX + 60, X1 = X0 + 12, Y = 0.5 * (F.MinY + F.MaxY);
+    const FDriveCheck C = DriveThrough({{X0, Y}, {X1, Y}, {X1, Y + 6}, {X0, Y + 6}, {X0, Y + 12}, {X1, Y + 12},
+                                        {X1, Y + 18}, {X0, Y + 18}},
+                                       3.0, 20000.0, 10.0);
+    EXPECT_EQ(C.Result.Status, ERouteStatus::Done) << RouteStatusName(C.Result.Status) << " " << C.Result.Reason;
+    for (size_t I = 0; I < C.MaxPassErrorM.size(); I += 2)
+    {
+        EXPECT_LT(C.MaxPassErrorM[I], 1.0) << "pass " << I / 2;
+        std::printf("pass %zu: %.3f m\n", I / 2, C.MaxPassErrorM[I]);
+    }
+    EXPECT_LT(C.EndErrorM, 0.5);
+}
+
+TEST(AcresRouteFollower, ThereAndBackOnOneLineIsFollowedBothWays)
+{
+    // Issue 23: a route that turns back on its own line drove straight on past the turn, off the field.
+    const AcreMap::FBox F = AcreMap::FieldBox(2, 1);
+    const double X0 = F.MinX + 60, X1 = X0 + 30, Y = 0.5 * (F.MinY + F.MaxY);
+    const FDriveCheck C = DriveThrough({{X0, Y}, {X1, Y}, {X0, Y}}, 2.0, 0.0, 10.0);
+    EXPECT_EQ(C.Result.Status, ERouteStatus::Done) << RouteStatusName(C.Result.Status) << " " << C.Result.Reason;
+    ASSERT_EQ(C.MaxPassErrorM.size(), 2u);
+    EXPECT_LT(C.MaxPassErrorM[0], 1.0);
+    EXPECT_LT(C.MaxPassErrorM[1], 1.0);
+    EXPECT_LT(C.EndErrorM, 0.5);
+    std::printf("there and back: %.3f m out, %.3f m back, end %.2f m\n", C.MaxPassErrorM[0], C.MaxPassErrorM[1],
+                C.EndErrorM);
 }

@@ -66,12 +66,13 @@ int CompareOnF21(const FVehicleConfig& Config, double RainMmH, int Passes, doubl
     {
         auto A = std::make_unique<Host::FDriveHost>(Config, Acre(), &FarmFast, Fast, S.StartX, S.StartY, 0.0);
         auto B = std::make_unique<Host::FDriveHost>(Config, Acre(), &FarmReference, Reference, S.StartX, S.StartY, 0.0);
-        size_t NextA = 1, NextB = 1;
+        const Host::FDriveSetup Driver = Host::MakeDriveSetup(Config, S.Route);
+        FRouteFollowerState FollowA, FollowB;
         const int Steps = static_cast<int>(SecondsPerPass * 120.0);
         for (int K = 0; K < Steps; ++K)
         {
-            const Host::FDriverOutput Da = Host::FollowRoute(*A, S.Route, NextA);
-            const Host::FDriverOutput Db = Host::FollowRoute(*B, S.Route, NextB);
+            const FRouteFollowerOutput Da = Host::UpdateDriver(Driver, *A, FollowA);
+            const FRouteFollowerOutput Db = Host::UpdateDriver(Driver, *B, FollowB);
             A->Step(Da.Controls, Da.SteerRad);
             B->Step(Db.Controls, Db.SteerRad);
             const bool bFarm = K % 120 == 119 || K + 1 == Steps;

@@ -31,11 +31,12 @@ uint64_t F21Hash()
     const Host::FScenario S = *Host::FindScenario("f21");
     Farm.SetTheta(S.FieldMinX, S.FieldMinY, S.FieldMaxX, S.FieldMaxY, S.Theta);
     Host::FDriveHost H(Config, Map, &Farm, Host::FHostOptions{}, S.StartX, S.StartY, 0.0);
-    size_t Next = 1;
+    const Host::FDriveSetup Driver = Host::MakeDriveSetup(Config, S.Route);
+    FRouteFollowerState Follow;
     uint64_t Hash = FnvOffsetBasis;
     for (int K = 0; K < 120 * 20; ++K)
     {
-        const Host::FDriverOutput D = Host::FollowRoute(H, S.Route, Next);
+        const FRouteFollowerOutput D = Host::UpdateDriver(Driver, H, Follow);
         H.Step(D.Controls, D.SteerRad);
         Hash = HashDouble(Hash, static_cast<double>(H.StateHash()));
     }

@@ -289,8 +289,11 @@ TEST(DriveCommand, LogAndMapOutputs)
     ASSERT_EQ(Drive(Dir, "drive --max-time 2 --no-log --no-rut-map").Status, 0);
     EXPECT_FALSE(fs::exists(Dir / "out"));
     ASSERT_EQ(Drive(Dir, "drive --max-time 2").Status, 0);
-    EXPECT_TRUE(fs::exists(Dir / "out/drive_f21_session.csv"));
-    EXPECT_TRUE(fs::exists(Dir / "out/drive_f21_ruts.png"));
+    EXPECT_TRUE(fs::exists(Dir / "out/drive_f21_maxxum_session.csv"));
+    EXPECT_TRUE(fs::exists(Dir / "out/drive_f21_maxxum_ruts.png"));
+    // The default names carry what identifies the run (issue 23): the README's drives never overwrite each other.
+    ASSERT_EQ(Drive(Dir, "drive --max-time 1 --no-rut-map --step reference --drawbar-n 5000").Status, 0);
+    EXPECT_TRUE(fs::exists(Dir / "out/drive_f21_maxxum_reference_5kN_session.csv"));
     // The rut map: fixed colour scale, equal aspect, a title with the vehicle and the conditions.
     ASSERT_EQ(Drive(Dir, "drive --max-time 20 --no-log --plot r.png --rut-scale-cm 6 --theta 0.28").Status, 0);
     const std::string Script = ReadAll(Dir / "r.png.gp");
@@ -369,15 +372,31 @@ TEST(DriveCommand, RoutesThatCannotBeDrivenEndWithAnError)
     std::ofstream(Dir / "outside.csv") << "60,610\n2500,610\n";
     const FRun Outside = Drive(Dir, "drive --route outside.csv" + Fast);
     EXPECT_EQ(Outside.Status, 2);
-    EXPECT_NE(Outside.Err.find("outside.csv:2: the point (2500, 610) is outside the map"), std::string::npos)
+    EXPECT_NE(Outside.Err.find("outside.csv: point 2 (2500, 610) is outside the map"), std::string::npos)
         << Outside.Err;
     // A pull the Maxxum cannot move: stuck, exit status 1, with where and when.
     const FRun Stuck = Drive(Dir, "drive --route " + StraightRoute(Dir) + " --drawbar-n 150000" + Fast);
     EXPECT_EQ(Stuck.Status, 1);
     EXPECT_NE(Stuck.Err.find("stuck"), std::string::npos) << Stuck.Err;
-    // A hairpin 1 m wide, far tighter than the turning circle: the vehicle cannot follow it.
-    std::ofstream(Dir / "hairpin.csv") << "60,610\n100,610\n100,611\n60,611\n60,612\n100,612\n";
-    const FRun Hairpin = Drive(Dir, "drive --route hairpin.csv" + Fast);
-    EXPECT_EQ(Hairpin.Status, 1) << Hairpin.Out << Hairpin.Err;
-    EXPECT_NE(Hairpin.Err.find("cannot be followed"), std::string::npos) << Hairpin.Err;
+    // Passes 1 m apart, far tighter than the turning circle: bulb turns are planned in the headland.
+    std::ofstream(Dir / "hairpin.csv") << "60,610\n70,610\n70,611\n60,611\n";
+    const FRun Hairpin = Drive(Dir, "drive --route hairpin.csv --json" + Fast);
+    EXPECT_EQ(Hairpin.Status, 0) << Hairpin.Out << Hairpin.Err;
+    EXPECT_NE(Hairpin.Err.find("1 headland turn planned"), std::string::npos) << Hairpin.Err;
+    EXPECT_EQ(Json(Hairpin).value("status", ""), "done") << Hairpin.Out;
+    // A turn that needs the ground beyond the map's edge is refused before the drive, with the reason.
+    std::ofstream(Dir / "edge.csv") << "40,610\n2,610\n40,610\n";
+    const FRun Edge = Drive(Dir, "drive --route edge.csv" + Fast);
+    EXPECT_EQ(Edge.Status, 2) << Edge.Out << Edge.Err;
+    EXPECT_NE(Edge.Err.find("headland turn"), std::string::npos) << Edge.Err;
+}
+
+TEST(DriveCommand, RainBeforeTheDrivePrintsItsProgress)
+{
+    // Issue 23: --rain-before-h 240 ran for about 49 s without a word; each tenth of the rain is reported.
+    FTempDir Dir;
+    const FRun R = Drive(Dir, "drive --rain-before-h 1 --max-time 0.1" + Fast);
+    EXPECT_EQ(R.Status, 0) << R.Err;
+    EXPECT_NE(R.Err.find("rain before the drive: 0.5 of 1 h (50 %)"), std::string::npos) << R.Err;
+    EXPECT_NE(R.Err.find("rain before the drive: 1 of 1 h (100 %)"), std::string::npos) << R.Err;
 }

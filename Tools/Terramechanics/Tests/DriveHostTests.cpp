@@ -49,11 +49,12 @@ FRunResult Drive(FAcresFarmRuntime* Farm, const FHostOptions& O, double Seconds 
     static std::unique_ptr<FDriveHost> Kept;
     auto H = std::make_unique<FDriveHost>(Tractor(), Acre(), Farm, O, S.StartX, S.StartY, 0.0);
     FRunResult R;
-    size_t Next = 1;
+    const FDriveSetup Driver = MakeDriveSetup(Tractor(), S.Route);
+    FRouteFollowerState Follow;
     int N = 0;
     while (H->TimeS < Seconds)
     {
-        const FDriverOutput D = FollowRoute(*H, S.Route, Next);
+        const FRouteFollowerOutput D = UpdateDriver(Driver, *H, Follow);
         H->Step(D.Controls, D.SteerRad);
         if (H->TimeS < 15.0)
             continue;
@@ -176,12 +177,13 @@ TEST(Calibration, GameAndStandRearSlipAgreeWithinPointThreePercent)
         Route.Points = {{F21.MinX + 20.0, 500.0}, {F21.MaxX - 20.0, 500.0}};
         Route.SpeedMS = 10.0;
         FDriveHost H(Tractor(), Acre(), &Farm, FHostOptions{}, Route.Points[0].X, 500.0, 0.0);
-        size_t Next = 1;
+        const FDriveSetup Driver = MakeDriveSetup(Tractor(), Route);
+        FRouteFollowerState Follow;
         double Game = 0.0;
         int N = 0;
         while (H.TimeS < 25.0)
         {
-            const FDriverOutput D = FollowRoute(H, Route, Next);
+            const FRouteFollowerOutput D = UpdateDriver(Driver, H, Follow);
             H.Step(D.Controls, D.SteerRad, 12000.0 * std::min(1.0, H.TimeS / 2.0));
             if (H.TimeS >= 12.0)
                 Game += 0.5 * (H.Last.Forces[RL].SlipValue + H.Last.Forces[RR].SlipValue), ++N;

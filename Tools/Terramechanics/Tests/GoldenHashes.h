@@ -4,7 +4,9 @@
 // commit, with the reason. The toolchain key is COMPILER-VERSION-BUILDTYPE[-asan], from CMake. Last change: the
 // drawbar sweep settles until converged (issue 16) instead of a fixed 8 s, and the stand takes its forces and
 // moments from FAcresVehicleRuntime (r x F summed in 3D: the same physics, other rounding); then (2026-12-19) the
-// converged run starts at the static sinkage and balances its chassis for 0.5 s (VehicleBench StaticStartS).
+// converged run starts at the static sinkage and balances its chassis for 0.5 s (VehicleBench StaticStartS); then
+// (issue 25) the F21 scenario is driven by the core's route follower (AcresRouteFollower), not the host's old
+// FollowRoute: the same physics, other controls.
 #pragma once
 
 #include <cstdint>
@@ -20,8 +22,8 @@ struct FGoldenHashes
 };
 
 inline constexpr FGoldenHashes GoldenHashes[] = {
-    {"GNU-12.2.0-RelWithDebInfo", 0x3d754ba2e75c4247ull, 0x561e4fd84a1d2756ull},
-    {"GNU-12.2.0-RelWithDebInfo-asan", 0x3d754ba2e75c4247ull, 0x561e4fd84a1d2756ull},
+    {"GNU-12.2.0-RelWithDebInfo", 0x0e32eddaf6dd64bfull, 0x561e4fd84a1d2756ull},
+    {"GNU-12.2.0-RelWithDebInfo-asan", 0x0e32eddaf6dd64bfull, 0x561e4fd84a1d2756ull},
 };
 
 inline const FGoldenHashes* GoldenHashesFor(std::string_view Toolchain)

@@ -711,10 +711,11 @@ TEST(HostileConfig, AtTheSmallestAcceptedPitchInertiaTheLoadsStayPositiveAndSumT
     const double Weight = Config.Vehicle.WeightN();
     double MinLoad = INFINITY, WorstSum = 0.0, SumOfSums = 0.0;
     int Steps = 0;
-    size_t Next = 1;
+    const Host::FDriveSetup Driver = Host::MakeDriveSetup(Config, F21->Route);
+    FRouteFollowerState Follow;
     while (H.TimeS < 20.0)
     {
-        const Host::FDriverOutput D = Host::FollowRoute(H, F21->Route, Next);
+        const FRouteFollowerOutput D = Host::UpdateDriver(Driver, H, Follow);
         H.Step(D.Controls, D.SteerRad);
         if (H.TimeS < 3.0)
             continue; // settling from the drop onto the ground
@@ -733,4 +734,35 @@ TEST(HostileConfig, AtTheSmallestAcceptedPitchInertiaTheLoadsStayPositiveAndSumT
     EXPECT_NEAR(SumOfSums / Steps / Weight, 1.0, 0.005);
     EXPECT_LT(WorstSum, 0.05);
     EXPECT_GT(H.X - F21->StartX, 10.0); // and it drove
+}
+
+// ---- Issue 24, class 5: route files are parsed strictly, with the line number (AcresRouteFollower.h) ------------
+
+TEST(HostileRoute, MisreadRouteLinesAreRefusedWithTheFileAndTheLineNumber)
+{
+    const std::string Dir = TempDir("routelines");
+    const std::pair<std::string, std::string> Cases[] = {
+        {"x,y\n1008,1210\n120.5.3,1210\n", "line 3:"}, // was read as (120.5, 0.3)
+        {"1008,1210;1060,1210\n1070,1210\n", "line 1:"}, // was one point
+        {"1008,1210\n1060,1210abc\n", "line 2:"},      // trailing letters were ignored
+        {"1008,1210\n1060,1210,7\n", "line 2:"},       // a third column was ignored
+        {"1008,1210\nxyz,1\n1060,1210\n", "line 2:"},  // any line starting with x was a header
+        {"x,y\n1008,1210\n", "at least two points"},
+    };
+    int I = 0;
+    for (const auto& [Text, Expected] : Cases)
+    {
+        const std::string Name = "r" + std::to_string(I++) + ".csv";
+        std::ofstream(Dir + "/" + Name) << Text;
+        const FRun R = RunArgv({"drive", "--route", Name, "--max-time", "1", "--no-log", "--no-rut-map"}, Dir);
+        EXPECT_EQ(R.Status, 2) << Text << R.Out;
+        EXPECT_NE(R.Out.find(Name), std::string::npos) << Text << R.Out;
+        EXPECT_NE(R.Out.find(Expected), std::string::npos) << Text << R.Out;
+        EXPECT_LT(R.Out.size(), 600u) << R.Out;
+    }
+    // A device is refused before it is read (/dev/zero was read until memory ran out).
+    const FRun Zero = RunArgv({"drive", "--route", "/dev/zero", "--max-time", "1", "--no-log", "--no-rut-map"}, Dir);
+    EXPECT_EQ(Zero.Status, 2) << Zero.Out;
+    EXPECT_NE(Zero.Out.find("not a regular file"), std::string::npos) << Zero.Out;
+    fs::remove_all(Dir);
 }

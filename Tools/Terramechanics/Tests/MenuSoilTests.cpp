@@ -62,10 +62,11 @@ FClassOnF21 ClassOnF21(const FVehicleConfig& Config)
     // The host drives onto the field for two seconds: its left rear wheel.
     const FScenario S = *FindScenario("f21");
     auto H = std::make_unique<FDriveHost>(Config, Acre(), &Farm, FHostOptions{}, S.StartX, S.StartY, 0.0);
-    size_t Next = 1;
+    const FDriveSetup Driver = MakeDriveSetup(Config, S.Route);
+    FRouteFollowerState Follow;
     while (H->TimeS < 2.0)
     {
-        const FDriverOutput D = FollowRoute(*H, S.Route, Next);
+        const FRouteFollowerOutput D = UpdateDriver(Driver, *H, Follow);
         H->Step(D.Controls, D.SteerRad);
     }
     R.DrivenWheel = H->LastGround[RL].Class ? H->LastGround[RL].Class->Id : "";

@@ -47,12 +47,13 @@ FRainDrive DriveInRain(double RainMmH)
     FRainDrive R;
     double Last[WheelCount] = {};
     int N = 0;
-    size_t Next = 1;
+    const FDriveSetup Driver = MakeDriveSetup(Tractor(), S.Route);
+    FRouteFollowerState Follow;
     double TrackY = 0.0;
     while (H->TimeS < 90.0)
     {
-        const FDriverOutput D = FollowRoute(*H, S.Route, Next);
-        if (D.bDone)
+        const FRouteFollowerOutput D = UpdateDriver(Driver, *H, Follow);
+        if (Follow.Status == ERouteStatus::Done)
             break;
         H->Step(D.Controls, D.SteerRad);
         for (int I = 0; I < WheelCount; ++I)

@@ -2,6 +2,8 @@
 #include "AcresRouteFollower.h"
 
 #include <algorithm>
+#include <array>
+#include <charconv>
 #include <cmath>
 
 namespace Acres
@@ -23,19 +25,58 @@ double SegmentHeading(const FAcresRoute& Route, size_t I)
 }
 } // namespace
 
-bool MakeRoute(const std::vector<FRoutePoint>& Points, FAcresRoute& Out, std::string& Error)
+namespace
+{
+std::string_view Trim(std::string_view S)
+{
+    while (!S.empty() && (S.front() == ' ' || S.front() == '\t'))
+        S.remove_prefix(1);
+    while (!S.empty() && (S.back() == ' ' || S.back() == '\t'))
+        S.remove_suffix(1);
+    return S;
+}
+
+// A whole field as one finite number (locale-free), or false.
+bool ParseNumber(std::string_view Field, double& Value)
+{
+    Field = Trim(Field);
+    if (Field.empty())
+        return false;
+    const char* End = Field.data() + Field.size();
+    const auto [Ptr, Ec] = std::from_chars(Field.data(), End, Value);
+    return Ec == std::errc() && Ptr == End && std::isfinite(Value);
+}
+
+// The line as echoed in a message: at most 40 characters, control characters as '?'.
+std::string Echo(std::string_view Line)
+{
+    std::string E(Line.substr(0, 40));
+    for (char& C : E)
+        if (static_cast<unsigned char>(C) < 0x20 || C == 0x7f)
+            C = '?';
+    return Line.size() > 40 ? E + "..." : E;
+}
+
+bool BuildRoute(const std::vector<FRoutePoint>& Points, const std::vector<uint8_t>* Planned, FAcresRoute& Out,
+                std::string& Error)
 {
     Out = FAcresRoute{};
-    for (const FRoutePoint& P : Points)
+    for (size_t I = 0; I < Points.size(); ++I)
     {
+        const FRoutePoint& P = Points[I];
         if (!std::isfinite(P.XM) || !std::isfinite(P.YM))
         {
             Error = "a route point is not a finite number";
             return false;
         }
+        const uint8_t Flag = Planned ? (*Planned)[I] : 0;
         if (!Out.Points.empty() && std::hypot(P.XM - Out.Points.back().XM, P.YM - Out.Points.back().YM) < 0.01)
+        {
+            Out.PlannedTurn.back() = std::max(Out.PlannedTurn.back(), Flag);
             continue; // a repeated point would give a segment without a heading
+        }
         Out.Points.push_back(P);
+        Out.PlannedTurn.push_back(Flag);
     }
     if (Out.Points.size() < 2)
     {
@@ -50,6 +91,198 @@ bool MakeRoute(const std::vector<FRoutePoint>& Points, FAcresRoute& Out, std::st
     for (size_t I = 1; I + 1 < Out.Points.size(); ++I)
         Out.TurnRad[I] = std::abs(WrapAngle(SegmentHeading(Out, I) - SegmentHeading(Out, I - 1)));
     return true;
+}
+
+double Mod2Pi(double A)
+{
+    return A - 2.0 * Pi * std::floor(A / (2.0 * Pi));
+}
+
+enum class ETurn { L, S, R };
+struct FDubinsWord
+{
+    ETurn Kinds[3];
+    double Lengths[3]; // normalised by the radius (arcs in rad)
+    bool bValid = false;
+};
+
+// The six words for the normalised problem: start heading Alpha, goal at (D, 0) with heading Beta (Shkel & Lumelsky
+// 2001, with the conventions of A. Walker's dubins.c).
+std::array<FDubinsWord, 6> DubinsWords(double D, double Alpha, double Beta)
+{
+    const double Sa = std::sin(Alpha), Sb = std::sin(Beta), Ca = std::cos(Alpha), Cb = std::cos(Beta);
+    const double Cab = std::cos(Alpha - Beta);
+    std::array<FDubinsWord, 6> W{};
+    using enum ETurn;
+    {   // LSL
+        const double P2 = 2.0 + D * D - 2.0 * Cab + 2.0 * D * (Sa - Sb);
+        const double T = std::atan2(Cb - Ca, D + Sa - Sb);
+        W[0] = {{L, S, L}, {Mod2Pi(T - Alpha), std::sqrt(std::max(0.0, P2)), Mod2Pi(Beta - T)}, P2 >= 0.0};
+    }
+    {   // RSR
+        const double P2 = 2.0 + D * D - 2.0 * Cab + 2.0 * D * (Sb - Sa);
+        const double T = std::atan2(Ca - Cb, D - Sa + Sb);
+        W[1] = {{R, S, R}, {Mod2Pi(Alpha - T), std::sqrt(std::max(0.0, P2)), Mod2Pi(T - Beta)}, P2 >= 0.0};
+    }
+    {   // LSR
+        const double P2 = -2.0 + D * D + 2.0 * Cab + 2.0 * D * (Sa + Sb);
+        const double P = std::sqrt(std::max(0.0, P2));
+        const double T = std::atan2(-Ca - Cb, D + Sa + Sb) - std::atan2(-2.0, P);
+        W[2] = {{L, S, R}, {Mod2Pi(T - Alpha), P, Mod2Pi(T - Mod2Pi(Beta))}, P2 >= 0.0};
+    }
+    {   // RSL
+        const double P2 = -2.0 + D * D + 2.0 * Cab - 2.0 * D * (Sa + Sb);
+        const double P = std::sqrt(std::max(0.0, P2));
+        const double T = std::atan2(Ca + Cb, D - Sa - Sb) - std::atan2(2.0, P);
+        W[3] = {{R, S, L}, {Mod2Pi(Alpha - T), P, Mod2Pi(Beta - T)}, P2 >= 0.0};
+    }
+    {   // RLR
+        const double C = (6.0 - D * D + 2.0 * Cab + 2.0 * D * (Sa - Sb)) / 8.0;
+        const double Phi = std::atan2(Ca - Cb, D - Sa + Sb);
+        const double P = Mod2Pi(2.0 * Pi - std::acos(std::clamp(C, -1.0, 1.0)));
+        const double T = Mod2Pi(Alpha - Phi + Mod2Pi(P / 2.0));
+        W[4] = {{R, L, R}, {T, P, Mod2Pi(Alpha - Beta - T + Mod2Pi(P))}, std::abs(C) <= 1.0};
+    }
+    {   // LRL
+        const double C = (6.0 - D * D + 2.0 * Cab + 2.0 * D * (Sb - Sa)) / 8.0;
+        const double Phi = std::atan2(Ca - Cb, D + Sa - Sb);
+        const double P = Mod2Pi(2.0 * Pi - std::acos(std::clamp(C, -1.0, 1.0)));
+        const double T = Mod2Pi(-Alpha - Phi + P / 2.0);
+        W[5] = {{L, R, L}, {T, P, Mod2Pi(Mod2Pi(Beta) - Alpha - T + Mod2Pi(P))}, std::abs(C) <= 1.0};
+    }
+    return W;
+}
+
+// Advances a pose along an arc or a line of length Length [m].
+FRoutePose Advance(FRoutePose A, ETurn Kind, double Length, double Radius)
+{
+    if (Kind == ETurn::S)
+        return {A.XM + Length * std::cos(A.YawRad), A.YM + Length * std::sin(A.YawRad), A.YawRad};
+    const double Sign = Kind == ETurn::L ? 1.0 : -1.0, Yaw = A.YawRad + Sign * Length / Radius;
+    // Left: the centre at R (-sin, cos) from the pose; right: mirrored.
+    return {A.XM + Sign * Radius * (std::sin(Yaw) - std::sin(A.YawRad)),
+            A.YM - Sign * Radius * (std::cos(Yaw) - std::cos(A.YawRad)), Yaw};
+}
+} // namespace
+
+bool MakeRoute(const std::vector<FRoutePoint>& Points, FAcresRoute& Out, std::string& Error)
+{
+    return BuildRoute(Points, nullptr, Out, Error);
+}
+
+bool ParseRoutePoints(std::string_view Text, std::vector<FRoutePoint>& Out, std::string& Error)
+{
+    Out.clear();
+    size_t LineNo = 0;
+    for (size_t Pos = 0; Pos < Text.size();)
+    {
+        const size_t End = std::min(Text.find('\n', Pos), Text.size());
+        std::string_view Line = Text.substr(Pos, End - Pos);
+        Pos = End + 1;
+        ++LineNo;
+        if (!Line.empty() && Line.back() == '\r')
+            Line.remove_suffix(1);
+        auto Fail = [&](const std::string& Why) {
+            Error = "line " + std::to_string(LineNo) + ": " + Why + " (\"" + Echo(Line) + "\")";
+            return false;
+        };
+        if (Line.find('\0') != std::string_view::npos)
+            return Fail("a NUL byte: not a text file");
+        if (LineNo == 1 && (Line == "x,y" || Line == "x_m,y_m"))
+            continue;
+        const std::string_view Body = Trim(Line);
+        if (Body.empty() || Body.front() == '#')
+            continue;
+        if (Body.front() == 'x')
+            return Fail("a header is read only as the first line, exactly \"x,y\" or \"x_m,y_m\"");
+        const size_t Comma = Body.find(',');
+        if (Comma == std::string_view::npos || Body.find(',', Comma + 1) != std::string_view::npos)
+            return Fail("must be one point x,y in metres: two numbers and one comma");
+        FRoutePoint P;
+        if (!ParseNumber(Body.substr(0, Comma), P.XM) || !ParseNumber(Body.substr(Comma + 1), P.YM))
+            return Fail("must be one point x,y in metres: two finite numbers and nothing else");
+        if (Out.size() >= MaxRoutePoints)
+            return Fail("more than " + std::to_string(MaxRoutePoints) + " points");
+        Out.push_back(P);
+    }
+    if (Out.size() < 2)
+    {
+        Error = "a route needs at least two points, found " + std::to_string(Out.size());
+        return false;
+    }
+    return true;
+}
+
+double DubinsPath(const FRoutePose& A, const FRoutePose& B, double Radius, double StepM, std::vector<FRoutePoint>& Out)
+{
+    const double Dx = B.XM - A.XM, Dy = B.YM - A.YM;
+    const double D = std::hypot(Dx, Dy) / Radius;
+    const double Theta = D > 1e-12 ? Mod2Pi(std::atan2(Dy, Dx)) : 0.0;
+    const auto Words = DubinsWords(D, Mod2Pi(A.YawRad - Theta), Mod2Pi(B.YawRad - Theta));
+    const FDubinsWord* Best = nullptr;
+    auto Length = [](const FDubinsWord& W) { return W.Lengths[0] + W.Lengths[1] + W.Lengths[2]; };
+    for (const FDubinsWord& W : Words)
+        if (W.bValid && (!Best || Length(W) < Length(*Best)))
+            Best = &W;
+    FRoutePose Pose = A;
+    for (int K = 0; K < 3; ++K)
+    {
+        const double Segment = Best->Lengths[K] * Radius;
+        const int Steps = std::max(1, static_cast<int>(std::ceil(Segment / StepM)));
+        const FRoutePose Start = Pose;
+        for (int I = 1; I <= Steps; ++I)
+        {
+            Pose = Advance(Start, Best->Kinds[K], Segment * I / Steps, Radius);
+            Out.push_back({Pose.XM, Pose.YM});
+        }
+    }
+    Out.back() = {B.XM, B.YM}; // the closed form ends on B to rounding
+    return Length(*Best) * Radius;
+}
+
+bool PlanRouteTurns(const FAcresRoute& Given, double TurnRadiusM, double RunM, FAcresRoute& Out, std::string& Error,
+                    double CornerAngleRad)
+{
+    const std::vector<FRoutePoint>& G = Given.Points;
+    const size_t N = G.size();
+    auto Leg = [&](size_t I) { return Given.DistanceM[I + 1] - Given.DistanceM[I]; };
+    auto Corner = [&](size_t I) { return I > 0 && I + 1 < N && Given.TurnRad[I] > CornerAngleRad; };
+    std::vector<FRoutePoint> Points{G[0]};
+    std::vector<uint8_t> Planned{0};
+    for (size_t I = 1; I < N; ++I)
+    {
+        if (!Corner(I))
+        {
+            Points.push_back(G[I]), Planned.push_back(0);
+            continue;
+        }
+        // The turn: this corner and the corners after it joined by legs shorter than two turning radii.
+        size_t J = I;
+        while (Corner(J + 1) && Leg(J) < 2.0 * TurnRadiusM)
+            ++J;
+        // A lone corner whose arc fits on its legs (half of a leg shared with another corner) is left as drawn.
+        const double In = Corner(I - 1) ? 0.5 * Leg(I - 1) : Leg(I - 1), OutLeg = Corner(I + 1) ? 0.5 * Leg(I) : Leg(I);
+        if (J == I && Given.TurnRad[I] < 2.5 && TurnRadiusM * std::tan(0.5 * Given.TurnRad[I]) <= std::min(In, OutLeg))
+        {
+            Points.push_back(G[I]), Planned.push_back(0);
+            continue;
+        }
+        const double HeadIn = SegmentHeading(Given, I - 1), HeadOut = SegmentHeading(Given, J);
+        const FRoutePose A{G[I].XM + RunM * std::cos(HeadIn), G[I].YM + RunM * std::sin(HeadIn), HeadIn};
+        const FRoutePose B{G[J].XM - RunM * std::cos(HeadOut), G[J].YM - RunM * std::sin(HeadOut), HeadOut};
+        Points.push_back(G[I]), Planned.push_back(0);
+        Points.push_back({A.XM, A.YM}), Planned.push_back(1);
+        DubinsPath(A, B, TurnRadiusM, 0.5, Points);
+        Planned.resize(Points.size(), 1);
+        Points.push_back(G[J]), Planned.push_back(0);
+        I = J;
+    }
+    if (Points.size() > 4 * MaxRoutePoints)
+    {
+        Error = "the planned turns give more than " + std::to_string(4 * MaxRoutePoints) + " points";
+        return false;
+    }
+    return BuildRoute(Points, &Planned, Out, Error);
 }
 
 FRoutePoint RoutePointAt(const FAcresRoute& Route, double S, double* HeadingRad)
@@ -99,6 +332,69 @@ int ChooseGear(const FDrivelineParameters& D, double RearRadiusM, double SpeedMS
     return Best;
 }
 
+double GearPullN(const FDrivelineParameters& D, int Gear, double RearRadiusM, double SpeedMS, double TreadAllowance)
+{
+    if (Gear < 0 || Gear >= static_cast<int>(D.GearRatios.size()) || D.TorqueCurve.empty())
+        return 0.0;
+    const double G = D.GearRatios[static_cast<size_t>(Gear)];
+    const double Engine = std::max(D.IdleSpeedRadS, G * SpeedMS * TreadAllowance / RearRadiusM);
+    if (Engine > D.RatedSpeedRadS * (1.0 + 1e-9))
+        return 0.0;
+    // The full-load curve, linear between its points (the governor gives it up to rated speed).
+    double Torque = D.TorqueCurve.front().TorqueNm;
+    for (size_t I = 1; I < D.TorqueCurve.size(); ++I)
+        if (Engine >= D.TorqueCurve[I - 1].SpeedRadS)
+        {
+            const FEngineCurvePoint &A = D.TorqueCurve[I - 1], &B = D.TorqueCurve[I];
+            const double T = std::clamp((Engine - A.SpeedRadS) / (B.SpeedRadS - A.SpeedRadS), 0.0, 1.0);
+            Torque = A.TorqueNm + T * (B.TorqueNm - A.TorqueNm);
+        }
+    return Torque * G * D.Efficiency / RearRadiusM;
+}
+
+FLoadGearChoice ChooseGearForLoad(const FDrivelineParameters& D, double RearRadiusM, double SpeedMS, double LoadN,
+                                  double Margin, double TreadAllowance)
+{
+    FLoadGearChoice C;
+    C.SpeedGear = ChooseGear(D, RearRadiusM, SpeedMS, TreadAllowance);
+    if (C.SpeedGear < 0)
+        return C;
+    C.SpeedGearPullN = GearPullN(D, C.SpeedGear, RearRadiusM, SpeedMS, TreadAllowance);
+    // Slower gears in turn (higher ratios), each at the speed asked or its top speed, until one pulls the load.
+    std::vector<int> Order;
+    for (int G = 0; G < static_cast<int>(D.GearRatios.size()); ++G)
+        if (D.GearRatios[static_cast<size_t>(G)] >= D.GearRatios[static_cast<size_t>(C.SpeedGear)])
+            Order.push_back(G);
+    std::sort(Order.begin(), Order.end(), [&](int A, int B) { return D.GearRatios[A] < D.GearRatios[B]; });
+    for (int G : Order)
+    {
+        C.Gear = G;
+        C.SpeedMS = std::min(SpeedMS, GearTopSpeedMS(D, G, RearRadiusM, TreadAllowance));
+        C.PullN = GearPullN(D, G, RearRadiusM, C.SpeedMS, TreadAllowance);
+        C.bHolds = C.PullN >= Margin * LoadN;
+        if (C.bHolds)
+            break;
+    }
+    return C;
+}
+
+FRouteLoad RouteLoad(const FVehicleParameters& V, double DraftN, double ConeIndexPa, double Grade)
+{
+    FRouteLoad L;
+    L.DraftN = DraftN;
+    const double Weight = V.MassKg * GravityMS2;
+    const double Rear = -V.WheelForwardOfCgM(RL), Front = V.WheelForwardOfCgM(FL);
+    const double AxleLoad[2] = {Weight * Rear / (Front + Rear), Weight * Front / (Front + Rear)}; // front, rear
+    const FTyreParams* Tyres[2] = {&V.Front.Tyre, &V.Rear.Tyre};
+    for (int A = 0; A < 2; ++A)
+        L.RollingN += ConeIndexPa > 0.0
+                          ? 2.0 * BrixiusTraction(ConeIndexPa, *Tyres[A], 0.5 * AxleLoad[A], 0.1).MotionResistanceRatio *
+                                0.5 * AxleLoad[A]
+                          : 0.04 * AxleLoad[A];
+    L.GradeN = Weight * std::sin(std::atan(Grade));
+    return L;
+}
+
 FRouteFollowerParams MakeRouteFollowerParams(const FVehicleParameters& V, double SpeedMS, int Gear)
 {
     FRouteFollowerParams P;
@@ -110,6 +406,7 @@ FRouteFollowerParams MakeRouteFollowerParams(const FVehicleParameters& V, double
     P.IdleSpeedRadS = V.Driveline.IdleSpeedRadS;
     P.HighIdleSpeedRadS = V.Driveline.HighIdleSpeedRadS;
     P.RearRadiusM = 0.96 * V.Rear.Tyre.RadiusM; // the loaded rolling radius of a radial tyre, about 96 % of r
+    P.TurnRadiusM = 1.4 * V.WheelbaseM / std::tan(P.MaxSteerRad); // room for slip and the driver's lag
     if (P.Kind == EDrivelineKind::Powershift)
     {
         P.Gear = Gear >= 0 ? Gear : ChooseGear(V.Driveline, P.RearRadiusM, SpeedMS, P.TreadSpeedAllowance);
@@ -192,7 +489,8 @@ FRouteFollowerOutput UpdateRouteFollower(const FRouteFollowerParams& P, const FA
     // Only corners ahead of the projection count: one passed is left to the rule on alpha below (a corner kept
     // after it was passed held the headland speed along the whole next pass).
     for (size_t I = State.Segment; I < Route.Points.size() && Route.DistanceM[I] <= State.ProgressM + Reach; ++I)
-        if (Route.TurnRad[I] > P.CornerAngleRad && Route.DistanceM[I] >= State.ProgressM)
+        if ((Route.TurnRad[I] > P.CornerAngleRad || (I < Route.PlannedTurn.size() && Route.PlannedTurn[I])) &&
+            Route.DistanceM[I] >= State.ProgressM)
         {
             // Slow from before the turn begins (the goal reaches the corner a lookahead early) until it is made.
             const double Distance = Route.DistanceM[I] - State.ProgressM - Lookahead;
@@ -202,6 +500,7 @@ FRouteFollowerOutput UpdateRouteFollower(const FRouteFollowerParams& P, const FA
     if (std::abs(Alpha) > 0.35)
         Target = std::min(Target, P.HeadlandSpeedMS); // still turning onto the path (a corner just passed)
     Target = std::min(Target, std::sqrt(2.0 * P.DecelerationMS2 * std::max(0.0, Remaining - P.StopToleranceM)));
+    Target = std::max(Target, std::min(P.CreepSpeedMS, P.SpeedMS)); // creep onto the last point, never stand short
     Out.TargetSpeedMS = Target;
 
     Out.Controls.Gear = P.Gear;
@@ -247,7 +546,11 @@ FRouteFollowerOutput UpdateRouteFollower(const FRouteFollowerParams& P, const FA
     // A route that cannot be followed ends the drive.
     if (std::abs(State.CrossTrackM) > P.MaxCrossTrackM)
         State.Status = ERouteStatus::OffRoute;
-    State.StuckS = Out.Controls.Throttle >= 0.99 && Speed < StuckSpeedMS(P) ? State.StuckS + In.DtS : 0.0;
+    // No progress: the projection has not moved StuckProgressM along the route for StuckTimeS, whatever the controls.
+    if (State.ProgressM >= State.ProgressMarkM + P.StuckProgressM)
+        State.ProgressMarkM = State.ProgressM, State.StuckS = 0.0;
+    else
+        State.StuckS += In.DtS;
     if (State.StuckS >= P.StuckTimeS)
         State.Status = ERouteStatus::Stuck;
     return Out;

@@ -17,7 +17,9 @@
 #include "AcresVehicleModel.h"
 
 #include <cstddef>
+#include <cstdint>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace Acres
@@ -33,11 +35,38 @@ struct FAcresRoute
     std::vector<FRoutePoint> Points;
     std::vector<double> DistanceM;      ///< [m] path length from the first point to each point
     std::vector<double> TurnRad;        ///< [rad] |heading change| at each point (0 at the ends)
+    std::vector<uint8_t> PlannedTurn;   ///< 1 on the points of a headland turn planned by PlanRouteTurns, else 0
     double LengthM() const { return DistanceM.empty() ? 0.0 : DistanceM.back(); }
 };
+
+/// Route files (Docs/Outputs.md, "Route files"): one point "x,y" [m] a line (two numbers, one comma, spaces around
+/// them allowed), blank lines and lines starting with '#' skipped, and a first line that is exactly "x,y" or
+/// "x_m,y_m" skipped as the header. Anything else (a third column, trailing letters, "120.5.3", a second point on
+/// the line, a header below line 1, a NUL byte, more than MaxRoutePoints points) is refused: false, with
+/// "line N: ..." in Error. Numbers are read locale-free (std::from_chars).
+inline constexpr size_t MaxRoutePoints = 100000;
+inline constexpr size_t MaxRouteFileBytes = 4u << 20; ///< [bytes] a route file larger than this is refused unread
+bool ParseRoutePoints(std::string_view Text, std::vector<FRoutePoint>& Out, std::string& Error);
 /// Builds a route: drops repeated points (closer than 1 cm); false with a message when fewer than two points remain
 /// or a coordinate is not finite.
 bool MakeRoute(const std::vector<FRoutePoint>& Points, FAcresRoute& Out, std::string& Error);
+/// A pose for the turn planner: position [m] and heading [rad, from x towards y].
+struct FRoutePose
+{
+    double XM = 0.0, YM = 0.0, YawRad = 0.0;
+};
+/// The shortest forward path from A to B with turns of radius RadiusM (Dubins 1957; the six words LSL, RSR, LSR,
+/// RSL, RLR, LRL in the closed forms of Shkel & Lumelsky 2001), sampled every StepM or closer: the points after A,
+/// ending exactly on B. Returns its length [m].
+double DubinsPath(const FRoutePose& A, const FRoutePose& B, double RadiusM, double StepM, std::vector<FRoutePoint>& Out);
+/// Plans the turns the vehicle cannot make as drawn: a corner sharper than CornerAngleRad whose arc of TurnRadiusM
+/// does not fit its legs, or corners joined by legs shorter than 2 TurnRadiusM (a headland turn between passes
+/// closer than a turning circle, or a route that turns back on its own line), is replaced by a run-out of RunM
+/// beyond the corner along the incoming pass, a Dubins path of TurnRadiusM (a bulb when the passes are close), and
+/// a run-in of RunM onto the outgoing pass. Out marks the planned points (PlannedTurn).
+bool PlanRouteTurns(const FAcresRoute& Given, double TurnRadiusM, double RunM, FAcresRoute& Out, std::string& Error,
+                    double CornerAngleRad = 0.5);
+
 /// The point at path length S (clamped to the route) and the heading of its segment [rad].
 FRoutePoint RoutePointAt(const FAcresRoute& Route, double DistanceM, double* HeadingRad = nullptr);
 /// The distance from a point to the route's segment Index (Index .. Index + 1) [m], and its path length at the foot.
@@ -72,9 +101,12 @@ struct FRouteFollowerParams
     double ForwardAllowance = 1.03;     ///< [-] the same for the throttle's feed-forward (light slip and droop)
     int Gear = 4;                       ///< index into the gear ratios (Powershift), chosen by ChooseGear
     double GearRatio = 80.2;            ///< [-] of that gear
+    double CreepSpeedMS = 0.3;          ///< [m/s] the speed asked never falls below this before the last point
+    double TurnRadiusM = 5.4;           ///< [m] radius of the planned headland turns (1.4 x the steering's smallest)
     // When the route cannot be followed.
     double MaxCrossTrackM = 8.0;        ///< [m] farther from the path than this: failed
-    double StuckTimeS = 20.0;           ///< [s] slower than StuckSpeedMS this long with full throttle: failed
+    double StuckTimeS = 15.0;           ///< [s] less than StuckProgressM of progress along the route this long: stuck
+    double StuckProgressM = 0.5;        ///< [m]
     double StuckSpeedShare = 0.1;       ///< [-] of the speed asked (at least 0.05 m/s): a creep below it is no progress
     double StopToleranceM = 0.3;        ///< [m] the end point counts as reached within this
 };
@@ -86,6 +118,33 @@ int ChooseGear(const FDrivelineParameters& Driveline, double RearRadiusM, double
 /// The highest travel speed gear Gear holds by that rule [m/s].
 double GearTopSpeedMS(const FDrivelineParameters& Driveline, int Gear, double RearRadiusM, double TreadAllowance = 1.08,
                       double WorkingShare = 0.9);
+/// The pull at the driven wheels in gear Gear at travel speed SpeedMS [N]: the full-load torque at the engine speed
+/// G v a / r (a the tread speed allowance for slip), times G eta / r; 0 when that engine speed is beyond rated.
+double GearPullN(const FDrivelineParameters& Driveline, int Gear, double RearRadiusM, double SpeedMS,
+                 double TreadAllowance = 1.08);
+/// The gear for a load: the gear that holds the speed asked (ChooseGear) when it pulls LoadN with the margin; else
+/// the fastest slower gear that does, driven at its top speed. bHolds false: no gear pulls the load (the slowest).
+struct FLoadGearChoice
+{
+    int Gear = -1;                      ///< -1: no gear reaches the speed asked
+    double SpeedMS = 0.0;               ///< [m/s] the speed driven: the speed asked, or the gear's top speed
+    double PullN = 0.0;                 ///< [N] GearPullN of the gear at that speed
+    int SpeedGear = -1;                 ///< the gear for the speed alone (ChooseGear)
+    double SpeedGearPullN = 0.0;        ///< [N] its pull at the speed asked
+    bool bHolds = false;                ///< PullN >= Margin x LoadN
+};
+FLoadGearChoice ChooseGearForLoad(const FDrivelineParameters& Driveline, double RearRadiusM, double SpeedMS,
+                                  double LoadN, double Margin = 1.1, double TreadAllowance = 1.08);
+/// The load the driveline pulls on a route [N]: the implement's draft, the rolling resistance (Brixius's motion
+/// resistance ratio MR/W = 1/B_n + 0.04 + 0.5 s / sqrt(B_n) at s = 0.1 for each axle at its static load, ASABE
+/// D497.7; 0.04 of the weight on hard ground, ConeIndexPa <= 0) and the grade (m g sin(atan(grade))).
+struct FRouteLoad
+{
+    double DraftN = 0.0, RollingN = 0.0, GradeN = 0.0;
+    double TotalN() const { return DraftN + RollingN + GradeN; }
+};
+FRouteLoad RouteLoad(const FVehicleParameters& Vehicle, double DraftN, double ConeIndexPa, double Grade = 0.0);
+
 /// The params of a vehicle: its geometry and driveline, the speed asked and the gear (Gear < 0: none yet).
 FRouteFollowerParams MakeRouteFollowerParams(const FVehicleParameters& Vehicle, double SpeedMS, int Gear);
 
@@ -94,7 +153,7 @@ enum class ERouteStatus
     Driving,
     Done,           ///< stopped on the last point
     OffRoute,       ///< farther from the path than MaxCrossTrackM
-    Stuck,          ///< no progress at full throttle for StuckTimeS
+    Stuck,          ///< less than StuckProgressM of progress in StuckTimeS
 };
 const char* RouteStatusName(ERouteStatus Status);
 /// The speed below which the vehicle makes no progress at full throttle (Stuck after StuckTimeS) [m/s].
@@ -107,7 +166,8 @@ struct FRouteFollowerState
     double CrossTrackM = 0.0;           ///< [m] distance to the path, + left of it
     double SpeedIntegralM = 0.0;        ///< [m] integral of the speed error
     double SteerRad = 0.0;              ///< [rad] the wheels' angle last step
-    double StuckS = 0.0;                ///< [s] time without progress at full throttle
+    double StuckS = 0.0;                ///< [s] time since the progress last grew by StuckProgressM
+    double ProgressMarkM = 0.0;         ///< [m] the progress at that time
     ERouteStatus Status = ERouteStatus::Driving;
 };
 

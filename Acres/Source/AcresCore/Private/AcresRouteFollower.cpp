@@ -419,11 +419,6 @@ FRouteFollowerParams MakeRouteFollowerParams(const FVehicleParameters& V, double
     return P;
 }
 
-double StuckSpeedMS(const FRouteFollowerParams& P)
-{
-    return std::max(0.05, P.StuckSpeedShare * P.SpeedMS);
-}
-
 const char* RouteStatusName(ERouteStatus S)
 {
     switch (S)

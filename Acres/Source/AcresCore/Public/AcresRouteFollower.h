@@ -6,11 +6,14 @@
 // the goal point lies a lookahead distance L_d ahead of the vehicle's projection on the path (on the path, not at the
 // next corner); the arc through the rear axle and the goal has the curvature kappa = 2 sin(alpha) / L_d, alpha the
 // goal's bearing from the heading; the front wheels take delta = atan(wheelbase * kappa) (bicycle model).
-// Speed: the gear is chosen once for the speed asked (the slowest gear that holds it with the engine below rated
-// speed), then the throttle (the governor's set speed) holds the speed by feed-forward plus PI; the brake acts when
-// the vehicle runs too fast. Turns: the speed asked falls to the headland speed before a corner of more than
-// CornerAngleRad, within the distance that a gentle deceleration needs; at the route's end the vehicle stops on
-// its last point. This is this project's design (the spec has no driver): Docs/Outputs.md, "The driver".
+// Speed: the gear is chosen once for the speed asked and the load (ChooseGearForLoad: the gear that holds the speed
+// with the engine below rated speed when it pulls the load, else a slower one at its top speed), then the throttle
+// (the governor's set speed) holds the speed by feed-forward plus PI; the brake acts when the vehicle runs too
+// fast. Turns: the speed asked falls to the headland speed before a corner of more than CornerAngleRad or a planned
+// turn, within the distance that a gentle deceleration needs; turns tighter than the turning circle are planned
+// beforehand (PlanRouteTurns: Dubins paths, bulbs for close passes). At the route's end the vehicle creeps onto its
+// last point and stops there (Done); no progress along the route for StuckTimeS is Stuck. This is this project's
+// design (the spec has no driver): Docs/Outputs.md, "The driver".
 #pragma once
 
 #include "AcresConfig.h"
@@ -107,7 +110,6 @@ struct FRouteFollowerParams
     double MaxCrossTrackM = 8.0;        ///< [m] farther from the path than this: failed
     double StuckTimeS = 15.0;           ///< [s] less than StuckProgressM of progress along the route this long: stuck
     double StuckProgressM = 0.5;        ///< [m]
-    double StuckSpeedShare = 0.1;       ///< [-] of the speed asked (at least 0.05 m/s): a creep below it is no progress
     double StopToleranceM = 0.3;        ///< [m] the end point counts as reached within this
 };
 
@@ -156,8 +158,6 @@ enum class ERouteStatus
     Stuck,          ///< less than StuckProgressM of progress in StuckTimeS
 };
 const char* RouteStatusName(ERouteStatus Status);
-/// The speed below which the vehicle makes no progress at full throttle (Stuck after StuckTimeS) [m/s].
-double StuckSpeedMS(const FRouteFollowerParams& Params);
 
 struct FRouteFollowerState
 {

@@ -385,6 +385,7 @@ struct FDriveCheck
     Host::FDriveResult Result;
     double EndErrorM = 0, TimeS = 0;
     std::vector<double> MaxPassErrorM; ///< per given pass: the largest distance of the CG from it while on it
+    std::vector<int> PassSteps;        ///< per given pass: the steps measured on it
 };
 
 // Drives Points on F21 (the tutorial's theta) through the tools' own DriveRoute with the gear for the load; for each
@@ -411,6 +412,7 @@ FDriveCheck DriveThrough(const std::vector<FRoutePoint>& Points, double SpeedMS,
                                                 Points[0].YM, Yaw0);
     FDriveCheck C;
     C.MaxPassErrorM.assign(Given.Points.size() - 1, 0.0);
+    C.PassSteps.assign(Given.Points.size() - 1, 0);
     C.Result = Host::DriveRoute(*H, Setup, [&](const FRouteFollowerOutput&, const FRouteFollowerState&) {
         for (size_t I = 0; I + 1 < Given.Points.size(); ++I)
         {
@@ -423,7 +425,7 @@ FDriveCheck DriveThrough(const std::vector<FRoutePoint>& Points, double SpeedMS,
                                               Given.Points[I + 1].XM - Given.Points[I].XM);
             const bool bOn = Foot > Given.DistanceM[I] + 1e-6 && Foot < Given.DistanceM[I + 1] - 1e-6;
             if (bOn && D < 3.0 && std::cos(H->Yaw - Heading) > 0.5)
-                C.MaxPassErrorM[I] = std::max(C.MaxPassErrorM[I], D);
+                C.MaxPassErrorM[I] = std::max(C.MaxPassErrorM[I], D), ++C.PassSteps[I];
         }
         return std::string();
     });
@@ -468,7 +470,8 @@ TEST(AcresRouteFollower, FourShortPassesSixMetresApartWithTwentyKilonewtons)
     for (size_t I = 0; I < C.MaxPassErrorM.size(); I += 2)
     {
         EXPECT_LT(C.MaxPassErrorM[I], 1.0) << "pass " << I / 2;
-        std::printf("pass %zu: %.3f m\n", I / 2, C.MaxPassErrorM[I]);
+        EXPECT_GT(C.PassSteps[I], 120 * 12 / 4) << "pass " << I / 2 << ": driven along its 12 m"; // 12 m at <= 4 m/s
+        std::printf("pass %zu: %.3f m over %d steps\n", I / 2, C.MaxPassErrorM[I], C.PassSteps[I]);
     }
     EXPECT_LT(C.EndErrorM, 0.5);
 }
@@ -483,6 +486,8 @@ TEST(AcresRouteFollower, ThereAndBackOnOneLineIsFollowedBothWays)
     ASSERT_EQ(C.MaxPassErrorM.size(), 2u);
     EXPECT_LT(C.MaxPassErrorM[0], 1.0);
     EXPECT_LT(C.MaxPassErrorM[1], 1.0);
+    EXPECT_GT(C.PassSteps[0], 120 * 30 / 3); // 30 m each way at 2 m/s or less: both ways driven along the line
+    EXPECT_GT(C.PassSteps[1], 120 * 30 / 3);
     EXPECT_LT(C.EndErrorM, 0.5);
     std::printf("there and back: %.3f m out, %.3f m back, end %.2f m\n", C.MaxPassErrorM[0], C.MaxPassErrorM[1],
                 C.EndErrorM);

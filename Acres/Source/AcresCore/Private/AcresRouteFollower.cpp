@@ -533,7 +533,12 @@ FRouteFollowerOutput UpdateRouteFollower(const FRouteFollowerParams& P, const FA
     const double IntegralLimitM = 0.5 / (Gain * P.SpeedIntegralPerS);
     // Conditional integration as well: only within IntegralBandMS of the speed asked, so that the acceleration
     // from rest winds nothing up (at 6 m/s that overshot to 6.37 m/s and held 6.12 on average over 250 m).
-    if ((Unclamped < 1.0 || Error < 0.0) && (Unclamped > 0.0 || Error > 0.0) && std::abs(Error) < P.IntegralBandMS)
+    // Below the band too while the vehicle no longer speeds up: a load that holds it far below the speed asked
+    // (an implement, mud, the CVT's engagement) would otherwise leave the throttle at its feed-forward.
+    const bool bHeldBack = Error > P.IntegralBandMS && (Speed - State.LastSpeedMS) < P.SpeedingUpMS2 * In.DtS;
+    State.LastSpeedMS = Speed;
+    if ((Unclamped < 1.0 || Error < 0.0) && (Unclamped > 0.0 || Error > 0.0) &&
+        (std::abs(Error) < P.IntegralBandMS || bHeldBack))
         State.SpeedIntegralM = std::clamp(State.SpeedIntegralM + Error * In.DtS, -IntegralLimitM, IntegralLimitM);
     if (Error < -0.2)
         Out.Controls.Brake = std::clamp(P.BrakeGainPerMS * (-Error - 0.2), 0.0, 1.0);

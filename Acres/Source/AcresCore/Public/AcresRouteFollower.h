@@ -93,7 +93,9 @@ struct FRouteFollowerParams
     double DecelerationMS2 = 0.5;       ///< [m/s^2] planned slowing before corners and the end
     double SpeedGain = 1.0;             ///< [-] P: travel speed the governor's set speed adds per m/s of error
     double SpeedIntegralPerS = 1.0;     ///< [1/s] I: the same per m of accumulated speed error
-    double IntegralBandMS = 0.5;        ///< [m/s] the integral acts only this close to the speed asked
+    double IntegralBandMS = 0.5;        ///< [m/s] the integral acts only this close to the speed asked, or below it
+                                        ///< while the vehicle no longer speeds up (a load holds it back)
+    double SpeedingUpMS2 = 0.05;        ///< [m/s^2] an acceleration below this is no longer speeding up
     double CvtThrottlePerMS = 0.25;     ///< [1/(m/s)] the CVT's throttle per m/s of set speed (no gear to scale by)
     double BrakeGainPerMS = 0.8;        ///< [1/(m/s)] brake per m/s above the speed asked (beyond 0.2 m/s)
     // The driveline (a gear only for a powershift).
@@ -165,6 +167,7 @@ struct FRouteFollowerState
     double ProgressM = 0.0;             ///< [m] path length of the vehicle's projection
     double CrossTrackM = 0.0;           ///< [m] distance to the path, + left of it
     double SpeedIntegralM = 0.0;        ///< [m] integral of the speed error
+    double LastSpeedMS = 0.0;           ///< [m/s] the speed of the last update (is the vehicle still speeding up?)
     double SteerRad = 0.0;              ///< [rad] the wheels' angle last step
     double StuckS = 0.0;                ///< [s] time since the progress last grew by StuckProgressM
     double ProgressMarkM = 0.0;         ///< [m] the progress at that time

@@ -25,6 +25,7 @@ using namespace Acres;
 namespace
 {
 [[noreturn]] void Fail(const std::string& Message) { throw py::value_error(Message); }
+using Cli::ShortText;
 
 py::object FromJson(const nlohmann::json& J)
 {
@@ -53,32 +54,112 @@ py::object FromJson(const nlohmann::json& J)
     return py::none();
 }
 
-/// A keyword value as the CLI's option text: a list or tuple joins with commas; numbers as the CSVs write them.
-std::string OptionText(const py::handle& V, const std::string& Name)
+/// The most items of a list keyword (the CLI's ranges hold at most 100,001 values).
+constexpr size_t MaxListItems = 100001;
+
+[[noreturn]] void TypeFail(const std::string& Message) { throw py::type_error(Message); }
+
+std::string TypeName(const py::handle& V) { return py::str(py::type::handle_of(V).attr("__name__")).cast<std::string>(); }
+
+/// A string keyword: a str without NUL (a path would be cut there), else TypeError or ValueError naming it.
+std::string TextKeyword(const py::handle& V, const std::string& Name)
+{
+    if (!py::isinstance<py::str>(V))
+        TypeFail(fmt::format("{}: a string, not {}", Name, TypeName(V)));
+    std::string S = V.cast<std::string>();
+    if (S.find('\0') != std::string::npos)
+        Fail(fmt::format("{}: a NUL character in the string (refused: a path or a name would be cut there)", Name));
+    return S;
+}
+
+/// A whole-number keyword in Min .. Max: an int (or an object with __index__, such as a numpy integer), never a
+/// bool or a float (2.7 and 1e300 are no gear); else TypeError or ValueError naming it.
+long long IntegerKeyword(const py::handle& V, const std::string& Name, long long Min, long long Max)
+{
+    if (py::isinstance<py::bool_>(V) || py::isinstance<py::float_>(V) || !py::hasattr(V, "__index__"))
+        TypeFail(fmt::format("{}: an integer, not {}", Name, TypeName(V)));
+    const py::object Index = py::reinterpret_steal<py::object>(PyNumber_Index(V.ptr()));
+    if (!Index)
+        throw py::error_already_set();
+    int Overflow = 0;
+    const long long I = PyLong_AsLongLongAndOverflow(Index.ptr(), &Overflow);
+    if (Overflow != 0 || I < Min || I > Max)
+        Fail(fmt::format("{} = {}: must be an integer in {} .. {}", Name,
+                         ShortText(py::str(Index).cast<std::string>()), Min, Max));
+    return I;
+}
+
+/// A boolean keyword: True or False only.
+bool BoolKeyword(const py::handle& V, const std::string& Name)
+{
+    if (!py::isinstance<py::bool_>(V))
+        TypeFail(fmt::format("{}: True or False, not {}", Name, TypeName(V)));
+    return V.cast<bool>();
+}
+
+/// A number keyword: an int or a float (or a numpy scalar), finite; else TypeError or ValueError naming it.
+double NumberKeyword(const py::handle& V, const std::string& Name)
+{
+    if (py::isinstance<py::bool_>(V) || py::isinstance<py::str>(V) || !py::hasattr(V, "__float__"))
+        TypeFail(fmt::format("{}: a number, not {}", Name, TypeName(V)));
+    const py::object F = py::reinterpret_steal<py::object>(PyNumber_Float(V.ptr()));
+    if (!F)
+        throw py::error_already_set();
+    const double D = PyFloat_AsDouble(F.ptr());
+    if (!std::isfinite(D))
+        Fail(fmt::format("{} = {}: must be a finite number", Name, D > 0 ? "inf" : D < 0 ? "-inf" : "nan"));
+    return D;
+}
+
+/// A keyword value as the CLI's option text: a number, a string, or a flat list or tuple of them (joined with
+/// commas; at most MaxListItems, not nested, so a list that holds itself cannot recurse); numbers as the CSVs
+/// write them. TypeError or ValueError naming the keyword.
+std::string OptionText(const py::handle& V, const std::string& Name, bool bInList = false)
 {
     if (py::isinstance<py::str>(V))
-        return V.cast<std::string>();
+        return TextKeyword(V, Name);
     if (py::isinstance<py::bool_>(V))
-        Fail(fmt::format("{}: a number, a string or a list, not a bool", Name));
+        TypeFail(fmt::format("{}: a number, a string or a list, not a bool", Name));
     if (py::isinstance<py::int_>(V))
-        return fmt::format("{}", V.cast<long long>());
-    if (py::isinstance<py::float_>(V))
     {
-        const double D = V.cast<double>();
-        if (!std::isfinite(D))
-            Fail(fmt::format("--{} = {}: must be finite", Name, D));
-        return Tools::CsvNumber(D);
+        int Overflow = 0;
+        const long long I = PyLong_AsLongLongAndOverflow(V.ptr(), &Overflow);
+        if (Overflow != 0)
+            Fail(fmt::format("{}: an integer beyond 64 bits", Name));
+        return fmt::format("{}", I);
     }
-    if (py::isinstance<py::sequence>(V))
+    if (py::isinstance<py::float_>(V))
+        return Tools::CsvNumber(NumberKeyword(V, Name));
+    if (py::isinstance<py::list>(V) || py::isinstance<py::tuple>(V))
     {
+        if (bInList)
+            TypeFail(fmt::format("{}: a flat list of numbers or strings, not a list inside a list", Name));
+        const py::sequence Items = V.cast<py::sequence>();
+        if (Items.size() > MaxListItems)
+            Fail(fmt::format("{}: {} items; at most {} (use FROM:TO:STEP for a long range)", Name, Items.size(),
+                             MaxListItems));
         std::string S;
-        for (const py::handle& Item : V.cast<py::sequence>())
-            S += (S.empty() ? "" : ",") + OptionText(Item, Name);
+        for (size_t I = 0; I < Items.size(); ++I)
+        {
+            if (I % 4096 == 0 && PyErr_CheckSignals() != 0) // Ctrl-C: KeyboardInterrupt
+                throw py::error_already_set();
+            const py::object Item = Items[I];
+            S += (I ? "," : "") + OptionText(Item, Name, true);
+        }
         return S;
     }
     if (py::hasattr(V, "__float__")) // numpy scalars
-        return OptionText(py::float_(V.cast<double>()), Name);
-    Fail(fmt::format("{}: a number, a string or a list of them", Name));
+        return Tools::CsvNumber(NumberKeyword(V, Name));
+    TypeFail(fmt::format("{}: a number, a string or a list of them, not {}", Name, TypeName(V)));
+}
+
+/// A progress callback for the long loops run without the GIL: it takes the GIL and turns a pending Ctrl-C into
+/// KeyboardInterrupt (thrown through the loop, which stops).
+void CheckSignals()
+{
+    py::gil_scoped_acquire Gil;
+    if (PyErr_CheckSignals() != 0)
+        throw py::error_already_set();
 }
 
 std::string OptionName(std::string Key)
@@ -111,6 +192,10 @@ template <typename F> auto Checked(F&& Body)
     catch (const Cli::FUsageError& E)
     {
         throw py::value_error(E.what());
+    }
+    catch (const py::cast_error& E) // a backstop: every keyword is converted explicitly above
+    {
+        throw py::type_error(std::string("a keyword of the wrong type: ") + E.what());
     }
 }
 
@@ -208,20 +293,19 @@ std::map<std::string, std::string> SweepOptions(const py::kwargs& Keywords, std:
         {
             if (py::isinstance<py::tuple>(Value) || py::isinstance<py::list>(Value))
             {
-                const auto T = Value.cast<std::vector<long long>>();
-                if (T.size() != 2 || T[0] < 0 || T[1] < 1)
+                const py::sequence T = Value.cast<py::sequence>();
+                if (T.size() != 2)
                     Fail("shard: (I, N) with 0 <= I < N");
-                Shard = fmt::format("{}/{}", T[0], T[1]);
+                const long long N = IntegerKeyword(T[1], "shard (N)", 1, 100000);
+                Shard = fmt::format("{}/{}", IntegerKeyword(T[0], "shard (I)", 0, N - 1), N);
             }
             else
-                Shard = Value.cast<std::string>();
+                Shard = TextKeyword(Value, "shard");
             continue;
         }
         if (K == "jobs")
         {
-            Jobs = Value.cast<int>();
-            if (Jobs < 1 || Jobs > 256)
-                Fail(fmt::format("--jobs = {}: must be 1 .. 256", Jobs));
+            Jobs = static_cast<int>(IntegerKeyword(Value, "jobs", 1, 256));
             continue;
         }
         O[OptionName(K)] = OptionText(Value, OptionName(K));
@@ -245,11 +329,11 @@ Tools::FDrawbarRequest DrawbarRequest(const py::kwargs& Keywords, std::vector<do
                 Fail(fmt::format("--{}: one number", OptionName(K)));
             return V[0];
         };
-        if (K == "vehicle") Q.Vehicle = Value.cast<std::string>();
-        else if (K == "config") Q.ConfigPath = Value.cast<std::string>();
-        else if (K == "surface") Q.Surface = Value.cast<std::string>();
-        else if (K == "cls") Q.ClassId = Value.cast<std::string>();
-        else if (K == "condition") Q.Condition = Value.cast<std::string>();
+        if (K == "vehicle") Q.Vehicle = TextKeyword(Value, K);
+        else if (K == "config") Q.ConfigPath = TextKeyword(Value, K);
+        else if (K == "surface") Q.Surface = TextKeyword(Value, K);
+        else if (K == "cls") Q.ClassId = TextKeyword(Value, K);
+        else if (K == "condition") Q.Condition = TextKeyword(Value, K);
         else if (K == "theta") Q.Theta = Number();
         else if (K == "density_mg_m3" || K == "density") Q.DensityMgM3 = Number();
         else if (K == "wetness") Q.Wetness = Number();
@@ -273,11 +357,11 @@ Tools::FDrawbarRequest DrawbarRequest(const py::kwargs& Keywords, std::vector<do
         else if (K == "speed") Q.SpeedMS = Number();
         else if (K == "slope_pct") Q.SlopePct = Number();
         else if (K == "dt") Q.DtS = Number();
-        else if (K == "gear") Q.Gear = static_cast<int>(Number());
-        else if (K == "ruts") Q.bRuts = Value.cast<bool>();
+        else if (K == "gear") Q.Gear = static_cast<int>(IntegerKeyword(Value, K, 0, 99));
+        else if (K == "ruts") Q.bRuts = BoolKeyword(Value, K);
         else if (K == "mode")
         {
-            const std::string M = Value.cast<std::string>();
+            const std::string M = TextKeyword(Value, K);
             if (M != "set-slip" && M != "set-pull")
                 Fail(fmt::format("--mode = {}: must be set-slip or set-pull", M));
             Q.Mode = M == "set-slip" ? Tools::EDrawbarMode::SetSlip : Tools::EDrawbarMode::SetPull;
@@ -285,7 +369,7 @@ Tools::FDrawbarRequest DrawbarRequest(const py::kwargs& Keywords, std::vector<do
         else if (K == "slips") Slips = OptionText(Value, "slips"), bSlips = true;
         else if (K == "pulls") Pulls = OptionText(Value, "pulls"), bPulls = true;
         else
-            Fail(fmt::format("drawbar: unknown keyword '{}'", K));
+            Fail(fmt::format("drawbar: unknown keyword '{}'", ShortText(K)));
     }
     if (Q.Mode == Tools::EDrawbarMode::SetSlip && bPulls)
         Fail("--pulls: only with mode='set-pull' (set-slip takes slips)");
@@ -306,7 +390,7 @@ std::string DrawbarCsvOf(const py::kwargs& Keywords)
         std::vector<Bench::FDrawbarPoint> Points;
         {
             py::gil_scoped_release Release;
-            Points = Tools::RunDrawbarSeries(Run, Inputs);
+            Points = Tools::RunDrawbarSeries(Run, Inputs, [](size_t, size_t) { CheckSignals(); });
         }
         return Tools::DrawbarCsv(Run, Points);
     });
@@ -323,7 +407,8 @@ std::string SweepCsvOf(const py::kwargs& Keywords)
         std::string Text = Tools::SweepHeader() + "\n";
         {
             py::gil_scoped_release Release;
-            Tools::RunSweep(Grid, I, N, Jobs, [&Text](uint64_t, const std::string& Row) { Text += Row + "\n"; });
+            Tools::RunSweep(Grid, I, N, Jobs, [&Text](uint64_t, const std::string& Row) { Text += Row + "\n"; },
+                            [](const Tools::FSweepProgress&) { CheckSignals(); });
         }
         return Text;
     });
@@ -366,11 +451,11 @@ PYBIND11_MODULE(acres, M)
                     const std::string Name = Key.cast<std::string>();
                     if (Value.is_none())
                         continue;
-                    if (Name == "vehicle") Q.Vehicle = Value.cast<std::string>();
-                    else if (Name == "axle") Q.Axle = Value.cast<std::string>();
-                    else if (Name == "config") Q.ConfigPath = Value.cast<std::string>();
-                    else if (!Tools::SetTyreOption(Q, Name, Value.cast<double>()))
-                        Fail(fmt::format("tyre: unknown keyword '{}'", Name));
+                    if (Name == "vehicle") Q.Vehicle = TextKeyword(Value, Name);
+                    else if (Name == "axle") Q.Axle = TextKeyword(Value, Name);
+                    else if (Name == "config") Q.ConfigPath = TextKeyword(Value, Name);
+                    else if (!Tools::SetTyreOption(Q, Name, NumberKeyword(Value, Name)))
+                        Fail(fmt::format("tyre: unknown keyword '{}'", ShortText(Name)));
                 }
                 return FromJson(Tools::TyreJson(Q));
             });

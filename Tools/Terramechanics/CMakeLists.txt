@@ -17,6 +17,7 @@ add_library(TerramechanicsTooling STATIC
   FarmMapPlot.cpp
   LargePages.cpp
   OptionChecks.cpp
+  OutputTargets.cpp
   Plot.cpp
   SoilLibraryFile.cpp
   SweepGrid.cpp
@@ -114,7 +115,7 @@ endif()
 
 if(ACRES_BUILD_FUZZERS)
   # libFuzzer targets (clang only): cmake --preset fuzz && cmake --build --preset fuzz
-  foreach(Target config soil_library surface_polygons u8_grid farm_state)
+  foreach(Target config soil_library surface_polygons u8_grid farm_state sweep_spec shard_header)
     string(REPLACE "_" ";" Parts ${Target})
     set(Function "")
     foreach(Part ${Parts})

@@ -109,10 +109,17 @@ FResolvedDrawbar ResolveDrawbar(const FDrawbarRequest& Q, const FVehicleConfig* 
 
     // The stand.
     R.Options.DtS = InRange("--dt", Q.DtS, 0.0005, 0.05, "s");
+    if (const auto Pitch = Cli::PitchStepProblem(V, R.Options.DtS))
+        Fail(*Pitch);
+    if (const auto Carry = SuspensionCarryProblem(V)) // the loader checked the file; ballast and axle loads change it
+        Fail((Q.BallastKg != 0.0 || Q.FrontAxleLoadN ? "--ballast-kg / --axle-loads-n: " : "") + *Carry);
     R.Options.SpeedMS = InRange("--speed", Q.SpeedMS, 0.1, 15.0, "m/s");
     R.Options.SlopeRad = std::atan(InRange("--slope-pct", Q.SlopePct, -30.0, 30.0, "%") / 100.0);
     R.Options.CompactionLayerM = R.Config.Soil.CompactionLayerM;
     R.Options.bRuts = Q.bRuts;
+    if (Q.Gear < -1) // -1: the configuration's gear; no other negative index
+        Fail(fmt::format("--gear = {}: must be in 0 .. {} ({} has {} gears)", Q.Gear,
+                         static_cast<int>(V.Driveline.GearRatios.size()) - 1, Q.Vehicle, V.Driveline.GearRatios.size()));
     R.Gear = Q.Gear >= 0 ? Q.Gear : V.Driveline.Gear;
     if (R.Gear < 0 || R.Gear >= static_cast<int>(V.Driveline.GearRatios.size()))
         Fail(fmt::format("--gear = {}: must be in 0 .. {} ({} has {} gears)", Q.Gear,
@@ -259,9 +266,13 @@ FResolvedDrawbar ResolveDrawbar(const FDrawbarRequest& Q, const FVehicleConfig* 
 
 Bench::FDrawbarPoint RunDrawbarPoint(const FResolvedDrawbar& Run, double SlipOrPullN)
 {
-    if (Run.Request.Mode == EDrawbarMode::SetSlip)
-        return Bench::RunSetSlip(Run.Config, Run.Soil, SlipOrPullN, Run.Options);
-    return Bench::RunSetPullPoint(Run.Config, Run.Soil, SlipOrPullN, Run.Gear, Run.Options);
+    Bench::FDrawbarPoint P = Run.Request.Mode == EDrawbarMode::SetSlip
+                                 ? Bench::RunSetSlip(Run.Config, Run.Soil, SlipOrPullN, Run.Options)
+                                 : Bench::RunSetPullPoint(Run.Config, Run.Soil, SlipOrPullN, Run.Gear, Run.Options);
+    // Vertical equilibrium: the axle loads carry the weight's component normal to the grade, W cos(theta).
+    const double OnGradeN = Run.Config.Vehicle.WeightN() * std::cos(Run.Options.SlopeRad);
+    P.LoadsSumToWeight = std::abs(P.FrontLoadN + P.RearLoadN - OnGradeN) <= 0.01 * OnGradeN ? 1 : 0;
+    return P;
 }
 
 std::vector<Bench::FDrawbarPoint> RunDrawbarSeries(const FResolvedDrawbar& Run, const std::vector<double>& Inputs,
@@ -310,19 +321,12 @@ std::vector<double> ParseNumberList(const std::string& Text, const std::string& 
     std::stringstream Items(Text);
     std::string Item;
     auto Number = [&](const std::string& S) {
-        size_t Used = 0;
-        double V = 0.0;
-        try
-        {
-            V = std::stod(S, &Used);
-        }
-        catch (const std::exception&)
-        {
-            Used = 0;
-        }
-        if (Used == 0 || Used != S.size() || !std::isfinite(V))
-            Fail(fmt::format("{} = {}: '{}' is not a number; give A,B,C or FROM:TO:STEP", Name, Text, S));
-        return V;
+        std::string Why;
+        const std::optional<double> V = Cli::ParseNumber(S, &Why); // locale-free
+        if (!V)
+            Fail(fmt::format("{} = {}: '{}' is {}; give A,B,C or FROM:TO:STEP", Name, Cli::ShortText(Text),
+                             Cli::ShortText(S), Why));
+        return *V;
     };
     while (std::getline(Items, Item, ','))
     {
@@ -339,7 +343,7 @@ std::vector<double> ParseNumberList(const std::string& Text, const std::string& 
         const double From = Number(A), To = Number(B), Step = Number(C);
         if (!(Step > 0.0) || To < From || (To - From) / Step > 100000)
             Fail(fmt::format("{} = {}: a range FROM:TO:STEP needs FROM <= TO, STEP > 0 and at most 100000 steps",
-                             Name, Text));
+                             Name, Cli::ShortText(Text)));
         // The I-th value is From + I Step (no accumulated rounding); the end is included within 1e-9 of a step.
         for (int I = 0; From + I * Step <= To + 1e-9 * Step; ++I)
             Values.push_back(From + I * Step);
@@ -387,7 +391,7 @@ std::string DrawbarPointHeader()
 {
     return "slip,pull_n,net_traction_ratio,tractive_efficiency,brixius_net_traction_ratio,front_load_n,"
            "rear_load_n,front_sinkage_m,rear_sinkage_m,front_slip,rear_slip,distance,cone_index_pa,"
-           "rolling_resistance_n,front_rut_m,rear_rut_m,speed_result_m_s,steady,steps";
+           "rolling_resistance_n,front_rut_m,rear_rut_m,speed_result_m_s,steady,steps,loads_sum_to_weight";
 }
 
 std::string DrawbarPointRow(const Bench::FDrawbarPoint& P)
@@ -397,6 +401,6 @@ std::string DrawbarPointRow(const Bench::FDrawbarPoint& P)
                      P.FrontLoadN, P.RearLoadN, P.FrontSinkageM, P.RearSinkageM, P.FrontSlip, P.Slip, P.Distance,
                      P.ConeIndexPa, P.RollingResistanceN, P.FrontRutM, P.RearRutM, P.SpeedMS})
         Row += CsvNumber(V) + ",";
-    return Row + fmt::format("{},{}", P.bConverged ? 1 : 0, P.Steps);
+    return Row + fmt::format("{},{},{}", P.bConverged ? 1 : 0, P.Steps, P.LoadsSumToWeight);
 }
 } // namespace Acres::Tools

@@ -31,14 +31,15 @@ FGrid GridOver(const FMapBox& Box, double MinCellM, int64_t MaxCells)
 }
 
 // The image of a grid at equal aspect (1 m east = 1 m north on the page), with a fixed colour range.
-void RenderGrid(const std::string& Data, const FMapBox& Box, double CbMin, double CbMax, const std::string& CbLabel,
-                const std::string& Palette, const std::string& Png, const std::string& Title)
+void RenderGrid(FPlotText&& Data, const std::string& Png, const FMapBox& Box, double CbMin, double CbMax, const std::string& CbLabel,
+                const std::string& Palette, const std::string& Title)
 {
     FPlot Plot;
     Plot.Title = Title;
     Plot.XLabel = "x east [m]";
     Plot.YLabel = "y north [m]";
-    Plot.DataPath = Data;
+    Plot.DataText = std::move(Data.Text);
+    Plot.DataPath = Png + ".dat";
     Plot.Series = {{CbLabel, 1, 2, "image", "x1y1", "1:2:3"}};
     Plot.Extra = fmt::format("set size ratio -1\nset xrange [{:.3f}:{:.3f}]\nset yrange [{:.3f}:{:.3f}]\n"
                              "set cbrange [{}:{}]\nset palette defined ({})\nset cblabel '{}'\nset key off\n"
@@ -95,9 +96,8 @@ void RenderRutMap(const FRutMap& Ruts, const FMapBox& InBox, double ScaleCm, con
 {
     const FMapBox Box = Padded(InBox);
     const FGrid G = GridOver(Box, RutCellM, 1000);
-    const std::string Data = Png + ".dat";
+    FPlotText Out;
     {
-        auto Out = Tools::OutputFile(Data);
         Out.print("# x_m y_m rut_cm (cells of {:.2f} m; the deepest rut cell in each)\n", G.CellM);
         const int Sub = std::max(1, static_cast<int>(std::lround(G.CellM / RutCellM)));
         for (int64_t R = 0; R < G.Rows; ++R)
@@ -115,9 +115,8 @@ void RenderRutMap(const FRutMap& Ruts, const FMapBox& InBox, double ScaleCm, con
             }
             Out.print("\n");
         }
-        Out.close(); // a full disk is an error naming the file, not an abort
     }
-    RenderGrid(Data, Box, 0.0, ScaleCm, "rut depth [cm]", SoilPalette, Png, Title);
+    RenderGrid(std::move(Out), Png, Box, 0.0, ScaleCm, "rut depth [cm]", SoilPalette, Title);
 }
 
 bool ParseFarmMapKind(const std::string& Name, EFarmMapKind& Out)
@@ -159,9 +158,8 @@ void RenderFarmMap(EFarmMapKind Kind, const FGroundContext& Ground, const FAcres
         Lo = 0.0, Hi = 5.0, Label = "cone index [MPa]";
     const double Hard = Lo - 0.1 * (Hi - Lo) / 0.9;
     const FGrid G = GridOver(Box, Kind == EFarmMapKind::Water ? WaterCellM : 0.5, 800);
-    const std::string Data = Png + ".dat";
+    FPlotText Out;
     {
-        auto Out = Tools::OutputFile(Data);
         Out.print("# x_m y_m {} (cells of {:.2f} m; {:.3f}: hard ground)\n",
                   Kind == EFarmMapKind::Water ? "theta" : Kind == EFarmMapKind::Density ? "density_mg_m3" : "cone_index_mpa",
                   G.CellM, Hard);
@@ -193,11 +191,10 @@ void RenderFarmMap(EFarmMapKind Kind, const FGroundContext& Ground, const FAcres
             }
             Out.print("\n");
         }
-        Out.close(); // a full disk is an error naming the file, not an abort
     }
     const std::string Palette = Kind == EFarmMapKind::Water
                                     ? "0 '#999999', 0.0999 '#999999', 0.1 '#f7fbff', 0.55 '#6baed6', 1 '#08306b'"
                                     : "0 '#999999', 0.0999 '#999999', 0.1 '#fff5eb', 0.55 '#fd8d3c', 1 '#7f2704'";
-    RenderGrid(Data, Box, Hard, Hi, Label, Palette, Png, Title + " (grey: hard ground)");
+    RenderGrid(std::move(Out), Png, Box, Hard, Hi, Label, Palette, Title + " (grey: hard ground)");
 }
 } // namespace Acres::Tools

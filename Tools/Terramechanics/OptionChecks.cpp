@@ -1,8 +1,11 @@
 #include "OptionChecks.h"
 
 #include "AcresConfig.h"
+#include "AcresJson.h"
 #include "Commands/Commands.h"
 
+#include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <fmt/core.h>
 
@@ -20,6 +23,34 @@ std::string Shown(double V)
     return fmt::format("{:.6g}", V);
 }
 } // namespace
+
+std::optional<double> ParseNumber(std::string_view S, std::string* Why)
+{
+    auto No = [Why](const char* Reason) {
+        if (Why)
+            *Why = Reason;
+        return std::nullopt;
+    };
+    std::string_view T = S;
+    if (!T.empty() && T[0] == '+')
+        T.remove_prefix(1);
+    if (T.empty() || T[0] == '+')
+        return No("not a number");
+    double V = 0.0;
+    const auto [End, Ec] = std::from_chars(T.data(), T.data() + T.size(), V);
+    if (End != T.data() + T.size() || (Ec != std::errc() && Ec != std::errc::result_out_of_range))
+        return No("not a number");
+    if (ReadsAsZeroButIsNot(T))
+        return No("not zero, but it reads as 0 (below the smallest double, 4.9e-324)");
+    if (Ec != std::errc() || !std::isfinite(V))
+        return No("not a finite number");
+    return V;
+}
+
+std::string ShortText(std::string_view S)
+{
+    return S.size() <= 60 ? std::string(S) : std::string(S.substr(0, 57)) + "...";
+}
 
 double CheckOption(const std::string& Name, double Value, double Min, double Max, const std::string& Unit,
                    const std::string& Why, double EdgeShare)
@@ -66,32 +97,30 @@ double CheckInflationKpa(const std::string& Name, double Kpa)
 double ParseStepS(const std::string& Option, const std::string& Text)
 {
     double Value = NAN;
-    try
+    const size_t Slash = Text.find('/');
+    if (Slash == std::string::npos)
+        Value = ParseNumber(Text).value_or(NAN);
+    else
     {
-        size_t Used = 0;
-        const size_t Slash = Text.find('/');
-        if (Slash == std::string::npos)
-        {
-            Value = std::stod(Text, &Used);
-            if (Used != Text.size())
-                Value = NAN;
-        }
-        else
-        {
-            const double Num = std::stod(Text.substr(0, Slash), &Used);
-            size_t Used2 = 0;
-            const double Den = std::stod(Text.substr(Slash + 1), &Used2);
-            Value = Used == Slash && Used2 == Text.size() - Slash - 1 && Den != 0.0 ? Num / Den : NAN;
-        }
-    }
-    catch (const std::exception&)
-    {
-        Value = NAN;
+        const auto Num = ParseNumber(std::string_view(Text).substr(0, Slash));
+        const auto Den = ParseNumber(std::string_view(Text).substr(Slash + 1));
+        Value = Num && Den && *Den != 0.0 ? *Num / *Den : NAN;
     }
     if (!(Value >= 1.0 / 2000.0 && Value <= 0.05))
-        throw FUsageError(Option + " " + Text + ": must be a step in 0.0005 .. 0.05 s, as a number or a fraction (1/240)");
+        throw FUsageError(Option + " " + ShortText(Text) + ": must be a step in 0.0005 .. 0.05 s, as a number or a fraction (1/240)");
     return Value;
 }
+std::optional<std::string> PitchStepProblem(const FVehicleParameters& V, double DtS)
+{
+    const double MinPitch = MinStablePitchInertiaKgM2(V, DtS);
+    if (V.PitchInertiaKgM2 >= MinPitch)
+        return std::nullopt;
+    return fmt::format("--dt = {}: the chassis' pitch step is unstable at this step: vehicle.pitch_inertia_kg_m2 = {} "
+                       "must be at least {:.0f} kg m^2 at {} s (the bound grows with the step; Docs/Config.md, "
+                       "\"Limits\"): a smaller --dt or a larger inertia",
+                       Shown(DtS), Shown(V.PitchInertiaKgM2), std::ceil(MinPitch), Shown(DtS));
+}
+
 FSoilState CheckedSoilState(const FSoilClass& Class, std::optional<double> Theta, std::optional<double> Se,
                             std::optional<double> DensityMgM3, double Wetness, double RootCohesionPa)
 {

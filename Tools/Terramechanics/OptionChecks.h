@@ -4,13 +4,22 @@
 //   - accepted with a warning on stderr in the outer EdgeShare of its range (plausible, but at its edge).
 #pragma once
 
+#include "AcresConfig.h"
 #include "AcresSoilModel.h"
 
 #include <optional>
 #include <string>
+#include <string_view>
 
 namespace Acres::Cli
 {
+/// A number written in S, parsed locale-free (std::from_chars: "0.5" whatever the C locale a host application set;
+/// a leading '+' allowed): nullopt when S is not wholly one finite number, or when it is not zero but reads as 0
+/// (1e-400: below the smallest double), with the reason in Why.
+std::optional<double> ParseNumber(std::string_view S, std::string* Why = nullptr);
+/// A user's string for a message: at most 60 characters (the start and "...").
+std::string ShortText(std::string_view S);
+
 /// Value when finite and in Min .. Max; else FUsageError "NAME = VALUE: must be a finite number in MIN .. MAX UNIT
 /// (WHY)". In the outer EdgeShare of the range (0: never) a warning on stderr.
 double CheckOption(const std::string& Name, double Value, double Min, double Max, const std::string& Unit,
@@ -24,6 +33,10 @@ double CheckWheelLoad(const std::string& Name, double LoadN, double WeightN, con
 double CheckInflationKpa(const std::string& Name, double Kpa);
 /// A physics step as a number or a fraction ("0.004", "1/240") [s], in 0.0005 .. 0.05; refused with the range.
 double ParseStepS(const std::string& Option, const std::string& Text);
+/// Why the chassis' pitch step of Vehicle is unstable at the step DtS (its pitch inertia below
+/// MinStablePitchInertiaKgM2 at DtS, which grows with the step), with the bound; nullopt when stable. The loader
+/// checks at 1/120 s; every tool that takes --dt checks the step it runs at.
+std::optional<std::string> PitchStepProblem(const FVehicleParameters& Vehicle, double DtS);
 /// The state of soil-state's options, checked as the command checks them (the command and acres.soil_state call
 /// this one function, so both give the same messages): --theta or --se, --density [Mg/m^3] (default the class's firm
 /// density), --wetness 0 .. 1, --root-cohesion-pa 0 .. 50 kPa, and --theta within the class's range at the density.

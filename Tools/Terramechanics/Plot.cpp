@@ -1,6 +1,11 @@
 #include "Plot.h"
 
+#include "AcresFileIO.h"
+
 #include <algorithm>
+#include <cctype>
+#include <filesystem>
+#include <sstream>
 
 #include <cerrno>
 #include <cstdio>
@@ -156,12 +161,128 @@ std::optional<std::string> CheckPlotPath(const std::string& Path)
 
 bool HaveGnuplot() { return !FindGnuplot().empty(); }
 
+namespace
+{
+// A private temporary folder (mkdtemp: mode 0700, a fresh name), removed with its files at the end.
+struct FPrivateFolder
+{
+    std::string Path;
+    FPrivateFolder(const FPrivateFolder&) = delete;
+    FPrivateFolder& operator=(const FPrivateFolder&) = delete;
+    FPrivateFolder() = default;
+    ~FPrivateFolder()
+    {
+        std::error_code Ec;
+        if (!Path.empty())
+            std::filesystem::remove_all(Path, Ec); // does not follow links; the folder is ours alone
+    }
+};
+
+bool MakePrivateFolder(FPrivateFolder& Out, std::string& Error)
+{
+    std::error_code Ec;
+    std::filesystem::path Base = std::filesystem::temp_directory_path(Ec); // $TMPDIR, else /tmp
+    if (Ec)
+        Base = "/tmp";
+    Base = std::filesystem::absolute(Base, Ec);
+    std::string Pattern = (Base / "acres-plot-XXXXXX").string();
+    if (HasControlCharacter(Pattern))
+    {
+        Error = "the temporary folder (TMPDIR) has a control character in its name";
+        return false;
+    }
+    if (!::mkdtemp(Pattern.data()))
+    {
+        Error = Pattern + ": cannot make a private temporary folder: " + std::strerror(errno);
+        return false;
+    }
+    Out.Path = Pattern;
+    return true;
+}
+
+// A new file in Folder by mkstemp (O_EXCL, mode 0600) holding Text; its path, or nullopt with a message.
+std::optional<std::string> WriteTemp(const std::string& Folder, const char* Stem, const std::string& Text,
+                                     std::string& Error)
+{
+    std::string Name = Folder + "/" + Stem + "-XXXXXX";
+    const int Fd = ::mkostemp(Name.data(), O_CLOEXEC);
+    if (Fd < 0)
+    {
+        Error = Name + ": cannot make a temporary file: " + std::strerror(errno);
+        return std::nullopt;
+    }
+    size_t Done = 0;
+    while (Done < Text.size())
+    {
+        const ssize_t N = ::write(Fd, Text.data() + Done, Text.size() - Done);
+        if (N < 0 && errno == EINTR)
+            continue;
+        if (N <= 0)
+        {
+            Error = Name + ": write failed: " + std::strerror(errno) + " (is the disk full?)";
+            ::close(Fd);
+            return std::nullopt;
+        }
+        Done += static_cast<size_t>(N);
+    }
+    if (::close(Fd) != 0)
+    {
+        Error = Name + ": close failed: " + std::strerror(errno);
+        return std::nullopt;
+    }
+    return Name;
+}
+
+// A path as written into a kept script: a relative one that gnuplot could read as something else ('$' datablock,
+// '<' command, '|' pipe, '-' inline data, ...) gets "./" in front.
+std::string ScriptPath(const std::string& Path)
+{
+    const unsigned char C = Path.empty() ? 0 : static_cast<unsigned char>(Path[0]);
+    const bool bPlain = std::isalnum(C) || C == '/' || C == '.' || C == '_';
+    return *GnuplotQuote(bPlain ? Path : "./" + Path);
+}
+
+// The gnuplot script of a plot with the PNG at Png and the data at Data (both already quoted).
+std::string ScriptText(const FPlot& Plot, const std::string& Png, const std::string& Data)
+{
+    std::ostringstream S;
+    S << "set terminal pngcairo size " << Plot.WidthPx << "," << Plot.HeightPx << " noenhanced font 'DejaVu Sans,11'\n";
+    S << "set output " << Png << "\n";
+    // A title wider than the chart is cut at both ends: at 11 pt a character takes about 8 px of the plot
+    // area's width, so a longer title gets a smaller font (not below 7 pt) instead.
+    const size_t Fits = static_cast<size_t>(std::max(20, (Plot.WidthPx - 60) / 8));
+    S << "set title " << GnuplotQuoteText(Plot.Title);
+    if (Plot.Title.size() > Fits)
+        S << " font '," << std::max<size_t>(7, 11 * Fits / Plot.Title.size()) << "'";
+    S << "\n";
+    S << "set xlabel " << GnuplotQuoteText(Plot.XLabel) << "\nset ylabel " << GnuplotQuoteText(Plot.YLabel) << "\n";
+    if (!Plot.Y2Label.empty())
+        S << "set y2label " << GnuplotQuoteText(Plot.Y2Label) << "\nset y2tics\nset ytics nomirror\n";
+    S << "set grid\nset key left top\n" << Plot.Extra << "\n";
+    if (!Plot.Series.empty())
+        S << "plot ";
+    for (size_t I = 0; I < Plot.Series.size(); ++I)
+    {
+        const FPlotSeries& P = Plot.Series[I];
+        S << (I ? ", " : "") << Data;
+        if (P.Index >= 0)
+            S << " index " << P.Index;
+        S << " using ";
+        if (P.Using.empty())
+            S << P.XColumn << ":" << P.YColumn;
+        else
+            S << P.Using;
+        S << " with " << P.Style << " axes " << P.Axis << " title " << GnuplotQuoteText(P.Title);
+    }
+    S << "\n";
+    return S.str();
+}
+} // namespace
+
 bool RenderPlot(const FPlot& Plot, const std::string& PngPath, std::string& Error)
 {
-    // gnuplot takes an argument that starts with '-' as an option ("-e COMMANDS"): such a script path gets "./".
-    const std::string Script = (PngPath.rfind('-', 0) == 0 ? "./" : "") + PngPath + ".gp";
     for (const std::string* P : {&PngPath, &Plot.DataPath})
-        if (P == &PngPath || !Plot.Series.empty())
+        if (P == &PngPath || !P->empty())
             if (const auto Why = CheckPlotPath(*P))
             {
                 Error = "plot path refused: " + *Why;
@@ -173,56 +294,45 @@ bool RenderPlot(const FPlot& Plot, const std::string& PngPath, std::string& Erro
         Error = "gnuplot not found on the PATH (install the Debian package gnuplot-nox)";
         return false;
     }
-    {
-        std::ofstream S(Script);
-        S << "set terminal pngcairo size " << Plot.WidthPx << "," << Plot.HeightPx << " noenhanced font 'DejaVu Sans,11'\n";
-        S << "set output " << *GnuplotQuote(PngPath) << "\n";
-        // A title wider than the chart is cut at both ends: at 11 pt a character takes about 8 px of the plot
-        // area's width, so a longer title gets a smaller font (not below 7 pt) instead.
-        const size_t Fits = static_cast<size_t>(std::max(20, (Plot.WidthPx - 60) / 8));
-        S << "set title " << GnuplotQuoteText(Plot.Title);
-        if (Plot.Title.size() > Fits)
-            S << " font '," << std::max<size_t>(7, 11 * Fits / Plot.Title.size()) << "'";
-        S << "\n";
-        S << "set xlabel " << GnuplotQuoteText(Plot.XLabel) << "\nset ylabel " << GnuplotQuoteText(Plot.YLabel) << "\n";
-        if (!Plot.Y2Label.empty())
-            S << "set y2label " << GnuplotQuoteText(Plot.Y2Label) << "\nset y2tics\nset ytics nomirror\n";
-        S << "set grid\nset key left top\n" << Plot.Extra << "\n";
-        if (!Plot.Series.empty())
-            S << "plot ";
-        for (size_t I = 0; I < Plot.Series.size(); ++I)
-        {
-            const FPlotSeries& P = Plot.Series[I];
-            S << (I ? ", " : "") << *GnuplotQuote(Plot.DataPath);
-            if (P.Index >= 0)
-                S << " index " << P.Index;
-            S << " using ";
-            if (P.Using.empty())
-                S << P.XColumn << ":" << P.YColumn;
-            else
-                S << P.Using;
-            S << " with " << P.Style << " axes " << P.Axis << " title " << GnuplotQuoteText(P.Title);
-        }
-        S << "\n";
-        if (!S.flush())
-        {
-            Error = Script + ": cannot write the gnuplot script";
-            return false;
-        }
-    }
+    FPrivateFolder Folder;
+    if (!MakePrivateFolder(Folder, Error))
+        return false;
+    const auto Data = WriteTemp(Folder.Path, "data", Plot.DataText, Error);
+    const auto TempPng = Data ? WriteTemp(Folder.Path, "png", "", Error) : std::nullopt;
+    if (!TempPng)
+        return false;
+    const auto Script = WriteTemp(Folder.Path, "gp", ScriptText(Plot, *GnuplotQuote(*TempPng), *GnuplotQuote(*Data)),
+                                  Error);
+    if (!Script)
+        return false;
     std::string Output;
-    const int Status = RunGnuplot(Gnuplot, Script, Output);
+    const int Status = RunGnuplot(Gnuplot, *Script, Output);
     std::string Why;
     if (Status != 0)
     {
-        Error = "gnuplot failed on " + Script + " (status " + std::to_string(Status) + "): " + Output;
+        Error = "gnuplot failed on the script of " + PngPath + " (status " + std::to_string(Status) + "): " + Output;
         return false;
     }
-    if (!IsWholePng(PngPath, Why))
+    if (!IsWholePng(*TempPng, Why))
     {
         Error = PngPath + ": " + Why + (Output.empty() ? "" : "; gnuplot said: " + Output);
         return false;
     }
-    return true;
+    std::ifstream In(*TempPng, std::ios::binary);
+    const std::string Png((std::istreambuf_iterator<char>(In)), std::istreambuf_iterator<char>());
+    if (!In.good() && !In.eof())
+    {
+        Error = PngPath + ": cannot read gnuplot's image back";
+        return false;
+    }
+    // The kept files first, the PNG last: a PNG beside a stale script would claim to be reproduced by it.
+    if (!Plot.DataPath.empty() && !WriteFileAtomic(Plot.DataPath, Plot.DataText, Error))
+        return false;
+    if (Plot.bKeepScript &&
+        !WriteFileAtomic(PngPath + ".gp",
+                         ScriptText(Plot, ScriptPath(PngPath), ScriptPath(Plot.DataPath.empty() ? "-" : Plot.DataPath)),
+                         Error))
+        return false;
+    return WriteFileAtomic(PngPath, Png, Error);
 }
 } // namespace Acres::Tools

@@ -1,17 +1,22 @@
 #include "SweepGrid.h"
 
+#include "AcresFileIO.h"
+#include "AcresJson.h"
 #include "Version.h"
 #include "ToolConfig.h"
 
 #include <algorithm>
 #include <atomic>
+#include <charconv>
 #include <chrono>
 #include <cmath>
 #include <exception>
+#include <filesystem>
 #include <fmt/core.h>
 #include <nlohmann/json.hpp>
 #include <mutex>
 #include <sstream>
+#include <system_error>
 #include <thread>
 
 namespace Acres::Tools
@@ -19,6 +24,9 @@ namespace Acres::Tools
 namespace
 {
 [[noreturn]] void Fail(const std::string& Message) { throw FDrawbarInputError(Message); }
+
+// A user's string in a message: at most 60 characters.
+std::string ShortText(const std::string& S) { return S.size() <= 60 ? S : S.substr(0, 57) + "..."; }
 
 std::vector<std::string> SplitText(const std::string& Text)
 {
@@ -42,7 +50,32 @@ std::vector<std::optional<double>> OptionalList(const std::map<std::string, std:
 }
 
 std::string OptionalText(const std::optional<double>& V) { return V ? CsvNumber(*V) : std::string(); }
+
+// The files LoadToolVehicle may read for a vehicle and a config (all candidates that exist: a superset is harmless).
+std::vector<std::string> ConfigFilesOf(const std::string& Vehicle, const std::string& Config)
+{
+    namespace fs = std::filesystem;
+    std::vector<std::string> Files = {ContentPath("Content/Simulation/tractor.json")};
+    if (Vehicle == "polaris")
+        Files.push_back(ContentPath("Content/Simulation/polaris.json"));
+    if (!Config.empty())
+    {
+        const fs::path Given = ContentPath(Config);
+        Files.push_back(Given.string());
+        if (Vehicle == "polaris")
+            for (const char* Beside : {"polaris.json", "tractor.json"})
+                Files.push_back((Given.parent_path() / Beside).string());
+    }
+    return Files;
+}
 } // namespace
+
+uint64_t HashText(std::string_view Text, uint64_t Seed)
+{
+    for (const unsigned char C : Text)
+        Seed = (Seed ^ C) * 0x100000001b3ull; // FNV-1a 64
+    return Seed;
+}
 
 const std::vector<std::string>& SweepOptionNames()
 {
@@ -106,7 +139,7 @@ FSweepGrid BuildSweepGrid(const std::map<std::string, std::string>& O)
             std::string Valid;
             for (const std::string& N : Names)
                 Valid += (Valid.empty() ? "" : ", ") + N;
-            Fail(fmt::format("sweep: unknown option '{}'; valid: {}", Key, Valid));
+            Fail(fmt::format("sweep: unknown option '{}'; valid: {}", ShortText(Key), Valid));
         }
     auto Text = [&O](const std::string& Key, const std::string& Default) {
         const auto It = O.find(Key);
@@ -179,6 +212,13 @@ FSweepGrid BuildSweepGrid(const std::map<std::string, std::string>& O)
         Classes = {""};
     if (Conditions.empty())
         Conditions = {""};
+    // Checked before the grounds are built: a product of lists that passes the limit is refused, never allocated.
+    uint64_t GroundCount = 1;
+    for (const size_t Size : {Classes.size(), Conditions.size(), Thetas.size(), Densities.size()})
+        if (__builtin_mul_overflow(GroundCount, uint64_t(Size), &GroundCount) || GroundCount > MaxSweepGrounds)
+            Fail(fmt::format("sweep: more than {} grounds (classes x conditions x thetas x densities); at most {} "
+                             "in one sweep: split it by its lists",
+                             MaxSweepGrounds, MaxSweepGrounds));
     for (const std::string& C : Classes)
         for (const std::string& K : Conditions)
             for (const auto& T : Thetas)
@@ -188,8 +228,15 @@ FSweepGrid BuildSweepGrid(const std::map<std::string, std::string>& O)
         G.Grounds.push_back({S, "", "", std::nullopt, std::nullopt});
     if (G.Vehicles.empty() || G.Configs.empty() || G.Grounds.empty())
         Fail("sweep: an empty list (--vehicle, --config, --class or --surface)");
-    if (G.PointCount() > 100000000ull)
-        Fail(fmt::format("sweep: {} points; at most 100000000 in one sweep", G.PointCount()));
+    // Checked arithmetic: a product of list sizes that passes the limit is refused before it can wrap.
+    uint64_t Points = 1;
+    for (const size_t Size : {G.Vehicles.size(), G.Configs.size(), G.Grounds.size(), G.Wetness.size(),
+                              G.Inflations.size(), G.Ballasts.size(), G.Speeds.size(), G.Slopes.size(), G.Inputs.size()})
+        if (Size == 0 || __builtin_mul_overflow(Points, uint64_t(Size), &Points) || Points > MaxSweepPoints)
+            Fail(Size == 0 ? std::string("sweep: an empty list")
+                           : fmt::format("sweep: more than {} points (the product of the lists' sizes); at most {} in "
+                                         "one sweep: split it by its lists",
+                                         MaxSweepPoints, MaxSweepPoints));
     // Read every configuration once, then resolve every condition once: a bad value stops the sweep here.
     for (const std::string& V : G.Vehicles)
         for (const std::string& C : G.Configs)
@@ -200,20 +247,29 @@ FSweepGrid BuildSweepGrid(const std::map<std::string, std::string>& O)
         }
     for (uint64_t C = 0; C < G.ConditionCount(); ++C)
         ResolveDrawbar(G.Condition(C), &G.LoadedFor(C));
+    // The hash of the resolved grid: the options (sorted by name, as the map holds them) and the configs' bytes.
+    uint64_t H = HashText("acres sweep grid 1");
+    for (const auto& [Key, Value] : O)
+        H = HashText(std::string_view(Value.data(), Value.size() + 1), HashText(std::string_view(Key.data(), Key.size() + 1), H));
+    for (const std::string& V : G.Vehicles)
+        for (const std::string& C : G.Configs)
+            for (const std::string& File : ConfigFilesOf(V, C))
+            {
+                std::string Error;
+                const auto Bytes = std::filesystem::is_regular_file(File) ? ReadWholeFile(File, Error) : std::nullopt;
+                H = HashText(File + '\0' + (Bytes ? *Bytes : std::string("(none)")) + '\0', H);
+            }
+    G.Hash = H;
     return G;
 }
 
 std::map<std::string, std::string> SweepOptionsFromJson(const std::string& Text, const std::string& FileName)
 {
+    // The one strict reader of every Acres JSON file: no key twice, nothing after the value, a bounded depth.
     nlohmann::json J;
-    try
-    {
-        J = nlohmann::json::parse(Text);
-    }
-    catch (const nlohmann::json::exception& E)
-    {
-        Fail(fmt::format("{}: not valid JSON: {}", FileName, E.what()));
-    }
+    std::string Error;
+    if (!ParseJsonStrict(Text, FileName, J, Error))
+        Fail(Error);
     if (!J.is_object())
         Fail(fmt::format("{}: must be an object of sweep options, e.g. {{\"class\": [\"loam\", \"clay\"]}}", FileName));
     std::map<std::string, std::string> O;
@@ -230,7 +286,8 @@ std::map<std::string, std::string> SweepOptionsFromJson(const std::string& Text,
                 return V.get<std::string>();
             if (V.is_number())
                 return CsvNumber(V.get<double>());
-            Fail(fmt::format("{}: {}: a string, a number or a list of them", FileName, Key));
+            Fail(fmt::format("{}: {}: a string, a number or a list of them, not {}", FileName, ShortText(Key),
+                             ShortJson(V)));
         };
         std::string S;
         if (Value.is_array())
@@ -278,7 +335,8 @@ void RunSweep(const FSweepGrid& G, uint64_t Shard, uint64_t ShardCount, int Jobs
 {
     const uint64_t Total = G.PointCount();
     const uint64_t Mine = Total > Shard ? (Total - Shard + ShardCount - 1) / ShardCount : 0;
-    const size_t Threads = static_cast<size_t>(std::max(1, Jobs));
+    // No more threads than points (and fewer when a thread cannot be started, below).
+    const size_t Threads = static_cast<size_t>(std::min<uint64_t>(uint64_t(std::max(1, Jobs)), std::max<uint64_t>(Mine, 1)));
     // Blocks of points: the threads take points of a block by an atomic counter, the calling thread writes the
     // block in order, then the next block starts. A point depends on nothing but its index.
     const uint64_t Block = 64 * Threads;
@@ -323,7 +381,16 @@ void RunSweep(const FSweepGrid& G, uint64_t Shard, uint64_t ShardCount, int Jobs
         };
         std::vector<std::thread> Pool;
         for (size_t T = 1; T < Threads; ++T)
-            Pool.emplace_back(Work);
+        {
+            try
+            {
+                Pool.emplace_back(Work);
+            }
+            catch (const std::system_error&) // no thread could be started (EAGAIN: address space, a process limit)
+            {
+                break; // the threads that started, and this one, share the block
+            }
+        }
         Work();
         for (std::thread& T : Pool)
             T.join();
@@ -348,25 +415,69 @@ std::string SweepMetadata(const std::string& Command, uint64_t Points)
                        Tools::ToolVersion(), Tools::GitCommit, Command, Points);
 }
 
+FShardHeader ParseShardHeader(const std::string& Lines, const std::string& Path)
+{
+    FShardHeader H;
+    bool bShard = false, bPoints = false, bHeader = false;
+    size_t Start = 0;
+    while (Start < Lines.size() && !bHeader)
+    {
+        const size_t End = Lines.find('\n', Start);
+        const std::string Line = Lines.substr(Start, End == std::string::npos ? std::string::npos : End - Start);
+        Start = End == std::string::npos ? Lines.size() : End + 1;
+        if (Line.empty() || Line[0] != '#')
+        {
+            H.Header = Line;
+            bHeader = true;
+        }
+        else if (Line.rfind("# shard: ", 0) == 0)
+        {
+            const auto S = ParseShard(Line.substr(9));
+            H.Shard = S.first, H.Count = S.second, bShard = true;
+        }
+        else if (Line.rfind("# grid: ", 0) == 0)
+            H.Grid = Line.substr(8);
+        else
+        {
+            if (Line.rfind("# points: ", 0) == 0)
+            {
+                const std::string Text = Line.substr(10);
+                const auto [Ptr, Ec] = std::from_chars(Text.data(), Text.data() + Text.size(), H.Points);
+                if (Text.empty() || Ec != std::errc() || Ptr != Text.data() + Text.size() || H.Points > MaxSweepPoints)
+                    Fail(fmt::format("sweep-merge: {}: '# points: {}': must be a whole number of points 0 .. {}", Path,
+                                     ShortText(Text), MaxSweepPoints));
+                bPoints = true;
+            }
+            H.Meta += Line + "\n";
+        }
+    }
+    if (!bShard)
+        Fail(fmt::format("sweep-merge: {} has no '# shard: I/N' line (not a shard of a sweep)", Path));
+    if (!bPoints)
+        Fail(fmt::format("sweep-merge: {} has no '# points: N' line (not a shard of a sweep)", Path));
+    if (H.Grid.empty())
+        Fail(fmt::format("sweep-merge: {} has no '# grid: HASH' line (a shard of an older tool: run the shards again)",
+                         Path));
+    if (!bHeader || H.Header.empty())
+        Fail(fmt::format("sweep-merge: {} has no column header (not a shard of a sweep)", Path));
+    return H;
+}
+
 std::pair<uint64_t, uint64_t> ParseShard(const std::string& Text)
 {
     const size_t Slash = Text.find('/');
     uint64_t I = 0, N = 0;
-    try
-    {
-        if (Slash == std::string::npos || Text.find_first_not_of("0123456789/") != std::string::npos)
-            throw std::invalid_argument("form");
-        I = std::stoull(Text.substr(0, Slash));
-        N = std::stoull(Text.substr(Slash + 1));
-    }
-    catch (const std::exception&)
-    {
+    auto Whole = [](std::string_view S, uint64_t& Out) {
+        const auto [End, Ec] = std::from_chars(S.data(), S.data() + S.size(), Out); // locale-free, no sign
+        return !S.empty() && Ec == std::errc() && End == S.data() + S.size();
+    };
+    if (Slash == std::string::npos || !Whole(std::string_view(Text).substr(0, Slash), I) ||
+        !Whole(std::string_view(Text).substr(Slash + 1), N))
         N = 0;
-    }
     if (N == 0 || I >= N || N > 100000)
         Fail(fmt::format("--shard = {}: must be I/N with 0 <= I < N <= 100000 (shard I of N: every N-th point from "
                          "point I)",
-                         Text));
+                         ShortText(Text)));
     return {I, N};
 }
 } // namespace Acres::Tools

@@ -13,6 +13,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace Acres::Tools
@@ -39,6 +40,9 @@ struct FSweepGrid
     std::vector<FGround> Grounds;
     /// The configurations read once per vehicle and file (index: vehicle * Configs.size() + config).
     std::vector<std::shared_ptr<const FVehicleConfig>> Loaded;
+    /// FNV-1a 64 of the resolved grid: the options as parsed and the contents of every file the configs were read
+    /// from (a config edited between two shards changes it). A shard's header carries it; sweep-merge checks it.
+    uint64_t Hash = 0;
 
     uint64_t ConditionCount() const;
     uint64_t PointCount() const { return ConditionCount() * Inputs.size(); }
@@ -72,6 +76,26 @@ void RunSweep(const FSweepGrid& Grid, uint64_t Shard, uint64_t ShardCount, int J
 
 /// The '#' lines that open a sweep CSV: the tool version, the git commit of the build, the command, the points.
 std::string SweepMetadata(const std::string& Command, uint64_t Points);
+
+/// FNV-1a 64 of Text, continuing from Seed (the offset basis by default).
+uint64_t HashText(std::string_view Text, uint64_t Seed = 0xcbf29ce484222325ull);
+/// The most points of one sweep (the grid's product of list sizes is counted with checked arithmetic).
+inline constexpr uint64_t MaxSweepPoints = 100000000ull;
+/// The most grounds (classes x conditions x thetas x densities) of one sweep: each is held in memory.
+inline constexpr uint64_t MaxSweepGrounds = 1000000ull;
+
+/// The '#' lines and the column header of a shard, as sweep-merge checks them.
+struct FShardHeader
+{
+    uint64_t Shard = 0, Count = 0; ///< "# shard: I/N"
+    uint64_t Points = 0;           ///< "# points: P", the points of the whole grid
+    std::string Grid;              ///< "# grid: HASH" (HashText of the spec and FSweepGrid::Hash, in hex)
+    std::string Meta;              ///< the '#' lines but the shard's own two, each with its newline
+    std::string Header;            ///< the column header (without its newline)
+};
+/// Parses the lines of a shard up to and with its column header (Lines: each line with its newline). Throws
+/// FDrawbarInputError naming Path and the line when a line is missing or malformed.
+FShardHeader ParseShardHeader(const std::string& Lines, const std::string& Path);
 
 /// Parses "I/N" (0 <= I < N).
 std::pair<uint64_t, uint64_t> ParseShard(const std::string& Text);

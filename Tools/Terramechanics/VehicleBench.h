@@ -141,6 +141,7 @@ struct FDrawbarPoint
     double SpeedMS = 0;                 ///< [m/s]
     int Steps = 0;                      ///< steps run (settling and averaging)
     bool bConverged = false;            ///< the convergence test passed before DurationS (bConverge)
+    int LoadsSumToWeight = -1;          ///< 1: the axle loads sum to the weight on the grade within 1 %, 0: not, -1: unchecked
 };
 
 /// Runs the stand at one set slip: until converged, then the averaging window (Options.bConverge), or for

@@ -2,10 +2,12 @@
 // the headless game host). Every subcommand prints a readable table by default; --json where offered.
 // Exit status: 0 success, 1 failure while running, 2 bad input (with a message that names it).
 #include "Commands/Commands.h"
+#include "OutputTargets.h"
 #include "ToolConfig.h"
 #include "Version.h"
 
 #include <algorithm>
+#include <csignal>
 #include <cstdio>
 #include <string>
 #include <vector>
@@ -21,6 +23,9 @@ std::vector<std::string> NormaliseArguments(int Argc, char** Argv)
         std::string A = Argv[I];
         if (A.rfind("-Vehicle", 0) == 0)
             A = "-" + A;
+        if (A.rfind("--Vehicle", 0) == 0 && A.back() == '=') // "-VehicleConfig=" and nothing: an unset variable?
+            throw Acres::Cli::FUsageError(A.substr(1) + ": an empty value (an unset variable?): give one, or leave "
+                                                        "the option out");
         Args.push_back(A);
     }
     return Args;
@@ -30,6 +35,9 @@ std::vector<std::string> NormaliseArguments(int Argc, char** Argv)
 int main(int Argc, char** Argv)
 {
     using namespace Acres::Cli;
+    // A file-size limit (ulimit -f) makes a write fail with EFBIG instead of killing the tool by SIGXFSZ: it is
+    // then handled like a full disk (the farm is saved first or the old save kept; exit 1 with the reason).
+    std::signal(SIGXFSZ, SIG_IGN);
     CLI::App App{"Acres terramechanics: the tyre and soil model of the Acres vehicles, engine-free"};
     App.require_subcommand(1);
     App.fallthrough();
@@ -39,7 +47,16 @@ int main(int Argc, char** Argv)
     App.add_option("--VehicleSoilClass", Engine.VehicleSoilClass, "soil class id or auto (-VehicleSoilClass=)");
     App.add_option("--VehicleSurface", Engine.VehicleSurface, "surface template or mapped (-VehicleSurface=)");
     App.add_option("--VehicleSoilTexture", Engine.VehicleSoilTexture, "fine, medium or coarse (-VehicleSoilTexture=)");
-    std::vector<std::string> Args = NormaliseArguments(Argc, Argv);
+    std::vector<std::string> Args;
+    try
+    {
+        Args = NormaliseArguments(Argc, Argv);
+    }
+    catch (const FUsageError& E)
+    {
+        std::fprintf(stderr, "terramechanics: %s\n", E.what());
+        return 2;
+    }
     std::vector<FCommand> Commands;
     AddSoilCommands(App, Commands, Engine);
     AddTyreCommands(App, Commands, Engine);
@@ -84,6 +101,7 @@ int main(int Argc, char** Argv)
             if (C.App->parsed())
             {
                 CheckEngineOptions(C, Engine);
+                RefuseBadRunPaths(*C.App, App); // empty paths, outputs onto inputs, unwritable targets
                 return C.Run();
             }
     }

@@ -328,8 +328,8 @@ int RunCalibrate(const FCalibrateArgs& A, const FEngineOptions& Engine)
     }
     // Plots: slip against pull, game and stand; model and Brixius.
     const std::string Dat = OutDir + "/soil_weather_slips.dat";
+    Tools::FPlotText D;
     {
-        auto D = Tools::OutputFile(Dat);
         for (size_t S = 0; S < States.size(); ++S)
         {
             D.print("# {}\n# pull_kn game_slip_pct stand_slip_pct brixius_slip_pct\n", States[S].Id);
@@ -339,7 +339,6 @@ int RunCalibrate(const FCalibrateArgs& A, const FEngineOptions& Engine)
                             100 * R.BrixiusSlip);
             D.print("\n\n");
         }
-        D.close();
     }
     const double MaxPullKn = *std::max_element(A.PullsKn.begin(), A.PullsKn.end());
     auto MakePlot = [&](const std::string& Png, const std::string& Title, int ColumnA, const char* NameA, int ColumnB,
@@ -348,7 +347,8 @@ int RunCalibrate(const FCalibrateArgs& A, const FEngineOptions& Engine)
         P.Title = Title;
         P.XLabel = "drawbar pull [kN]";
         P.YLabel = "rear wheel slip [%]";
-        P.DataPath = Dat;
+        P.DataText = D.Text;
+        P.DataPath = Dat; // kept once per plot, atomically (the same contents)
         for (size_t S = 0; S < States.size(); ++S)
         {
             const std::string Colour = std::to_string(S + 1);

@@ -174,8 +174,8 @@ int RunOverlay(const FDrawbarArgs& A)
     const std::string Data = A.PlotPath + ".dat";
     if (const auto Dir = std::filesystem::path(A.PlotPath).parent_path(); !Dir.empty())
         std::filesystem::create_directories(Dir);
+    Tools::FPlotText Out;
     {
-        auto Out = Tools::OutputFile(Data);
         Out.print("# slip ntr, one pair of columns per run; ? where a run has fewer points\n");
         size_t Rows = 0;
         for (const FRun& R : Runs)
@@ -189,12 +189,12 @@ int RunOverlay(const FDrawbarArgs& A)
                     Out.print("? ? ");
             Out.print("\n");
         }
-        Out.close();
     }
     Tools::FPlot Plot;
     Plot.Title = fmt::format("drawbar: net traction ratio of {} runs", Runs.size());
     Plot.XLabel = "slip of the rear wheels";
     Plot.YLabel = "net traction ratio  pull / weight";
+    Plot.DataText = std::move(Out.Text);
     Plot.DataPath = Data;
     for (size_t I = 0; I < Runs.size(); ++I)
         Plot.Series.push_back({Runs[I].Title, static_cast<int>(2 * I + 1), static_cast<int>(2 * I + 2),
@@ -373,13 +373,10 @@ int RunDrawbar(FDrawbarArgs A, const FEngineOptions& Engine)
     const std::string Png = A.PlotPath.empty() ? Stem + ".png" : A.PlotPath;
     PreparePlotPath(Png);
     const std::string Data = Png + ".dat";
-    {
-        auto Out = Tools::OutputFile(Data);
-        Out.print("# slip ntr brixius te\n");
-        for (const Bench::FDrawbarPoint& P : Points)
-            Out.print("{} {} {} {}\n", P.Slip, P.NetTractionRatio, P.BrixiusNetTractionRatio, P.TractiveEfficiency);
-        Out.close();
-    }
+    Tools::FPlotText Out;
+    Out.print("# slip ntr brixius te\n");
+    for (const Bench::FDrawbarPoint& P : Points)
+        Out.print("{} {} {} {}\n", P.Slip, P.NetTractionRatio, P.BrixiusNetTractionRatio, P.TractiveEfficiency);
     Tools::FPlot Plot;
     Plot.Title = fmt::format("{} on {}, {:.0f}/{:.0f} kPa, {}{}: net traction ratio and tractive efficiency",
                              Q.Vehicle, Run.Ground, Run.FrontInflationKpa, Run.RearInflationKpa,
@@ -390,6 +387,7 @@ int RunDrawbar(FDrawbarArgs A, const FEngineOptions& Engine)
     Plot.XLabel = "slip of the rear wheels";
     Plot.YLabel = "net traction ratio  pull / weight";
     Plot.Y2Label = "tractive efficiency";
+    Plot.DataText = std::move(Out.Text);
     Plot.DataPath = Data;
     Plot.Series = {{"model (VehicleBench)", 1, 2, "linespoints lw 2 pt 7", "x1y1", ""}};
     if (bSoil)
@@ -429,7 +427,8 @@ void AddDrawbarCommand(CLI::App& App, std::vector<FCommand>& Commands, const FEn
                                     "up to the maximum pull) (set-slip)");
     D->add_option("--slips", A.Slips, "set-slip: FROM:TO:STEP or a comma list (0.05:0.30:0.05)");
     D->add_option("--pulls", A.Pulls, "set-pull: pulls / weight, FROM:TO:STEP or a list (0.1:0.8:0.05)");
-    D->add_option("--gear", Q.Gear, "set-pull: gear index (the config's driveline.gear)");
+    D->add_option("--gear", Q.Gear, "set-pull: gear index (the config's driveline.gear)")
+        ->check(CLI::Range(0, 99)); // -1 inside means "the config's": never from the user
     D->add_option("--slope-pct", Q.SlopePct, "uphill grade [%] (0)");
     D->add_option("--csv", A.Csv, "CSV file (out/drawbar_VEHICLE_GROUND[_CONDITIONS].csv)");
     D->add_option("--plot", A.PlotPath, "PNG plot (out/drawbar_VEHICLE_GROUND[_CONDITIONS].png)");

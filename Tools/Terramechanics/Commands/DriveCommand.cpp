@@ -241,6 +241,8 @@ int RunDrive(const FDriveArgs& A, const FEngineOptions& Engine)
         throw FUsageError("--till-width-m without --till");
 
     FVehicleConfig Config = Tools::LoadToolVehicle(A.Vehicle, Engine.VehicleConfig);
+    if (const auto Pitch = PitchStepProblem(Config.Vehicle, DtS)) // the loader checked 1/120 s (issue 24, class 6)
+        throw FUsageError(*Pitch);
     ApplyFieldOptions(A, Config.FieldSoils);
     if (!std::filesystem::is_directory(Tools::ContentPath(A.Map)))
         throw FUsageError(fmt::format("--map {}: no such map folder ({})", A.Map, Tools::ContentPath(A.Map)));

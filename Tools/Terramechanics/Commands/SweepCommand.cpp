@@ -2,6 +2,7 @@
 // (GNU parallel, Slurm: Docs/Sweeps.md). The grid and its run are SweepGrid.h (shared with the Python module).
 #include "AcresFileIO.h"
 #include "Commands.h"
+#include "OutputFile.h"
 #include "DrawbarRun.h"
 #include "SweepGrid.h"
 #include "ToolConfig.h"
@@ -9,12 +10,18 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <fcntl.h>
+#include <sys/file.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
+#include <charconv>
 #include <chrono>
+#include <deque>
 #include <filesystem>
 #include <fmt/core.h>
 #include <fmt/os.h>
+#include <ext/stdio_filebuf.h>
 #include <fstream>
 #include <map>
 #include <memory>
@@ -84,7 +91,9 @@ void CreateParent(const std::string& Path)
 struct FAtomicFile
 {
     std::string Path, Temp;
-    std::ofstream Out;
+    std::ofstream Device;                                 ///< a device or a FIFO target, written in place
+    std::unique_ptr<__gnu_cxx::stdio_filebuf<char>> Buf; ///< the temporary: one descriptor, flock'ed and written
+    std::ostream Out{nullptr};
     explicit FAtomicFile(const std::string& InPath) : Path(InPath)
     {
         CreateParent(Path);
@@ -94,34 +103,47 @@ struct FAtomicFile
             throw FUsageError(fmt::format("--csv {}: is a folder", Path));
         if (std::filesystem::exists(Status) && !std::filesystem::is_regular_file(Status))
         {
-            Out.open(Path, std::ios::binary); // a device or a FIFO: written, never renamed over
-            if (!Out)
+            Device.open(Path, std::ios::binary); // a device or a FIFO: written, never renamed over
+            if (!Device)
                 throw FUsageError(fmt::format("--csv: cannot write {}", Path));
+            Out.rdbuf(Device.rdbuf());
             return;
         }
+        Tools::FOutputFile::RemoveStaleTemps(Path); // a killed sweep's: unlocked and over a minute old
         std::string Pattern = AtomicTempPattern(Path);
-        const int Fd = ::mkstemp(Pattern.data()); // O_EXCL: never an existing file or a planted link
+        const int Fd = ::mkostemp(Pattern.data(), O_CLOEXEC); // O_EXCL: never an existing file or a planted link
         if (Fd < 0)
             throw FUsageError(fmt::format("--csv: cannot create a temporary file beside {}: {}", Path,
                                           std::strerror(errno)));
-        ::close(Fd);
+        (void)::flock(Fd, LOCK_EX | LOCK_NB); // held until the rename: this temporary is alive
+        (void)::fchmod(Fd, 0666 & ~Tools::FOutputFile::CurrentUmask());
         Temp = Pattern;
-        Out.open(Temp, std::ios::binary | std::ios::trunc);
-        if (!Out)
-            throw FUsageError(fmt::format("--csv: cannot write {}", Temp));
+        Buf = std::make_unique<__gnu_cxx::stdio_filebuf<char>>(Fd, std::ios::out | std::ios::binary); // owns Fd
+        Out.rdbuf(Buf.get());
     }
     FAtomicFile(const FAtomicFile&) = delete;
     FAtomicFile& operator=(const FAtomicFile&) = delete;
     ~FAtomicFile()
     {
+        Out.rdbuf(nullptr);
+        Buf.reset(); // closes the descriptor
         if (!Temp.empty())
             std::remove(Temp.c_str()); // not committed: the old file stays, the partial one goes
     }
     void Commit()
     {
-        Out.close();
-        if (!Out)
-            throw std::runtime_error(fmt::format("writing {} failed", Temp.empty() ? Path : Temp));
+        Out.flush();
+        bool bWritten = Out.good();
+        if (Buf)
+            bWritten = Buf->close() != nullptr && bWritten; // flushes and closes the temporary
+        if (Device.is_open())
+        {
+            Device.close();
+            bWritten = bWritten && !Device.fail();
+        }
+        if (!bWritten)
+            throw std::runtime_error(fmt::format("writing {} failed: {}", Temp.empty() ? Path : Temp,
+                                                 std::strerror(errno)));
         if (Temp.empty())
             return;
         std::filesystem::rename(Temp, Path);
@@ -134,12 +156,15 @@ int RunSweepCommand(FSweepArgs A, const FEngineOptions& Engine)
     std::map<std::string, std::string> Options = A.Options;
     try
     {
+        std::string SpecText;
         if (!A.Spec.empty())
         {
-            std::ifstream In(A.Spec);
-            if (!In)
-                throw FUsageError(fmt::format("--spec: cannot open {}", A.Spec));
-            const std::string Text((std::istreambuf_iterator<char>(In)), std::istreambuf_iterator<char>());
+            std::string Error;
+            const auto Read = ReadWholeFile(A.Spec, Error, MaxJsonFileBytes);
+            if (!Read)
+                throw FUsageError("--spec " + Error);
+            const std::string& Text = *Read;
+            SpecText = Text;
             for (const auto& [Key, Value] : Tools::SweepOptionsFromJson(Text, A.Spec))
             {
                 if (Options.count(Key))
@@ -179,8 +204,9 @@ int RunSweepCommand(FSweepArgs A, const FEngineOptions& Engine)
         const uint64_t Total = Grid.PointCount();
         FAtomicFile File(A.Csv);
         File.Out << Tools::SweepMetadata(RecordedCommand(A.Argv), Total);
-        if (!A.Shard.empty())
-            File.Out << "# shard: " << Shard << "/" << ShardCount << "\n";
+        if (!A.Shard.empty()) // the shard's own lines: sweep-merge checks and drops them
+            File.Out << "# shard: " << Shard << "/" << ShardCount << "\n"
+                     << fmt::format("# grid: {:016x}\n", Tools::HashText(SpecText, Grid.Hash));
         File.Out << Tools::SweepHeader() << "\n";
         const auto Start = std::chrono::steady_clock::now();
         Tools::RunSweep(
@@ -206,75 +232,169 @@ int RunSweepCommand(FSweepArgs A, const FEngineOptions& Engine)
     return 0;
 }
 
+/// The fields of a CSV row (commas outside double quotes, "" inside them a quote).
+size_t CsvFieldCount(const std::string& Line)
+{
+    size_t Fields = 1;
+    bool bQuoted = false;
+    for (const char C : Line)
+        if (C == '"')
+            bQuoted = !bQuoted;
+        else if (C == ',' && !bQuoted)
+            ++Fields;
+    return Fields;
+}
+
+/// A shard file, read a block of rows at a time and closed in between: one file open at a time, whatever N.
+struct FShardReader
+{
+    std::string Path;
+    std::streamoff Offset = 0;   ///< where its next row starts
+    std::deque<std::string> Rows;
+    bool bEnded = false;
+};
+
+std::string Shown(const std::string& S) { return S.size() <= 60 ? S : S.substr(0, 57) + "..."; }
+
+std::ifstream OpenShard(const std::string& Path)
+{
+    std::ifstream In(Path, std::ios::binary);
+    if (!In)
+    {
+        const int Errno = errno;
+        if (Errno == EMFILE || Errno == ENFILE)
+            throw std::runtime_error(fmt::format("sweep-merge: {}: out of file descriptors ({}): the process or the "
+                                                 "system holds too many open files; raise `ulimit -n`",
+                                                 Path, std::strerror(Errno)));
+        throw FUsageError(fmt::format("sweep-merge: cannot open {}: {}", Path, std::strerror(Errno)));
+    }
+    return In;
+}
+
+/// The longest line of a shard [bytes] (a row is about 600 bytes).
+constexpr std::streamsize MaxShardLineBytes = 1 << 20;
+
+/// The next line of In; false at the end. A last line without its newline is a row cut short (a killed shard); a
+/// line longer than MaxShardLineBytes is refused before it is held (/dev/zero has no newline).
+bool NextLine(std::istream& In, const std::string& Path, std::string& Line)
+{
+    Line.resize(static_cast<size_t>(MaxShardLineBytes) + 1);
+    In.getline(Line.data(), MaxShardLineBytes + 1);
+    const std::streamsize Got = In.gcount();
+    if (In.eof() && Got == 0)
+        return false;
+    if (In.fail() && !In.eof())
+        throw FUsageError(fmt::format("sweep-merge: {}: a line longer than {} bytes (not a shard of a sweep)", Path,
+                                      MaxShardLineBytes));
+    if (In.eof())
+        throw FUsageError(fmt::format("sweep-merge: {}: the last row is cut short (no end of line: an unfinished or "
+                                      "truncated shard)",
+                                      Path));
+    Line.resize(static_cast<size_t>(Got - 1)); // without the newline
+    return true;
+}
+
 /// Joins the shards of one sweep into the file the unsharded run writes, byte for byte: the shards' '#' lines
-/// (all equal but "# shard: I/N") and header once, then the rows in point order (point p is the next row of shard
-/// p % N). Every shard of the N must be there, each once, and every point.
+/// (all equal but their own "# shard: I/N" and "# grid: HASH") and header once, then the rows in point order (point
+/// p is the next row of shard p % N). Every shard of the N must be there, each once, of one grid (the hash of its
+/// options and files), and every point; every row has the header's fields.
 int RunSweepMerge(const std::string& Csv, const std::vector<std::string>& Shards)
 {
     if (Shards.empty())
         throw FUsageError("sweep-merge: give the shard CSVs (sweep --shard I/N --csv FILE)");
-    struct FShard
-    {
-        std::string Path;
-        std::ifstream In;
-        std::string Meta;
-    };
-    std::vector<FShard> Files(Shards.size());
-    std::string Meta, Header;
+    std::vector<FShardReader> Files(Shards.size());
+    std::string Meta, Header, Grid, GridFrom;
     uint64_t N = 0, Points = 0;
+    size_t Fields = 0;
     for (const std::string& Path : Shards)
     {
-        auto In = std::make_unique<std::ifstream>(Path, std::ios::binary);
-        if (!*In)
-            throw FUsageError(fmt::format("sweep-merge: cannot open {}", Path));
-        std::string Line, Own;
-        uint64_t I = 0, Count = 0, MyPoints = 0;
-        bool bShard = false;
-        while (std::getline(*In, Line) && !Line.empty() && Line[0] == '#')
+        std::ifstream In = OpenShard(Path);
+        std::string Line, Lines;
+        while (NextLine(In, Path, Line))
         {
-            if (Line.rfind("# shard: ", 0) == 0)
-            {
-                const auto S = Tools::ParseShard(Line.substr(9));
-                I = S.first, Count = S.second, bShard = true;
-                continue;
-            }
-            if (Line.rfind("# points: ", 0) == 0)
-                MyPoints = std::stoull(Line.substr(10));
-            Own += Line + "\n";
+            Lines += Line + "\n";
+            if (Line.empty() || Line[0] != '#')
+                break; // the column header
+            if (Lines.size() > 64 * 1024)
+                throw FUsageError(fmt::format("sweep-merge: {}: more than 64 KiB of '#' lines (not a shard)", Path));
         }
-        if (!bShard)
-            throw FUsageError(fmt::format("sweep-merge: {} has no '# shard: I/N' line (not a shard of a sweep)", Path));
+        Tools::FShardHeader H;
+        try
+        {
+            H = Tools::ParseShardHeader(Lines, Path);
+        }
+        catch (const Tools::FDrawbarInputError& E)
+        {
+            throw FUsageError(E.what());
+        }
+        const uint64_t I = H.Shard, Count = H.Count, MyPoints = H.Points;
+        const std::string &Own = H.Meta, &MyGrid = H.Grid;
+        Line = H.Header;
         if (N == 0)
         {
-            N = Count, Meta = Own, Header = Line, Points = MyPoints;
+            N = Count, Meta = Own, Header = Line, Points = MyPoints, Grid = MyGrid, GridFrom = Path;
+            Fields = CsvFieldCount(Header);
             if (N != Shards.size())
                 throw FUsageError(fmt::format("sweep-merge: {} is shard {}/{}, but {} shard files were given", Path, I,
                                               N, Shards.size()));
         }
+        else if (MyGrid != Grid)
+            throw FUsageError(fmt::format("sweep-merge: {} and {} are shards of different grids (grid {} and {}): a "
+                                          "--spec or config file changed between them; run the shards again",
+                                          GridFrom, Path, Shown(Grid), Shown(MyGrid)));
         else if (Count != N || Own != Meta || Line != Header)
             throw FUsageError(fmt::format("sweep-merge: {} is not a shard of the same sweep as {} (its '#' lines or "
                                           "header differ)",
-                                          Path, Files[0].Path.empty() ? Shards[0] : Files[0].Path));
+                                          Path, GridFrom));
         if (!Files[I].Path.empty())
             throw FUsageError(fmt::format("sweep-merge: {} and {} are both shard {}/{}", Files[I].Path, Path, I, N));
         Files[I].Path = Path;
-        Files[I].In = std::move(*In);
+        Files[I].Offset = In.tellg();
     }
+    // Blocks of rows per shard: about 200,000 rows in memory in all, one file open at a time.
+    const uint64_t BlockRows = std::max<uint64_t>(16, 200000 / N);
+    auto Refill = [&](FShardReader& S) {
+        std::ifstream In = OpenShard(S.Path);
+        In.seekg(S.Offset);
+        std::string Line;
+        for (uint64_t K = 0; K < BlockRows; ++K)
+        {
+            if (!NextLine(In, S.Path, Line))
+            {
+                S.bEnded = true;
+                break;
+            }
+            S.Rows.push_back(std::move(Line));
+        }
+        if (!S.bEnded)
+            S.Offset = In.tellg();
+    };
     FAtomicFile Out(Csv);
     Out.Out << Meta << Header << "\n";
-    std::string Line;
     for (uint64_t P = 0; P < Points; ++P)
     {
-        FShard& S = Files[P % N];
-        if (!std::getline(S.In, Line))
+        FShardReader& S = Files[P % N];
+        if (S.Rows.empty() && !S.bEnded)
+            Refill(S);
+        if (S.Rows.empty())
             throw FUsageError(fmt::format("sweep-merge: {} ends before point {} (an unfinished shard?)", S.Path, P));
+        const std::string Line = std::move(S.Rows.front());
+        S.Rows.pop_front();
         if (Line.rfind(fmt::format("{},", P), 0) != 0)
             throw FUsageError(fmt::format("sweep-merge: {}: the row of point {} is missing", S.Path, P));
+        if (CsvFieldCount(Line) != Fields)
+            throw FUsageError(fmt::format("sweep-merge: {}: the row of point {} has {} fields, the header {} (a row "
+                                          "cut short or mixed)",
+                                          S.Path, P, CsvFieldCount(Line), Fields));
         Out.Out << Line << "\n";
     }
-    for (FShard& S : Files)
-        if (std::getline(S.In, Line))
+    for (FShardReader& S : Files)
+    {
+        if (S.Rows.empty() && !S.bEnded)
+            Refill(S);
+        if (!S.Rows.empty())
             throw FUsageError(fmt::format("sweep-merge: {} has rows after its last point", S.Path));
+    }
     Out.Commit();
     fmt::print("wrote {} ({} points from {} shards)\n", Csv, Points, N);
     return 0;

@@ -78,9 +78,8 @@ inline void PlotTable(const std::string& Png, Tools::FPlot Plot, const std::vect
                       const std::vector<std::vector<double>>& Rows, std::FILE* Info)
 {
     PreparePlotPath(Png);
-    const std::string Data = Png + ".dat";
+    Tools::FPlotText Out;
     {
-        auto Out = Tools::OutputFile(Data);
         std::string Header = "#";
         for (const std::string& C : Columns)
             Header += " " + C;
@@ -92,9 +91,9 @@ inline void PlotTable(const std::string& Png, Tools::FPlot Plot, const std::vect
                 Line += (I ? " " : "") + TableNumber(R[I]);
             Out.print("{}\n", Line);
         }
-        Out.close();
     }
-    Plot.DataPath = Data;
+    Plot.DataText = std::move(Out.Text);
+    Plot.DataPath = Png + ".dat";
     std::string Error;
     if (!Tools::RenderPlot(Plot, Png, Error))
         throw std::runtime_error("no plot: " + Error);

@@ -5,6 +5,7 @@
 #include "AcresSimModel.h"
 #include "AcresSurfaceMap.h"
 #include "SoilLibraryFile.h"
+#include "SweepGrid.h"
 
 #include <cmath>
 #include <cstdint>
@@ -116,6 +117,42 @@ void FuzzFarmState(const std::string& Raw)
     }
     else
         Check(F.Hash() == Before && !Error.empty()); // a refused file leaves the state as it was
+}
+// A sweep spec (issue 24): the strict reader, then every value as the sweep parses its lists (no grid is run: a
+// grid loads configs from disk). A clean accept or FDrawbarInputError.
+void FuzzSweepSpec(const std::string& Text)
+{
+    try
+    {
+        for (const auto& [Key, Value] : Tools::SweepOptionsFromJson(Text, "spec.json"))
+        {
+            try
+            {
+                for (const double V : Tools::ParseNumberList(Value, "--" + Key))
+                    Check(std::isfinite(V));
+            }
+            catch (const Tools::FDrawbarInputError&)
+            {
+            }
+        }
+    }
+    catch (const Tools::FDrawbarInputError&)
+    {
+    }
+}
+
+// The '#' lines and header of a shard (issue 24): parsed, or refused with a message naming the file.
+void FuzzShardHeader(const std::string& Text)
+{
+    try
+    {
+        const Tools::FShardHeader H = Tools::ParseShardHeader(Text, "shard.csv");
+        Check(H.Shard < H.Count && H.Points <= Tools::MaxSweepPoints && !H.Grid.empty() && !H.Header.empty());
+    }
+    catch (const Tools::FDrawbarInputError& E)
+    {
+        Check(std::string(E.what()).find("shard.csv") != std::string::npos);
+    }
 }
 } // namespace
 

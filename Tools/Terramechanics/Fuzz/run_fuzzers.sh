@@ -12,7 +12,7 @@ seconds=${1:-10}
 corpus=${ACRES_FUZZ_BUILD:-$root/build-fuzz}/corpus
 seed() { mkdir -p "$corpus/$1"; shift; for f in "$@"; do cp "$f" "$corpus/$(basename "$(dirname "$f")")_$(basename "$f")" 2>/dev/null || true; done; }
 mkdir -p "$corpus"
-for t in config soil_library surface_polygons u8_grid farm_state model; do mkdir -p "$corpus/$t"; done
+for t in config soil_library surface_polygons u8_grid farm_state sweep_spec shard_header model; do mkdir -p "$corpus/$t"; done
 cp "$root/Content/Simulation/tractor.json" "$root/Content/Simulation/polaris.json" "$corpus/config/"
 cp "$here/seeds/config/"* "$corpus/config/" # deep nesting, a duplicate key, a NUL and garbage after the value
 cp "$root/Content/Simulation/soil_library.json" "$corpus/soil_library/"
@@ -20,8 +20,10 @@ cp "$root/Content/Simulation/ACRE/surface_polygons.json" "$corpus/surface_polygo
 cp "$here/seeds/surface_polygons/"* "$corpus/surface_polygons/" # inputs the fuzzer once failed on (regressions)
 cp "$here/seeds/u8_grid/"* "$corpus/u8_grid/"
 cp "$here/seeds/farm_state/"* "$corpus/farm_state/"
+cp "$root/Calibration/Sweeps/example_spec.json" "$here/seeds/sweep_spec/"* "$corpus/sweep_spec/"
+cp "$here/seeds/shard_header/"* "$corpus/shard_header/"
 status=0
-for t in config soil_library surface_polygons u8_grid farm_state model; do
+for t in config soil_library surface_polygons u8_grid farm_state sweep_spec shard_header model; do
   echo "== fuzz_$t: $seconds s"
   # Dictionaries: the JSON tokens and key names, or the binary magics and sizes at their limits (dicts/).
   case $t in u8_grid|farm_state) dict="$here/dicts/binary.dict" ;; *) dict="$here/dicts/json.dict" ;; esac

@@ -8,8 +8,14 @@
 #include "AcresJson.h"
 #include "AcresSurfaceMap.h"
 #include "AcresWheelGround.h"
+#include "DrawbarRun.h"
 #include "DriveHost.h"
+#include "OptionChecks.h"
+#include "AcresVehicleStep.h"
+#include "OutputFile.h"
+#include "OutputTargets.h"
 #include "Plot.h"
+#include "SweepGrid.h"
 #include "TestSupport.h"
 
 #include <array>
@@ -18,11 +24,15 @@
 #include <cstring>
 #include <fcntl.h>
 #include <filesystem>
+#include <fmt/core.h>
 #include <fstream>
+#include <map>
+#include <sstream>
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <sys/file.h>
+#include <sys/resource.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
 #include <thread>
@@ -41,8 +51,10 @@ struct FRun
     std::string Out; // stdout and stderr
 };
 
-// Runs terramechanics with Args in the folder Cwd, without a shell; PathEnv replaces PATH when given.
-FRun RunArgv(const std::vector<std::string>& Args, const std::string& Cwd, const char* PathEnv = nullptr)
+// Runs terramechanics with Args in the folder Cwd, without a shell; PathEnv replaces PATH when given; a resource
+// limit (setrlimit) in the child when Resource >= 0.
+FRun RunArgv(const std::vector<std::string>& Args, const std::string& Cwd, const char* PathEnv = nullptr,
+             int Resource = -1, rlim_t Limit = 0)
 {
     int Pipe[2];
     FRun R;
@@ -59,6 +71,11 @@ FRun RunArgv(const std::vector<std::string>& Args, const std::string& Cwd, const
             ::_exit(126);
         if (PathEnv)
             ::setenv("PATH", PathEnv, 1);
+        if (Resource >= 0)
+        {
+            const rlimit L{Limit, Limit};
+            ::setrlimit(static_cast<__rlimit_resource_t>(Resource), &L);
+        }
         std::vector<std::string> Storage = {TERRAMECHANICS_BIN};
         Storage.insert(Storage.end(), Args.begin(), Args.end());
         std::vector<char*> Argv;
@@ -174,8 +191,8 @@ TEST(HostilePlot, HostilePathAndTitleGiveAPngAndRunNothing)
     const std::string Evil = "p'\"`touch B`$(touch D);touch S; '";
     const std::string Cwd = fs::current_path().string();
     fs::current_path(Dir);
-    std::ofstream(Dir + "/data.dat") << "# x y\n0 0\n1 1\n2 4\n";
     Tools::FPlot P;
+    P.DataText = "# x y\n0 0\n1 1\n2 4\n";
     P.Title = Evil + " system(\"touch " + Dir + "/T\")";
     P.XLabel = Evil;
     P.YLabel = "`touch " + Dir + "/Y`";
@@ -206,6 +223,667 @@ TEST(HostilePlot, NewlineInAPlotPathIsRefused)
     EXPECT_NE(Error.find("control character"), std::string::npos) << Error;
     EXPECT_FALSE(fs::exists(Dir + "/X"));
     fs::remove_all(Dir);
+}
+
+// ---- Issue 24, class 3: the side files of the plots --------------------------------------------------------------
+
+namespace
+{
+Tools::FPlot SmallPlot(const std::string& DataPath)
+{
+    Tools::FPlot P;
+    P.DataText = "# x y\n0 0\n1 1\n2 4\n";
+    P.DataPath = DataPath;
+    P.Series = {{"y", 1, 2, "linespoints", "x1y1", ""}};
+    return P;
+}
+} // namespace
+
+TEST(HostilePlot24, PlantedLinksBesideThePngAreRefusedNotFollowed)
+{
+    if (!Tools::HaveGnuplot())
+        GTEST_SKIP() << "gnuplot-nox is not installed";
+    const std::string Dir = TempDir("plot24link");
+    std::ofstream(Dir + "/precious") << "keep me\n";
+    for (const char* Side : {".gp", ".dat"})
+    {
+        fs::remove(Dir + "/p.png.gp"), fs::remove(Dir + "/p.png.dat");
+        fs::create_symlink(Dir + "/precious", Dir + "/p.png" + std::string(Side));
+        std::string Error;
+        EXPECT_FALSE(Tools::RenderPlot(SmallPlot(Dir + "/p.png.dat"), Dir + "/p.png", Error)) << Side;
+        EXPECT_NE(Error.find("p.png" + std::string(Side)), std::string::npos) << Error;
+        EXPECT_EQ(ReadAll(Dir + "/precious"), "keep me\n") << Side << ": the link's target was overwritten";
+    }
+    fs::remove_all(Dir);
+}
+
+TEST(HostilePlot24, APlantedFifoIsNeverOpenedAndNothingRuns)
+{
+    if (!Tools::HaveGnuplot())
+        GTEST_SKIP() << "gnuplot-nox is not installed";
+    const std::string Dir = TempDir("plot24fifo");
+    for (const char* Side : {".gp", ".dat"})
+    {
+        const std::string Fifo = Dir + "/f.png" + Side;
+        fs::remove(Dir + "/f.png.dat"); // kept by the round before (the data are written before the script)
+        ASSERT_EQ(::mkfifo(Fifo.c_str(), 0666), 0);
+        // A reader that would feed gnuplot a command, were the FIFO opened for reading (it never is).
+        std::string Error;
+        const auto Start = std::chrono::steady_clock::now();
+        EXPECT_FALSE(Tools::RenderPlot(SmallPlot(Dir + "/f.png.dat"), Dir + "/f.png", Error)) << Side;
+        EXPECT_LT(std::chrono::steady_clock::now() - Start, std::chrono::seconds(5)) << "hung on the FIFO";
+        EXPECT_NE(Error.find("f.png" + std::string(Side)), std::string::npos) << Error;
+        EXPECT_FALSE(fs::exists(Dir + "/f.png")) << "a plot is written after its side file was refused";
+        fs::remove(Fifo);
+    }
+    fs::remove_all(Dir);
+}
+
+TEST(HostilePlot24, NamesGnuplotReadsAsDatablockPipeOrCommandAreJustFiles)
+{
+    if (!Tools::HaveGnuplot())
+        GTEST_SKIP() << "gnuplot-nox is not installed";
+    const std::string Dir = TempDir("plot24names");
+    const std::string Private = Dir + "/tmp";
+    fs::create_directories(Private);
+    const std::string Cwd = fs::current_path().string();
+    const char* OldTmp = std::getenv("TMPDIR");
+    const std::string SavedTmp = OldTmp ? OldTmp : "";
+    ::setenv("TMPDIR", Private.c_str(), 1);
+    fs::current_path(Dir);
+    // '$' a datablock, '<' a shell command as data, '|' a pipe as output, '-' inline data / an option.
+    for (const std::string Name : {"$data.png", "<touch L.png", "|touch K.png", "-", "-e system('touch E')"})
+    {
+        std::string Error;
+        EXPECT_TRUE(Tools::RenderPlot(SmallPlot(Name + ".dat"), Name, Error)) << Name << ": " << Error;
+        EXPECT_TRUE(IsWholePng(Dir + "/" + Name)) << Name;
+        EXPECT_EQ(ReadAll(Dir + "/" + Name + ".dat"), "# x y\n0 0\n1 1\n2 4\n") << Name;
+        // The kept script names its files so that gnuplot reads them as files ("./$data.png").
+        EXPECT_NE(ReadAll(Dir + "/" + Name + ".gp").find(*Tools::GnuplotQuote("./" + Name)), std::string::npos) << Name;
+    }
+    fs::current_path(Cwd);
+    if (OldTmp)
+        ::setenv("TMPDIR", SavedTmp.c_str(), 1);
+    else
+        ::unsetenv("TMPDIR");
+    for (const char* F : {"L", "K", "E", "touch"})
+        EXPECT_FALSE(fs::exists(Dir + "/" + F)) << F << " was created: a command ran";
+    // Every temporary was in a private folder that is gone.
+    EXPECT_TRUE(fs::is_empty(Private));
+    fs::remove_all(Dir);
+}
+
+// ---- Issue 24, class 4: saves that are lost, inputs destroyed by outputs --------------------------------------------
+
+TEST(HostileRunPaths24, AnEmptyPathIsRefusedForEveryPathOption)
+{
+    const std::string Dir = TempDir("paths24empty");
+    std::ofstream(Dir + "/hist.frm") << "a long farm history\n";
+    const std::vector<std::vector<std::string>> Probes = {
+        {"drive", "--farm-state", "", "--save-farm-state", "hist.frm"},
+        {"drive", "--save-farm-state", ""},
+        {"drive", "--route", ""},
+        {"drive", "--log", ""},
+        {"drive", "--rut-map", ""},
+        {"drawbar", "-VehicleConfig=", "--slips", "0.1"}, // "an empty value"
+        {"drawbar", "--slips", "0.1", "--csv", ""},
+        {"sweep", "--spec", ""},
+        {"sweep-merge", "--csv", "m.csv", ""},
+        {"soil-state", "--class", "loam", "--theta", "0.2", "--csv", ""},
+    };
+    for (const auto& Args : Probes)
+    {
+        const FRun R = RunArgv(Args, Dir);
+        EXPECT_EQ(R.Status, 2) << Args[1] << ": " << R.Out;
+        EXPECT_TRUE(R.Out.find("an empty path") != std::string::npos || R.Out.find("an empty value") != std::string::npos)
+            << R.Out;
+    }
+    EXPECT_EQ(ReadAll(Dir + "/hist.frm"), "a long farm history\n");
+    fs::remove_all(Dir);
+}
+
+TEST(HostileRunPaths24, NoOutputMayBeAnInputOfTheSameRun)
+{
+    const std::string Dir = TempDir("paths24same");
+    for (const char* F : {"X", "cfg.json", "r.txt"})
+        std::ofstream(Dir + "/" + F) << "input " << F << "\n";
+    fs::create_hard_link(Dir + "/X", Dir + "/Xlink");
+    const std::vector<std::vector<std::string>> Probes = {
+        {"drive", "--farm-state", "X", "--log", "X"},
+        {"drive", "--farm-state", "X", "--log", "Xlink"}, // another name of the same inode
+        {"drive", "--farm-state", "X", "--rut-map", "./X"},
+        {"drawbar", "-VehicleConfig=cfg.json", "--slips", "0.1", "--csv", "cfg.json"},
+        {"drive", "--route", "r.txt", "--log", "r.txt"},
+        {"drive", "--log", "X", "--save-farm-state", "X"},
+        {"drive", "--log", "new.csv", "--save-farm-state", "new.csv"}, // two outputs, neither exists yet
+        {"drawbar", "--overlay", "cfg.json,X", "--plot", "X"},
+        {"sweep", "--spec", "cfg.json", "--csv", "cfg.json"},
+        {"sweep-merge", "--csv", "r.txt", "r.txt"},
+    };
+    for (const auto& Args : Probes)
+    {
+        const FRun R = RunArgv(Args, Dir);
+        EXPECT_EQ(R.Status, 2) << Args[1] << " " << Args[2] << ": " << R.Out;
+        EXPECT_TRUE(R.Out.find("one file") != std::string::npos || R.Out.find("is also the input") != std::string::npos)
+            << R.Out;
+    }
+    for (const char* F : {"X", "cfg.json", "r.txt"})
+        EXPECT_EQ(ReadAll(Dir + "/" + F), std::string("input ") + F + "\n") << F << " was destroyed";
+    // The farm a drive loads may be saved again (the ordinary use): not refused by this rule.
+    EXPECT_FALSE(Cli::CheckRunPaths({{"--farm-state", Dir + "/X", false, false},
+                                     {"--save-farm-state", Dir + "/X", true, false}}));
+    fs::remove_all(Dir);
+}
+
+TEST(HostileRunPaths24, EveryOutputIsCheckedForWritabilityBeforeTheRun)
+{
+    const std::string Dir = TempDir("paths24write");
+    std::ofstream(Dir + "/notes.txt") << "x\n";
+    const auto Start = std::chrono::steady_clock::now();
+    const FRun Missing = RunArgv({"drive", "--max-time", "600", "--save-farm-state", "gone/s.frm"}, Dir);
+    EXPECT_EQ(Missing.Status, 2) << Missing.Out;
+    EXPECT_NE(Missing.Out.find("--save-farm-state gone/s.frm: its folder gone does not exist"), std::string::npos)
+        << Missing.Out;
+    const FRun NotFolder = RunArgv({"drive", "--max-time", "600", "--log", "notes.txt/x.csv"}, Dir);
+    EXPECT_EQ(NotFolder.Status, 2) << NotFolder.Out;
+    EXPECT_NE(NotFolder.Out.find("notes.txt is not a folder"), std::string::npos) << NotFolder.Out;
+    EXPECT_LT(std::chrono::steady_clock::now() - Start, std::chrono::seconds(10)) << "the drive ran first";
+    // A read-only file (the check is access(2): root passes it, so the rule is shown on the function).
+    if (::geteuid() != 0)
+    {
+        fs::permissions(Dir + "/notes.txt", fs::perms::owner_read);
+        EXPECT_TRUE(Cli::WhyNotWritable(Dir + "/notes.txt", true));
+    }
+    EXPECT_FALSE(Cli::WhyNotWritable(Dir + "/new/deeper/x.csv", true)) << "created by the command";
+    EXPECT_TRUE(Cli::WhyNotWritable(Dir + "/new/deeper/x.csv", false));
+    fs::remove_all(Dir);
+}
+
+TEST(HostileRunPaths24, AnOutputIsWrittenToATemporaryAndRenamedFollowingTheUmask)
+{
+    const std::string Dir = TempDir("paths24log");
+    const std::string Log = Dir + "/session.csv";
+    std::ofstream(Log) << "the old log, whole\n";
+    {
+        Tools::FOutputFile Out(Log);
+        Out.print("a,b\n1,");
+        // Killed here (destroyed unclosed): the old log is whole and no temporary is left.
+    }
+    EXPECT_EQ(ReadAll(Log), "the old log, whole\n");
+    const mode_t Old = ::umask(027);
+    {
+        Tools::FOutputFile Out(Log);
+        Out.print("a,b\n1,2\n");
+        std::string Error;
+        EXPECT_TRUE(Out.Close(Error)) << Error;
+    }
+    ::umask(Old);
+    EXPECT_EQ(ReadAll(Log), "a,b\n1,2\n");
+    EXPECT_EQ(fs::status(Log).permissions() & fs::perms::all, fs::perms(0640)) << "0666 & ~umask 027";
+    // A stale temporary (a killed run's: unlocked, two minutes old) is removed; a live one (locked) is kept.
+    std::string Stale = AtomicTempPattern(Log), Live = AtomicTempPattern(Log);
+    const int StaleFd = ::mkstemp(Stale.data()), LiveFd = ::mkstemp(Live.data());
+    ASSERT_GE(StaleFd, 0);
+    ASSERT_GE(LiveFd, 0);
+    ::close(StaleFd);
+    ASSERT_EQ(::flock(LiveFd, LOCK_EX), 0);
+    for (const std::string& T : {Stale, Live})
+        fs::last_write_time(T, fs::file_time_type::clock::now() - std::chrono::minutes(2));
+    {
+        Tools::FOutputFile Out(Log);
+        std::string Error;
+        EXPECT_TRUE(Out.Close(Error)) << Error;
+    }
+    EXPECT_FALSE(fs::exists(Stale));
+    EXPECT_TRUE(fs::exists(Live));
+    ::close(LiveFd);
+    size_t Files = 0;
+    for ([[maybe_unused]] const auto& E : fs::directory_iterator(Dir))
+        ++Files;
+    EXPECT_EQ(Files, 2u) << "the log and the live temporary";
+    fs::remove_all(Dir);
+}
+
+// ---- Issue 24, class 5: corrupt or mixed data accepted --------------------------------------------------------
+
+namespace
+{
+void WriteText(const std::string& Path, const std::string& Text) { std::ofstream(Path, std::ios::binary) << Text; }
+
+// Two shards of a two-point sweep in Dir: s0.csv and s1.csv, with Extra options (a --spec, a -VehicleConfig=).
+bool TwoShards(const std::string& Dir, const std::vector<std::string>& Extra0, const std::vector<std::string>& Extra1)
+{
+    for (int I = 0; I < 2; ++I)
+    {
+        std::vector<std::string> Args = {"sweep", "--shard", fmt::format("{}/2", I), "--csv", fmt::format("s{}.csv", I),
+                                         "--quiet"};
+        for (const std::string& E : I == 0 ? Extra0 : Extra1)
+            Args.push_back(E);
+        const FRun R = RunArgv(Args, Dir);
+        EXPECT_EQ(R.Status, 0) << R.Out;
+        if (R.Status != 0)
+            return false;
+    }
+    return true;
+}
+} // namespace
+
+TEST(HostileSweep24, ShardsOfGridsWithEditedSpecOrConfigAreNotMerged)
+{
+    const std::string Dir = TempDir("sweep24grid");
+    WriteText(Dir + "/spec.json", R"({"class": "loam", "slips": [0.1, 0.2]})");
+    ASSERT_TRUE(TwoShards(Dir, {"--spec", "spec.json"}, {"--spec", "spec.json"}));
+    const FRun Good = RunArgv({"sweep-merge", "--csv", "m.csv", "s0.csv", "s1.csv"}, Dir);
+    ASSERT_EQ(Good.Status, 0) << Good.Out;
+    EXPECT_EQ(ReadAll(Dir + "/m.csv").find("# grid:"), std::string::npos) << "the shard's own line is dropped";
+    // The spec edited between the shards: the command text is the same, the grid is not.
+    fs::remove(Dir + "/s1.csv");
+    WriteText(Dir + "/spec.json", R"({"class": "clay", "slips": [0.1, 0.2]})");
+    ASSERT_EQ(RunArgv({"sweep", "--shard", "1/2", "--csv", "s1.csv", "--quiet", "--spec", "spec.json"}, Dir).Status, 0);
+    const FRun Spec = RunArgv({"sweep-merge", "--csv", "m2.csv", "s0.csv", "s1.csv"}, Dir);
+    EXPECT_EQ(Spec.Status, 2) << Spec.Out;
+    EXPECT_NE(Spec.Out.find("different grids"), std::string::npos) << Spec.Out;
+    EXPECT_FALSE(fs::exists(Dir + "/m2.csv"));
+    // A config edited between the shards (its mass).
+    nlohmann::ordered_json J = Tractor();
+    WriteText(Dir + "/cfg.json", J.dump(2));
+    ASSERT_EQ(RunArgv({"sweep", "--shard", "0/2", "--csv", "c0.csv", "--quiet", "--slips", "0.1,0.2",
+                       "-VehicleConfig=cfg.json"}, Dir).Status, 0);
+    J["vehicle"]["mass_kg"] = J["vehicle"]["mass_kg"].get<double>() + 500.0;
+    WriteText(Dir + "/cfg.json", J.dump(2));
+    ASSERT_EQ(RunArgv({"sweep", "--shard", "1/2", "--csv", "c1.csv", "--quiet", "--slips", "0.1,0.2",
+                       "-VehicleConfig=cfg.json"}, Dir).Status, 0);
+    const FRun Config = RunArgv({"sweep-merge", "--csv", "m3.csv", "c0.csv", "c1.csv"}, Dir);
+    EXPECT_EQ(Config.Status, 2) << Config.Out;
+    EXPECT_NE(Config.Out.find("different grids"), std::string::npos) << Config.Out;
+    fs::remove_all(Dir);
+}
+
+TEST(HostileSweep24, ARowCutShortOrWithTheWrongFieldCountIsRefused)
+{
+    const std::string Dir = TempDir("sweep24cut");
+    ASSERT_TRUE(TwoShards(Dir, {"--slips", "0.1,0.2,0.3,0.4"}, {"--slips", "0.1,0.2,0.3,0.4"}));
+    const std::string Whole = ReadAll(Dir + "/s1.csv");
+    WriteText(Dir + "/s1.csv", Whole.substr(0, Whole.size() - 20)); // killed mid-row
+    const FRun Cut = RunArgv({"sweep-merge", "--csv", "m.csv", "s0.csv", "s1.csv"}, Dir);
+    EXPECT_EQ(Cut.Status, 2) << Cut.Out;
+    EXPECT_NE(Cut.Out.find("s1.csv: the last row is cut short"), std::string::npos) << Cut.Out;
+    // A row that ends in a newline but lost fields.
+    const size_t LastComma = Whole.rfind(',');
+    WriteText(Dir + "/s1.csv", Whole.substr(0, LastComma) + "\n");
+    const FRun Short = RunArgv({"sweep-merge", "--csv", "m.csv", "s0.csv", "s1.csv"}, Dir);
+    EXPECT_EQ(Short.Status, 2) << Short.Out;
+    EXPECT_NE(Short.Out.find("fields, the header"), std::string::npos) << Short.Out;
+    // "# points: abc" names the line (not "stoull").
+    std::string Bad = Whole;
+    const size_t At = Bad.find("# points: ");
+    Bad.replace(At, Bad.find('\n', At) - At, "# points: abc");
+    WriteText(Dir + "/s1.csv", Bad);
+    const FRun Points = RunArgv({"sweep-merge", "--csv", "m.csv", "s0.csv", "s1.csv"}, Dir);
+    EXPECT_EQ(Points.Status, 2) << Points.Out;
+    EXPECT_NE(Points.Out.find("'# points: abc': must be a whole number"), std::string::npos) << Points.Out;
+    EXPECT_FALSE(fs::exists(Dir + "/m.csv"));
+    fs::remove_all(Dir);
+}
+
+TEST(HostileSweep24, TheSpecGoesThroughTheStrictReader)
+{
+    EXPECT_THROW(Tools::SweepOptionsFromJson(R"({"class": "loam", "class": "clay"})", "spec.json"),
+                 Tools::FDrawbarInputError);
+    EXPECT_THROW(Tools::SweepOptionsFromJson(R"({"class": "loam"} trailing)", "spec.json"), Tools::FDrawbarInputError);
+    EXPECT_THROW(Tools::SweepOptionsFromJson(std::string(R"({"class": "loam"})") + '\0' + "x", "spec.json"),
+                 Tools::FDrawbarInputError);
+    EXPECT_THROW(Tools::SweepOptionsFromJson(Deep(100, "1"), "spec.json"), Tools::FDrawbarInputError);
+    try
+    {
+        Tools::SweepOptionsFromJson(R"({"slips": [0.1], "slips": [0.2]})", "spec.json");
+    }
+    catch (const Tools::FDrawbarInputError& E)
+    {
+        EXPECT_NE(std::string(E.what()).find("spec.json: not valid JSON: the key \"slips\" appears twice"),
+                  std::string::npos)
+            << E.what();
+    }
+    // An unknown key of a megabyte is shown shortened.
+    const auto Options = Tools::SweepOptionsFromJson("{\"" + std::string(1 << 20, 'k') + "\": 1}", "spec.json");
+    try
+    {
+        Tools::BuildSweepGrid(Options);
+        ADD_FAILURE() << "an unknown key was accepted";
+    }
+    catch (const Tools::FDrawbarInputError& E)
+    {
+        EXPECT_LT(std::string(E.what()).size(), 600u);
+    }
+}
+
+// ---- Issue 24, class 6: values that run non-physical --------------------------------------------------------------
+
+TEST(HostileValues24, AGearIsAWholeIndexInRange)
+{
+    const std::string Dir = TempDir("values24gear");
+    for (const char* Gear : {"-5", "-1", "2.7", "1e300", "99"})
+    {
+        const FRun R = RunArgv({"drawbar", "--mode", "set-pull", "--pulls", "0.3", "--gear", Gear}, Dir);
+        EXPECT_EQ(R.Status, 2) << Gear << ": " << R.Out;
+        EXPECT_NE(R.Out.find("--gear"), std::string::npos) << R.Out;
+    }
+    Tools::FDrawbarRequest Q;
+    Q.Mode = Tools::EDrawbarMode::SetPull;
+    Q.Gear = -5; // as a library caller (the Python module, a sweep) could pass it
+    EXPECT_THROW(Tools::ResolveDrawbar(Q), Tools::FDrawbarInputError);
+    fs::remove_all(Dir);
+}
+
+TEST(HostileValues24, ThePitchStabilityBoundFollowsTheStepInUse)
+{
+    nlohmann::ordered_json J = Tractor();
+    FVehicleConfig Config = *ParseVehicleConfig(J.dump(), "tractor.json").Config;
+    // (dt^2 K + 2 dt C) / 2 grows with dt: the loader's minimum at 1/120 s is below the bound at 0.02 s.
+    const double At120 = std::ceil(MinStablePitchInertiaKgM2(Config.Vehicle, DefaultStepS));
+    const double At50 = MinStablePitchInertiaKgM2(Config.Vehicle, 0.02);
+    ASSERT_GT(At50, At120);
+    Config.Vehicle.PitchInertiaKgM2 = At120;
+    EXPECT_FALSE(Cli::PitchStepProblem(Config.Vehicle, DefaultStepS));
+    const auto Problem = Cli::PitchStepProblem(Config.Vehicle, 0.02);
+    ASSERT_TRUE(Problem);
+    EXPECT_NE(Problem->find(fmt::format("at least {:.0f} kg m^2 at 0.02 s", std::ceil(At50))), std::string::npos)
+        << *Problem;
+    // Through the tools: the drawbar stand and the drive refuse the config at --dt 0.02, and run it at 1/120.
+    const std::string Dir = TempDir("values24pitch");
+    J["vehicle"]["pitch_inertia_kg_m2"] = At120;
+    WriteText(Dir + "/cfg.json", J.dump(2));
+    const FRun Drawbar = RunArgv({"drawbar", "-VehicleConfig=cfg.json", "--slips", "0.1", "--dt", "0.02", "--csv",
+                                  "d.csv"}, Dir);
+    EXPECT_EQ(Drawbar.Status, 2) << Drawbar.Out;
+    EXPECT_NE(Drawbar.Out.find("pitch_inertia_kg_m2"), std::string::npos) << Drawbar.Out;
+    const FRun Drive = RunArgv({"drive", "-VehicleConfig=cfg.json", "--dt", "0.02", "--max-time", "1", "--no-log",
+                                "--no-rut-map"}, Dir);
+    EXPECT_EQ(Drive.Status, 2) << Drive.Out;
+    EXPECT_NE(Drive.Out.find("--dt = 0.02"), std::string::npos) << Drive.Out;
+    EXPECT_EQ(RunArgv({"drawbar", "-VehicleConfig=cfg.json", "--slips", "0.1", "--csv", "d.csv"}, Dir).Status, 0);
+    fs::remove_all(Dir);
+}
+
+TEST(HostileValues24, SuspensionRatesThatCannotCarryTheVehicleAreRefusedWithTheBound)
+{
+    nlohmann::ordered_json J = Tractor();
+    J["vehicle"]["front_suspension_rate_n_m"] = 1000.0;
+    const std::string Soft = ConfigErrors(J.dump());
+    EXPECT_NE(Soft.find("vehicle.front_suspension_rate_n_m = 1000: too soft to carry the vehicle"), std::string::npos)
+        << Soft;
+    // The bound in the message is the bound: at it the file loads, below it it does not.
+    const size_t At = Soft.find("must be at least ");
+    ASSERT_NE(At, std::string::npos) << Soft;
+    const double Bound = std::stod(Soft.substr(At + 17));
+    J["vehicle"]["front_suspension_rate_n_m"] = Bound;
+    const auto Loaded = ParseVehicleConfig(J.dump(), "tractor.json");
+    EXPECT_TRUE(Loaded.Config) << Loaded.ErrorText();
+    if (Loaded.Config)
+    {
+        const FVehicleWheels W = MakeVehicleWheels(Loaded.Config->Vehicle);
+        EXPECT_LE(StaticCompressionM(W.Params[0]), MaxStaticCompressionM);
+        EXPECT_GT(StaticCompressionM(W.Params[0]), 0.99 * MaxStaticCompressionM); // a tight bound
+    }
+    J["vehicle"]["front_suspension_rate_n_m"] = 0.98 * Bound;
+    ConfigErrors(J.dump());
+    // A heavy vehicle on the shipped springs.
+    J = Tractor();
+    J["vehicle"]["mass_kg"] = 100000.0;
+    EXPECT_NE(ConfigErrors(J.dump()).find("carry the vehicle"), std::string::npos);
+}
+
+TEST(HostileValues24, ANonZeroNumberThatReadsAsZeroIsRefused)
+{
+    std::string Text = Tractor().dump();
+    const std::string Key = "\"rear_suspension_rate_n_m\":";
+    const size_t At = Text.find(Key);
+    ASSERT_NE(At, std::string::npos);
+    const size_t End = Text.find_first_of(",}", At);
+    for (const char* Tiny : {"1e-400", "-2.5e-330", "0.0000001e-320"})
+    {
+        const std::string Bad = Text.substr(0, At + Key.size()) + Tiny + Text.substr(End);
+        const std::string Errors = ConfigErrors(Bad);
+        EXPECT_NE(Errors.find(std::string("the number ") + Tiny), std::string::npos) << Errors;
+        EXPECT_NE(Errors.find("reads as 0"), std::string::npos) << Errors;
+    }
+    // Zero written as zero, and a number inside a string, are not underflows.
+    EXPECT_FALSE(FirstUnderflowingNumber(R"({"a": 0.0e-999, "b": "1e-400", "c": 0, "d": -0.0})"));
+    EXPECT_TRUE(FirstUnderflowingNumber(R"({"a": [1, 2e-400]})"));
+}
+
+TEST(HostileValues24, EveryDrawbarRowStatesWhetherTheLoadsCarryTheWeight)
+{
+    for (const double SlopePct : {0.0, 10.0})
+    {
+        Tools::FDrawbarRequest Q;
+        Q.SlopePct = SlopePct;
+        const Tools::FResolvedDrawbar Run = Tools::ResolveDrawbar(Q);
+        const Bench::FDrawbarPoint P = Tools::RunDrawbarPoint(Run, 0.1);
+        const double OnGrade = Run.Config.Vehicle.WeightN() * std::cos(std::atan(SlopePct / 100.0));
+        EXPECT_NEAR(P.FrontLoadN + P.RearLoadN, OnGrade, 0.01 * OnGrade) << SlopePct; // vertical equilibrium
+        EXPECT_EQ(P.LoadsSumToWeight, 1);
+        const std::string Header = Tools::DrawbarPointHeader(), Row = Tools::DrawbarPointRow(P);
+        EXPECT_EQ(Header.substr(Header.rfind(',') + 1), "loads_sum_to_weight");
+        EXPECT_EQ(Row.substr(Row.rfind(',') + 1), "1");
+    }
+    Bench::FDrawbarPoint Off;
+    Off.LoadsSumToWeight = 0;
+    const std::string Row = Tools::DrawbarPointRow(Off);
+    EXPECT_EQ(Row.substr(Row.rfind(',') + 1), "0");
+}
+
+// ---- Issue 24, class 7: unbounded or misdiagnosed reads -------------------------------------------------------
+
+TEST(HostileReads24, EveryLoaderRefusesADeviceWithoutEndQuickly)
+{
+    const std::string Dir = TempDir("reads24zero");
+    const std::vector<std::vector<std::string>> Probes = {
+        {"drawbar", "-VehicleConfig=/dev/zero", "--slips", "0.1"},
+        {"drive", "--farm-state", "/dev/zero", "--max-time", "1", "--no-log", "--no-rut-map"},
+        {"sweep", "--spec", "/dev/zero"},
+        {"sweep-merge", "--csv", "m.csv", "/dev/zero"},
+        {"drive", "--map", "/dev/zero", "--max-time", "1", "--no-log", "--no-rut-map"},
+    };
+    for (const auto& Args : Probes)
+    {
+        const auto Start = std::chrono::steady_clock::now();
+        const FRun R = RunArgv(Args, Dir);
+        EXPECT_TRUE(R.Status == 1 || R.Status == 2) << Args[1] << ": " << R.Out;
+        EXPECT_NE(R.Out.find("/dev/zero"), std::string::npos) << R.Out;
+        EXPECT_EQ(R.Out.find("bad_alloc"), std::string::npos) << R.Out;
+        EXPECT_LT(std::chrono::steady_clock::now() - Start, std::chrono::seconds(5)) << Args[1];
+    }
+    fs::remove_all(Dir);
+}
+
+TEST(HostileReads24, ReadWholeFileStatesItsLimitAndWhatWentWrong)
+{
+    const std::string Dir = TempDir("reads24limit");
+    WriteText(Dir + "/big", std::string(5000, 'x'));
+    std::string Error;
+    EXPECT_FALSE(ReadWholeFile(Dir + "/big", Error, 4096));
+    EXPECT_NE(Error.find("5000 bytes, more than the limit of 4096 bytes"), std::string::npos) << Error;
+    EXPECT_TRUE(ReadWholeFile(Dir + "/big", Error, 5000));
+    EXPECT_FALSE(ReadWholeFile("/dev/zero", Error, 4096));
+    EXPECT_NE(Error.find("/dev/zero: not a regular file and still not at its end"), std::string::npos) << Error;
+    EXPECT_FALSE(ReadWholeFile(Dir, Error));
+    EXPECT_NE(Error.find("is a folder"), std::string::npos) << Error;
+    // The stated limits are the ones applied: a config over MaxJsonFileBytes is refused by its size.
+    {
+        std::ofstream Big(Dir + "/huge.json", std::ios::binary);
+        Big.seekp(static_cast<std::streamoff>(MaxJsonFileBytes));
+        Big << ' ';
+    }
+    const FConfigResult R = LoadVehicleConfig(Dir + "/huge.json");
+    EXPECT_FALSE(R.Config);
+    EXPECT_NE(R.ErrorText().find(fmt::format("more than the limit of {} bytes", MaxJsonFileBytes)), std::string::npos)
+        << R.ErrorText();
+    fs::remove_all(Dir);
+}
+
+TEST(HostileReads24, AKilledSweepsTemporaryIsRemovedByTheNextSweep)
+{
+    const std::string Dir = TempDir("reads24stale");
+    std::string Stale = AtomicTempPattern(Dir + "/s.csv");
+    const int Fd = ::mkstemp(Stale.data());
+    ASSERT_GE(Fd, 0);
+    ::close(Fd);
+    fs::last_write_time(Stale, fs::file_time_type::clock::now() - std::chrono::minutes(5));
+    ASSERT_EQ(RunArgv({"sweep", "--slips", "0.1", "--csv", "s.csv", "--quiet"}, Dir).Status, 0);
+    EXPECT_FALSE(fs::exists(Stale));
+    EXPECT_TRUE(fs::exists(Dir + "/s.csv"));
+    fs::remove_all(Dir);
+}
+
+TEST(HostileReads24, ASaveMadeUnderAnotherConfigSaysSoNotCorrupt)
+{
+    FAcresFarmRuntime Farm = SmallFarm();
+    Farm.Ruts().Press(10.0, 10.0, 1.0); // a 0.35 m rut
+    FAcresFarmRuntime Shallow = SmallFarm(RutAfterPass(0.0, 0.35));
+    std::string Error;
+    EXPECT_FALSE(Shallow.Deserialize(Farm.Serialize(), "rut.frm", Error));
+    EXPECT_NE(Error.find("made under another configuration"), std::string::npos) << Error;
+    EXPECT_EQ(Error.find("corrupt"), std::string::npos) << Error;
+}
+
+TEST(HostileReads24, ALongUnknownKeyIsShownShortened)
+{
+    nlohmann::ordered_json J = Tractor();
+    J["vehicle"][std::string(1 << 20, 'k')] = 1;
+    const std::string Errors = ConfigErrors(J.dump());
+    EXPECT_LT(Errors.size(), 2000u) << Errors.substr(0, 300);
+}
+
+// ---- Issue 24, class 2: counts that overflow, resources that run out ---------------------------------------------
+
+TEST(HostileCounts24, GridCountsAreCheckedNotWrapped)
+{
+    // 90,001 x 14,901 x 60,001 x 100,001 x 10,001 points pass 2^64: refused, not "0 of 0 points".
+    const std::map<std::string, std::string> Wrap = {{"slips", "0:0.9:0.00001"},     {"speed", "0.1:15:0.001"},
+                                                     {"slope-pct", "-30:30:0.001"},  {"ballast-kg", "0:10000:0.1"},
+                                                     {"wetness", "0:1:0.0001"}};
+    try
+    {
+        Tools::BuildSweepGrid(Wrap);
+        ADD_FAILURE() << "a grid past 2^64 points was accepted";
+    }
+    catch (const Tools::FDrawbarInputError& E)
+    {
+        EXPECT_NE(std::string(E.what()).find("more than 100000000 points"), std::string::npos) << E.what();
+    }
+    // Grounds are counted before they are built (30,001 thetas x 301 densities: never allocated).
+    const auto Start = std::chrono::steady_clock::now();
+    try
+    {
+        Tools::BuildSweepGrid({{"class", "loam"}, {"theta", "0.1:0.4:0.00001"}, {"density", "1.2:1.5:0.001"}});
+        ADD_FAILURE() << "9 million grounds were accepted";
+    }
+    catch (const Tools::FDrawbarInputError& E)
+    {
+        EXPECT_NE(std::string(E.what()).find("more than 1000000 grounds"), std::string::npos) << E.what();
+    }
+    EXPECT_LT(std::chrono::steady_clock::now() - Start, std::chrono::seconds(3));
+}
+
+TEST(HostileCounts24, JobsThatCannotStartFallBackToTheThreadsThatDid)
+{
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+    GTEST_SKIP() << "an address-space limit and the sanitizers' shadow memory do not mix";
+#else
+    const std::string Dir = TempDir("counts24jobs");
+    // 256 threads of 8 MiB stacks do not fit in 1 GiB of address space; the sweep runs on those that started.
+    // 171 points: 171 threads are asked for (no more threads than points), about 1.4 GiB of stacks.
+    const FRun R = RunArgv({"sweep", "--slips", "0.05:0.9:0.005", "--jobs", "256", "--csv", "s.csv", "--quiet"}, Dir,
+                           nullptr, RLIMIT_AS, rlim_t(1) << 30);
+    EXPECT_EQ(R.Status, 0) << R.Out;
+    EXPECT_EQ(R.Out.find("terminate"), std::string::npos) << R.Out;
+    const FRun One = RunArgv({"sweep", "--slips", "0.05:0.9:0.005", "--csv", "one.csv", "--quiet"}, Dir);
+    ASSERT_EQ(One.Status, 0) << One.Out;
+    EXPECT_EQ(ReadAll(Dir + "/s.csv"), ReadAll(Dir + "/one.csv")) << "the same rows whatever the threads";
+    fs::remove_all(Dir);
+#endif
+}
+
+TEST(HostileCounts24, AFileSizeLimitIsAFullDiskNotASignal)
+{
+    const std::string Dir = TempDir("counts24fsize");
+    const FRun R = RunArgv({"drive", "--max-time", "10", "--log", "log.csv", "--no-rut-map", "--save-farm-state",
+                            "farm.frm"},
+                           Dir, nullptr, RLIMIT_FSIZE, 16 * 1024);
+    EXPECT_EQ(R.Status, 1) << R.Out; // not 128 + SIGXFSZ
+    EXPECT_NE(R.Out.find("File too large"), std::string::npos) << R.Out;
+    // The farm is saved first (a farm state fits in the limit) or not at all, never cut short.
+    if (fs::exists(Dir + "/farm.frm"))
+    {
+        FAcresFarmRuntime Farm;
+        std::string Error;
+        EXPECT_TRUE(Farm.Load(Dir + "/farm.frm", Error) || Error.find("truncated") == std::string::npos) << Error;
+    }
+    fs::remove_all(Dir);
+}
+
+TEST(HostileCounts24, SweepMergeHoldsOneShardOpenAtATime)
+{
+    const std::string Dir = TempDir("counts24merge");
+    ASSERT_EQ(RunArgv({"sweep", "--slips", "0.05:0.6:0.05", "--csv", "all.csv", "--quiet"}, Dir).Status, 0);
+    // The 12 shards of the 12 points, cut from the unsharded file as the sweep writes them.
+    const std::vector<std::string> L = [&] {
+        std::vector<std::string> Out;
+        std::istringstream In(ReadAll(Dir + "/all.csv"));
+        for (std::string Line; std::getline(In, Line);)
+            Out.push_back(Line);
+        return Out;
+    }();
+    ASSERT_EQ(L.size(), 5u + 12u);
+    std::vector<std::string> Args = {"sweep-merge", "--csv", "m.csv"};
+    for (int I = 0; I < 12; ++I)
+    {
+        const std::string Name = fmt::format("s{}.csv", I);
+        WriteText(Dir + "/" + Name, L[0] + "\n" + L[1] + "\n" + L[2] + "\n" + L[3] + "\n" +
+                                        fmt::format("# shard: {}/12\n# grid: 0123456789abcdef\n", I) + L[4] + "\n" +
+                                        L[5 + static_cast<size_t>(I)] + "\n");
+        Args.push_back(Name);
+    }
+    // 8 descriptors: stdin, stdout, stderr and the output leave room for a few shards, not for 12.
+    const FRun R = RunArgv(Args, Dir, nullptr, RLIMIT_NOFILE, 8);
+    EXPECT_EQ(R.Status, 0) << R.Out;
+    EXPECT_EQ(ReadAll(Dir + "/m.csv"), ReadAll(Dir + "/all.csv"));
+    // 4: the output takes the last one, and a shard cannot be opened: said as such (exit 1), not blamed on the file.
+    const FRun None = RunArgv(Args, Dir, nullptr, RLIMIT_NOFILE, 4);
+    EXPECT_EQ(None.Status, 1) << None.Out;
+    EXPECT_NE(None.Out.find("out of file descriptors"), std::string::npos) << None.Out;
+    fs::remove_all(Dir);
+}
+
+// ---- Issue 24, class 1 (the CLI's side): numbers parsed locale-free, whole, finite and not underflowing ---------
+
+TEST(HostileNumbers24, NumbersAreParsedLocaleFreeWholeAndFinite)
+{
+    EXPECT_EQ(Cli::ParseNumber("0.5"), 0.5);
+    EXPECT_EQ(Cli::ParseNumber("+2"), 2.0);
+    EXPECT_EQ(Cli::ParseNumber("-1.25e-3"), -1.25e-3);
+    EXPECT_EQ(Cli::ParseNumber("0"), 0.0);
+    EXPECT_EQ(Cli::ParseNumber("0.0e-999"), 0.0); // zero written as zero
+    std::string Why;
+    for (const char* Bad : {"0,5", "", "+", "++1", "1.5x", " 1", "nan", "inf", "-inf", "1e400", "0x10"})
+        EXPECT_FALSE(Cli::ParseNumber(Bad, &Why)) << Bad;
+    EXPECT_FALSE(Cli::ParseNumber("1e-400", &Why));
+    EXPECT_NE(Why.find("reads as 0"), std::string::npos) << Why;
+    try
+    {
+        Tools::ParseNumberList("0.1,1e-400", "--slips");
+        ADD_FAILURE() << "an underflow was taken for 0";
+    }
+    catch (const Tools::FDrawbarInputError& E)
+    {
+        EXPECT_NE(std::string(E.what()).find("--slips = 0.1,1e-400: '1e-400' is not zero, but it reads as 0"),
+                  std::string::npos)
+            << E.what();
+    }
+    EXPECT_EQ(Tools::ParseShard("3/7"), (std::pair<uint64_t, uint64_t>{3, 7}));
+    EXPECT_THROW(Tools::ParseShard("18446744073709551617/2"), Tools::FDrawbarInputError);
+    EXPECT_THROW(Tools::ParseShard("+1/2"), Tools::FDrawbarInputError);
 }
 
 TEST(HostileCli, DrawbarPlotPathWithShellAndGnuplotInjectionRunsNothing)

@@ -68,7 +68,10 @@ public:
     {
     }
 
-    std::string Where(const std::string& Key) const { return File + ": " + Path + "." + Key; }
+    std::string Where(const std::string& Key) const // a key from the file is shown shortened
+    {
+        return File + ": " + Path + "." + (Key.size() > ShortJsonChars ? Key.substr(0, ShortJsonChars - 3) + "..." : Key);
+    }
     void Error(const std::string& Key, const std::string& Message) { Errors.push_back(Where(Key) + Message); }
 
     const Json* Find(const char* Key)
@@ -325,6 +328,9 @@ void ReadVehicle(const Json& J, const std::string& File, FVehicleParameters& Out
                                  " .. 1000 kPa");
         }
         if (Errors.empty())
+            if (const auto Carry = SuspensionCarryProblem(Out))
+                Errors.push_back(File + ": " + *Carry);
+        if (Errors.empty())
         {
             const double MinPitch = MinStablePitchInertiaKgM2(Out, DefaultStepS);
             if (Out.PitchInertiaKgM2 < MinPitch)
@@ -566,6 +572,34 @@ double MinStablePitchInertiaKgM2(const FVehicleParameters& V, double DtS)
     return std::isfinite(Bound) ? 2.0 * Bound : INFINITY;
 }
 
+std::optional<std::string> SuspensionCarryProblem(const FVehicleParameters& V)
+{
+    const FVehicleWheels W = MakeVehicleWheels(V);
+    for (const int I : {0, 2}) // a front and a rear wheel
+    {
+        const FWheelParams& P = W.Params[I];
+        const double C = StaticCompressionM(P); // N_0 / k, k the series rate of suspension and tyre
+        if (C <= MaxStaticCompressionM)
+            continue;
+        const bool bFront = IsFrontWheel(I);
+        const FAxleParameters& Axle = bFront ? V.Front : V.Rear;
+        const std::string Where = bFront ? "front" : "rear";
+        // 1/k_s + 1/k_t <= c_max / N_0: the slack left to the suspension [m/N].
+        const double Kt = TyreDeflection(Axle.Tyre, P.StaticLoadN).VerticalRateNM;
+        const double Slack = MaxStaticCompressionM / P.StaticLoadN - 1.0 / Kt;
+        const std::string Load = "a " + Where + " wheel's static load of " + FormatNumber(std::round(P.StaticLoadN)) +
+                                 " N compresses its spring by " + FormatNumber(C) + " m, more than " +
+                                 FormatNumber(MaxStaticCompressionM) + " m";
+        if (Axle.SuspensionRateNM == 0.0 || !(Slack > 0.0))
+            return "vehicle: the " + Where + " tyres cannot carry the vehicle: " + Load +
+                   " (the tyre alone; a higher inflation, a stiffer tyre or a lighter vehicle)";
+        return "vehicle." + Where + "_suspension_rate_n_m = " + FormatNumber(Axle.SuspensionRateNM) +
+               ": too soft to carry the vehicle: " + Load + "; must be at least " + FormatNumber(std::ceil(1.0 / Slack)) +
+               " N/m (or 0: no suspension, the tyre alone)";
+    }
+    return std::nullopt;
+}
+
 double FVehicleParameters::StaticWheelLoadN(bool bFront) const
 {
     const double Share = bFront ? (WheelbaseM - CgBehindFrontAxleM) / WheelbaseM : CgBehindFrontAxleM / WheelbaseM;
@@ -711,7 +745,7 @@ FConfigResult ParseVehicleConfig(std::string_view Text, const std::string& FileN
 FConfigResult LoadVehicleConfig(const std::string& Path, const FVehicleConfig* Shared)
 {
     std::string Error;
-    const auto Text = ReadWholeFile(Path, Error);
+    const auto Text = ReadWholeFile(Path, Error, MaxJsonFileBytes);
     if (!Text)
     {
         FConfigResult R;

@@ -516,7 +516,7 @@ bool FAcresFarmRuntime::ParseSaved(const std::string& Bytes, const std::string& 
         {
             Error = FileName + ": a rut chunk at (" + std::to_string(Cx * 4) + ", " + std::to_string(Cy * 4) +
                     ") m lies outside the map and its margin of " + std::to_string(RutChunkMarginChunks * 4) +
-                    " m: corrupt";
+                    " m: the save is sound (its checksum holds) but was made for another map or configuration";
             return false;
         }
         FRutMap::FChunk C;
@@ -529,7 +529,8 @@ bool FAcresFarmRuntime::ParseSaved(const std::string& Bytes, const std::string& 
             {
                 Error = FileName + ": a rut of " + std::to_string(D * FRutMap::DepthUnitM) +
                         " m, deeper than the ruts of this farm's sinkage limit can be (" + std::to_string(RutLimitM) +
-                        " m = min(0.35, 0.65 z_max)): corrupt";
+                        " m = min(0.35, 0.65 z_max)): the save is sound (its checksum holds) but was made under "
+                        "another configuration, with a deeper sinkage limit: load it with that configuration";
                 return false;
             }
             Volume += D * FRutMap::DepthUnitM * RutCellM * RutCellM;

@@ -8,6 +8,7 @@
 #include <fcntl.h>
 #include <filesystem>
 #include <fstream>
+#include <new>
 #include <sstream>
 #include <sys/file.h>
 #include <sys/stat.h>
@@ -88,22 +89,64 @@ int TakeLock(const std::string& Path, double WaitS, std::string& Error)
 }
 } // namespace
 
-std::optional<std::string> ReadWholeFile(const std::string& Path, std::string& Error)
+std::optional<std::string> ReadWholeFile(const std::string& Path, std::string& Error, size_t MaxBytes)
 {
+    std::error_code Ec;
+    const auto Status = std::filesystem::status(Path, Ec);
+    if (std::filesystem::is_directory(Status))
+    {
+        Error = Path + ": is a folder, not a file";
+        return std::nullopt;
+    }
     std::ifstream In(Path, std::ios::binary);
     if (!In)
     {
         Error = Path + ": cannot open: " + std::strerror(errno);
         return std::nullopt;
     }
-    std::ostringstream Buffer;
-    Buffer << In.rdbuf();
-    if (In.bad())
+    const bool bRegular = std::filesystem::is_regular_file(Status);
+    const uintmax_t Size = bRegular ? std::filesystem::file_size(Path, Ec) : 0;
+    auto TooLarge = [&](const std::string& What) {
+        Error = Path + ": " + What + ", more than the limit of " + std::to_string(MaxBytes) +
+                " bytes for this file (refused; Docs/Config.md, \"Limits\")";
+        return std::nullopt;
+    };
+    if (bRegular && !Ec && Size > MaxBytes)
+        return TooLarge(std::to_string(Size) + " bytes");
+    std::string Out;
+    try
     {
-        Error = Path + ": read error";
+        if (bRegular && !Ec)
+            Out.reserve(static_cast<size_t>(Size));
+        std::vector<char> Buffer(size_t(1) << 16);
+        while (In.read(Buffer.data(), static_cast<std::streamsize>(Buffer.size())) || In.gcount() > 0)
+        {
+            const size_t Got = static_cast<size_t>(In.gcount());
+            if (Out.size() + Got > MaxBytes)
+                return TooLarge(bRegular ? "it grew while read" : "not a regular file and still not at its end (a "
+                                                                  "device such as /dev/zero, or a FIFO)");
+            Out.append(Buffer.data(), Got);
+        }
+    }
+    catch (const std::bad_alloc&)
+    {
+        Error = Path + ": out of memory while reading it (" +
+                (bRegular ? std::to_string(Size) + " bytes" : std::string("a device or a FIFO")) +
+                "): the process may use too little memory for it; the file itself was not judged";
         return std::nullopt;
     }
-    return Buffer.str();
+    if (In.bad())
+    {
+        Error = Path + ": read error: " + std::strerror(errno);
+        return std::nullopt;
+    }
+    if (bRegular && !Ec && Out.size() != Size)
+    {
+        Error = Path + ": short read: " + std::to_string(Out.size()) + " of its " + std::to_string(Size) +
+                " bytes (did it change while it was read?)";
+        return std::nullopt;
+    }
+    return Out;
 }
 
 std::string AtomicTempPattern(const std::string& Path)

@@ -123,6 +123,12 @@ inline constexpr double MinInflationPa = 20e3;
 /// The smallest pitch inertia [kg m^2] whose chassis step at DtS is stable for the vehicle's wheel rates and
 /// dampers, with a margin of 2 (derivation at the definition). The loader refuses a smaller one at 1/120 s.
 double MinStablePitchInertiaKgM2(const FVehicleParameters& Vehicle, double DtS);
+/// The most a wheel's spring (the suspension in series with the tyre) may be compressed by the wheel's static load
+/// [m]: a softer one cannot carry the vehicle (its loads no longer sum to the weight; Docs/Config.md, "Limits").
+inline constexpr double MaxStaticCompressionM = 0.5;
+/// Why the vehicle's suspension rates cannot carry it (a wheel's static compression beyond MaxStaticCompressionM),
+/// with the smallest rate that can; nullopt when they can.
+std::optional<std::string> SuspensionCarryProblem(const FVehicleParameters& Vehicle);
 
 /// The result of a load: a config, or the list of every error found.
 struct FConfigResult

@@ -1,13 +1,22 @@
 // AcresFileIO.h: reading whole files and writing them atomically (temporary file, flush, fsync, rename).
 #pragma once
 
+#include <cstddef>
 #include <optional>
 #include <string>
 
 namespace Acres
 {
-/// The whole file, or nullopt with a message in Error ("PATH: cannot open: REASON").
-std::optional<std::string> ReadWholeFile(const std::string& Path, std::string& Error);
+/// The size limits of the files read whole (Docs/Config.md, "Limits"): a JSON file (a configuration, a map's
+/// JSON, a sweep spec), and any other file (a farm state, a map raster).
+inline constexpr size_t MaxJsonFileBytes = size_t(16) << 20;
+inline constexpr size_t MaxReadFileBytes = size_t(256) << 20;
+
+/// The whole file, or nullopt with a message in Error ("PATH: cannot open: REASON"). A file over MaxBytes is
+/// refused before it is read (a regular file by its size; a device or a FIFO, such as /dev/zero, after MaxBytes);
+/// a folder is refused; an allocation failure and a short read are reported as what they are.
+std::optional<std::string> ReadWholeFile(const std::string& Path, std::string& Error,
+                                         size_t MaxBytes = MaxReadFileBytes);
 
 /// Writes Contents to Path so that a crash at any point leaves either the old file or the new one:
 ///   - the target must be a regular file or not exist yet (a FIFO, a device, a folder or a symlink to one of those

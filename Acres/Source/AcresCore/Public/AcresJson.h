@@ -4,13 +4,19 @@
 //     later recursion (type checks, dump) can overflow the stack;
 //   - a key twice in one object is refused (nlohmann keeps the last one silently);
 //   - anything after the value (garbage, a NUL) is refused;
+//   - a number that is not zero but reads as 0 (1e-400: below the smallest double) is refused, so that no value
+//     turns into the "0: none" of a key by underflow;
 //   - messages quote a value by ShortJson, never in full.
 #pragma once
 
+#include <charconv>
 #include <cstddef>
+#include <optional>
+#include <algorithm>
 #include <set>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 namespace Acres
@@ -41,6 +47,62 @@ std::string ShortJson(const JsonT& V)
     if (Text.size() > ShortJsonChars)
         Text = Text.substr(0, ShortJsonChars - 3) + "...";
     return Text;
+}
+
+/// True when Token (a number as written) is not zero but reads as 0: below the smallest double (1e-400). The
+/// parse is locale-free (std::from_chars).
+inline bool ReadsAsZeroButIsNot(std::string_view Token)
+{
+    const size_t Exponent = Token.find_first_of("eE");
+    bool bNonZeroDigit = false;
+    for (size_t I = 0; I < std::min(Exponent, Token.size()); ++I)
+        bNonZeroDigit = bNonZeroDigit || (Token[I] >= '1' && Token[I] <= '9');
+    if (!bNonZeroDigit)
+        return false;
+    double V = 1.0;
+    const auto [Ptr, Ec] = std::from_chars(Token.data(), Token.data() + Token.size(), V);
+    (void)Ptr;
+    if (Ec == std::errc())
+        return V == 0.0;
+    if (Ec != std::errc::result_out_of_range)
+        return false;
+    // Out of range: an underflow has a negative exponent, or (without one) only zeros before the point.
+    if (Exponent != std::string_view::npos)
+        return Exponent + 1 < Token.size() && Token[Exponent + 1] == '-';
+    const std::string_view Digits = Token.substr(Token[0] == '-' ? 1 : 0);
+    return Digits.size() > 1 && Digits[0] == '0' && Digits[1] == '.';
+}
+
+/// The first number of a JSON text that is not zero but reads as 0 (underflow), as written, with its offset.
+inline std::optional<std::pair<std::string, size_t>> FirstUnderflowingNumber(std::string_view Text)
+{
+    bool bString = false;
+    for (size_t I = 0; I < Text.size(); ++I)
+    {
+        const char C = Text[I];
+        if (bString)
+        {
+            if (C == '\\')
+                ++I;
+            else if (C == '"')
+                bString = false;
+            continue;
+        }
+        if (C == '"')
+        {
+            bString = true;
+            continue;
+        }
+        if (C != '-' && (C < '0' || C > '9'))
+            continue;
+        size_t End = I;
+        while (End < Text.size() && (std::string_view("0123456789+-.eE").find(Text[End]) != std::string_view::npos))
+            ++End;
+        if (ReadsAsZeroButIsNot(Text.substr(I, End - I)))
+            return std::make_pair(std::string(Text.substr(I, std::min<size_t>(End - I, ShortJsonChars))), I);
+        I = End - 1;
+    }
+    return std::nullopt;
 }
 
 /// Parses Text into Out by the rules above. False with "FILE: REASON" in Error.
@@ -101,6 +163,12 @@ bool ParseJsonStrict(std::string_view Text, const std::string& FileName, JsonT& 
     if (!Problem.empty() || Out.is_discarded())
     {
         Error = FileName + ": not valid JSON: " + (Problem.empty() ? std::string("refused") : Problem);
+        return false;
+    }
+    if (const auto Tiny = FirstUnderflowingNumber(Text))
+    {
+        Error = FileName + ": the number " + Tiny->first + " at offset " + std::to_string(Tiny->second) +
+                " is not zero but reads as 0 (below the smallest double, 4.9e-324): refused (write 0 for zero)";
         return false;
     }
     return true;

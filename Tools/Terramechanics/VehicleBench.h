@@ -150,6 +150,7 @@ struct FDrawbarPoint
     bool bHeld = false;
     std::string NotHeld;
     double AskedSpeedMS = 0;            ///< [m/s] set-slip: the set speed; set-pull: the CVT's or the gear's (GearSpeedMS)
+    int LoadsSumToWeight = -1;          ///< 1: the axle loads sum to the weight on the grade within 1 %, 0: not, -1: unchecked
 };
 
 /// Why a point is not held, or "" when it is (Docs/TestStand.md, "Held"): not steady, below half the asked speed, or

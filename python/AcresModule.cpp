@@ -345,8 +345,12 @@ PYBIND11_MODULE(acres, M)
             if (!C)
                 Fail(fmt::format("unknown soil class '{}'; valid classes: {}", Cls, SoilClassIdList()));
             return Checked([&] {
-                return FromJson(Tools::SoilStateJson(
-                    Cli::CheckedSoilState(*C, Theta, Se, DensityMgM3, Wetness, RootCohesionPa)));
+                Cli::FSoilClamps Clamps;
+                nlohmann::json J = Tools::SoilStateJson(
+                    Cli::CheckedSoilState(*C, Theta, Se, DensityMgM3, Wetness, RootCohesionPa, &Clamps));
+                J["se_clamped"] = Clamps.bSe; // as soil-state --json
+                J["density_clamped"] = Clamps.bDensity;
+                return FromJson(J);
             });
         },
         "cls"_a, "theta"_a = py::none(), "density_mg_m3"_a = py::none(), "wetness"_a = 0.0,

@@ -64,6 +64,7 @@ if(ACRES_BUILD_TESTS)
     Tests/VehicleBenchTests.cpp
     Tests/LegacySoilLimitTests.cpp
     Tests/MenuSoilTests.cpp
+    Tests/OptionChecksTests.cpp
     Tests/RainContinuityTests.cpp
     Tests/SoilLibraryFileTests.cpp
     Tests/VerificationFigureTests.cpp

@@ -3,6 +3,7 @@
 #include "AcresConfig.h"
 #include "Commands/Commands.h"
 
+#include <algorithm>
 #include <cmath>
 #include <fmt/core.h>
 
@@ -17,7 +18,22 @@ std::string Shown(double V)
         return "not a number";
     if (std::isinf(V))
         return V > 0 ? "infinite" : "minus infinite";
-    return fmt::format("{:.6g}", V);
+    return fmt::format("{}", V); // the shortest text that reads back as V
+}
+
+// A bound beside a value: with 4 significant digits, or as many more as it takes to tell the two apart (a bound of
+// 0.430188679 beside 0.430189 prints 0.4301887, not 0.4302).
+std::string ShownApart(double Bound, double Value, int FromDigits = 4)
+{
+    if (!std::isfinite(Value))
+        return fmt::format("{:.{}g}", Bound, FromDigits);
+    for (int Digits = FromDigits; Digits < 17; ++Digits)
+    {
+        const std::string B = fmt::format("{:.{}g}", Bound, Digits);
+        if (B != fmt::format("{:.{}g}", Value, Digits) || Bound == Value)
+            return B;
+    }
+    return Shown(Bound);
 }
 } // namespace
 
@@ -25,8 +41,9 @@ double CheckOption(const std::string& Name, double Value, double Min, double Max
                    const std::string& Why, double EdgeShare)
 {
     if (!std::isfinite(Value) || Value < Min || Value > Max)
-        throw FUsageError(fmt::format("{} = {}: must be a finite number in {} .. {}{}{}", Name, Shown(Value), Shown(Min),
-                                      Shown(Max), Unit.empty() ? "" : " " + Unit, Why.empty() ? "" : " (" + Why + ")"));
+        throw FUsageError(fmt::format("{} = {}: must be a finite number in {} .. {}{}{}", Name, Shown(Value),
+                                      ShownApart(Min, Value, 6), ShownApart(Max, Value, 6),
+                                      Unit.empty() ? "" : " " + Unit, Why.empty() ? "" : " (" + Why + ")"));
     const double Edge = EdgeShare * (Max - Min);
     // A lower bound of 0 (a load, a rate) is no edge of plausibility: nothing warns near it.
     if (EdgeShare > 0.0 && ((Min != 0.0 && Value < Min + Edge) || Value > Max - Edge))
@@ -35,18 +52,48 @@ double CheckOption(const std::string& Name, double Value, double Min, double Max
     return Value;
 }
 
-double CheckTheta(const std::string& Name, double Theta, const FSoilClass& Class, double DensityKgM3)
+FSoilClamps CheckTheta(const std::string& Name, double Theta, const FSoilClass& Class, double DensityKgM3)
 {
-    const double Residual = Class.ThetaResidual;
-    const double Saturated = SaturatedThetaAtDensity(Class, DensityKgM3);
-    if (!std::isfinite(Theta) || Theta < Residual || Theta > Saturated)
-        throw FUsageError(fmt::format("{} = {}: must be in {:.4f} .. {:.4f} m^3/m^3 for {} at {:.3f} Mg/m^3 (from the "
-                                      "residual to the saturated water content)",
-                                      Name, Shown(Theta), Residual, Saturated, Class.Id, DensityKgM3 / 1000.0));
-    if (Theta < Residual + 0.005 || Theta > Saturated - 0.005)
-        fmt::print(stderr, "terramechanics: warning: {} = {} is at the edge of {:.4f} .. {:.4f} m^3/m^3 ({} at {:.3f} Mg/m^3)\n",
-                   Name, Shown(Theta), Residual, Saturated, Class.Id, DensityKgM3 / 1000.0);
-    return Theta;
+    if (!std::isfinite(Theta) || Theta < 0.0 || Theta > 1.0)
+        throw FUsageError(fmt::format("{} = {}: must be a finite water content in 0 .. 1 m^3/m^3", Name, Shown(Theta)));
+    FSoilClamps Clamps;
+    Clamps.bDensity = CheckDensity("--density", DensityKgM3, Class);
+    // The spec's S_e = clamp((theta - theta_r) / (theta_s(rho) - theta_r), 0.001, 1) at the clamped density.
+    const double Rho = std::clamp(DensityKgM3, 0.7 * Class.LooseDensityKgM3, Class.MaxDensityKgM3);
+    const double Residual = Class.ThetaResidual, Saturated = SaturatedThetaAtDensity(Class, Rho);
+    const double Low = Residual + 0.001 * (Saturated - Residual);
+    const double RawSe = (Theta - Residual) / (Saturated - Residual);
+    if (RawSe > 1.0 || RawSe < 0.001)
+    {
+        Clamps.bSe = true;
+        const double Bound = RawSe > 1.0 ? Saturated : Low;
+        fmt::print(stderr,
+                   "terramechanics: note: {} = {} is {} {} = {} m^3/m^3 of {} at {} Mg/m^3: the spec clamps S_e to "
+                   "{} (Soil State), so the state is that of theta = {}\n",
+                   Name, Shown(Theta), RawSe > 1.0 ? "above" : "below",
+                   RawSe > 1.0 ? "the saturated water content theta_s(rho)" : "theta_r + 0.001 (theta_s - theta_r)",
+                   ShownApart(Bound, Theta), Class.Id, Shown(Rho / 1000.0), RawSe > 1.0 ? "1" : "0.001",
+                   ShownApart(Bound, Theta));
+    }
+    return Clamps;
+}
+
+bool CheckDensity(const std::string& Name, double DensityKgM3, const FSoilClass& Class)
+{
+    if (!std::isfinite(DensityKgM3) || DensityKgM3 <= 0.0)
+        throw FUsageError(fmt::format("{} = {}: must be a finite dry density above 0 Mg/m^3", Name,
+                                      Shown(DensityKgM3 / 1000.0)));
+    const double Low = 0.7 * Class.LooseDensityKgM3, High = Class.MaxDensityKgM3;
+    if (DensityKgM3 >= Low && DensityKgM3 <= High)
+        return false;
+    const double Bound = DensityKgM3 < Low ? Low : High;
+    fmt::print(stderr,
+               "terramechanics: note: {} = {} Mg/m^3 is {} the density range of {}, {} .. {} Mg/m^3 (0.7 rho_l .. "
+               "rho_m): the spec clamps the density to {} Mg/m^3 (Soil State)\n",
+               Name, Shown(DensityKgM3 / 1000.0), DensityKgM3 < Low ? "below" : "above", Class.Id,
+               ShownApart(Low / 1000.0, DensityKgM3 / 1000.0), ShownApart(High / 1000.0, DensityKgM3 / 1000.0),
+               ShownApart(Bound / 1000.0, DensityKgM3 / 1000.0));
+    return true;
 }
 
 double CheckWheelLoad(const std::string& Name, double LoadN, double WeightN, const std::string& Vehicle)
@@ -93,7 +140,8 @@ double ParseStepS(const std::string& Option, const std::string& Text)
     return Value;
 }
 FSoilState CheckedSoilState(const FSoilClass& Class, std::optional<double> Theta, std::optional<double> Se,
-                            std::optional<double> DensityMgM3, double Wetness, double RootCohesionPa)
+                            std::optional<double> DensityMgM3, double Wetness, double RootCohesionPa,
+                            FSoilClamps* Clamps)
 {
     if (!Theta && !Se)
         throw FUsageError("soil-state needs --theta X or --se X");
@@ -104,11 +152,22 @@ FSoilState CheckedSoilState(const FSoilClass& Class, std::optional<double> Theta
         throw FUsageError(fmt::format("--se = {}: must be a finite effective saturation in 0 .. 1", Shown(*Se)));
     CheckOption("--wetness", Wetness, 0.0, 1.0, "");
     CheckOption("--root-cohesion-pa", RootCohesionPa, 0.0, 50000.0, "Pa");
+    FSoilClamps Done;
+    if (Theta)
+        Done = CheckTheta("--theta", *Theta, Class, Rho); // the spec's clamps, with a note
+    else
+    {
+        Done.bDensity = CheckDensity("--density", Rho, Class);
+        Done.bSe = *Se < 0.001;
+        if (Done.bSe)
+            fmt::print(stderr, "terramechanics: note: --se = {} is below 0.001: the spec clamps S_e to 0.001 (Soil "
+                               "State)\n", Shown(*Se));
+    }
     const double T = Theta ? *Theta : ThetaAtSaturation(Class, *Se, Rho);
     if (auto Error = CheckSoilInputs(T, Rho, Wetness, RootCohesionPa))
         throw FUsageError(*Error);
-    if (Theta)
-        CheckTheta("--theta", T, Class, Rho); // plausibility: residual .. saturated
+    if (Clamps)
+        *Clamps = Done;
     return SoilStateAt(Class, T, Rho, Wetness, RootCohesionPa);
 }
 } // namespace Acres::Cli

@@ -57,7 +57,14 @@ int main(int Argc, char** Argv)
                 return 2;
             }
             std::string Error;
-            if (!Acres::WriteFileAtomic(Argv[I + 1], Acres::Tools::SoilLibraryText(), Error))
+            // The spec's path (the staged plugin's Acres/Content/Simulation/) may not exist yet: create its folder.
+            const std::filesystem::path Parent = std::filesystem::path(Argv[I + 1]).parent_path();
+            std::error_code Made;
+            if (!Parent.empty())
+                std::filesystem::create_directories(Parent, Made);
+            if (Made)
+                Error = Parent.string() + ": cannot create the folder (" + Made.message() + ")";
+            if (Made || !Acres::WriteFileAtomic(Argv[I + 1], Acres::Tools::SoilLibraryText(), Error))
             {
                 std::fprintf(stderr, "physics_tests: %s\n", Error.c_str());
                 return 1;

@@ -152,9 +152,14 @@ def test_bad_arguments_raise_value_error_with_the_cli_message():
     with pytest.raises(ValueError) as e:
         acres.soil_state("loam", 0.2, wetness=3)
     assert str(e.value) == cli_error("soil-state", "--class", "loam", "--theta", "0.2", "--wetness", "3")
-    with pytest.raises(ValueError) as e:  # above the class's saturation (issue 15, plausibility)
-        acres.soil_state("loam", 0.9)
-    assert str(e.value) == cli_error("soil-state", "--class", "loam", "--theta", "0.9")
+    with pytest.raises(ValueError) as e:  # above 1: no water content (issue 23: only this is refused)
+        acres.soil_state("loam", 1.5)
+    assert str(e.value) == cli_error("soil-state", "--class", "loam", "--theta", "1.5")
+    # above theta_s(rho): the spec clamps S_e to 1 and says so (issue 23)
+    wet = acres.soil_state("loam", 0.9)
+    assert wet["se_clamped"] is True and wet["se"] == 1.0 and wet["density_clamped"] is False
+    assert acres.soil_state("loam", 0.2)["se_clamped"] is False
+    assert acres.soil_state("loam", 0.2, density_mg_m3=2.0)["density_clamped"] is True
     with pytest.raises(ValueError) as e:
         acres.tyre("loam", 0.2, 1000, radius_m=0.8, width_m=0, inflation_kpa=80)
     assert str(e.value) == cli_error("tyre", "--class", "loam", "--theta", "0.2", "--load-n", "1000",

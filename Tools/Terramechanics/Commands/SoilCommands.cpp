@@ -58,14 +58,18 @@ void AddSoilOptions(CLI::App* Sub, FSoilArgs& A, bool bWithWater)
 int RunSoilState(const FSoilArgs& A)
 {
     const FSoilClass& C = RequireClass(A.ClassId, "soil-state");
-    const FSoilState S = CheckedSoilState(C, A.Theta, A.Se, A.DensityMgM3, A.Wetness, A.RootCohesionPa);
+    FSoilClamps Clamps;
+    const FSoilState S = CheckedSoilState(C, A.Theta, A.Se, A.DensityMgM3, A.Wetness, A.RootCohesionPa, &Clamps);
+    nlohmann::json J = Tools::SoilStateJson(S);
+    J["se_clamped"] = Clamps.bSe;           // the spec's S_e clamp [0.001, 1] acted (a note on stderr)
+    J["density_clamped"] = Clamps.bDensity; // the density clamp 0.7 rho_l .. rho_m acted
     auto Files = [&] {
         if (!A.Csv.empty())
-            WriteOutput(A.Csv, JsonObjectCsv(Tools::SoilStateJson(S)), A.bJson ? stderr : stdout);
+            WriteOutput(A.Csv, JsonObjectCsv(J), A.bJson ? stderr : stdout);
     };
     if (A.bJson)
     {
-        fmt::print("{}\n", Tools::SoilStateJson(S).dump(2));
+        fmt::print("{}\n", J.dump(2));
         Files();
         return 0;
     }
@@ -74,8 +78,8 @@ int RunSoilState(const FSoilArgs& A)
         fmt::print("  {:<36} {:>12.{}f} {}\n", Name, V, Dec, Unit);
     };
     Row("water content theta", S.Theta, "m^3/m^3", 4);
-    Row("effective saturation S_e", S.EffectiveSaturation, "-", 3);
-    Row("dry density rho", S.DensityKgM3 / 1000.0, "Mg/m^3", 3);
+    Row("effective saturation S_e", S.EffectiveSaturation, Clamps.bSe ? "- (clamped)" : "-", 3);
+    Row("dry density rho", S.DensityKgM3 / 1000.0, Clamps.bDensity ? "Mg/m^3 (clamped)" : "Mg/m^3", 3);
     Row("density position P", S.DensityPosition, "-", 3);
     Row("looseness Lambda", S.Looseness, "-", 3);
     Row("saturated water content theta_s(rho)", S.ThetaSaturated, "m^3/m^3", 4);

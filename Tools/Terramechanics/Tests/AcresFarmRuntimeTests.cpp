@@ -3,10 +3,12 @@
 #include "AcresFarmRuntime.h"
 #include "AcresFileIO.h"
 #include "AcresRutMap.h"
+#include "AcresSimModel.h"
 #include "TestSupport.h"
 
 #include <cmath>
 #include <csignal>
+#include <cstring>
 #include <filesystem>
 #include <gtest/gtest.h>
 #include <sys/wait.h>
@@ -135,6 +137,29 @@ TEST(SoilWater, RainInfiltrationPondingDrainageEvaporation)
     EXPECT_LT(H.Sample(36, 10, nullptr, 0.0).WaterDepthM, 1e-12);
 }
 
+TEST(SoilWater, InfiltrationAtItsCapacityAndTheCompactionFactor)
+{
+    // Infiltration capacity K_s (1 + 2 (1 - S_e)) (1 - 0.8 c) (Docs/SoilWater.md), c the compaction of the cell.
+    // Silt loam at theta 0.15, theta_s(rho_f) = 0.430189: S_e = 0.083 / 0.363189 = 0.22853, factor 2.54294; K_s 6.5
+    // mm/h = 1.80556e-6 m/s: 4.5914e-6 m/s, 60 s into the 0.3 m layer: +9.183e-4. A fully compacted cell takes 0.2 of it.
+    FAcresFarmRuntime F;
+    FFarmLayout L;
+    L.Width = L.Height = 10;
+    L.ClassAt = [](double, double) -> const FSoilClass* { return &Silt(); };
+    L.InitialThetaAt = [](double, double) { return 0.15; };
+    L.TrafficCompactionAt = [](double X, double) { return X < 20.0 ? 1.0 : 0.0; };
+    std::string Error;
+    ASSERT_TRUE(F.Init(L, Error)) << Error;
+    F.AddPondM(10.0, 10.0, 0.01);
+    F.AddPondM(30.0, 10.0, 0.01);
+    F.Advance(60.0, {0.0, 0.0});
+    const double Open = F.CellTheta(7, 2) - 0.15, Compacted = F.CellTheta(2, 2) - 0.15;
+    EXPECT_NEAR(Open, 9.183e-4, 5e-7);
+    EXPECT_NEAR(Compacted / Open, 0.2, 1e-4);
+    // The water left the pond: 60 s x 4.5914e-6 m/s x 16 m^2.
+    EXPECT_NEAR(0.16 - F.CellPondM3(7, 2), 60.0 * 4.5914e-6 * 16.0, 1e-7);
+}
+
 // ---- Saves ----------------------------------------------------------------------------------------------------------
 
 TEST(FarmSave, RoundTripIsBitExact)
@@ -191,6 +216,35 @@ TEST(FarmSave, TruncatedCorruptOrForeignFilesAreRefusedAndTheStateIsKept)
     // A missing file.
     EXPECT_FALSE(G.Load("/nonexistent/farm.sav", Error));
     EXPECT_NE(Error.find("/nonexistent/farm.sav: cannot open"), std::string::npos);
+}
+
+TEST(FarmSave, RutChunksOutOfKeyOrderAreRefused)
+{
+    // A save is canonical: its rut chunks in ascending key order. Two chunks swapped (the checksum made right again)
+    // are refused with the reason, and the state is kept.
+    FAcresFarmRuntime F = SmallFarm(0.22);
+    F.Wheel(2.0, 2.0, 0.0, 0.2, 0.3, 0.6, 0.03);
+    F.Wheel(30.0, 30.0, 0.0, 0.2, 0.3, 0.6, 0.03);
+    std::string Bytes = F.Serialize();
+    // Header 32 bytes; payload: 3 f64, 2 u32, u64, 3 x 100 f32, then the chunk count and the chunks of 552 bytes.
+    const size_t CountAt = 32 + 40 + 3 * 100 * 4, ChunkBytes = 8 + 256 * 2 + 32;
+    uint64_t Count = 0;
+    std::memcpy(&Count, Bytes.data() + CountAt, 8);
+    ASSERT_EQ(Count, 2u);
+    std::string Swapped = Bytes;
+    const size_t First = CountAt + 8;
+    Swapped.replace(First, ChunkBytes, Bytes, First + ChunkBytes, ChunkBytes);
+    Swapped.replace(First + ChunkBytes, ChunkBytes, Bytes, First, ChunkBytes);
+    const uint64_t Sum = Fnv1a(Swapped.data() + 32, Swapped.size() - 32);
+    std::memcpy(Swapped.data() + 24, &Sum, 8);
+    FAcresFarmRuntime G = SmallFarm(0.30);
+    const uint64_t Before = G.Hash();
+    std::string Error;
+    EXPECT_FALSE(G.Deserialize(Swapped, "farm.sav", Error));
+    EXPECT_NE(Error.find("not in key order"), std::string::npos) << Error;
+    EXPECT_EQ(G.Hash(), Before);
+    // The same bytes in order load (the test's offsets are those of the format).
+    EXPECT_TRUE(G.Deserialize(Bytes, "farm.sav", Error)) << Error;
 }
 
 TEST(FarmSave, ACrashInTheMiddleOfASaveLeavesTheLastGoodStateLoadable)

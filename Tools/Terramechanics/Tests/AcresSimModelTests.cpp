@@ -70,3 +70,17 @@ TEST(SimModel, SlipAngleHasTheSpeedFloor)
     EXPECT_DOUBLE_EQ(SlipAngle(0.0, 5.0), 0.0);
     EXPECT_NEAR(SlipAngle(1e9, 0.0), Pi / 2.0, 1e-9);     // bounded by pi / 2
 }
+
+// Issue 25: the slip laws at hand values, their floor where it acts.
+TEST(SlipLaws, SlipAndSlipAngleAtHandValues)
+{
+    // Slip: (w r - v) / max(0.2, |w r|, |v|); the floor acts below 0.2 m/s.
+    EXPECT_DOUBLE_EQ(Slip(2.0, 1.0), 0.5);
+    EXPECT_DOUBLE_EQ(Slip(0.1, 0.0), 0.5);
+    EXPECT_DOUBLE_EQ(Slip(0.0, 1.0), -1.0);
+    EXPECT_DOUBLE_EQ(SlipAndSlope(2.0, 1.0, 1.0).Slope, 1.0 / 2.0 - 1.0 / 4.0); // d/dx (x - 1) / x = 1 / x^2
+    EXPECT_DOUBLE_EQ(SlipAndSlope(0.1, 0.0, 1.0).Slope, 5.0);                   // 1 / 0.2 under the floor
+    // Slip angle: atan2(0.1, max(0.2, 0)) = 0.46365 rad under the floor; atan(0.1 / 0.5) = 0.19740 rad above it.
+    EXPECT_NEAR(SlipAngle(0.1, 0.0), 0.46365, 5e-6);
+    EXPECT_NEAR(SlipAngle(0.1, -0.5), 0.19740, 5e-6);
+}

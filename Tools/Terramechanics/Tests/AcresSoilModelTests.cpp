@@ -134,6 +134,41 @@ TEST(SoilLaws, LuLikosAndWrothWood)
     EXPECT_DOUBLE_EQ(WrothWoodUndrainedStrengthPa(-0.5, 1.0, 2000.0), 172e3);
 }
 
+TEST(SoilLaws, MualemConductivity)
+{
+    // Mualem (1976) with van Genuchten's m = 1 - 1/n: K = K_s sqrt(S_e) (1 - (1 - S_e^(1/m))^m)^2. At n = 2 (m = 0.5),
+    // S_e = 0.5: sqrt(0.5) (1 - sqrt(0.75))^2 = 0.70711 x 0.017949 = 0.012692 of K_s.
+    EXPECT_NEAR(MualemConductivityMS(0.5, 1.0, 2.0), 0.012692, 5e-7);
+    // Silt loam (n 1.41), S_e 0.8: m = 0.29078, 0.8^(1/m) = 0.46422, (1 - 0.46422)^m = 0.83405,
+    // sqrt(0.8) (0.16595)^2 = 0.024631 of K_s.
+    EXPECT_NEAR(MualemConductivityMS(0.8, 1.0, 1.41), 0.024631, 5e-6);
+    EXPECT_DOUBLE_EQ(MualemConductivityMS(1.0, 2e-6, 1.41), 2e-6); // saturated: K_s
+    EXPECT_DOUBLE_EQ(MualemConductivityMS(0.0, 2e-6, 1.41), 0.0);
+    EXPECT_DOUBLE_EQ(MualemConductivityMS(1.5, 2e-6, 1.41), 2e-6); // S_e clamped to 0 .. 1
+}
+
+TEST(SoilLaws, EffectiveSaturationAndRelaxationLengthWithTheirClamps)
+{
+    // S_e = clamp((theta - theta_r) / (theta_s - theta_r), 0.001, 1) (spec, Soil State): one definition.
+    EXPECT_DOUBLE_EQ(EffectiveSaturation(0.245, 0.06, 0.43), 0.5);
+    EXPECT_DOUBLE_EQ(EffectiveSaturation(0.50, 0.06, 0.43), 1.0);   // above theta_s
+    EXPECT_DOUBLE_EQ(EffectiveSaturation(0.06, 0.06, 0.43), 0.001); // at theta_r: the floor acts
+    EXPECT_DOUBLE_EQ(EffectiveSaturation(0.0, 0.06, 0.43), 0.001);
+    // The soil state uses it: silt loam at 1.45 Mg/m^3, theta_s = 0.43019: theta 0.5 is S_e 1, theta_r is 0.001.
+    const FSoilClass& C = *FindSoilClass("silt_loam");
+    EXPECT_DOUBLE_EQ(SoilStateAt(C, 0.5, 1450.0).EffectiveSaturation, 1.0);
+    EXPECT_DOUBLE_EQ(SoilStateAt(C, 0.067, 1450.0).EffectiveSaturation, 0.001);
+    EXPECT_NEAR(SoilStateAt(C, 0.25, 1450.0).EffectiveSaturation, (0.25 - 0.067) / (0.430188679 - 0.067), 1e-9);
+    // theta_s(rho) = max(theta_r + 0.02, min(theta_s, 0.95 (1 - rho / 2.65))): 0.43019 at 1.45; the class's 0.45
+    // below 1.3 Mg/m^3 (0.95 x (1 - 1.2/2.65) = 0.5198); theta_r + 0.02 at 2.6 Mg/m^3.
+    EXPECT_NEAR(SaturatedThetaAtDensity(C, 1450.0), 0.430188679, 1e-9);
+    EXPECT_DOUBLE_EQ(SaturatedThetaAtDensity(C, 1200.0), 0.45);
+    EXPECT_DOUBLE_EQ(SaturatedThetaAtDensity(C, 2600.0), 0.067 + 0.02);
+    // h_r = max(0.05, l / 2).
+    EXPECT_DOUBLE_EQ(RelaxationLengthOf(0.6), 0.3);
+    EXPECT_DOUBLE_EQ(RelaxationLengthOf(0.04), 0.05); // the floor acts
+}
+
 TEST(SoilLaws, ConeIndexReference)
 {
     // CI_ref at the firm density and S_e 0.6 (spec, "Cone Index"), for every class.
@@ -403,6 +438,16 @@ TEST(SoilState, BadInputHasDocumentedBehaviour)
     EXPECT_NE(Root->find("root_cohesion_pa"), std::string::npos);
     EXPECT_NE(Root->find("0 .. 50000"), std::string::npos);
     EXPECT_TRUE(CheckSoilInputs(0.2, 1450.0, 1.5, 0.0).has_value());
+    // Issue 23: what the spec's clamps define is accepted (theta above theta_s(rho), a density above rho_m or the
+    // particle density); only theta outside 0 .. 1 and a density <= 0 are refused, with the value shown in full.
+    EXPECT_FALSE(CheckSoilInputs(0.45, 1450.0, 0.0, 0.0).has_value());
+    EXPECT_FALSE(CheckSoilInputs(0.001, 3000.0, 0.0, 0.0).has_value());
+    EXPECT_FALSE(CheckSoilInputs(1.0, 1.0, 0.0, 0.0).has_value());
+    const auto JustAbove = CheckSoilInputs(1.0000001, 1450.0, 0.0, 0.0);
+    ASSERT_TRUE(JustAbove.has_value());
+    EXPECT_NE(JustAbove->find("theta = 1.0000001:"), std::string::npos) << *JustAbove;
+    EXPECT_TRUE(CheckSoilInputs(0.2, 0.0, 0.0, 0.0).has_value());
+    EXPECT_TRUE(CheckSoilInputs(0.2, INFINITY, 0.0, 0.0).has_value());
 }
 
 

@@ -6,6 +6,7 @@
 #include "AcresVehicleModel.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstring>
 #include <gtest/gtest.h>
@@ -203,6 +204,82 @@ TEST(Lateral, TargetRelaxationAndFrictionCircle)
     EXPECT_NEAR(LagSlip(0.0, 0.2, 0.3, 3.0, 0.1), 0.2 * (1.0 - std::exp(-1.0)), 1e-12);
 }
 
+// Issue 25: each law at a value worked out by hand (the digits below), its floors where they act.
+TEST(LawValues, ShearDisplacementJanosiHardAndTyreForceAtHandValues)
+{
+    // j+ = (j + dt (w r - v)) / (1 + dt max(|w r|, |v|, 0.2) / h_r): 0.01 x 0.1 / (1 + 0.01 x 1.1 / 0.2) = 9.4787e-4.
+    EXPECT_NEAR(ShearDisplacement(0.0, 1.1, 1.0, 0.2, 0.01), 9.4787e-4, 1e-8);
+    // The speed floor acts at w r = 0.05, v = 0: 0.0005 / (1 + 0.01 x 0.2 / 0.2) = 4.9505e-4 (4.9875e-4 without).
+    EXPECT_NEAR(ShearDisplacement(0.0, 0.05, 0.0, 0.2, 0.01), 4.9505e-4, 1e-8);
+    // The h_r floor of 0.05 m acts at h_r = 0.01 m: 0.1 x 10 / (1 + 0.1 x 10 / 0.05) = 1/21 = 0.047619 m (without
+    // it 1/101, clamped to 0.01 m); and the clamp holds j+ at +-h_r.
+    EXPECT_NEAR(ShearDisplacement(0.0, 10.0, 0.0, 0.01, 0.1), 0.047619, 5e-7);
+    EXPECT_NEAR(ShearDisplacement(0.0, -10.0, 0.0, 0.01, 0.1), -0.047619, 5e-7);
+    EXPECT_DOUBLE_EQ(ShearDisplacement(0.05, 10.0, 0.0, 0.01, 0.1), 0.05);
+    // Janosi-Hanamoto: 10 kN (1 - e^-2) = 8646.6 N at s_t = 0.2, l = 0.4 m, K = 0.02 m; slope 10 kN x 10 e^-2.
+    EXPECT_NEAR(JanosiForce(1e4, 0.2, 0.4, 0.02), 8646.6, 0.05);
+    EXPECT_NEAR(JanosiForce(1e4, -0.2, 0.4, 0.02), -8646.6, 0.05);
+    EXPECT_NEAR(JanosiForceAndSlope(1e4, 0.2, 0.4, 0.02).Slope, 13533.5, 0.05);
+    // Hard surface: 5 kN tanh(0.9) = 3581.5 N; slope 5 kN x 9 (1 - tanh^2 0.9) = 21911.3.
+    EXPECT_NEAR(HardSurfaceForceAtGrip(5000.0, 0.1, 9.0), 3581.5, 0.05);
+    EXPECT_NEAR(HardSurfaceForceAtGripAndSlope(5000.0, 0.1, 9.0).Slope, 21911.3, 0.05);
+    EXPECT_NEAR(HardSurfaceForce(0.5, 10000.0, 0.1, 9.0), 3581.5, 0.05);
+    // TyreForce: the law, then the friction circle; its slope is 0 where the circle holds it.
+    const FTyreForceInput Soil{EContactLaw::Soil, 1e4, 0.2, 0.4, 0.02, 9.0, 1e5};
+    EXPECT_NEAR(TyreForce(Soil), 8646.6, 0.05);
+    FTyreForceInput Held = Soil;
+    Held.LimitN = 3000.0;
+    EXPECT_DOUBLE_EQ(TyreForce(Held), 3000.0);
+    EXPECT_DOUBLE_EQ(TyreForceAndSlope(Held).Slope, 0.0);
+    Held.SlipT = -0.2;
+    EXPECT_DOUBLE_EQ(TyreForce(Held), -3000.0);
+    const FTyreForceInput Hard{EContactLaw::Hard, 5000.0, 0.1, 0.4, 0.02, 9.0, 1e5};
+    EXPECT_NEAR(TyreForce(Hard), 3581.5, 0.05);
+}
+
+TEST(LawValues, ResistanceLagAndLateralRelaxationWithTheirFloorsActing)
+{
+    // R_eff = R tanh(v / 0.1): 1000 N tanh(0.5) = 462.12 N at 0.05 m/s (761.59 N with a 0.05 m/s smoothing).
+    EXPECT_NEAR(EffectiveResistance(1000.0, 0.05, 1e6, 0.01), 462.12, 0.005);
+    EXPECT_NEAR(EffectiveResistance(1000.0, -0.05, 1e6, 0.01), -462.12, 0.005);
+    // The limit N_0 |v| / (g dt) acts for a light wheel: 100 N x 0.05 / (9.80665 x 0.01) = 50.986 N.
+    EXPECT_NEAR(EffectiveResistance(1000.0, 0.05, 100.0, 0.01), 50.986, 0.0005);
+    // The slip lag at standstill: T_s = 0.6 / max(0.3, 0) = 2 s; 0.5 (1 - e^-0.005) = 2.4938e-3 (8.33e-4 with a
+    // 0.1 m/s floor).
+    EXPECT_NEAR(LagSlip(0.0, 0.5, 0.6, 0.0, 0.01), 2.4938e-3, 1e-7);
+    // The contact-length floor 0.1 m: T_s = 0.1 / 0.3 s at l = 0.05 m: 0.5 (1 - e^-0.03) = 0.014777.
+    EXPECT_NEAR(LagSlip(0.0, 0.5, 0.05, 0.0, 0.01), 0.014777, 1e-6);
+    // Lateral relaxation at standstill: the speed floor 0.2 m/s still relaxes it: 1000 N (1 - e^-0.004) = 3.9920 N
+    // after 0.01 s with L_r = 0.5 m (0 without the floor).
+    EXPECT_NEAR(RelaxLateralForce(0.0, 1000.0, 0.0, 0.5, 0.01), 3.9920, 5e-5);
+    EXPECT_NEAR(RelaxLateralForce(0.0, 1000.0, 0.1, 0.5, 0.01), 3.9920, 5e-5);
+}
+
+TEST(LawValues, StandstillHoldRefusesWhereTheTyresWouldSlide)
+{
+    // Four braked wheels at rest, 10 kN each, on a slope pulling 8 kN: each holds 2 kN. With a friction-circle limit
+    // of 2.5 kN they hold; with 1.5 kN one cannot, and the hold is refused (the tyres slide).
+    std::array<FPreparedWheel, WheelCount> Wheels{};
+    std::array<FWheelState, WheelCount> States{};
+    for (FPreparedWheel& W : Wheels)
+        W.bContact = true, W.LoadN = 10000.0, W.LimitN = 2500.0;
+    const double Mass = 4000.0, Dt = 0.01;
+    const FStandstillHold H = StandstillHold(Wheels, States, 0.0, 8000.0, Mass, Dt);
+    ASSERT_TRUE(H.bHeld);
+    for (int I = 0; I < WheelCount; ++I)
+        EXPECT_DOUBLE_EQ(H.LongitudinalForceN[I], -2000.0) << I;
+    Wheels[RR].LimitN = 1500.0;
+    EXPECT_FALSE(StandstillHold(Wheels, States, 0.0, 8000.0, Mass, Dt).bHeld);
+    Wheels[RR].LimitN = 2500.0;
+    // The chassis' own speed is stopped too: 0.01 m/s x 4000 kg / 0.01 s = 4 kN more.
+    EXPECT_NEAR(StandstillHold(Wheels, States, 0.01, 0.0, Mass, Dt).LongitudinalForceN[FL], -1000.0, 1e-9);
+    // A turning wheel or a moving chassis: no hold.
+    States[FL].SpeedRadS = 0.1;
+    EXPECT_FALSE(StandstillHold(Wheels, States, 0.0, 8000.0, Mass, Dt).bHeld);
+    States[FL].SpeedRadS = 0.0;
+    EXPECT_FALSE(StandstillHold(Wheels, States, StandstillHoldSpeedMS, 0.0, Mass, Dt).bHeld);
+}
+
 TEST(WaterDragLaw, QuadraticDragOnTheWetFace)
 {
     const FVec2 F = WaterDrag({2.0, 0.0}, 0.65, 0.9051, 0.12, 1.1);
@@ -217,17 +294,28 @@ TEST(LegacySoil, FixedFootprintAndRollingCoefficient)
     const FLegacySoilParams P; // the defaults of the block soil
     const double R = 0.9051, B = 0.65, N = RearStaticLoadN;
     const FLegacyContact C = SoilContact(P, 0.245, N, R, B, 0.0, 0.35);
-    const double Delta = 0.5 * 0.2 * R;
-    EXPECT_DOUBLE_EQ(C.DeflectionM, Delta);
-    EXPECT_NEAR(C.ContactLengthM, 2.0 * std::sqrt(2 * R * Delta - Delta * Delta), 1e-12);
+    // Worked by hand from the spec's legacy equations (not from the code): delta = 0.5 d_r r = 9.051 cm;
+    // l = 2 sqrt(2 r delta - delta^2) = 0.7890 m; p = N / (b l) = 33.38 kPa; S_e = (0.245 - 0.06) / 0.37 = 0.5;
+    // k = (k_c / b + k_phi)(1 + (q_sat - 1) S_e) = 1.4215e6; z = (p / k)^(1/n) = 3.303 cm;
+    // f = 0.01 + b k z^(n+1) / ((n + 1) N) = 0.02993; psi = 13.99 kPa; H = A (c + (p + S_e psi) tan 28 deg) = 12549 N.
+    EXPECT_NEAR(C.DeflectionM, 0.09051, 5e-6);
+    EXPECT_NEAR(C.ContactLengthM, 0.7890, 5e-5);
+    EXPECT_NEAR(C.PressurePa, 33380.0, 5.0);
     EXPECT_NEAR(C.EffectiveSaturation, 0.5, 1e-12);
-    const double K = (20000.0 / B + 2e6) * (1.0 + (0.4 - 1.0) * 0.5);
-    EXPECT_NEAR(C.BekkerKPaM, K, 1e-6);
-    EXPECT_NEAR(C.SinkageM, std::pow(C.PressurePa / K, 1.0 / 1.1), 1e-12);
-    EXPECT_NEAR(C.RollingCoefficient, 0.01 + B * K * std::pow(C.SinkageM, 2.1) / (2.1 * N), 1e-12);
+    EXPECT_NEAR(C.BekkerKPaM, 1.4215e6, 50.0);
+    EXPECT_NEAR(C.SinkageM, 0.03303, 5e-6);
+    EXPECT_NEAR(C.RollingCoefficient, 0.02993, 5e-6);
+    EXPECT_NEAR(C.SuctionPa, 13990.0, 5.0);
+    EXPECT_NEAR(C.ShearCapacityN, 12549.0, 0.5);
+    // A rut of half the sinkage: the compaction work from z_r to z is the Bekker integral, so the soil part of f
+    // falls by z_r^(n+1) / z^(n+1): to 1 - 0.5^2.1 = 0.76674 of it.
+    const FLegacyContact Half = SoilContact(P, 0.245, N, R, B, 0.5 * C.SinkageM, 0.35);
+    EXPECT_NEAR((Half.RollingCoefficient - 0.01) / (C.RollingCoefficient - 0.01), 0.76674, 5e-6);
+    // The sinkage limit acts: z_max = 2 cm holds z there.
+    EXPECT_DOUBLE_EQ(SoilContact(P, 0.245, N, R, B, 0.0, 0.02).SinkageM, 0.02);
     // The suction is capped at psi_cap; a rut as deep as the sinkage removes the soil part.
-    EXPECT_LE(SoilContact(P, 0.07, N, R, B, 0.0, 0.35).SuctionPa, 100000.0);
+    EXPECT_DOUBLE_EQ(SoilContact(P, 0.07, N, R, B, 0.0, 0.35).SuctionPa, 100000.0); // the cap acts
     EXPECT_DOUBLE_EQ(SoilContact(P, 0.245, N, R, B, 1.0, 0.35).RollingCoefficient, 0.01);
-    // Steady-slip Janosi force.
-    EXPECT_NEAR(Longitudinal(C, 0.1, 0.025), C.ShearCapacityN * (1 - std::exp(-0.1 * C.ContactLengthM / 0.05)), 1e-9);
+    // Steady-slip Janosi force: 12549 N (1 - exp(-0.1 x 0.7890 / 0.05)) = 9958.9 N.
+    EXPECT_NEAR(Longitudinal(C, 0.1, 0.025), 9958.9, 0.5);
 }

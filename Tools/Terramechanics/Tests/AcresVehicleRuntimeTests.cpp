@@ -5,6 +5,7 @@
 #include "DriveHost.h"
 #include "TestSupport.h"
 
+#include <array>
 #include <cmath>
 #include <gtest/gtest.h>
 
@@ -321,12 +322,18 @@ TEST(VehicleRuntime, WaterDragOnASteeredWheelIsTheWholeVector)
         EXPECT_NEAR(Runtime.Applied[I].WaterDragN.X, Expected, 1e-9 * std::abs(Expected)) << I;
         EXPECT_NEAR(Runtime.Applied[I].WaterDragN.Y, 0.0, 1e-9 * std::abs(Expected)) << I;
         EXPECT_LT(Expected, -100.0); // a real force: some 500 N per wheel
-        // It reaches the wheel's force.
-        EXPECT_NE(Runtime.Applied[I].ForceN.X, Runtime.Applied[I].ForceN.X - Runtime.Applied[I].WaterDragN.X);
+        // It reaches the wheel's force: the applied force is the tyre force turned by the steering plus the drag.
+        const double Steer = I == FL || I == FR ? 0.4 : 0.0;
+        const double Long = Runtime.Last.Forces[I].LongitudinalForceN, Lat = Runtime.Last.Forces[I].LateralForceN;
+        const double TyreX = Long * std::cos(Steer) + Lat * std::sin(Steer);
+        EXPECT_NEAR(Runtime.Applied[I].ForceN.X, TyreX + Expected, 1e-9 * std::abs(Expected)) << I;
         DragY += Runtime.Applied[I].WaterDragN.Y;
         DragMz += Vp.WheelForwardOfCgM(I) * Runtime.Applied[I].WaterDragN.Y -
                   Vp.WheelLeftOfCgM(I) * Runtime.Applied[I].WaterDragN.X;
     }
+    // Straight ahead, left and right alike: the drag has no lateral sum and no yaw moment.
+    EXPECT_NEAR(DragY, 0.0, 1e-9);
+    EXPECT_NEAR(DragMz, 0.0, 1e-6);
     // On the steered fronts the wheel frame's F_w has a lateral part: the rotation back gives the body's -x.
     const FVec2 WheelFrame = Runtime.Last.Prepared[FL].WaterDragN;
     EXPECT_GT(std::abs(WheelFrame.Y), 0.3 * std::abs(WheelFrame.X));
@@ -350,8 +357,39 @@ TEST(VehicleRuntime, WaterDragOnASteeredWheelIsTheWholeVector)
     EXPECT_NEAR(Yawing.Resultant.MomentNm.Z, TyreMz + Mz, 1e-9 * std::abs(TyreMz + Mz) + 1e-9);
     EXPECT_NEAR(Yawing.Resultant.ForceN.Y, TyreFy + Fy, 1e-9 * std::abs(TyreFy + Fy) + 1e-9);
     EXPECT_GT(std::abs(Fy), 10.0);
-    (void)DragY;
-    (void)DragMz;
+}
+
+TEST(VehicleRuntime, BodyStateFromWorldTurnsWorldVectorsIntoTheBodyFrame)
+{
+    // The world velocity is R_z(yaw) R_y(pitch) R_x(roll) times the body velocity (Docs/UnitsAndFrames.md: x forward,
+    // y left, z up; positive roll lowers the right side). Build the world vector from a body vector with the
+    // rotation matrices written out, and read it back.
+    const double Yaw = 0.7, Pitch = -0.2, Roll = 0.3;
+    const FCoreVector Body{1.5, -0.4, 0.25};
+    auto Rx = [](const FCoreVector& V, double A) {
+        return FCoreVector{V.X, std::cos(A) * V.Y - std::sin(A) * V.Z, std::sin(A) * V.Y + std::cos(A) * V.Z};
+    };
+    auto Ry = [](const FCoreVector& V, double A) {
+        return FCoreVector{std::cos(A) * V.X + std::sin(A) * V.Z, V.Y, -std::sin(A) * V.X + std::cos(A) * V.Z};
+    };
+    auto Rz = [](const FCoreVector& V, double A) {
+        return FCoreVector{std::cos(A) * V.X - std::sin(A) * V.Y, std::sin(A) * V.X + std::cos(A) * V.Y, V.Z};
+    };
+    const FCoreVector World = Rz(Ry(Rx(Body, Roll), Pitch), Yaw);
+    const std::array<double, WheelCount> Ground{0.10, 0.12, 0.08, 0.14};
+    const FVehicleParameters& Vp = Tractor().Vehicle;
+    const FVehicleBodyState B = BodyStateFromWorld(Vp, {10.0, 20.0, 1.5}, Yaw, Pitch, Roll, World, World, Ground);
+    EXPECT_NEAR(B.VelocityMS.X, Body.X, 1e-12);
+    EXPECT_NEAR(B.VelocityMS.Y, Body.Y, 1e-12);
+    EXPECT_NEAR(B.VelocityMS.Z, Body.Z, 1e-12);
+    EXPECT_NEAR(B.AngularVelocityRadS.Y, Body.Y, 1e-12);
+    // Roll alone: the world's up (0, 0, 1) in a body rolled by +0.3 rad is (0, sin 0.3, cos 0.3).
+    const FVehicleBodyState Rolled = BodyStateFromWorld(Vp, {}, 0.0, 0.0, 0.3, {0.0, 0.0, 1.0}, {}, Ground);
+    EXPECT_NEAR(Rolled.VelocityMS.Y, std::sin(0.3), 1e-12);
+    EXPECT_NEAR(Rolled.VelocityMS.Z, std::cos(0.3), 1e-12);
+    // The heave and the ground rise are from the mean of the four ground heights, 0.11 m.
+    EXPECT_NEAR(B.HeaveM, 1.5 - 0.11 - Vp.CgHeightM, 1e-12);
+    EXPECT_NEAR(B.GroundRiseM[RR], 0.03, 1e-12);
 }
 
 TEST(VehicleRuntime, WaterDragTurnsTheSteeredHost)

@@ -307,7 +307,7 @@ TEST(CliOptionCoverage, SoilState)
     });
     CheckRefusals({
         {"--se", "soil-state --class loam --theta 0.2 --se 0.5", "excludes"},
-        {"--theta", "soil-state --class loam --theta 0.9", "saturated water content"},
+        {"--theta", "soil-state --class loam --theta 1.5", "0 .. 1"},
         {"--wetness", "soil-state --class loam --theta 0.2 --wetness 2", "0 .. 1"},
     });
 }

@@ -639,8 +639,8 @@ TEST(HostileCli, NonFiniteAndAbsurdOptionsAreRefusedWithoutPrintingThem)
         {"tyre", "--class", "loam", "--theta", "0.2", "--load-n", "1e308", "--vehicle", "maxxum", "--axle", "rear"},
         {"tyre", "--class", "loam", "--theta", "0.2", "--load-n", "1e308", "--radius-m", "0.8", "--width-m", "0.6",
          "--inflation-kpa", "160"},
-        {"soil-state", "--class", "silt_loam", "--theta", "0.9"},
-        {"soil-state", "--class", "silt_loam", "--theta", "0.01"},
+        {"soil-state", "--class", "silt_loam", "--theta", "1.5"},
+        {"soil-state", "--class", "silt_loam", "--theta", "-0.01"},
     };
     for (const auto& Args : Cases)
     {
@@ -653,13 +653,15 @@ TEST(HostileCli, NonFiniteAndAbsurdOptionsAreRefusedWithoutPrintingThem)
         EXPECT_NE(R.Out.find(" .. "), std::string::npos) << "no range in the message: " << Line << "\n" << R.Out;
         EXPECT_LT(R.Out.size(), 600u) << Line << "\n" << R.Out;
     }
-    // The range of theta is the class's: residual .. saturated.
+    // Issue 23: above the class's saturated water content the spec clamps S_e: answered, with a note naming
+    // theta_s(rho) (0.4302 at the firm density); just below it, no note.
     const FRun Theta = RunArgv({"soil-state", "--class", "silt_loam", "--theta", "0.9"}, Dir);
-    EXPECT_NE(Theta.Out.find("0.4302"), std::string::npos) << Theta.Out;
-    // At the edge: accepted with a warning on stderr.
+    EXPECT_EQ(Theta.Status, 0) << Theta.Out;
+    EXPECT_NE(Theta.Out.find("note: --theta = 0.9 is above the saturated water content theta_s(rho) = 0.4302"),
+              std::string::npos) << Theta.Out;
     const FRun Edge = RunArgv({"soil-state", "--class", "silt_loam", "--theta", "0.43"}, Dir);
     EXPECT_EQ(Edge.Status, 0) << Edge.Out;
-    EXPECT_NE(Edge.Out.find("warning: --theta = 0.43 is at the edge"), std::string::npos) << Edge.Out;
+    EXPECT_EQ(Edge.Out.find("note:"), std::string::npos) << Edge.Out;
     fs::remove_all(Dir);
 }
 

@@ -27,6 +27,11 @@ struct FRainDrive
     double MaxThetaStep[WheelCount] = {};       ///< [m^3/m^3] the largest change between two consecutive steps
     double MaxThetaStepX[WheelCount] = {};      ///< [m] where it happened
     double SteadyMaxThetaStep[WheelCount] = {}; ///< the same from 20 m after the start to 20 m before the end
+    double MaxWaterStepM[WheelCount] = {};      ///< [m] the largest change of the standing water between two steps
+    double MaxWaterStepX[WheelCount] = {};      ///< [m] where it happened
+    double MaxWetnessStep[WheelCount] = {};     ///< [-] the largest change of the surface wetness between two steps
+    double MaxWetnessStepX[WheelCount] = {};    ///< [m] where it happened
+    double MaxWaterM = 0.0, MaxWetness = 0.0;   ///< the largest values under any wheel (the drive meets water)
     double MeanTheta[WheelCount] = {};
     std::vector<double> TrackX, TrackRutM;      ///< the rut along the left rear track after the drive (0.25 m cells)
 };
@@ -45,7 +50,7 @@ FRainDrive DriveInRain(double RainMmH)
     O.Weather.RainMmH = RainMmH;
     auto H = std::make_unique<FDriveHost>(Tractor(), Acre(), &Farm, O, S.StartX, S.StartY, 0.0);
     FRainDrive R;
-    double Last[WheelCount] = {};
+    double Last[WheelCount] = {}, LastWater[WheelCount] = {}, LastWetness[WheelCount] = {};
     int N = 0;
     size_t Next = 1;
     double TrackY = 0.0;
@@ -66,6 +71,15 @@ FRainDrive DriveInRain(double RainMmH)
             if (X > S.StartX + 20.0 && X < S.StartX + 120.0)
                 R.SteadyMaxThetaStep[I] = std::max(R.SteadyMaxThetaStep[I], Change);
             Last[I] = Theta;
+            // The standing water and the wetness the wheel meets (the soil state's wetness: the one its friction takes).
+            const double Water = H->LastGround[I].Sample.WaterDepthM, Wet = H->LastGround[I].Sample.Soil.Wetness;
+            EXPECT_TRUE(std::isfinite(Water) && std::isfinite(Wet));
+            if (N > 0 && std::abs(Water - LastWater[I]) > R.MaxWaterStepM[I])
+                R.MaxWaterStepM[I] = std::abs(Water - LastWater[I]), R.MaxWaterStepX[I] = X;
+            if (N > 0 && std::abs(Wet - LastWetness[I]) > R.MaxWetnessStep[I])
+                R.MaxWetnessStep[I] = std::abs(Wet - LastWetness[I]), R.MaxWetnessStepX[I] = X;
+            LastWater[I] = Water, LastWetness[I] = Wet;
+            R.MaxWaterM = std::max(R.MaxWaterM, Water), R.MaxWetness = std::max(R.MaxWetness, Wet);
             R.MeanTheta[I] += Theta;
         }
         TrackY = H->ContactPoints[RL].Y;
@@ -100,10 +114,9 @@ void RutSteps(const FRainDrive& R, double& AtEdgesM, double& WithinM)
 }
 } // namespace
 
-TEST(RainContinuity, ThetaUnderEachWheelIsContinuousAndTheRutHasNoStepAtTheCellEdges)
+TEST(RainContinuity, ThetaWaterAndWetnessUnderEachWheelAreContinuousAndTheRutHasNoStepAtTheCellEdges)
 {
     static const char* Names[WheelCount] = {"FL", "FR", "RL", "RR"};
-    const FScenario S0 = *FindScenario("f21");
     for (const double Rain : {50.0, 20.0})
     {
         const FRainDrive R = DriveInRain(Rain);
@@ -112,16 +125,16 @@ TEST(RainContinuity, ThetaUnderEachWheelIsContinuousAndTheRutHasNoStepAtTheCellE
             std::printf("  rain %.0f mm/h, %s: mean theta %.4f, largest change in one step %.5f at x %.2f m, %.5f on the "
                         "steady part\n", Rain, Names[I], R.MeanTheta[I], R.MaxThetaStep[I], R.MaxThetaStepX[I],
                         R.SteadyMaxThetaStep[I]);
+            std::printf("    standing water: largest change %.3f mm at x %.2f m; wetness: %.4f at x %.2f m\n",
+                        R.MaxWaterStepM[I] * 1000.0, R.MaxWaterStepX[I], R.MaxWetnessStep[I], R.MaxWetnessStepX[I]);
+            // Issue 17: at most 0.005 everywhere, the rut's start included (a rear wheel entering the front wheel's
+            // rut of the standing start: 0.0057 when the track's water was that of one rut cell).
+            EXPECT_LE(R.MaxThetaStep[I], 0.005) << Rain << " mm/h, " << Names[I] << " at x " << R.MaxThetaStepX[I];
             EXPECT_LE(R.SteadyMaxThetaStep[I], 0.005) << Rain << " mm/h, " << Names[I];
-            // Over the whole drive the one larger change (0.0056 at 50 mm/h) is where a rear wheel enters the front
-            // wheel's rut at the front wheel's standing start: the rut itself begins there (0 to 7 mm in one step),
-            // a real edge of the ground and not the 4 m cells (which made steps of 0.05 before the fix).
-            if (R.MaxThetaStep[I] > 0.005)
-            {
-                EXPECT_TRUE(I == RL || I == RR) << Names[I];
-                EXPECT_LT(R.MaxThetaStepX[I], S0.StartX + 1.5) << Names[I]; // the front axle's start
-                EXPECT_LE(R.MaxThetaStep[I], 0.01) << Names[I];
-            }
+            // Issue 23: the standing water and the wetness are as continuous (they jumped 0.48 -> 7.22 mm and
+            // 0.50 -> 1.00 at x = 100 m, a 4 m cell edge, before they were blended over the cells).
+            EXPECT_LE(R.MaxWaterStepM[I], 0.0005) << Rain << " mm/h, " << Names[I] << " at x " << R.MaxWaterStepX[I];
+            EXPECT_LE(R.MaxWetnessStep[I], 0.05) << Rain << " mm/h, " << Names[I] << " at x " << R.MaxWetnessStepX[I];
         }
         double AtEdges = 0.0, Within = 0.0;
         RutSteps(R, AtEdges, Within);
@@ -130,6 +143,8 @@ TEST(RainContinuity, ThetaUnderEachWheelIsContinuousAndTheRutHasNoStepAtTheCellE
                     "edges, %.3f mm within the cells\n",
                     Rain, Deepest * 100.0, AtEdges * 1000.0, Within * 1000.0);
         ASSERT_GT(R.TrackX.size(), 300u);
+        EXPECT_GT(R.MaxWaterM, 0.0005) << Rain << " mm/h"; // the drive meets standing water (the test can fail)
+        EXPECT_GT(R.MaxWetness, 0.5) << Rain << " mm/h";
         EXPECT_GT(Deepest, 0.005); // the track has a rut
         // No step at the edges: a change there no larger than 0.5 mm and than the largest change within the cells.
         EXPECT_LE(AtEdges, 0.0005) << Rain << " mm/h";

@@ -63,3 +63,17 @@ TEST(SoilLibraryCopy, HasEveryKeyOfASoilClass)
     ASSERT_EQ(J["states"].size(), 4u);
     EXPECT_NEAR(J["states"][1]["se"].get<double>(), 0.5, 1e-12);
 }
+
+TEST(SoilLibraryCopy, ExportSoilsCreatesTheFolderOfItsPath)
+{
+    // Issue 23: the spec's `physics_tests --export-soils Acres/Content/Simulation/soil_library.json` names the staged
+    // plugin's folder, which may not exist yet: the command creates it and writes the copy.
+    const std::filesystem::path Dir = std::filesystem::path(Tests::TestOutDir("export-soils")) / "Acres/Content/Simulation";
+    const std::filesystem::path Self = std::filesystem::read_symlink("/proc/self/exe");
+    const Tests::FToolRun R = Tests::RunShell("'" + Self.string() + "' --export-soils '" + (Dir / "soil_library.json").string() + "'");
+    ASSERT_EQ(R.Status, 0) << R.Out;
+    std::string Error;
+    const std::optional<std::string> Text = ReadWholeFile((Dir / "soil_library.json").string(), Error);
+    ASSERT_TRUE(Text.has_value()) << Error;
+    EXPECT_EQ(*Text, Tools::SoilLibraryText());
+}

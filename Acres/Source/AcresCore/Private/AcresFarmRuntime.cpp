@@ -17,6 +17,8 @@ constexpr char SaveMagic[8] = {'A', 'C', 'R', 'E', 'S', 'F', 'R', 'M'};
 constexpr uint32_t SaveVersion = 1;
 constexpr double CellAreaM2 = WaterCellM * WaterCellM;
 constexpr double HardRunoffMS = 20e-3 / 3600.0; // [m/s] ponded water leaves a hard surface at 20 mm/h
+// [m^3] V_0 of the ruts' fill share: the water film of full wetness (2 mm) over a cell (Docs/SoilWater.md).
+constexpr double MinRutFillVolumeM3 = FullWetnessWaterM * CellAreaM2;
 
 template <typename T>
 void Put(std::string& Out, const T& V)
@@ -185,29 +187,37 @@ double FAcresFarmRuntime::BlendTheta(const FBlendCells& B) const
     return Weight > 0.0 ? Sum / Weight : 0.2;
 }
 
-double FAcresFarmRuntime::BlendRutFill(const FBlendCells& B) const
+FAcresFarmRuntime::FBlendWater FAcresFarmRuntime::BlendWater(const FBlendCells& B) const
 {
-    // The share of their depth to which standing water fills the ruts, min(1, pond / rut volume) per cell (1 where a
-    // cell has water and no rut yet: its first rut fills at once), blended over the cells of the water content, so
-    // that it has no jump where a wheel goes from one 4 m cell to the next. Hard cells are left out, as in BlendTheta.
+    // Blended over the cells of the water content (hard cells left out, as in BlendTheta), so that none of them has a
+    // jump where a wheel goes from one 4 m cell to the next:
+    //  - the share of their depth to which standing water fills the ruts, min(1, pond / max(rut volume, V_0)) per
+    //    cell, V_0 = 2 mm over the cell: ruts that hold less than that fill in proportion to the pond, so the share
+    //    does not jump from 0 to 1 where the first water or the first rut of a cell appears;
+    //  - the open water over the ruts, max(0, pond - rut volume) / cell area [m];
+    //  - the rain film [m].
+    FBlendWater W;
     if (!B.bInside)
-        return 0.0;
-    double Sum = 0.0, Weight = 0.0;
+        return W;
+    double Weight = 0.0;
     for (int K = 0; K < 4; ++K)
     {
         const size_t I = B.Cells[K];
         if (!Classes[I])
             continue;
-        double Fill = 0.0;
         if (Pond[I] > 0.0f)
         {
             const double RutVolume = RutVolumeM3(static_cast<uint32_t>(I % GridWidth), static_cast<uint32_t>(I / GridWidth));
-            Fill = RutVolume > Pond[I] ? Pond[I] / RutVolume : 1.0;
+            const double Holds = std::max(RutVolume, MinRutFillVolumeM3);
+            W.RutFill += B.Weights[K] * (Holds > Pond[I] ? Pond[I] / Holds : 1.0);
+            W.OpenM += B.Weights[K] * (std::max(0.0, Pond[I] - RutVolume) / CellAreaM2);
         }
-        Sum += B.Weights[K] * Fill;
+        W.FilmM += B.Weights[K] * Film[I];
         Weight += B.Weights[K];
     }
-    return Weight > 0.0 ? Sum / Weight : 0.0;
+    if (Weight > 0.0)
+        W.RutFill /= Weight, W.OpenM /= Weight, W.FilmM /= Weight;
+    return W;
 }
 
 double FAcresFarmRuntime::RutVolumeM3(uint32_t C, uint32_t R) const
@@ -237,18 +247,20 @@ FFarmSample FAcresFarmRuntime::Sample(double X, double Y, const FSoilClass* Clas
     const size_t I = Index(C, R);
     if (WaterCell)
         *WaterCell = static_cast<int64_t>(I);
-    // Standing water fills the ruts first, then covers the cell.
-    const double RutVolume = Cell.ChunkVolumeM3;
-    const double Fill = RutVolume > 0.0 ? std::min(1.0, Pond[I] / RutVolume) : 0.0;
-    const double Open = std::max(0.0, Pond[I] - RutVolume) / CellAreaM2;
-    S.WaterDepthM = Open + Fill * S.RutDepthM;
     if (!Class || !Classes[I])
     {
-        // A hard surface: the water depth over 2 mm, at most 1.
+        // A hard surface: the cell's open water (no ruts), the water depth over 2 mm, at most 1.
+        const double RutVolume = Cell.ChunkVolumeM3;
+        const double Fill = RutVolume > 0.0 ? std::min(1.0, Pond[I] / RutVolume) : 0.0;
+        S.WaterDepthM = std::max(0.0, Pond[I] - RutVolume) / CellAreaM2 + Fill * S.RutDepthM;
         S.Wetness = std::min(1.0, S.WaterDepthM / FullWetnessWaterM);
         return S;
     }
-    const FBlendCells Blend = BlendCellsAt(X, Y); // once, for the water content and the ruts' fill
+    const FBlendCells Blend = BlendCellsAt(X, Y); // once, for the water content and the standing water
+    const FBlendWater Water = BlendWater(Blend);
+    // Standing water fills the ruts first, then covers the cells: the blended open water plus the blended fill share
+    // of the rut at the point (continuous across the 4 m cells, as the water content).
+    S.WaterDepthM = Water.OpenM + Water.RutFill * S.RutDepthM;
     S.Theta = BlendTheta(Blend);
     const double ThetaS = SaturatedThetaAtDensity(*Class, std::clamp(DensityKgM3, 0.7 * Class->LooseDensityKgM3,
                                                                       Class->MaxDensityKgM3));
@@ -260,12 +272,12 @@ FFarmSample FAcresFarmRuntime::Sample(double X, double Y, const FSoilClass* Clas
     const double TrackRut = TrackRutDepthM >= 0.0 ? TrackRutDepthM : S.RutDepthM;
     if (TrackRut > 0.0)
     {
-        const double TrackWaterM = BlendRutFill(Blend) * TrackRut;
+        const double TrackWaterM = Water.RutFill * TrackRut;
         S.Theta += std::min(std::max(0.0, ThetaS - S.Theta), TrackWaterM / SoilLayerM);
     }
     const double ThetaFc = FieldCapacityThetaAt(*Class, DensityKgM3);
     S.LayerWetting = ThetaS > ThetaFc ? std::clamp((S.Theta - ThetaFc) / (ThetaS - ThetaFc), 0.0, 1.0) : 0.0;
-    S.RainFilm = std::min(1.0, Film[I] / FullWetnessFilmM);
+    S.RainFilm = std::min(1.0, Water.FilmM / FullWetnessFilmM);
     S.Wetness = std::min(1.0, std::max({S.LayerWetting, S.RainFilm, S.WaterDepthM / FullWetnessWaterM}));
     return S;
 }
@@ -352,7 +364,7 @@ void FAcresFarmRuntime::Advance(double Dt, const FFarmWeather& W)
                                                         FieldCapacityTheta(*Cls), WiltingTheta(*Cls)};
             const double ThetaS = Water.ThetaS;
             double Th = Theta[I];
-            const double Se = std::clamp((Th - Cls->ThetaResidual) / (ThetaS - Cls->ThetaResidual), 0.0, 1.0);
+            const double Se = EffectiveSaturation(Th, Cls->ThetaResidual, ThetaS);
             // Infiltration: K_s with a suction boost when dry (Green-Ampt in spirit), less on compacted cells.
             const double RuttedShare = std::min(1.0, RutVolumeM3(C, R) / (CellAreaM2 * 0.02));
             const double Compacted = std::max<double>(Compaction[I], RuttedShare);
@@ -364,7 +376,7 @@ void FAcresFarmRuntime::Advance(double Dt, const FFarmWeather& W)
             const double ThetaFc = Water.ThetaFc;
             if (Th > ThetaFc)
             {
-                const double SeNow = std::clamp((Th - Cls->ThetaResidual) / (ThetaS - Cls->ThetaResidual), 0.0, 1.0);
+                const double SeNow = EffectiveSaturation(Th, Cls->ThetaResidual, ThetaS);
                 const double Drain = std::min(MualemConductivityMS(SeNow, Cls->ConductivityMS, Cls->VgN) * Dt,
                                               (Th - ThetaFc) * SoilLayerM);
                 Th -= Drain / SoilLayerM;

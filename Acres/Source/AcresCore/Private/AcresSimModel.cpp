@@ -2,12 +2,6 @@
 
 namespace Acres
 {
-double Slip(double TreadSpeedMS, double VxMS)
-{
-    const double Scale = std::max({SlipSpeedFloorMS, std::abs(TreadSpeedMS), std::abs(VxMS)});
-    return (TreadSpeedMS - VxMS) / Scale;
-}
-
 FValueSlope SlipAndSlope(double TreadSpeedMS, double VxMS, double TreadSpeedSlope)
 {
     // d/dx of (w r - v) / D, D = max(0.2, |w r|, |v|): D follows |w r| where that is the largest.

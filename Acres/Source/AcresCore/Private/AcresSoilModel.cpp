@@ -5,6 +5,8 @@
 
 #include <algorithm>
 #include <array>
+#include <charconv>
+#include <cstdio>
 #include <cmath>
 
 namespace Acres
@@ -105,7 +107,7 @@ FStrengthCore StrengthCore(const FSoilClass& Class, double Theta, double Density
     S.JanosiKM = std::clamp(Kl + (Kf - Kl) * S.P, 0.5 * Kf, 1.5 * Kl);
 
     S.ThetaS = SaturatedThetaAtDensity(Class, Rho);
-    S.Se = std::clamp((Theta - Class.ThetaResidual) / (S.ThetaS - Class.ThetaResidual), 0.001, 1.0);
+    S.Se = EffectiveSaturation(Theta, Class.ThetaResidual, S.ThetaS);
     S.W = Theta * WaterDensityKgM3 / Rho;
     S.Gamma = Rho * GravityMS2 * (1.0 + S.W);
     S.GammaBuoyant = S.Gamma - Smoothstep((S.Se - 0.9) / 0.1) * WaterUnitWeightNM3;
@@ -419,13 +421,21 @@ double CompactedDensity(const FSoilClass& Class, double UndisturbedDensityKgM3, 
 
 std::optional<std::string> CheckSoilInputs(double Theta, double DensityKgM3, double Wetness, double RootCohesionPa)
 {
+    // The value in the shortest text that reads back as it (1.0000001 is not shown as 1.000000 beside "0 .. 1").
     auto Bad = [](const char* What, double V, const char* Range) {
-        return std::string(What) + " = " + std::to_string(V) + ": must be " + Range;
+        char Text[32] = "not a number";
+        if (std::isfinite(V))
+            *std::to_chars(Text, Text + sizeof(Text) - 1, V).ptr = '\0';
+        else if (std::isinf(V))
+            std::snprintf(Text, sizeof(Text), "%s", V > 0 ? "infinite" : "minus infinite");
+        return std::string(What) + " = " + Text + ": must be " + Range;
     };
+    // Only what the spec's clamps do not define is refused: a water content outside 0 .. 1 and a density that is not
+    // positive. Outside theta_r .. theta_s(rho) S_e is clamped to [0.001, 1], and the density to 0.7 rho_l .. rho_m.
     if (!std::isfinite(Theta) || Theta < 0.0 || Theta > 1.0)
         return Bad("theta", Theta, "a finite water content in 0 .. 1 m^3/m^3");
-    if (!std::isfinite(DensityKgM3) || DensityKgM3 <= 0.0 || DensityKgM3 > ParticleDensityKgM3)
-        return Bad("density", DensityKgM3 / 1000.0, "a finite dry density in (0, 2.65] Mg/m^3");
+    if (!std::isfinite(DensityKgM3) || DensityKgM3 <= 0.0)
+        return Bad("density", DensityKgM3 / 1000.0, "a finite dry density above 0 Mg/m^3");
     if (!std::isfinite(Wetness) || Wetness < 0.0 || Wetness > 1.0)
         return Bad("wetness", Wetness, "a finite surface wetness in 0 .. 1");
     if (!std::isfinite(RootCohesionPa) || RootCohesionPa < 0.0 || RootCohesionPa > MaxRootCohesionPa)
@@ -628,7 +638,7 @@ FContactGeometry ContactGeometry(double RadiusM, double WidthM, double LoadN, do
     G.ContactLengthM = std::max(0.05, FlatLengthM / 2.0 + Arc);
     G.ContactAreaM2 = WidthM * G.ContactLengthM;
     G.PressurePa = LoadN / G.ContactAreaM2;
-    G.RelaxationLengthM = std::max(0.05, G.ContactLengthM / 2.0);
+    G.RelaxationLengthM = RelaxationLengthOf(G.ContactLengthM);
     return G;
 }
 
@@ -759,11 +769,6 @@ double LegacyHardWetFactor(double Wetness) { return 1.0 - 0.35 * std::clamp(Wetn
 double HardSurfaceForce(double Friction, double LoadN, double SlipT, double SlipStiffness)
 {
     return HardSurfaceForceAtGrip(Friction * std::max(0.0, LoadN), SlipT, SlipStiffness);
-}
-
-double HardSurfaceForceAtGrip(double GripForceN, double SlipT, double SlipStiffness)
-{
-    return GripForceN * SaturatingTanh(SlipStiffness * SlipT);
 }
 
 FValueSlope HardSurfaceForceAtGripAndSlope(double GripForceN, double SlipT, double SlipStiffness)

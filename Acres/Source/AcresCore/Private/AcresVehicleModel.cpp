@@ -10,15 +10,6 @@
 
 namespace Acres
 {
-double ShearDisplacement(double ShearDisplacementM, double TreadSpeedMS, double VxMS, double RelaxationLengthM,
-                         double DtS)
-{
-    const double Hr = std::max(0.05, RelaxationLengthM);
-    const double Rate = std::max({std::abs(TreadSpeedMS), std::abs(VxMS), SlipSpeedFloorMS});
-    const double J = (ShearDisplacementM + DtS * (TreadSpeedMS - VxMS)) / (1.0 + DtS * Rate / Hr);
-    return std::clamp(J, -Hr, Hr);
-}
-
 FValueSlope ShearDisplacementAndSlope(double ShearDisplacementM, double TreadSpeedMS, double VxMS,
                                       double RelaxationLengthM, double DtS, double TreadSpeedSlope)
 {
@@ -39,26 +30,11 @@ FValueSlope ShearDisplacementAndSlope(double ShearDisplacementM, double TreadSpe
     return J;
 }
 
-double JanosiForce(double ShearCapacityN, double SlipT, double ContactLengthM, double ShearModulusM)
-{
-    const double Magnitude = ShearCapacityN * (1.0 - std::exp(-std::abs(SlipT) * ContactLengthM / (2.0 * ShearModulusM)));
-    return SlipT >= 0.0 ? Magnitude : -Magnitude;
-}
-
 FValueSlope JanosiForceAndSlope(double ShearCapacityN, double SlipT, double ContactLengthM, double ShearModulusM)
 {
     const double E = std::exp(-std::abs(SlipT) * ContactLengthM / (2.0 * ShearModulusM));
     const double Magnitude = ShearCapacityN * (1.0 - E);
     return {SlipT >= 0.0 ? Magnitude : -Magnitude, ShearCapacityN * (ContactLengthM / (2.0 * ShearModulusM)) * E};
-}
-
-double TyreForce(const FTyreForceInput& In)
-{
-    const double Fs = In.Law == EContactLaw::Soil
-                          ? JanosiForce(In.GripForceN, In.SlipT, In.ContactLengthM, In.ShearModulusM)
-                          : HardSurfaceForceAtGrip(In.GripForceN, In.SlipT, In.SlipStiffness);
-    const double Limit = std::max(0.0, In.LimitN);
-    return std::clamp(Fs, -Limit, Limit);
 }
 
 FValueSlope TyreForceAndSlope(const FTyreForceInput& In)
@@ -119,7 +95,7 @@ FLegacyContact SoilContact(const FLegacySoilParams& S, double Theta, double Load
     C.ContactLengthM = 2.0 * std::sqrt(2.0 * R * C.DeflectionM - C.DeflectionM * C.DeflectionM);
     C.ContactAreaM2 = B * C.ContactLengthM;
     C.PressurePa = N / C.ContactAreaM2;
-    C.EffectiveSaturation = std::clamp((Theta - S.ThetaResidual) / (S.ThetaSaturated - S.ThetaResidual), 0.001, 1.0);
+    C.EffectiveSaturation = EffectiveSaturation(Theta, S.ThetaResidual, S.ThetaSaturated);
     const double Se = C.EffectiveSaturation;
     C.BekkerKPaM = (S.BekkerKc / B + S.BekkerKphi) * (1.0 + (S.SaturatedBekkerRatio - 1.0) * Se);
     // z = min((p / k)^(1/n), z_max): the same z_max as the soil library (spec, "Legacy Soil Model"), guarded alike.
@@ -293,7 +269,7 @@ void FillPreparedWheel(const FWheelParams& Wheel, const FGroundSample& Ground, c
             P.GripForceN = P.Legacy.ShearCapacityN;
             P.RollingCoefficient = P.Legacy.RollingCoefficient; // the soil resistance is in f (legacy)
             P.ContactLengthM = P.Legacy.ContactLengthM;
-            P.RelaxationLengthM = std::max(0.05, P.Legacy.ContactLengthM / 2.0);
+            P.RelaxationLengthM = RelaxationLengthOf(P.Legacy.ContactLengthM);
             P.ShearModulusM = Ground.Legacy->JanosiKM;
         }
         break;
@@ -301,7 +277,7 @@ void FillPreparedWheel(const FWheelParams& Wheel, const FGroundSample& Ground, c
         P.GripForceN = Ground.Friction * N;
         P.RollingCoefficient = Ground.Rolling;
         P.ContactLengthM = std::max(0.05, Hard.ContactLengthM);
-        P.RelaxationLengthM = std::max(0.05, P.ContactLengthM / 2.0);
+        P.RelaxationLengthM = RelaxationLengthOf(P.ContactLengthM);
         break;
     }
 

@@ -138,7 +138,13 @@ private:
     };
     FBlendCells BlendCellsAt(double X, double Y) const;
     double BlendTheta(const FBlendCells& Blend) const;
-    double BlendRutFill(const FBlendCells& Blend) const;
+    /// The standing water around a point, blended as the water content: the fill share of the ruts [-], the open
+    /// water over them [m] and the rain film [m].
+    struct FBlendWater
+    {
+        double RutFill = 0.0, OpenM = 0.0, FilmM = 0.0;
+    };
+    FBlendWater BlendWater(const FBlendCells& Blend) const;
     double RutVolumeM3(uint32_t C, uint32_t R) const;
 
     double OriginX = 0, OriginY = 0, Time = 0;

@@ -115,9 +115,10 @@ struct FValueSlope
 
 /// Longitudinal slip s = (w r - v_x) / max(0.2, |w r|, |v_x|) (spec, "Longitudinal Force").
 /// TreadSpeedMS is w r. Positive when driving, negative when braking; the floor keeps it finite at standstill.
-double Slip(double TreadSpeedMS, double VxMS);
-/// Slip and its slope ds/dx for a tread speed w r with d(w r)/dx = TreadSpeedSlope (the radius for x = w).
+/// Slip and its slope ds/dx for a tread speed w r with d(w r)/dx = TreadSpeedSlope (the radius for x = w): the law's
+/// one definition; Slip is its value.
 FValueSlope SlipAndSlope(double TreadSpeedMS, double VxMS, double TreadSpeedSlope);
+inline double Slip(double TreadSpeedMS, double VxMS) { return SlipAndSlope(TreadSpeedMS, VxMS, 0.0).Value; }
 
 /// Slip angle alpha = atan2(v_y, max(0.2, |v_x|)) [rad] (spec, "Lateral Force and Combined Slip").
 double SlipAngle(double VyMS, double VxMS);

@@ -13,6 +13,7 @@
 
 #include "AcresSimModel.h"
 
+#include <algorithm>
 #include <cmath>
 #include <optional>
 #include <span>
@@ -184,6 +185,14 @@ double SoilShearStrengthPa(const FSoilState& State, double NormalStressPa);
 double SoilThetaAtSuction(const FSoilClass& Class, double SuctionPa, double DensityKgM3);
 /// theta_s(rho) = max(theta_r + 0.02, min(theta_s, 0.95 (1 - rho / 2650))).
 double SaturatedThetaAtDensity(const FSoilClass& Class, double DensityKgM3);
+/// S_e = clamp((theta - theta_r) / (theta_s - theta_r), 0.001, 1) (spec, Soil State): the one effective saturation
+/// of the soil state, the legacy contact and the water model.
+inline double EffectiveSaturation(double Theta, double ThetaResidual, double ThetaSaturated)
+{
+    return std::clamp((Theta - ThetaResidual) / (ThetaSaturated - ThetaResidual), 0.001, 1.0);
+}
+/// h_r = max(0.05, l / 2) [m]: the relaxation length of a contact of length l (spec, Tyre on Soil and Hard Surfaces).
+inline double RelaxationLengthOf(double ContactLengthM) { return std::max(0.05, ContactLengthM / 2.0); }
 /// theta at an effective saturation and a density (the inverse of the S_e of the spec).
 double ThetaAtSaturation(const FSoilClass& Class, double Se, double DensityKgM3);
 /// Field capacity (33 kPa) and wilting point (1500 kPa) at the firm density.
@@ -392,10 +401,13 @@ double HardSurfaceFriction(double DryFriction, double WetToDryRatio, double Wetn
 double LegacyHardWetFactor(double Wetness);
 /// F_s = mu N tanh(k_s s_t): the smooth friction curve of a hard surface [N].
 double HardSurfaceForce(double Friction, double LoadN, double SlipT, double SlipStiffness = DefaultHardSlipStiffness);
-/// The same at the grip mu N of a contact: F_s = G tanh(k_s s_t) [N] (TyreForce's hard law).
-double HardSurfaceForceAtGrip(double GripForceN, double SlipT, double SlipStiffness);
-/// HardSurfaceForceAtGrip and its slope dF/ds_t = G k_s (1 - tanh^2), with one tanh; Value is its bits.
+/// HardSurfaceForceAtGrip and its slope dF/ds_t = G k_s (1 - tanh^2), with one tanh: the law's one definition.
 FValueSlope HardSurfaceForceAtGripAndSlope(double GripForceN, double SlipT, double SlipStiffness);
+/// The same at the grip mu N of a contact: F_s = G tanh(k_s s_t) [N] (TyreForce's hard law), its AndSlope's value.
+inline double HardSurfaceForceAtGrip(double GripForceN, double SlipT, double SlipStiffness)
+{
+    return HardSurfaceForceAtGripAndSlope(GripForceN, SlipT, SlipStiffness).Value;
+}
 
 // ---- Brixius (1987), ASABE D497.7: the reference of the tests --------------------------------------------
 

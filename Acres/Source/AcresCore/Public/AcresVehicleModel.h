@@ -22,18 +22,25 @@ namespace Acres
 
 /// Backward-Euler step of dj/dt = (w r - v_x) - j / h_r max(|w r|, |v_x|, 0.2), clamped to +-h_r:
 /// j+ = clamp((j + dt (w r - v_x)) / (1 + dt max(|w r|, |v_x|, 0.2) / h_r), -h_r, h_r). Returns j+ [m].
-double ShearDisplacement(double ShearDisplacementM, double TreadSpeedMS, double VxMS, double RelaxationLengthM,
-                         double DtS);
 /// ShearDisplacement and its slope dj+/dx for a tread speed w r with d(w r)/dx = TreadSpeedSlope (the wheel radius
-/// when x is the wheel speed): the same expressions, so Value is ShearDisplacement to the bit; the slope is 0 where
-/// the clamp holds j+ at +-h_r (test VehicleModel.AndSlopeFormsAreTheLaws).
+/// when x is the wheel speed); the slope is 0 where the clamp holds j+ at +-h_r (test
+/// VehicleModel.AndSlopeFormsAreTheLaws, against a finite difference).
 FValueSlope ShearDisplacementAndSlope(double ShearDisplacementM, double TreadSpeedMS, double VxMS,
                                       double RelaxationLengthM, double DtS, double TreadSpeedSlope);
+/// The law is written once, in ShearDisplacementAndSlope; this is its value (one law in one place).
+inline double ShearDisplacement(double ShearDisplacementM, double TreadSpeedMS, double VxMS, double RelaxationLengthM,
+                                double DtS)
+{
+    return ShearDisplacementAndSlope(ShearDisplacementM, TreadSpeedMS, VxMS, RelaxationLengthM, DtS, 0.0).Value;
+}
 
 /// Janosi and Hanamoto (1961) at the middle of the contact: sign(s_t) H (1 - exp(-|s_t| l / (2 K))) [N].
-double JanosiForce(double ShearCapacityN, double SlipT, double ContactLengthM, double ShearModulusM);
-/// JanosiForce and its slope dF/ds_t = H l / (2 K) exp(-|s_t| l / (2 K)), with one exp; Value is JanosiForce's bits.
+/// JanosiForce and its slope dF/ds_t = H l / (2 K) exp(-|s_t| l / (2 K)), with one exp: the law's one definition.
 FValueSlope JanosiForceAndSlope(double ShearCapacityN, double SlipT, double ContactLengthM, double ShearModulusM);
+inline double JanosiForce(double ShearCapacityN, double SlipT, double ContactLengthM, double ShearModulusM)
+{
+    return JanosiForceAndSlope(ShearCapacityN, SlipT, ContactLengthM, ShearModulusM).Value;
+}
 
 /// Which force law a contact uses.
 enum class EContactLaw
@@ -53,11 +60,11 @@ struct FTyreForceInput
     double SlipStiffness = 9;   ///< [-] k_s (hard)
     double LimitN = 0;          ///< [N] F_lim of the friction circle
 };
-/// F_s of the law, then clamped to +-F_lim (function TyreForce of the spec) [N].
-double TyreForce(const FTyreForceInput& In);
 /// TyreForce and its slope dF/ds_t (JanosiForceAndSlope or HardSurfaceForceAndSlope; 0 where the clamp to +-F_lim
-/// holds). Value is TyreForce's bits.
+/// holds).
 FValueSlope TyreForceAndSlope(const FTyreForceInput& In);
+/// F_s of the law, then clamped to +-F_lim (function TyreForce of the spec) [N]: TyreForceAndSlope's value.
+inline double TyreForce(const FTyreForceInput& In) { return TyreForceAndSlope(In).Value; }
 
 /// R_eff = clamp(R tanh(v_x / 0.1), -N_0 |v_x| / (g dt), N_0 |v_x| / (g dt)) [N]: the motion resistance on the axle,
 /// zero at standstill and never large enough to reverse the wheel's motion in one step.

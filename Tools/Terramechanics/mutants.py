@@ -1,0 +1,221 @@
+#!/usr/bin/env python3
+"""mutants.py: hand-made mutation testing of the laws (issue 25; Docs/Testing.md, "Mutation testing").
+
+Each mutation is a small plausible change to a law of the core (a constant, an exponent, a sign, a floor, a check):
+(file, old text, new text, what it breaks). For each one the script
+  1. replaces the old text (it must occur exactly once) in the file,
+  2. rebuilds physics_tests incrementally,
+  3. runs the suite without the golden state hashes (Determinism.GoldenStateHashes*), and then the goldens alone,
+  4. restores the file (always: try/finally, also on Ctrl-C),
+and reports whether a test other than the goldens caught it, and which.
+
+It refuses to run on a tree with uncommitted changes (the restore puts back the committed text) and rebuilds the
+unmutated physics_tests at the end. A tool to run before a change lands, not a CI step: 30 mutants take about an
+hour on 2 shared cores. Usage, from the repository root after the build:
+
+    nice python3 Tools/Terramechanics/mutants.py [--build build] [--only 1,5,9] [--filter GTEST_FILTER]
+                                                 [--report out/mutants.md] [--fail-fast] [--list]
+"""
+import argparse
+import os
+import re
+import subprocess
+import sys
+import time
+
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+CORE = "Acres/Source/AcresCore/Private/"
+GOLDENS = "Determinism.GoldenStateHashes*"
+
+# (file, old, new, what it breaks). Only .cpp files: a header would rebuild every test file.
+MUTANTS = [
+    # Issue 25's first list: not caught before.
+    (CORE + "AcresVehicleModel.cpp", "std::exp(-DtS * std::max(SlipSpeedFloorMS, std::abs(VxMS)) / RelaxationLengthM)",
+     "std::exp(-DtS * std::abs(VxMS) / RelaxationLengthM)", "lateral relaxation: speed floor dropped"),
+    (CORE + "AcresSoilModel.cpp", "return SaturatedConductivityMS * std::sqrt(S) * Inner * Inner;",
+     "return SaturatedConductivityMS * S * Inner * Inner;", "Mualem: sqrt(S_e) -> S_e"),
+    (CORE + "AcresFarmRuntime.cpp", "if (K > 0 && Key <= LastKey)", "if (false && K > 0 && Key <= LastKey)",
+     "save loader: chunk-order refusal removed"),
+    (CORE + "AcresVehicleModel.cpp", "* (1.0 - std::pow(RutShare, Np1))", "* (1.0 - RutShare)",
+     "legacy rut share made linear"),
+    (CORE + "AcresFarmRuntime.cpp", "(1.0 - 0.8 * Compacted)", "(1.0 - 0.5 * Compacted)",
+     "infiltration: compaction factor 0.8 -> 0.5"),
+    (CORE + "AcresVehicleModel.cpp", "if (std::abs(Share) > Wheels[I].LimitN)", "if (false)",
+     "standstill hold: slide check removed"),
+    (CORE + "AcresVehicleRuntime.cpp", "return FCoreVector{X2, Y1 * Cr + Z2 * Sr, -Y1 * Sr + Z2 * Cr};",
+     "return FCoreVector{X2, Y1 * Cr - Z2 * Sr, Y1 * Sr + Z2 * Cr};", "BodyStateFromWorld: roll sign"),
+    # Caught only by the golden hashes before.
+    (CORE + "AcresVehicleModel.cpp", "ResistanceN * SaturatingTanh(VxMS / 0.1)", "ResistanceN * SaturatingTanh(VxMS / 0.05)",
+     "R_eff smoothing 0.1 -> 0.05 m/s"),
+    (CORE + "AcresVehicleModel.cpp", "std::max(0.1, ContactLengthM) / std::max(0.3, std::abs(VxMS))",
+     "std::max(0.1, ContactLengthM) / std::max(0.1, std::abs(VxMS))", "slip lag: speed floor 0.3 -> 0.1 m/s"),
+    # Soil state and its published laws.
+    (CORE + "AcresSoilModel.cpp", "return std::pow(1.0 + std::pow(AlphaPerM * std::max(0.0, SuctionPa) / WaterUnitWeightNM3, N), -M);",
+     "return std::pow(1.0 + std::pow(AlphaPerM * std::max(0.0, SuctionPa) / WaterUnitWeightNM3, N), -1.0 / N);",
+     "van Genuchten: exponent -m -> -1/n"),
+    (CORE + "AcresSoilModel.cpp", "return std::min(SuctionStressLimitPa, Se * SuctionPa);",
+     "return std::min(SuctionStressLimitPa, SuctionPa);", "Lu-Likos: S_e dropped"),
+    (CORE + "AcresSoilModel.cpp", "StructureFactor * 170e3 * std::pow(100.0,", "StructureFactor * 150e3 * std::pow(100.0,",
+     "Wroth-Wood: 170 kPa -> 150 kPa"),
+    (CORE + "AcresSoilModel.cpp", "F.Ngamma = 2.0 * (F.Nq + 1.0) * T;", "F.Ngamma = 1.5 * (F.Nq - 1.0) * T;",
+     "Vesic N_gamma -> Hansen's"),
+    (CORE + "AcresSoilModel.cpp", "std::min(Class.ThetaSaturated, 0.95 * (1.0 - DensityKgM3 / ParticleDensityKgM3))",
+     "std::min(Class.ThetaSaturated, 0.90 * (1.0 - DensityKgM3 / ParticleDensityKgM3))", "theta_s(rho): 0.95 -> 0.90"),
+    (CORE + "AcresSoilModel.cpp", "return std::clamp(DensityKgM3, 0.7 * Class.LooseDensityKgM3, Class.MaxDensityKgM3);",
+     "return std::clamp(DensityKgM3, 0.6 * Class.LooseDensityKgM3, Class.MaxDensityKgM3);", "density clamp 0.7 -> 0.6 rho_l"),
+    (CORE + "AcresSoilModel.cpp", "S.PhiDeg = std::clamp(Pl + (Pf - Pl) * S.P, Pl - 3.0, Pf + 4.0);",
+     "S.PhiDeg = std::clamp(Pl + (Pf - Pl) * S.P, Pl - 3.0, Pf + 2.0);", "friction clamp phi_f + 4 -> + 2 deg"),
+    (CORE + "AcresSoilModel.cpp", "Smoothstep((S.Se - 0.9) / 0.1) * WaterUnitWeightNM3", "Smoothstep((S.Se - 0.8) / 0.2) * WaterUnitWeightNM3",
+     "buoyant unit weight from S_e 0.9 -> 0.8"),
+    (CORE + "AcresSoilModel.cpp", "const double WetShare = std::max(Wetness, Smoothstep((S.Se - 0.7) / 0.3));",
+     "const double WetShare = Wetness;", "rubber friction: layer wetting dropped"),
+    (CORE + "AcresSoilModel.cpp", "const double DW = (S.W - WPeak) / 0.06;", "const double DW = (S.W - WPeak) / 0.08;",
+     "metal adhesion width 0.06 -> 0.08"),
+    (CORE + "AcresSoilModel.cpp", "Rho0 * CompactionLayerM / (CompactionLayerM - 0.5 * Rut)",
+     "Rho0 * CompactionLayerM / (CompactionLayerM - Rut)", "compacted density: 0.5 z_rut -> z_rut"),
+    # Tyre on soil.
+    (CORE + "AcresSoilModel.cpp", "const double Base = 3.0 * LoadN / ((3.0 - N) * (Kc + WidthM * Kphi) * std::sqrt(2.0 * RadiusM));",
+     "const double Base = 3.0 * LoadN / ((3.0 - N) * (Kc + Kphi) * std::sqrt(2.0 * RadiusM));",
+     "Bekker rigid sinkage: (k_c + b k_phi) -> (k_c + k_phi)"),
+    (CORE + "AcresSoilModel.cpp", "return WidthM * BekkerKPaM * (std::pow(SinkageM, N + 1.0) - std::pow(Zr, N + 1.0)) / (N + 1.0);",
+     "return WidthM * BekkerKPaM * (std::pow(SinkageM, N + 1.0) - std::pow(Zr, N + 1.0)) / N;",
+     "compaction work: / (n + 1) -> / n"),
+    (CORE + "AcresSoilModel.cpp", "(0.67 * (2.0 / 3.0) * Soil.CohesionPa * Zf * Kpc", "(0.67 * Soil.CohesionPa * Zf * Kpc",
+     "bulldozing: 2/3 c dropped"),
+    (CORE + "AcresSoilModel.cpp", "(TauP - Tau0) * (1.0 + 0.64 * Lam * (Pi / 2.0 - std::atan(Lam)))",
+     "(TauP - Tau0) * (1.0 + 0.32 * Lam * (Pi / 2.0 - std::atan(Lam)))", "grouser capacity: 0.64 -> 0.32"),
+    (CORE + "AcresSoilModel.cpp", "return Soil.RubberAdhesionPa * ContactAreaM2 + Soil.RubberFriction * LoadN;",
+     "return Soil.RubberFriction * LoadN;", "interface capacity: adhesion dropped"),
+    (CORE + "AcresSoilModel.cpp", "D.RollingCoefficient = Tyre.Hysteresis * D.DeflectionM / std::max(0.05, B * Tyre.AspectRatio);",
+     "D.RollingCoefficient = Tyre.Hysteresis * D.DeflectionM / std::max(0.05, B);", "hard rolling: aspect ratio dropped"),
+    (CORE + "AcresVehicleModel.cpp", "const double E = std::exp(-std::abs(SlipT) * ContactLengthM / (2.0 * ShearModulusM));",
+     "const double E = std::exp(-std::abs(SlipT) * ContactLengthM / ShearModulusM);", "Janosi: l / (2 K) -> l / K"),
+    (CORE + "AcresVehicleModel.cpp", "const double Hr = std::max(0.05, RelaxationLengthM);\n    const double Rate",
+     "const double Hr = std::max(0.02, RelaxationLengthM);\n    const double Rate", "shear displacement: h_r floor 0.05 -> 0.02"),
+    # Hard surfaces, lateral, water.
+    (CORE + "AcresSoilModel.cpp", "return DryFriction * (1.0 - std::clamp(Wetness, 0.0, 1.0) * (1.0 - WetToDryRatio));",
+     "return DryFriction * (1.0 - std::clamp(Wetness, 0.0, 1.0) * WetToDryRatio);", "hard friction: wet ratio inverted"),
+    (CORE + "AcresSoilModel.cpp", "double LegacyHardWetFactor(double Wetness) { return 1.0 - 0.35 * std::clamp(Wetness, 0.0, 1.0); }",
+     "double LegacyHardWetFactor(double Wetness) { return 1.0 - 0.25 * std::clamp(Wetness, 0.0, 1.0); }",
+     "legacy wet factor 0.35 -> 0.25"),
+    (CORE + "AcresVehicleModel.cpp", "return std::sqrt(std::max(0.0, GripForceN * GripForceN - LateralForceN * LateralForceN));",
+     "return std::max(0.0, GripForceN - std::abs(LateralForceN));", "friction circle -> friction diamond"),
+    (CORE + "AcresVehicleModel.cpp", "const double Scale = -0.5 * WaterDensityKgM3 * DragCd * Aw * Speed;",
+     "const double Scale = -WaterDensityKgM3 * DragCd * Aw * Speed;", "water drag: 1/2 dropped"),
+    (CORE + "AcresSimModel.cpp", "return std::atan2(VyMS, std::max(SlipSpeedFloorMS, std::abs(VxMS)));",
+     "return std::atan2(VyMS, std::abs(VxMS) + 1e-9);", "slip angle: speed floor dropped"),
+    # Ruts, soil water, the farm.
+    (CORE + "AcresFarmRuntime.cpp", "S.Wetness = std::min(1.0, std::max({S.LayerWetting, S.RainFilm, S.WaterDepthM / FullWetnessWaterM}));",
+     "S.Wetness = std::min(1.0, std::max(S.LayerWetting, S.WaterDepthM / FullWetnessWaterM));", "wetness: rain film dropped"),
+    (CORE + "AcresFarmRuntime.cpp", "const double Capacity = Cls->ConductivityMS * (1.0 + 2.0 * (1.0 - Se))",
+     "const double Capacity = Cls->ConductivityMS * (1.0 + 1.0 * (1.0 - Se))", "infiltration: dry boost 2 -> 1"),
+    (CORE + "AcresFarmRuntime.cpp", "PondM = std::max(0.0, PondM - HardRunoffMS * Dt);", "PondM = std::max(0.0, PondM);",
+     "hard surfaces keep their water"),
+    (CORE + "AcresRutMap.cpp", "return static_cast<uint16_t>(std::clamp(DepthM, 0.0, MaxRutDepthM) / FRutMap::DepthUnitM + 0.5);",
+     "return static_cast<uint16_t>(std::clamp(DepthM, 0.0, MaxRutDepthM) / FRutMap::DepthUnitM);",
+     "rut depth quantised by truncation, not rounding"),
+    # Drivelines and the engine boundary.
+    (CORE + "AcresVehicleModel.cpp", "return FValueSlope{Dir * P.Efficiency * G * E.Value, P.Efficiency * G * G * E.Slope};",
+     "return FValueSlope{Dir * G * E.Value, G * G * E.Slope};", "powershift: driveline efficiency dropped"),
+    (CORE + "AcresVehicleModel.cpp", "Brake[I] = 1.5 * Bk * Wheels[I].LoadN * Wheels[I].RadiusM;",
+     "Brake[I] = 1.0 * Bk * Wheels[I].LoadN * Wheels[I].RadiusM;", "brakes 1.5 b_k N r -> 1.0"),
+    (CORE + "AcresEngineBoundary.cpp", "double RollToCore(double EngineRollDeg) { return DegToRad(EngineRollDeg); }",
+     "double RollToCore(double EngineRollDeg) { return -DegToRad(EngineRollDeg); }", "engine boundary: roll sign"),
+]
+
+
+def run(cmd, **kw):
+    return subprocess.run(cmd, cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, **kw)
+
+
+def failed_tests(output):
+    return sorted(set(re.findall(r"^\[  FAILED  \] ([A-Za-z0-9_]+\.[A-Za-z0-9_/]+)", output, re.M)))
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("--build", default="build", help="the CMake build folder (default build)")
+    ap.add_argument("--only", default="", help="mutant numbers (1-based) to run: 1,5,9 or 1-32")
+    ap.add_argument("--filter", default="", help="a gtest filter for the suite (default: all but the goldens)")
+    ap.add_argument("--report", default="", help="also write the table to this Markdown file")
+    ap.add_argument("--fail-fast", action="store_true",
+                    help="stop the suite at the first failing test (faster; names the first test that caught it)")
+    ap.add_argument("--list", action="store_true", help="list the mutants and exit")
+    ap.add_argument("--timeout", type=float, default=900.0, help="per build or run [s]")
+    A = ap.parse_args()
+
+    if A.list:
+        for N, (F, _, _, What) in enumerate(MUTANTS, 1):
+            print(f"{N:3d}  {F.split('/')[-1]:28s} {What}")
+        return 0
+    Dirty = run(["git", "status", "--porcelain", "--untracked-files=no"]).stdout.strip()
+    if Dirty:
+        print("mutants.py: the tree has uncommitted changes; commit or stash them first (the restore puts back the "
+              "committed text):\n" + Dirty, file=sys.stderr)
+        return 2
+    Chosen = []
+    for Part in filter(None, A.only.split(",")):
+        Low, _, High = Part.partition("-")
+        Chosen += list(range(int(Low), int(High or Low) + 1))
+    Chosen = Chosen or list(range(1, len(MUTANTS) + 1))
+    Binary = os.path.join(ROOT, A.build, "Tools", "Terramechanics", "physics_tests")
+    Filter = A.filter or "-" + GOLDENS
+    if Filter.startswith("-"):
+        Filter = "*" + Filter  # gtest: a negative pattern alone excludes from all
+    Rows = []
+    for N in Chosen:
+        File, Old, New, What = MUTANTS[N - 1]
+        Path = os.path.join(ROOT, File)
+        with open(Path, encoding="utf-8") as H:
+            Text = H.read()
+        if Text.count(Old) != 1:
+            Rows.append((N, File, What, "stale", f"old text found {Text.count(Old)} times", "-", 0.0))
+            print(f"[{N}] {What}: STALE (old text found {Text.count(Old)} times)", flush=True)
+            continue
+        Start = time.time()
+        try:
+            with open(Path, "w", encoding="utf-8") as H:
+                H.write(Text.replace(Old, New))
+            B = run(["nice", "cmake", "--build", A.build, "--target", "physics_tests"], timeout=A.timeout)
+            if B.returncode != 0:
+                Verdict, By, Golden = "does not build", "-", "-"
+            else:
+                R = run([Binary, "--gtest_filter=" + Filter, "--gtest_brief=1"] +
+                        (["--gtest_fail_fast"] if A.fail_fast else []), timeout=A.timeout)
+                Failed = [T for T in failed_tests(R.stdout) if not T.startswith("Determinism.GoldenStateHashes")]
+                G = run([Binary, "--gtest_filter=" + GOLDENS, "--gtest_brief=1"], timeout=A.timeout)
+                Golden = "caught" if failed_tests(G.stdout) else ("skipped" if "SKIPPED" in G.stdout else "passes")
+                if R.returncode != 0 and not Failed:
+                    Failed = [f"crash (exit {R.returncode})"]
+                Verdict = "caught" if Failed else "NOT CAUGHT"
+                By = ", ".join(Failed[:3]) + (f" (+{len(Failed) - 3})" if len(Failed) > 3 else "") if Failed else "-"
+        except subprocess.TimeoutExpired:
+            Verdict, By, Golden = "timeout", "-", "-"
+        finally:
+            with open(Path, "w", encoding="utf-8") as H:
+                H.write(Text)
+        Rows.append((N, File, What, Verdict, By, Golden, time.time() - Start))
+        print(f"[{N}] {What}: {Verdict} by {By}; goldens {Golden} ({time.time() - Start:.0f} s)", flush=True)
+    # The unmutated binary again.
+    run(["nice", "cmake", "--build", A.build, "--target", "physics_tests"], timeout=A.timeout)
+
+    Judged = [R for R in Rows if R[3] in ("caught", "NOT CAUGHT")]
+    Caught = sum(1 for R in Judged if R[3] == "caught")
+    Lines = ["| # | file | mutation | by a test other than the goldens | caught by | goldens |",
+             "|---|---|---|---|---|---|"]
+    for N, File, What, Verdict, By, Golden, _ in Rows:
+        Lines.append(f"| {N} | {File.split('/')[-1]} | {What} | {Verdict} | {By} | {Golden} |")
+    Lines.append("")
+    Lines.append(f"Caught by a test other than the goldens: {Caught} of {len(Judged)} mutants"
+                 f" ({100.0 * Caught / max(1, len(Judged)):.0f} %).")
+    Table = "\n".join(Lines)
+    print(Table)
+    if A.report:
+        os.makedirs(os.path.dirname(os.path.abspath(A.report)), exist_ok=True)
+        with open(A.report, "w", encoding="utf-8") as H:
+            H.write(Table + "\n")
+    return 0 if Caught == len(Judged) else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())

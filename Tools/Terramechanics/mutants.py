@@ -19,6 +19,7 @@ hour on 2 shared cores. Usage, from the repository root after the build:
 import argparse
 import os
 import re
+import signal
 import subprocess
 import sys
 import time
@@ -132,7 +133,12 @@ def failed_tests(output):
     return sorted(set(re.findall(r"^\[  FAILED  \] ([A-Za-z0-9_]+\.[A-Za-z0-9_/]+)", output, re.M)))
 
 
+def interrupted(Signal, Frame):
+    raise KeyboardInterrupt  # SIGTERM as Ctrl-C: the finally blocks restore the file
+
+
 def main():
+    signal.signal(signal.SIGTERM, interrupted)
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--build", default="build", help="the CMake build folder (default build)")
     ap.add_argument("--only", default="", help="mutant numbers (1-based) to run: 1,5,9 or 1-32")

@@ -4,6 +4,7 @@
 #include "AcresSimModel.h"
 #include "AcresSoilModel.h"
 #include "AcresVehicleModel.h"
+#include "TestSupport.h"
 
 #include <algorithm>
 #include <array>
@@ -318,4 +319,61 @@ TEST(LegacySoil, FixedFootprintAndRollingCoefficient)
     EXPECT_DOUBLE_EQ(SoilContact(P, 0.245, N, R, B, 1.0, 0.35).RollingCoefficient, 0.01);
     // Steady-slip Janosi force: 12549 N (1 - exp(-0.1 x 0.7890 / 0.05)) = 9958.9 N.
     EXPECT_NEAR(Longitudinal(C, 0.1, 0.025), 9958.9, 0.5);
+}
+
+// Issue 25: the driveline law, not only the goldens. Clutch locked, the axle torque is eta G T_e(w_e): with the
+// wheels off the ground (no tyre force) and heavy (their speed hardly changes in a step), the torque at the
+// driveline's efficiency eta is eta times the torque at eta = 1, at the same engine speed.
+TEST(Driveline, LockedClutchDeliversTheEfficiencyShareOfTheEngineTorque)
+{
+    const FDrivelineParameters& Shipped = Acres::Tests::ShippedTractor().Vehicle.Driveline;
+    ASSERT_GT(Shipped.GearRatios.size(), 3u);
+    const int Gear = 3;
+    const double G = Shipped.GearRatios[Gear];
+    auto Run = [&](double Eta) {
+        FDrivelineParameters P = Shipped;
+        P.Efficiency = Eta;
+        std::array<FPreparedWheel, WheelCount> W{};
+        std::array<FWheelState, WheelCount> S{};
+        for (int I = 0; I < WheelCount; ++I)
+        {
+            W[I].RadiusM = 0.9;
+            W[I].InertiaKgM2 = 1e7;
+            S[I].SpeedRadS = 0.9 * Shipped.RatedSpeedRadS / G; // the engine at 0.9 of its rated speed
+        }
+        FDriveControls Controls;
+        Controls.Throttle = 1.0;
+        Controls.Gear = Gear;
+        FDrivelineState D;
+        SolveDriveline(P, Controls, W, S, D, 0.01);
+        return D;
+    };
+    const FDrivelineState Real = Run(Shipped.Efficiency), Ideal = Run(1.0);
+    ASSERT_TRUE(Real.bClutchLocked && Ideal.bClutchLocked);
+    ASSERT_LT(Shipped.Efficiency, 0.99);
+    EXPECT_NEAR(Real.EngineSpeedRadS, Ideal.EngineSpeedRadS, 1e-3 * Ideal.EngineSpeedRadS);
+    EXPECT_GT(Ideal.AxleTorqueNm, 1000.0);
+    EXPECT_NEAR(Real.AxleTorqueNm / Ideal.AxleTorqueNm, Shipped.Efficiency, 1e-4);
+}
+
+// Brakes 1.5 b_k N r on every wheel (the Maxxum): a wheel off the ground but loaded for the brake law, 10 kN,
+// r = 0.9 m, I = 100 kg m^2, full brake in neutral, front drive off: in 0.01 s each wheel loses
+// 1.5 x 10 kN x 0.9 m x 0.01 s / 100 kg m^2 = 1.35 rad/s.
+TEST(Driveline, BrakesTakeOneAndAHalfTimesTheLoadTimesTheRadius)
+{
+    FDrivelineParameters P = Acres::Tests::ShippedTractor().Vehicle.Driveline;
+    P.bFrontDriveEngaged = false;
+    std::array<FPreparedWheel, WheelCount> W{};
+    std::array<FWheelState, WheelCount> S{};
+    for (int I = 0; I < WheelCount; ++I)
+    {
+        W[I].RadiusM = 0.9, W[I].InertiaKgM2 = 100.0, W[I].LoadN = 10000.0;
+        S[I].SpeedRadS = 10.0;
+    }
+    FDriveControls Controls;
+    Controls.Brake = 1.0;
+    FDrivelineState D;
+    SolveDriveline(P, Controls, W, S, D, 0.01);
+    for (int I = 0; I < WheelCount; ++I)
+        EXPECT_NEAR(S[I].SpeedRadS, 10.0 - 1.35, 1e-3) << I;
 }

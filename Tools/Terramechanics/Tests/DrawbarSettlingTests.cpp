@@ -125,11 +125,13 @@ TEST(DrawbarSettling, AnUnconvergedRunFallsBackToTheFixedAverage)
     EXPECT_FALSE(P.bConverged);
     EXPECT_EQ(P.Steps, 360);
     EXPECT_EQ(P.NetTractionRatio, Q.NetTractionRatio);
-    // The row says so: steady 0, held 0, not_held "not steady" (the table marks it NO).
+    // The row says so: steady 0, held 0, not_held "not steady" (the table marks it NO), loads_sum_to_weight -1
+    // (the stand alone does not judge the loads; the drawbar run, RunDrawbarPoint, does).
     EXPECT_FALSE(P.bHeld);
     EXPECT_EQ(P.NotHeld, "not steady");
     const std::string Row = Acres::Tools::DrawbarPointRow(P);
-    EXPECT_EQ(Row.substr(Row.size() - std::string(",0,0,360,not steady").size()), ",0,0,360,not steady") << Row;
+    const std::string Tail = ",0,0,360,not steady,-1";
+    EXPECT_EQ(Row.substr(Row.size() - Tail.size()), Tail) << Row;
     const FDrawbarPoint Converged = RunSetSlip(Maxxum(), Condition("loam", "firm"), 0.15, FBenchOptions{});
     EXPECT_TRUE(Converged.bConverged && Converged.bHeld);
     EXPECT_EQ(Converged.NotHeld, "");

@@ -12,23 +12,9 @@ build=${ACRES_BUILD_DIR:-$root/build}
 packages="cmake g++ make nlohmann-json3-dev libfmt-dev libgtest-dev libcli11-dev libbenchmark-dev gnuplot-nox parallel
   python3-dev pybind11-dev python3-pybind11 python3-pytest python3-numpy python3-pandas python3-matplotlib
   python3-distributed"
-missing=""
-for p in $packages; do
-  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing="$missing $p"
-done
-if [ -n "$missing" ]; then
-  if [ "$(id -u)" = 0 ] && command -v apt-get >/dev/null 2>&1; then
-    echo "build.sh: installing$missing"
-    export DEBIAN_FRONTEND=noninteractive
-    apt-get install -y -qq --no-install-recommends $missing >/dev/null 2>&1 \
-      || { apt-get update -qq >/dev/null 2>&1 && apt-get install -y -qq --no-install-recommends $missing >/dev/null; } \
-      || { echo "build.sh: apt-get could not install:$missing" >&2; exit 1; }
-  else
-    echo "build.sh: missing Debian packages:$missing" >&2
-    echo "build.sh: install them with: sudo apt-get install$missing" >&2
-    exit 1
-  fi
-fi
+. "$here/ci_packages.sh" # need_packages: installs the missing ones as root with apt, otherwise names them
+# shellcheck disable=SC2086
+need_packages $packages || { echo "build.sh: cannot go on without them" >&2; exit 1; }
 
 jobs=$(nproc 2>/dev/null || echo 2)
 generator=""

@@ -1,5 +1,5 @@
-# ci_packages.sh: sourced by the CI scripts here. need_packages P...: installs the missing Debian packages when run
-# as root with apt (as build.sh does), otherwise names them and fails.
+# ci_packages.sh: sourced by build.sh, .ci/run and the CI scripts here. need_packages P...: installs the missing
+# Debian packages when run as root with apt, otherwise names them and fails.
 need_packages() {
   missing=""
   for p in "$@"; do

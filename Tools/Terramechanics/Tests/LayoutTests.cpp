@@ -112,3 +112,19 @@ TEST(Layout, EveryCoreSourceHasItsTestFile)
         }
     }
 }
+
+// The project's shape: the folders Acres, Tools, Content, Calibration and Docs at the top, and no other (build
+// trees, build*/, and the tools' default out/ are made by builds and runs, and ignored by git).
+TEST(Layout, TopLevelHoldsOnlyTheProjectFolders)
+{
+    const std::set<std::string> Allowed = {"Acres", "Tools", "Content", "Calibration", "Docs"};
+    for (const auto& E : std::filesystem::directory_iterator(Acres::Tests::RepoPath("")))
+    {
+        if (!E.is_directory())
+            continue;
+        const std::string Name = E.path().filename().string();
+        if (Name.empty() || Name[0] == '.' || Name.rfind("build", 0) == 0 || Name == "out")
+            continue;
+        EXPECT_TRUE(Allowed.count(Name) == 1) << Name << "/: a top-level folder outside the project's shape";
+    }
+}

@@ -1,4 +1,4 @@
-# python/: the module `acres` (pybind11, Debian pybind11-dev / python3-pybind11), built into build/python so that
+# Tools/Python: the module `acres` (pybind11, Debian pybind11-dev / python3-pybind11), built into build/python so that
 #   PYTHONPATH=build/python python3 -c "import acres"
 # works after Tools/Terramechanics/build.sh. Docs/Sweeps.md, README.md.
 # Debian's pybind11, numpy, pandas and pytest are installed for /usr/bin/python3; a python3 earlier on the PATH

@@ -24,6 +24,7 @@ struct FGoldenHashes
 inline constexpr FGoldenHashes GoldenHashes[] = {
     {"GNU-12.2.0-RelWithDebInfo", 0x0e32eddaf6dd64bfull, 0x561e4fd84a1d2756ull},
     {"GNU-12.2.0-RelWithDebInfo-asan", 0x0e32eddaf6dd64bfull, 0x561e4fd84a1d2756ull},
+    {"Clang-14.0.6-RelWithDebInfo-asan", 0x0e32eddaf6dd64bfull, 0x561e4fd84a1d2756ull}, // the sanitize preset: the same bits
 };
 
 inline const FGoldenHashes* GoldenHashesFor(std::string_view Toolchain)

@@ -786,9 +786,20 @@ TEST(HostileCounts24, GridCountsAreCheckedNotWrapped)
     EXPECT_LT(std::chrono::steady_clock::now() - Start, std::chrono::seconds(3));
 }
 
+// Built with a sanitizer (GCC's macros, or clang's __has_feature): its runtime reserves shadow memory and opens
+// files of its own (the symbolizer), so the tests that set an address-space or a file-descriptor limit run only in
+// the plain build.
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+#define ACRES_TESTS_UNDER_SANITIZER 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer) || __has_feature(thread_sanitizer)
+#define ACRES_TESTS_UNDER_SANITIZER 1
+#endif
+#endif
+
 TEST(HostileCounts24, JobsThatCannotStartFallBackToTheThreadsThatDid)
 {
-#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+#ifdef ACRES_TESTS_UNDER_SANITIZER
     GTEST_SKIP() << "an address-space limit and the sanitizers' shadow memory do not mix";
 #else
     const std::string Dir = TempDir("counts24jobs");
@@ -825,6 +836,9 @@ TEST(HostileCounts24, AFileSizeLimitIsAFullDiskNotASignal)
 
 TEST(HostileCounts24, SweepMergeHoldsOneShardOpenAtATime)
 {
+#ifdef ACRES_TESTS_UNDER_SANITIZER
+    GTEST_SKIP() << "a limit of 8 file descriptors leaves the sanitizers' runtime none for its symbolizer";
+#endif
     const std::string Dir = TempDir("counts24merge");
     ASSERT_EQ(RunArgv({"sweep", "--slips", "0.05:0.6:0.05", "--csv", "all.csv", "--quiet"}, Dir).Status, 0);
     // The 12 shards of the 12 points, cut from the unsharded file as the sweep writes them.

@@ -432,7 +432,16 @@ FShardHeader ParseShardHeader(const std::string& Lines, const std::string& Path)
         }
         else if (Line.rfind("# shard: ", 0) == 0)
         {
-            const auto S = ParseShard(Line.substr(9));
+            std::pair<uint64_t, uint64_t> S;
+            try
+            {
+                S = ParseShard(Line.substr(9));
+            }
+            catch (const FDrawbarInputError& E)
+            {
+                // The option's rule, with the file it was read from (found by fuzz_shard_header).
+                Fail(fmt::format("sweep-merge: {}: '# shard: {}': {}", Path, ShortText(Line.substr(9)), E.what()));
+            }
             H.Shard = S.first, H.Count = S.second, bShard = true;
         }
         else if (Line.rfind("# grid: ", 0) == 0)

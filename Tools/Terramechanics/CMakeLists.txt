@@ -117,7 +117,7 @@ endif()
 
 if(ACRES_BUILD_FUZZERS)
   # libFuzzer targets (clang only): cmake --preset fuzz && cmake --build --preset fuzz
-  foreach(Target config soil_library surface_polygons u8_grid farm_state sweep_spec shard_header)
+  foreach(Target config soil_library surface_polygons u8_grid farm_state sweep_spec shard_header route)
     string(REPLACE "_" ";" Parts ${Target})
     set(Function "")
     foreach(Part ${Parts})

@@ -2,6 +2,7 @@
 // Every input must give a clean accept or a clean error: no crash, no sanitizer report, no NaN in what is accepted.
 #include "AcresConfig.h"
 #include "AcresFarmRuntime.h"
+#include "AcresRouteFollower.h"
 #include "AcresSimModel.h"
 #include "AcresSurfaceMap.h"
 #include "SoilLibraryFile.h"
@@ -153,6 +154,36 @@ void FuzzShardHeader(const std::string& Text)
     {
         Check(std::string(E.what()).find("shard.csv") != std::string::npos);
     }
+}
+// A route file (issue 24, class 5): parsed strictly, or refused with the line; an accepted route is finite, builds,
+// and its headland turns plan to finite points or are refused with a reason.
+void FuzzRoute(const std::string& Text)
+{
+    std::vector<FRoutePoint> Points;
+    std::string Error;
+    if (!ParseRoutePoints(Text, Points, Error))
+    {
+        Check(!Error.empty() && (Error.rfind("line ", 0) == 0 || Error.rfind("a route needs", 0) == 0));
+        return;
+    }
+    Check(Points.size() >= 2 && Points.size() <= MaxRoutePoints);
+    for (const FRoutePoint& P : Points)
+        Check(std::isfinite(P.XM) && std::isfinite(P.YM));
+    FAcresRoute Route, Planned;
+    if (!MakeRoute(Points, Route, Error))
+    {
+        Check(!Error.empty());
+        return;
+    }
+    Check(std::isfinite(Route.LengthM()) && Route.LengthM() >= 0.0);
+    if (Points.size() > 200)
+        return; // planning is linear in the points; the parse above is what a long file tests
+    Error.clear();
+    if (PlanRouteTurns(Route, 5.4, 2.0, Planned, Error))
+        for (const FRoutePoint& P : Planned.Points)
+            Check(std::isfinite(P.XM) && std::isfinite(P.YM));
+    else
+        Check(!Error.empty());
 }
 } // namespace
 

@@ -492,3 +492,17 @@ TEST(AcresRouteFollower, ThereAndBackOnOneLineIsFollowedBothWays)
     std::printf("there and back: %.3f m out, %.3f m back, end %.2f m\n", C.MaxPassErrorM[0], C.MaxPassErrorM[1],
                 C.EndErrorM);
 }
+
+// A point beyond MaxRouteCoordinateM is refused: two such points make a route whose length overflows to infinity
+// (found by fuzz_route). A point at the limit is a route.
+TEST(AcresRouteFollower, PointsBeyondTenThousandKilometresAreRefused)
+{
+    Acres::FAcresRoute Route;
+    std::string Error;
+    EXPECT_FALSE(Acres::MakeRoute({{3.0, 1e308}, {300.0, -1e308}}, Route, Error));
+    EXPECT_NE(Error.find("km from the origin"), std::string::npos) << Error;
+    EXPECT_LT(Error.size(), 120u) << "the coordinate is printed short: " << Error;
+    Error.clear();
+    ASSERT_TRUE(Acres::MakeRoute({{0.0, 0.0}, {0.0, Acres::MaxRouteCoordinateM}}, Route, Error)) << Error;
+    EXPECT_EQ(Route.LengthM(), Acres::MaxRouteCoordinateM);
+}

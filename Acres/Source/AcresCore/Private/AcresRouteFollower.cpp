@@ -7,6 +7,7 @@
 #include <array>
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 
 namespace Acres
 {
@@ -67,6 +68,15 @@ bool BuildRoute(const std::vector<FRoutePoint>& Points, const std::vector<uint8_
         if (!std::isfinite(P.XM) || !std::isfinite(P.YM))
         {
             Error = "a route point is not a finite number";
+            return false;
+        }
+        if (std::abs(P.XM) > MaxRouteCoordinateM || std::abs(P.YM) > MaxRouteCoordinateM)
+        {
+            // Beyond any map: its distances would overflow to infinity (found by fuzz_route).
+            char Text[96];
+            std::snprintf(Text, sizeof Text, "a route point (%.6g, %.6g) is more than %.0f km from the origin", P.XM,
+                          P.YM, MaxRouteCoordinateM / 1000.0);
+            Error = Text;
             return false;
         }
         const uint8_t Flag = Planned ? (*Planned)[I] : 0;

@@ -48,10 +48,11 @@ struct FAcresRoute
 /// the line, a header below line 1, a NUL byte, more than MaxRoutePoints points) is refused: false, with
 /// "line N: ..." in Error. Numbers are read locale-free (std::from_chars).
 inline constexpr size_t MaxRoutePoints = 100000;
+inline constexpr double MaxRouteCoordinateM = 1e7; ///< [m] |x| and |y| of a route point at most (10,000 km)
 inline constexpr size_t MaxRouteFileBytes = 4u << 20; ///< [bytes] a route file larger than this is refused unread
 bool ParseRoutePoints(std::string_view Text, std::vector<FRoutePoint>& Out, std::string& Error);
 /// Builds a route: drops repeated points (closer than 1 cm); false with a message when fewer than two points remain
-/// or a coordinate is not finite.
+/// or a coordinate is not finite or beyond MaxRouteCoordinateM.
 bool MakeRoute(const std::vector<FRoutePoint>& Points, FAcresRoute& Out, std::string& Error);
 /// A pose for the turn planner: position [m] and heading [rad, from x towards y].
 struct FRoutePose

@@ -7,6 +7,7 @@
 #include <array>
 #include <cstdio>
 #include <filesystem>
+#include <istream>
 #include <string>
 #include <cstdint>
 #if defined(_WIN32) // the windows preset builds the core's tests, which start no command (RunShell is POSIX only)
@@ -72,6 +73,15 @@ inline FToolRun RunShell(const std::string& Command, bool bMergeStderr = true)
     return R;
 }
 #endif
+
+/// Reads a CSV's header into Header, past the '#' lines the tools' CSVs start with (version, commit, command).
+inline bool ReadCsvHeader(std::istream& In, std::string& Header)
+{
+    while (std::getline(In, Header))
+        if (Header.empty() || Header[0] != '#')
+            return true;
+    return false;
+}
 
 /// A folder of this test process under the system's temporary folder (the tests write nowhere else), created.
 inline std::string TestOutDir(const std::string& Name)

@@ -521,6 +521,7 @@ int RunDrive(const FDriveArgs& A, const FEngineOptions& Engine)
         if (const auto Dir = std::filesystem::path(LogPath).parent_path(); !Dir.empty())
             std::filesystem::create_directories(Dir);
         Log.emplace(LogPath);
+        Log->print("{}", Tools::CsvPreamble()); // the version, the git commit and the command, as every CSV
         Log->print("time_s,wheel,x_m,y_m,surface_index,selection,soil_class,theta,se,density_kg_m3,cone_index_pa,"
                    "sinkage_m,rut_m,load_n,slip,fx_n,fy_n,speed_m_s\n");
     }

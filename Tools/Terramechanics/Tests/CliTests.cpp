@@ -210,7 +210,7 @@ TEST(Cli, DriveScenarioF21WritesTheSessionLogAndTheRutMap)
     ASSERT_EQ(R.Status, 0) << R.Out;
     std::ifstream Csv(Dir + "/s.csv");
     std::string Header;
-    std::getline(Csv, Header);
+    ASSERT_TRUE(Acres::Tests::ReadCsvHeader(Csv, Header));
     for (const char* Column : {"time_s", "wheel", "surface_index", "soil_class", "theta", "se", "cone_index_pa",
                                "sinkage_m", "rut_m", "load_n", "slip", "fx_n", "fy_n"})
         EXPECT_NE(Header.find(Column), std::string::npos) << Column;

@@ -82,7 +82,7 @@ std::vector<std::string> Column(const std::string& Csv, const std::string& Name)
 {
     std::istringstream In(ReadAll(Csv));
     std::string Line;
-    std::getline(In, Line);
+    Acres::Tests::ReadCsvHeader(In, Line);
     std::vector<std::string> Header;
     {
         std::istringstream H(Line);

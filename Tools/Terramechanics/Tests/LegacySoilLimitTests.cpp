@@ -89,7 +89,7 @@ std::set<std::string> SoilColumn(const std::string& Csv)
 {
     std::ifstream In(Csv);
     std::string Line;
-    std::getline(In, Line);
+    Acres::Tests::ReadCsvHeader(In, Line);
     std::set<std::string> Out;
     while (std::getline(In, Line))
     {

@@ -81,7 +81,7 @@ std::set<std::string> LoggedClasses(const std::string& Csv, const std::string& W
 {
     std::ifstream In(Csv);
     std::string Line;
-    std::getline(In, Line);
+    Acres::Tests::ReadCsvHeader(In, Line);
     std::set<std::string> Out;
     while (std::getline(In, Line))
     {

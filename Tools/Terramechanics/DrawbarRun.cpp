@@ -203,7 +203,9 @@ FResolvedDrawbar ResolveDrawbar(const FDrawbarRequest& Q, const FVehicleConfig* 
             InRange("--theta", *Q.Theta, 0.0, 1.0, "m^3/m^3");
             try
             {
-                Cli::CheckTheta("--theta", *Q.Theta, *R.Soil.Class, R.Soil.DensityKgM3); // residual .. saturated
+                const Cli::FSoilClamps Clamps = Cli::CheckTheta("--theta", *Q.Theta, *R.Soil.Class, R.Soil.DensityKgM3);
+                R.bSeClamped = Clamps.bSe; // the spec's clamps acted (a note on stderr; "se_clamped" in the JSON)
+                R.bDensityClamped = Clamps.bDensity;
             }
             catch (const Cli::FUsageError& E)
             {

@@ -59,6 +59,8 @@ struct FResolvedDrawbar
     Bench::FSoilCondition Soil;
     Bench::FBenchOptions Options;
     std::string ConfigFile;                 ///< the vehicle's file read, as given (ToolVehicleFile)
+    bool bSeClamped = false;                ///< --theta lay outside the S_e clamp [0.001, 1] (the spec clamps it)
+    bool bDensityClamped = false;           ///< the density lay outside 0.7 rho_l .. rho_m (clamped)
     std::string Ground;                     ///< "loam firm", "asphalt", "mud (loam)" ...
     std::string ClassId;                    ///< "" on a hard surface
     double Theta = 0.0, DensityKgM3 = 0.0, ConeIndexPa = 0.0, EffectiveSaturation = 0.0; ///< 0 on hard ground

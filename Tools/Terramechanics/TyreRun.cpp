@@ -111,8 +111,10 @@ FTyreResult ComputeTyreChecked(const FTyreRequest& A)
     const double Rho0 = A.DensityMgM3 ? *A.DensityMgM3 * 1000.0 : C->FirmDensityKgM3;
     if (auto E = CheckSoilInputs(*A.Theta, Rho0, A.Wetness, A.RootCohesionPa))
         Fail(*E);
-    Cli::CheckTheta("--theta", *A.Theta, *C, Rho0);
+    const Cli::FSoilClamps Clamps = Cli::CheckTheta("--theta", *A.Theta, *C, Rho0);
     FTyreResult R;
+    R.bSeClamped = Clamps.bSe;
+    R.bDensityClamped = Clamps.bDensity;
     R.ConfigFile = A.Vehicle.empty() ? "" : ToolVehicleFile(A.Vehicle, A.ConfigPath);
     R.Tyre = T;
     // The rut before the pass compacted the soil below it (spec, "Ruts and Compaction").
@@ -170,6 +172,8 @@ nlohmann::json TyreJson(const FTyreResult& R)
     J["traction_ratios"] = R.Ratios;
     J["brixius_mobility_number"] = R.MobilityNumber;
     J["brixius_net_traction_ratios"] = R.Brixius;
+    J["se_clamped"] = R.bSeClamped;           // the spec's clamps acted on the inputs (Docs/SoilAndTyre.md)
+    J["density_clamped"] = R.bDensityClamped;
     J["config_file"] = R.ConfigFile; // the vehicle's file read; "" for a tyre of the options alone
     return J;
 }

@@ -40,6 +40,8 @@ struct FTyreResult
     std::array<double, 4> Slips{}, Ratios{}, Brixius{}; ///< steady F_s / N and Brixius NT / W at the slips
     double MobilityNumber = 0.0;                        ///< Brixius B_n at 10 % slip
     std::string ConfigFile;                             ///< the vehicle's file read (ToolVehicleFile), "" with none
+    bool bSeClamped = false;      ///< the spec's S_e clamp [0.001, 1] acted on --theta (a note on stderr)
+    bool bDensityClamped = false; ///< the density clamp 0.7 rho_l .. rho_m acted on --density
 };
 
 /// Checks the request (FTyreInputError, or FConfigError for the vehicle's file) and computes the tyre.

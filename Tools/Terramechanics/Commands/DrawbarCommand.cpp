@@ -364,6 +364,8 @@ int RunDrawbar(FDrawbarArgs A, const FEngineOptions& Engine)
                          {"ground", Run.Ground},
                          {"class", Run.ClassId},
                          {"theta", Run.Theta},
+                         {"se_clamped", Run.bSeClamped},
+                         {"density_clamped", Run.bDensityClamped},
                          {"density_kg_m3", Run.DensityKgM3},
                          {"cone_index_pa", Run.ConeIndexPa},
                          {"front_inflation_kpa", Run.FrontInflationKpa},

@@ -130,6 +130,23 @@ TEST(OptionChecks, TheCommandsAnswerWaterContentsAboveSaturation)
     const FToolRun Tyre = RunTerramechanics("tyre --vehicle maxxum --axle rear --class silt_loam --theta 0.45 --load-n 20000 --json");
     EXPECT_EQ(Tyre.Status, 0) << Tyre.Out;
     EXPECT_NE(Tyre.Out.find("clamps S_e to 1"), std::string::npos) << Tyre.Out;
+    // ... and says so in its JSON, as drawbar does; at a water content inside the range neither is clamped.
+    for (const std::string Command : {"tyre --vehicle maxxum --axle rear --class silt_loam --load-n 20000 --json",
+                                      "drawbar --class silt_loam --slips 0.1 --no-plot --csv d.csv --json"})
+    {
+        const std::string Dir = TestOutDir("clamps-json");
+        const auto Answer = [&](const std::string& Theta) {
+            const FToolRun Run = RunShell("cd '" + Dir + "' && " + std::string(TERRAMECHANICS_BIN) + " " + Command +
+                                              " --theta " + Theta + " 2>/dev/null",
+                                          false);
+            EXPECT_EQ(Run.Status, 0) << Command << "\n" << Run.Out;
+            return nlohmann::json::parse(Run.Out, nullptr, false);
+        };
+        const nlohmann::json Wet = Answer("0.45"), Moist = Answer("0.30");
+        EXPECT_EQ(Wet.value("se_clamped", false), true) << Command;
+        EXPECT_EQ(Moist.value("se_clamped", true), false) << Command;
+        EXPECT_EQ(Wet.value("density_clamped", true), false) << Command;
+    }
     // Refused: above 1.
     EXPECT_EQ(RunTerramechanics("soil-state --class silt_loam --theta 1.2").Status, 2);
 }

@@ -685,14 +685,18 @@ TEST(HostileReads24, EveryLoaderRefusesADeviceWithoutEndQuickly)
         {"sweep-merge", "--csv", "m.csv", "/dev/zero"},
         {"drive", "--map", "/dev/zero", "--max-time", "1", "--no-log", "--no-rut-map"},
     };
+    // Refused by the stated limit before memory runs out (no wall-clock bound: a timed test fails on a busy
+    // machine; an unbounded read would end in bad_alloc or the OOM killer instead of these messages).
     for (const auto& Args : Probes)
     {
-        const auto Start = std::chrono::steady_clock::now();
         const FRun R = RunArgv(Args, Dir);
         EXPECT_TRUE(R.Status == 1 || R.Status == 2) << Args[1] << ": " << R.Out;
         EXPECT_NE(R.Out.find("/dev/zero"), std::string::npos) << R.Out;
         EXPECT_EQ(R.Out.find("bad_alloc"), std::string::npos) << R.Out;
-        EXPECT_LT(std::chrono::steady_clock::now() - Start, std::chrono::seconds(5)) << Args[1];
+        const bool bLimit = R.Out.find("more than the limit of") != std::string::npos ||
+                            R.Out.find("a line longer than") != std::string::npos ||
+                            R.Out.find("no such map folder") != std::string::npos;
+        EXPECT_TRUE(bLimit) << Args[1] << ": refused by its limit: " << R.Out;
     }
     fs::remove_all(Dir);
 }

@@ -192,6 +192,22 @@ struct FHostRun
     ERouteStatus Status = ERouteStatus::Driving;
 };
 
+// The shipped tractor's soil selection on the ACRE map, and its farm at F21's water content (theta 0.2242).
+FSoilSelectionContext F21Soil()
+{
+    FSoilSelectionContext Soil;
+    Soil.Soil = &Tractor().Soil;
+    Soil.Map = &Acre().Polygons;
+    Soil.Units = &Acre().SoilUnits;
+    return Soil;
+}
+void MakeF21Farm(const FSoilSelectionContext& Soil, FAcresFarmRuntime& Farm)
+{
+    std::string Error;
+    EXPECT_TRUE(Host::MakeFarm(Tractor(), Acre(), Soil, Farm, Error)) << Error;
+    Farm.SetTheta(0.2242);
+}
+
 // Drives the Maxxum of the host on F21 (farm at the tutorial's theta) along Points at SpeedMS; measures the CG's
 // distance to the straight parts (each pass from HeadlandM after its start to HeadlandM before its end) and the
 // mean speed on them.
@@ -199,13 +215,8 @@ FHostRun DriveOnF21(const std::vector<FRoutePoint>& Points, double SpeedMS, doub
 {
     const FAcresRoute R = Route(Points);
     FAcresFarmRuntime Farm;
-    FSoilSelectionContext Soil;
-    Soil.Soil = &Tractor().Soil;
-    Soil.Map = &Acre().Polygons;
-    Soil.Units = &Acre().SoilUnits;
-    std::string Error;
-    EXPECT_TRUE(Host::MakeFarm(Tractor(), Acre(), Soil, Farm, Error)) << Error;
-    Farm.SetTheta(0.2242);
+    const FSoilSelectionContext Soil = F21Soil();
+    MakeF21Farm(Soil, Farm);
     const double Yaw0 = std::atan2(Points[1].YM - Points[0].YM, Points[1].XM - Points[0].XM);
     auto H = std::make_unique<Host::FDriveHost>(Tractor(), Acre(), &Farm, Host::FHostOptions{}, Points[0].XM,
                                                 Points[0].YM, Yaw0);
@@ -394,16 +405,12 @@ FDriveCheck DriveThrough(const std::vector<FRoutePoint>& Points, double SpeedMS,
                          double MaxTimeS = 400.0)
 {
     FAcresFarmRuntime Farm;
-    FSoilSelectionContext Soil;
-    Soil.Soil = &Tractor().Soil;
-    Soil.Map = &Acre().Polygons;
-    Soil.Units = &Acre().SoilUnits;
-    std::string Error;
-    EXPECT_TRUE(Host::MakeFarm(Tractor(), Acre(), Soil, Farm, Error)) << Error;
-    Farm.SetTheta(0.2242);
+    const FSoilSelectionContext Soil = F21Soil();
+    MakeF21Farm(Soil, Farm);
     const FSoilClass* Class = SoilLibraryClassAt(Soil, Points[0].XM, Points[0].YM).Class;
     const double Ci = Class ? SoilStateAt(*Class, 0.2242, Class->FirmDensityKgM3).ConeIndexPa : 0.0;
     Host::FDriveSetup Setup;
+    std::string Error;
     EXPECT_TRUE(Host::MakeDriveSetup(Tractor(), Points, SpeedMS, -1, DrawbarN, Ci, Setup, Error)) << Error;
     Setup.MaxTimeS = MaxTimeS;
     const FAcresRoute Given = Route(Points);

@@ -85,8 +85,9 @@ if(ACRES_BUILD_TESTS)
 endif()
 
 if(ACRES_BUILD_TOOLS)
-  add_executable(terramechanics
-    terramechanics.cpp
+  # The subcommands and the tool's entry point (ToolMain.h): the tool's main() and the in-process CLI tests.
+  add_library(TerramechanicsCommands STATIC
+    ToolMain.cpp
     Commands/CalibrateCommand.cpp
     Commands/EngineOptions.cpp
     Commands/DrawbarCommand.cpp
@@ -95,11 +96,16 @@ if(ACRES_BUILD_TOOLS)
     Commands/SweepCommand.cpp
     Commands/TyreCommands.cpp
   )
-  target_link_libraries(terramechanics PRIVATE TerramechanicsTooling CLI11::CLI11 fmt::fmt acres_warnings)
+  target_link_libraries(TerramechanicsCommands PUBLIC TerramechanicsTooling CLI11::CLI11 fmt::fmt PRIVATE acres_warnings)
+  add_executable(terramechanics terramechanics.cpp)
+  target_link_libraries(terramechanics PRIVATE TerramechanicsCommands acres_warnings)
 endif()
 
 if(ACRES_BUILD_TESTS AND ACRES_BUILD_TOOLS)
-  # The command-line tests run the tool that this build made.
+  # The command-line tests run the tool's entry point in-process (TestSupport.h's RunToolInProcess), and a few
+  # start the tool that this build made (the exit status of a real process, its files).
+  target_link_libraries(physics_tests PRIVATE TerramechanicsCommands)
+  target_compile_definitions(physics_tests PRIVATE ACRES_TOOL_IN_PROCESS=1)
   add_dependencies(physics_tests terramechanics)
   target_compile_definitions(physics_tests PRIVATE TERRAMECHANICS_BIN="$<TARGET_FILE:terramechanics>"
     ACRES_PROJECT_VERSION="${PROJECT_VERSION}")

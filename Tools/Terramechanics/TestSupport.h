@@ -10,12 +10,21 @@
 #include <istream>
 #include <string>
 #include <cstdint>
-#if defined(_WIN32) // the windows preset builds the core's tests, which start no command (RunShell is POSIX only)
+#if defined(_WIN32) // the windows preset builds the core's tests, which start no command (RunProcess is POSIX only)
 #include <process.h>
 #else
+#include <cerrno>
+#include <fcntl.h>
+#include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
+extern char** environ;
 #endif
+#if defined(ACRES_TOOL_IN_PROCESS)
+#include "ToolMain.h"
+#include <iostream>
+#endif
+#include <vector>
 
 namespace Acres::Tests
 {
@@ -56,21 +65,102 @@ struct FToolRun
 };
 
 #if !defined(_WIN32)
-/// Runs a command line of a test's own fixed words (never user input) through the shell; stdout, with stderr
-/// unless bMergeStderr is false (the command then redirects it itself).
-inline FToolRun RunShell(const std::string& Command, bool bMergeStderr = true)
+/// Where a started program's stderr goes.
+enum class EStderr
+{
+    Merge,   ///< into FToolRun::Out with stdout
+    Discard, ///< to /dev/null (Out is then stdout alone, e.g. one JSON object)
+    File     ///< to the file StderrPath
+};
+
+/// Starts Argv[0] (looked up on PATH when it has no '/') with the arguments Argv[1..] by posix_spawn, never a
+/// shell, in the folder Dir ("" the test's own), with the environment plus ExtraEnv ("NAME=VALUE"); waits for it.
+inline FToolRun RunProcess(const std::vector<std::string>& Argv, const std::string& Dir = "",
+                           EStderr Stderr = EStderr::Merge, const std::string& StderrPath = "",
+                           const std::vector<std::string>& ExtraEnv = {})
 {
     FToolRun R;
-    FILE* Pipe = ::popen((bMergeStderr ? Command + " 2>&1" : Command).c_str(), "r");
-    if (!Pipe)
+    if (Argv.empty())
         return R;
-    std::array<char, 4096> Buffer{};
-    size_t N = 0;
-    while ((N = std::fread(Buffer.data(), 1, Buffer.size(), Pipe)) > 0)
-        R.Out.append(Buffer.data(), N);
-    const int Raw = ::pclose(Pipe);
-    R.Status = WIFEXITED(Raw) ? WEXITSTATUS(Raw) : -1;
+    int Pipe[2];
+    if (::pipe(Pipe) != 0)
+        return R;
+    std::vector<std::string> Words = Argv;
+    std::vector<char*> ArgP;
+    for (std::string& W : Words)
+        ArgP.push_back(W.data());
+    ArgP.push_back(nullptr);
+    std::vector<std::string> Env;
+    for (char** E = environ; *E; ++E)
+        Env.emplace_back(*E);
+    Env.insert(Env.end(), ExtraEnv.begin(), ExtraEnv.end());
+    std::vector<char*> EnvP;
+    for (std::string& E : Env)
+        EnvP.push_back(E.data());
+    EnvP.push_back(nullptr);
+
+    posix_spawn_file_actions_t Actions;
+    posix_spawn_file_actions_init(&Actions);
+    posix_spawn_file_actions_addopen(&Actions, 0, "/dev/null", O_RDONLY, 0);
+    posix_spawn_file_actions_adddup2(&Actions, Pipe[1], 1);
+    if (Stderr == EStderr::Merge)
+        posix_spawn_file_actions_adddup2(&Actions, Pipe[1], 2);
+    else
+        posix_spawn_file_actions_addopen(&Actions, 2, Stderr == EStderr::File ? StderrPath.c_str() : "/dev/null",
+                                         O_WRONLY | O_CREAT | O_TRUNC, 0600);
+    posix_spawn_file_actions_addclose(&Actions, Pipe[0]);
+    posix_spawn_file_actions_addclose(&Actions, Pipe[1]);
+    if (!Dir.empty())
+        posix_spawn_file_actions_addchdir_np(&Actions, Dir.c_str());
+    pid_t Pid = -1;
+    const int Error = ::posix_spawnp(&Pid, Words[0].c_str(), &Actions, nullptr, ArgP.data(), EnvP.data());
+    posix_spawn_file_actions_destroy(&Actions);
+    ::close(Pipe[1]);
+    if (Error == 0)
+    {
+        std::array<char, 4096> Buffer{};
+        ssize_t N = 0;
+        while ((N = ::read(Pipe[0], Buffer.data(), Buffer.size())) > 0 || (N < 0 && errno == EINTR))
+            if (N > 0)
+                R.Out.append(Buffer.data(), static_cast<size_t>(N));
+    }
+    ::close(Pipe[0]);
+    int Raw = 0;
+    if (Error == 0 && ::waitpid(Pid, &Raw, 0) == Pid)
+        R.Status = WIFEXITED(Raw) ? WEXITSTATUS(Raw) : -1;
     return R;
+}
+
+/// A test's own fixed argument words, split at spaces; a word in single quotes keeps its spaces (no other quoting,
+/// no shell: "a 'b c'" is {"a", "b c"}).
+inline std::vector<std::string> Words(const std::string& Line)
+{
+    std::vector<std::string> Out;
+    std::string Word;
+    bool bInWord = false, bQuoted = false;
+    for (char C : Line)
+    {
+        if (C == '\'')
+        {
+            bQuoted = !bQuoted;
+            bInWord = true;
+        }
+        else if (C == ' ' && !bQuoted)
+        {
+            if (bInWord)
+                Out.push_back(Word);
+            Word.clear();
+            bInWord = false;
+        }
+        else
+        {
+            Word += C;
+            bInWord = true;
+        }
+    }
+    if (bInWord)
+        Out.push_back(Word);
+    return Out;
 }
 #endif
 
@@ -93,17 +183,90 @@ inline std::string TestOutDir(const std::string& Name)
 }
 
 #ifdef TERRAMECHANICS_BIN
-/// Runs the terramechanics of this build with Args (a test's own fixed words, quoted by the test where needed).
-inline FToolRun RunTerramechanics(const std::string& Args)
+/// Starts the terramechanics that this build made, as a process, with the argument words Args (Words), in Dir
+/// ("" the test's own folder): for the tests of a real process's exit status and files.
+inline FToolRun RunTerramechanicsProcess(const std::string& Args, const std::string& Dir = "",
+                                         EStderr Stderr = EStderr::Merge, const std::string& StderrPath = "")
 {
-    return RunShell(std::string(TERRAMECHANICS_BIN) + " " + Args);
+    std::vector<std::string> Argv = Words(Args);
+    Argv.insert(Argv.begin(), TERRAMECHANICS_BIN);
+    return RunProcess(Argv, Dir, Stderr, StderrPath);
 }
+
+#if defined(ACRES_TOOL_IN_PROCESS)
+/// Runs the tool's entry point (Cli::ToolMain) in this process with the argument words Args (Words), in Dir ("" the
+/// test's own folder), its stdout and stderr captured as a process's would be: the CLI tests' fast path (no start-up
+/// of a process per run). The test process runs one test at a time (the shards are processes), so the folder and
+/// the redirected descriptors are its alone while the tool runs.
+inline FToolRun RunToolInProcess(const std::string& Args, const std::string& Dir = "",
+                                 EStderr Stderr = EStderr::Merge, const std::string& StderrPath = "")
+{
+    FToolRun R;
+    std::vector<std::string> Argv = Words(Args);
+    Argv.insert(Argv.begin(), "terramechanics");
+    std::fflush(stdout);
+    std::fflush(stderr);
+    std::cout.flush();
+    std::cerr.flush();
+    FILE* Capture = std::tmpfile();
+    if (!Capture)
+        return R;
+    const int SavedOut = ::dup(1), SavedErr = ::dup(2);
+    const int ErrFd = Stderr == EStderr::Merge ? -1
+                                                : ::open(Stderr == EStderr::File ? StderrPath.c_str() : "/dev/null",
+                                                         O_WRONLY | O_CREAT | O_TRUNC, 0600);
+    ::dup2(::fileno(Capture), 1);
+    ::dup2(Stderr == EStderr::Merge ? ::fileno(Capture) : ErrFd, 2);
+    std::error_code Ec;
+    const std::filesystem::path Before = std::filesystem::current_path(Ec);
+    if (!Dir.empty())
+        std::filesystem::current_path(Dir, Ec);
+    if (!Ec)
+    {
+        try
+        {
+            R.Status = Cli::ToolMain(Argv);
+        }
+        catch (...)
+        {
+            R.Status = -1; // ToolMain maps every error to a status: an escape is a test failure
+        }
+    }
+    std::fflush(stdout);
+    std::fflush(stderr);
+    std::cout.flush();
+    std::cerr.flush();
+    std::filesystem::current_path(Before, Ec);
+    ::dup2(SavedOut, 1);
+    ::dup2(SavedErr, 2);
+    ::close(SavedOut);
+    ::close(SavedErr);
+    if (ErrFd >= 0)
+        ::close(ErrFd);
+    std::rewind(Capture);
+    std::array<char, 4096> Buffer{};
+    size_t N = 0;
+    while ((N = std::fread(Buffer.data(), 1, Buffer.size(), Capture)) > 0)
+        R.Out.append(Buffer.data(), N);
+    std::fclose(Capture);
+    return R;
+}
+
+/// The tool with the argument words Args: in-process (RunToolInProcess).
+inline FToolRun RunTerramechanics(const std::string& Args) { return RunToolInProcess(Args); }
 
 /// The same in the folder Dir (its default outputs under out/ land there).
 inline FToolRun RunTerramechanicsIn(const std::string& Dir, const std::string& Args)
 {
-    return RunShell("cd '" + Dir + "' && " + std::string(TERRAMECHANICS_BIN) + " " + Args);
+    return RunToolInProcess(Args, Dir);
 }
+#else
+inline FToolRun RunTerramechanics(const std::string& Args) { return RunTerramechanicsProcess(Args); }
+inline FToolRun RunTerramechanicsIn(const std::string& Dir, const std::string& Args)
+{
+    return RunTerramechanicsProcess(Args, Dir);
+}
+#endif
 #endif
 
 /// The markers of a generated section of a document (Docs/Config.md: the key tables of ConfigKeyReference).

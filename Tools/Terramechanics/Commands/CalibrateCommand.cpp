@@ -527,6 +527,7 @@ int RunCalibrate(const FCalibrateArgs& A, const FEngineOptions& Engine)
 void AddCalibrateCommand(CLI::App& App, std::vector<FCommand>& Commands, const FEngineOptions& Engine)
 {
     static FCalibrateArgs A;
+    A = FCalibrateArgs{}; // afresh at each parse (the tests run the tool in-process)
     CLI::App* C = App.add_subcommand("calibrate", "the soil-weather study: game path against the test stand on a field");
     C->add_option("--vehicle", A.Vehicle, "maxxum or polaris (maxxum)");
     C->add_option("--field", A.Field, "the ACRE field, F11 .. F66 (F21); its soil unit gives the class");

@@ -450,6 +450,7 @@ int RunDrawbar(FDrawbarArgs A, const FEngineOptions& Engine)
 void AddDrawbarCommand(CLI::App& App, std::vector<FCommand>& Commands, const FEngineOptions& Engine)
 {
     static FDrawbarArgs A;
+    A = FDrawbarArgs{}; // afresh at each parse (the tests run the tool in-process)
     Tools::FDrawbarRequest& Q = A.Request;
     CLI::App* D = App.add_subcommand("drawbar", "the drawbar test on the planar stand against Brixius (ASABE D497.7); "
                                                 "reads -VehicleConfig= (Content/Simulation/tractor.json)");

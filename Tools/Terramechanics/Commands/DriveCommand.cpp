@@ -729,6 +729,7 @@ int RunDrive(const FDriveArgs& A, const FEngineOptions& Engine)
 void AddDriveCommand(CLI::App& App, std::vector<FCommand>& Commands, const FEngineOptions& Engine)
 {
     static FDriveArgs A;
+    A = FDriveArgs{}; // afresh at each parse (the tests run the tool in-process)
     CLI::App* D = App.add_subcommand("drive", "the headless game host: a vehicle driven on the ACRE map with the farm");
     D->add_option("--vehicle", A.Vehicle, "maxxum or polaris");
     D->add_option("--route", A.RouteFile, "route file: lines x,y in metres, Docs/Outputs.md \"Route files\" (not with --scenario)");

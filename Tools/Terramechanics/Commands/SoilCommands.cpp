@@ -190,6 +190,8 @@ void AddSoilCommands(CLI::App& App, std::vector<FCommand>& Commands, const FEngi
                           "the class of the texture group fine, medium or coarse (as --class)"};
     static FSoilArgs StateArgs, TableArgs;
     static int Steps = 12;
+    StateArgs = TableArgs = FSoilArgs{}; // afresh at each parse (the tests run the tool in-process)
+    Steps = 12;
     CLI::App* State = App.add_subcommand("soil-state", "a soil class at one water content, density and wetness");
     AddSoilOptions(State, StateArgs, true);
     Commands.push_back({State, [] { return RunSoilState(StateArgs); }, Uses});

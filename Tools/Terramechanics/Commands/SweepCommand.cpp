@@ -405,6 +405,7 @@ void AddSweepCommands(CLI::App& App, std::vector<FCommand>& Commands, const FEng
                       const std::vector<std::string>& Argv)
 {
     static FSweepArgs A;
+    A = FSweepArgs{}; // afresh at each parse (the tests run the tool in-process)
     A.Argv = Argv;
     CLI::App* S = App.add_subcommand("sweep", "a grid of drawbar points into one tidy CSV (Docs/Sweeps.md); reads "
                                               "-VehicleConfig= (Content/Simulation/tractor.json)");
@@ -430,6 +431,7 @@ void AddSweepCommands(CLI::App& App, std::vector<FCommand>& Commands, const FEng
         {"pulls", "set-pull: pulls / weight (0.1:0.8:0.05)"},
     };
     static std::map<std::string, std::string> Values;
+    Values.clear();
     for (const std::string& Name : Tools::SweepOptionNames())
         S->add_option("--" + Name, Values[Name], Help[Name] + "; a comma list or FROM:TO:STEP");
     S->add_option("--spec", A.Spec, "a JSON file of the same options: {\"class\": [\"loam\", \"clay\"], ...}");
@@ -450,6 +452,8 @@ void AddSweepCommands(CLI::App& App, std::vector<FCommand>& Commands, const FEng
 
     static std::string MergeCsv;
     static std::vector<std::string> Shards;
+    MergeCsv.clear();
+    Shards.clear();
     CLI::App* M = App.add_subcommand("sweep-merge", "join the shards of a sweep into the unsharded file, byte for byte");
     M->add_option("--csv", MergeCsv, "output CSV")->required();
     M->add_option("shards", Shards, "the shard CSVs (sweep --shard I/N)")->required();

@@ -200,6 +200,7 @@ int RunHard(FHardArgs A, const FEngineOptions& Engine)
 void AddTyreCommands(CLI::App& App, std::vector<FCommand>& Commands, const FEngineOptions& Engine)
 {
     static FTyreArgs TA;
+    TA = FTyreArgs{}; // afresh at each parse (the tests run the tool in-process)
     CLI::App* Tyre = App.add_subcommand("tyre", "one tyre on a soil state: sinkage, resistance, capacity, traction");
     Tyre->add_option("--class", TA.ClassId, "soil class id; or -VehicleSoilClass= / -VehicleSoilTexture=");
     Tyre->add_option("--theta", TA.Theta, "water content [m^3/m^3]");
@@ -232,6 +233,7 @@ void AddTyreCommands(CLI::App& App, std::vector<FCommand>& Commands, const FEngi
                          "", "the class of the texture group fine, medium or coarse (as --class)"}});
 
     static FHardArgs HA;
+    HA = FHardArgs{}; // afresh at each parse (the tests run the tool in-process)
     CLI::App* Hard = App.add_subcommand("hard", "the friction and force curve of a hard surface");
     Hard->add_option("--surface", HA.Surface, "asphalt, concrete or gravel (or -VehicleSurface=)");
     Hard->add_option("--wetness", HA.Wetness, "surface wetness [0 .. 1]");

@@ -54,9 +54,7 @@ nlohmann::json Json(const std::string& Args)
     static std::map<std::string, nlohmann::json> Cache;
     if (const auto It = Cache.find(Args); It != Cache.end())
         return It->second;
-    const FToolRun R = Acres::Tests::RunShell("cd '" + Root() + "' && " + std::string(TERRAMECHANICS_BIN) + " " + Args +
-                                                  " 2>/dev/null",
-                                              false);
+    const FToolRun R = Acres::Tests::RunToolInProcess(Args, Root(), Acres::Tests::EStderr::Discard);
     EXPECT_EQ(R.Status, 0) << Args << "\n" << R.Out;
     const nlohmann::json J = nlohmann::json::parse(R.Out, nullptr, false);
     EXPECT_FALSE(J.is_discarded()) << Args << ": not one JSON object\n" << R.Out;

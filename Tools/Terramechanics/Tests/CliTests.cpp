@@ -32,6 +32,10 @@ const std::string& TempDir()
 // Runs terramechanics with ARGS in TempDir() (its default outputs under out/ land there); stdout and stderr together.
 FRun RunTool(const std::string& Args) { return Acres::Tests::RunTerramechanicsIn(TempDir(), Args); }
 
+// The same as a real process of the built tool (posix_spawn, no shell): the exit status a shell sees, the files it
+// leaves. The few tests that call it cover what the in-process runs cannot: main(), its exit, its file handles.
+FRun RunToolProcess(const std::string& Args) { return Acres::Tests::RunTerramechanicsProcess(Args, TempDir()); }
+
 nlohmann::json Json(const FRun& R)
 {
     EXPECT_EQ(R.Status, 0) << R.Out;
@@ -76,11 +80,11 @@ TEST(Cli, SoilTableRunsFromWiltingToSaturation)
 
 TEST(Cli, BadSoilInputExitsWithStatus2)
 {
-    const FRun Unknown = RunTool("soil-state --class peat --theta 0.2");
+    const FRun Unknown = RunToolProcess("soil-state --class peat --theta 0.2");
     EXPECT_EQ(Unknown.Status, 2);
     EXPECT_NE(Unknown.Out.find("sand, loamy_sand, sandy_loam, loam, silt_loam, silty_clay_loam, clay"), std::string::npos)
         << Unknown.Out;
-    const FRun Nan = RunTool("soil-state --class loam --theta nan");
+    const FRun Nan = RunToolProcess("soil-state --class loam --theta nan");
     EXPECT_EQ(Nan.Status, 2);
     EXPECT_NE(Nan.Out.find("theta"), std::string::npos);
     const FRun Negative = RunTool("soil-state --class loam --theta -0.1");
@@ -205,8 +209,8 @@ TEST(Cli, DriveScenarioF21WritesTheSessionLogAndTheRutMap)
 {
     const std::string Dir = TempDir();
     std::filesystem::create_directories(Dir);
-    const FRun R = RunTool("drive --scenario f21 --max-time 25 --log " + Dir + "/s.csv --rut-map " + Dir +
-                           "/r.png --save-farm-state " + Dir + "/farm.sav");
+    const FRun R = RunToolProcess("drive --scenario f21 --max-time 25 --log " + Dir + "/s.csv --rut-map " + Dir +
+                                  "/r.png --save-farm-state " + Dir + "/farm.sav");
     ASSERT_EQ(R.Status, 0) << R.Out;
     std::ifstream Csv(Dir + "/s.csv");
     std::string Header;
@@ -227,9 +231,9 @@ TEST(Cli, DriveScenarioF21WritesTheSessionLogAndTheRutMap)
     EXPECT_GT(std::filesystem::file_size(Dir + "/r.png"), 5000u);
     // The saved state loads back; a corrupt one is refused with exit status 2.
     const std::string Quiet = " --max-time 1 --log " + Dir + "/s2.csv --rut-map " + Dir + "/r2.png";
-    EXPECT_EQ(RunTool("drive --farm-state " + Dir + "/farm.sav" + Quiet).Status, 0);
+    EXPECT_EQ(RunToolProcess("drive --farm-state " + Dir + "/farm.sav" + Quiet).Status, 0);
     std::ofstream(Dir + "/bad.sav") << "ACRESFRM but nothing after it";
-    const FRun Bad = RunTool("drive --farm-state " + Dir + "/bad.sav" + Quiet);
+    const FRun Bad = RunToolProcess("drive --farm-state " + Dir + "/bad.sav" + Quiet);
     EXPECT_EQ(Bad.Status, 2);
     EXPECT_NE(Bad.Out.find("bad.sav"), std::string::npos) << Bad.Out;
     const FRun Ice = RunTool("drive --surface ice" + Quiet);

@@ -53,9 +53,8 @@ std::string ReadAll(const std::string& Path)
 FRun Drive(const FTempDir& Dir, const std::string& Args)
 {
     const std::string Err = Dir / "stderr.txt";
-    const std::string Command =
-        "cd '" + Dir.Path.string() + "' && " + std::string(TERRAMECHANICS_BIN) + " " + Args + " 2>'" + Err + "'";
-    const Acres::Tests::FToolRun Run = Acres::Tests::RunShell(Command, false);
+    const Acres::Tests::FToolRun Run =
+        Acres::Tests::RunToolInProcess(Args, Dir.Path.string(), Acres::Tests::EStderr::File, Err);
     FRun R;
     R.Status = Run.Status;
     R.Out = Run.Out;

@@ -117,7 +117,7 @@ TEST(OptionChecks, TheCommandsAnswerWaterContentsAboveSaturation)
     using namespace Acres::Tests;
     // The command: accepted, S_e 1, "se_clamped": true, a note on stderr.
     const FToolRun R =
-        RunShell(std::string(TERRAMECHANICS_BIN) + " soil-state --class silt_loam --theta 0.45 --json 2>/dev/null", false);
+        RunToolInProcess("soil-state --class silt_loam --theta 0.45 --json", "", EStderr::Discard);
     ASSERT_EQ(R.Status, 0) << R.Out;
     const nlohmann::json J = nlohmann::json::parse(R.Out);
     EXPECT_EQ(J["se_clamped"], true);
@@ -136,9 +136,7 @@ TEST(OptionChecks, TheCommandsAnswerWaterContentsAboveSaturation)
     {
         const std::string Dir = TestOutDir("clamps-json");
         const auto Answer = [&](const std::string& Theta) {
-            const FToolRun Run = RunShell("cd '" + Dir + "' && " + std::string(TERRAMECHANICS_BIN) + " " + Command +
-                                              " --theta " + Theta + " 2>/dev/null",
-                                          false);
+            const FToolRun Run = RunToolInProcess(Command + " --theta " + Theta, Dir, EStderr::Discard);
             EXPECT_EQ(Run.Status, 0) << Command << "\n" << Run.Out;
             return nlohmann::json::parse(Run.Out, nullptr, false);
         };

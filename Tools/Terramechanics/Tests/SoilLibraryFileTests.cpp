@@ -70,7 +70,7 @@ TEST(SoilLibraryCopy, ExportSoilsCreatesTheFolderOfItsPath)
     // plugin's folder, which may not exist yet: the command creates it and writes the copy.
     const std::filesystem::path Dir = std::filesystem::path(Tests::TestOutDir("export-soils")) / "Acres/Content/Simulation";
     const std::filesystem::path Self = std::filesystem::read_symlink("/proc/self/exe");
-    const Tests::FToolRun R = Tests::RunShell("'" + Self.string() + "' --export-soils '" + (Dir / "soil_library.json").string() + "'");
+    const Tests::FToolRun R = Tests::RunProcess({Self.string(), "--export-soils", (Dir / "soil_library.json").string()});
     ASSERT_EQ(R.Status, 0) << R.Out;
     std::string Error;
     const std::optional<std::string> Text = ReadWholeFile((Dir / "soil_library.json").string(), Error);

@@ -20,9 +20,7 @@ namespace
 using FRun = Acres::Tests::FToolRun;
 
 // Runs a command line (fixed text of the test, no user input); stdout and stderr together.
-FRun Shell(const std::string& Command) { return Acres::Tests::RunShell(Command); }
-
-FRun Tool(const std::string& Args) { return Shell(std::string(TERRAMECHANICS_BIN) + " " + Args); }
+FRun Tool(const std::string& Args) { return Acres::Tests::RunTerramechanics(Args); }
 
 std::string Slurp(const std::string& Path)
 {
@@ -202,13 +200,16 @@ TEST(Sweep, GnuParallelRunsTheShardsAndTheyMerge)
 {
     // Docs/Sweeps.md: `parallel` (Debian package parallel, in build.sh's list) runs one shard per job; the merge is
     // the unsharded file.
-    ASSERT_EQ(Shell("command -v parallel").Status, 0) << "GNU parallel is missing: apt-get install parallel";
+    ASSERT_EQ(Acres::Tests::RunProcess({"parallel", "--will-cite", "--version"}).Status, 0)
+        << "GNU parallel is missing: apt-get install parallel";
     const std::string D = Dir() + "/parallel";
     std::filesystem::remove_all(D);
     std::filesystem::create_directories(D);
     const std::string Bin = TERRAMECHANICS_BIN;
-    const FRun P = Shell("parallel --will-cite --halt now,fail=1 -j 2 " + Bin + " sweep " + Grid +
-                       " --shard {}/4 --csv " + D + "/shard_{}.csv ::: 0 1 2 3");
+    // Real processes (parallel starts the tool): their exit statuses and files.
+    const FRun P = Acres::Tests::RunProcess(Acres::Tests::Words("parallel --will-cite --halt now,fail=1 -j 2 " + Bin +
+                                                                " sweep " + Grid + " --shard {}/4 --csv " + D +
+                                                                "/shard_{}.csv ::: 0 1 2 3"));
     ASSERT_EQ(P.Status, 0) << P.Out;
     const FRun M = Tool("sweep-merge --csv " + D + "/merged.csv " + D + "/shard_0.csv " + D + "/shard_1.csv " + D +
                         "/shard_2.csv " + D + "/shard_3.csv");
@@ -223,8 +224,9 @@ TEST(Sweep, SlurmArrayScriptParsesAndItsShardsCoverEveryPoint)
     // prints the command of every array task: shard I/N for I = 0 .. N-1, each once, then the merge.
     const std::string Script = Tests::RepoPath("Calibration/Sweeps/sweep_array.sbatch");
     ASSERT_TRUE(std::filesystem::exists(Script)) << Script;
-    EXPECT_EQ(Shell("bash -n " + Script).Status, 0);
-    const FRun Dry = Shell("SWEEP_DRY_RUN=1 SWEEP_SHARDS=7 bash " + Script);
+    EXPECT_EQ(Acres::Tests::RunProcess({"bash", "-n", Script}).Status, 0);
+    const FRun Dry = Acres::Tests::RunProcess({"bash", Script}, "", Acres::Tests::EStderr::Merge, "",
+                                              {"SWEEP_DRY_RUN=1", "SWEEP_SHARDS=7"});
     ASSERT_EQ(Dry.Status, 0) << Dry.Out;
     for (int I = 0; I < 7; ++I)
         EXPECT_NE(Dry.Out.find("--shard " + std::to_string(I) + "/7 "), std::string::npos) << I << "\n" << Dry.Out;

@@ -9,6 +9,7 @@
 
 #include <cmath>
 #include <gtest/gtest.h>
+#include <vector>
 
 using namespace Acres;
 
@@ -243,6 +244,31 @@ TEST(SoilState, FieldCapacityAndWiltingPoint)
         for (const double Rho : {0.8 * K->LooseDensityKgM3, K->FirmDensityKgM3, K->MaxDensityKgM3})
             EXPECT_EQ(FieldCapacityThetaAt(*K, Rho), SoilThetaAtSuction(*K, FieldCapacitySuctionPa, Rho));
     EXPECT_NE(FieldCapacityThetaAt(Copy, Copy.FirmDensityKgM3), FieldCapacityTheta(C));
+}
+
+TEST(SoilLibrary, IndexOfFindsOnlyTheTablesOwnEntries)
+{
+    // Issue 25: the per-class caches found a class's row by a pointer difference, undefined for a class outside the
+    // table. SoilLibraryIndexOf names the row of the table's own entries and refuses every other class.
+    const std::span<const FSoilClass> Library = SoilLibrary();
+    for (size_t I = 0; I < Library.size(); ++I)
+    {
+        EXPECT_EQ(SoilLibraryIndexOf(Library[I]), std::optional<size_t>(I));
+        EXPECT_EQ(SoilLibraryIndexOf(SoilClassAt(static_cast<int>(I))), std::optional<size_t>(I));
+    }
+    const FSoilClass Copy = Library[3];
+    EXPECT_EQ(SoilLibraryIndexOf(Copy), std::nullopt);
+    const std::vector<FSoilClass> Copies(Library.begin(), Library.end()); // a table of the same classes elsewhere
+    for (const FSoilClass& C : Copies)
+        EXPECT_EQ(SoilLibraryIndexOf(C), std::nullopt) << C.Id;
+    // A class outside the table takes the uncached path, which gives the cached path's numbers for the same class.
+    for (size_t I = 0; I < Library.size(); ++I)
+    {
+        const FSoilState Table = SoilStateAt(Library[I], 0.25, Library[I].FirmDensityKgM3);
+        const FSoilState Outside = SoilStateAt(Copies[I], 0.25, Copies[I].FirmDensityKgM3);
+        EXPECT_EQ(Table.BearingRatio, Outside.BearingRatio) << Library[I].Id;
+        EXPECT_EQ(FieldCapacityTheta(Library[I]), FieldCapacityTheta(Copies[I])) << Library[I].Id;
+    }
 }
 
 TEST(SoilState, DensityPositionAndClamps)

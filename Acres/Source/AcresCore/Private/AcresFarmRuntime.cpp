@@ -102,8 +102,12 @@ bool FAcresFarmRuntime::Init(const FFarmLayout& L, std::string& Error)
                 Theta[I] = static_cast<float>(std::clamp(T, Classes[I]->ThetaResidual,
                                                          SaturatedThetaAtDensity(*Classes[I], Classes[I]->FirmDensityKgM3)));
             }
-            const char Id = Classes[I] ? static_cast<char>(Classes[I] - SoilLibrary().data()) : char(-1);
+            // The class's table index (-1 hard; -2 and its id for a class outside the table).
+            const std::optional<size_t> ClassIndex = Classes[I] ? SoilLibraryIndexOf(*Classes[I]) : std::nullopt;
+            const char Id = !Classes[I] ? char(-1) : ClassIndex ? static_cast<char>(*ClassIndex) : char(-2);
             LayoutHash = Fnv1a(&Id, 1, LayoutHash);
+            if (Classes[I] && !ClassIndex)
+                LayoutHash = Fnv1a(Classes[I]->Id, std::strlen(Classes[I]->Id), LayoutHash);
             LayoutHash = Fnv1a(&Compaction[I], sizeof(float), LayoutHash);
         }
     return true;
@@ -338,6 +342,9 @@ void FAcresFarmRuntime::Advance(double Dt, const FFarmWeather& W)
     const double Rain = std::max(0.0, W.RainMmH) * 1e-3 / 3600.0;             // [m/s]
     const double Evap = std::max(0.0, W.EvaporationMmDay) * 1e-3 / 86400.0;   // [m/s]
     const double FilmDecay = std::exp(-Dt / RainFilmTimeS);
+    // The class's table row, looked up once per run of cells of the same class (neighbours share it).
+    const FSoilClass* RowOf = nullptr;
+    std::optional<size_t> RowIndex;
     for (uint32_t R = 0; R < GridHeight; ++R)
         for (uint32_t C = 0; C < GridWidth; ++C)
         {
@@ -356,10 +363,11 @@ void FAcresFarmRuntime::Advance(double Dt, const FFarmWeather& W)
                 Pond[I] = static_cast<float>(PondM * CellAreaM2);
                 continue;
             }
-            const auto Library = SoilLibrary();
-            const size_t ClassIndex = static_cast<size_t>(Cls - Library.data());
-            const FClassWater Water = ClassIndex < ClassWater.size()
-                                          ? ClassWater[ClassIndex]
+            if (Cls != RowOf)
+                RowOf = Cls, RowIndex = SoilLibraryIndexOf(*Cls);
+            const std::optional<size_t> ClassIndex = RowIndex;
+            const FClassWater Water = ClassIndex && *ClassIndex < ClassWater.size()
+                                          ? ClassWater[*ClassIndex]
                                           : FClassWater{SaturatedThetaAtDensity(*Cls, Cls->FirmDensityKgM3),
                                                         FieldCapacityTheta(*Cls), WiltingTheta(*Cls)};
             const double ThetaS = Water.ThetaS;
@@ -537,6 +545,7 @@ bool FAcresFarmRuntime::ParseSaved(const std::string& Bytes, const std::string& 
         double Volume = 0.0;
         for (uint16_t D : C.Depth)
         {
+            // RutLimitM is DeepestRutM of the layout (RutAfterPass's invariant): no number of passes goes deeper.
             if (D * FRutMap::DepthUnitM > RutLimitM + FRutMap::DepthUnitM)
             {
                 Error = FileName + ": a rut of " + std::to_string(D * FRutMap::DepthUnitM) +
@@ -565,9 +574,9 @@ bool FAcresFarmRuntime::ParseSaved(const std::string& Bytes, const std::string& 
         double Lo = 0.0, Hi = 1.0;
         if (Cls)
         {
-            const size_t ClassIndex = static_cast<size_t>(Cls - SoilLibrary().data());
+            const std::optional<size_t> ClassIndex = SoilLibraryIndexOf(*Cls);
             Lo = Cls->ThetaResidual - 1e-4;
-            Hi = (ClassIndex < ClassWater.size() ? ClassWater[ClassIndex].ThetaS
+            Hi = (ClassIndex && *ClassIndex < ClassWater.size() ? ClassWater[*ClassIndex].ThetaS
                                                  : SaturatedThetaAtDensity(*Cls, Cls->FirmDensityKgM3)) + 1e-4;
         }
         if (!std::isfinite(V) || V < Lo || V > Hi)

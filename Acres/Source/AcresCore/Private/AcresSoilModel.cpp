@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <array>
 #include <charconv>
+#include <cstdint>
 #include <cstdio>
 #include <cmath>
 
@@ -147,9 +148,8 @@ std::array<double, Library.size()> ComputeReferenceBearing()
 double ReferenceBearingPa(const FSoilClass& Class)
 {
     static const std::array<double, Library.size()> Q = ComputeReferenceBearing();
-    const auto Index = static_cast<size_t>(&Class - Library.data());
-    if (Index < Library.size())
-        return Q[Index];
+    if (const std::optional<size_t> Index = SoilLibraryIndexOf(Class))
+        return Q[*Index];
     // A class outside the table (a test fixture): compute on the spot.
     const double Rho = ClampDensity(Class, Class.ReferenceDensityKgM3);
     return StrengthCore(Class, ThetaAtSaturation(Class, Class.ReferenceSaturation, Rho), Rho, 0.0).QState;
@@ -164,14 +164,24 @@ double FieldCapacitySaturation(const FSoilClass& Class)
             Out[I] = VanGenuchtenSaturation(FieldCapacitySuctionPa, Library[I].VgAlphaPerM, Library[I].VgN);
         return Out;
     }();
-    const auto Index = static_cast<size_t>(&Class - Library.data());
-    if (Index < Library.size())
-        return Se[Index];
+    if (const std::optional<size_t> Index = SoilLibraryIndexOf(Class))
+        return Se[*Index];
     return VanGenuchtenSaturation(FieldCapacitySuctionPa, Class.VgAlphaPerM, Class.VgN);
 }
 } // namespace
 
 std::span<const FSoilClass> SoilLibrary() { return Library; }
+
+std::optional<size_t> SoilLibraryIndexOf(const FSoilClass& Class)
+{
+    const auto At = reinterpret_cast<std::uintptr_t>(&Class), Begin = reinterpret_cast<std::uintptr_t>(Library.data());
+    if (At < Begin || (At - Begin) % sizeof(FSoilClass) != 0)
+        return std::nullopt;
+    const size_t Index = (At - Begin) / sizeof(FSoilClass);
+    if (Index >= Library.size() || &Library[Index] != &Class)
+        return std::nullopt;
+    return Index;
+}
 
 const FSoilClass& SoilClassAt(int Index)
 {

@@ -69,6 +69,10 @@ struct FSoilClass
 std::span<const FSoilClass> SoilLibrary();
 /// Class by index 0..6 of the library; the index is clamped to the table.
 const FSoilClass& SoilClassAt(int Index);
+/// The index in SoilLibrary() of a class that is the table's own entry (its address), or nullopt for any other
+/// class (a copy, a custom class of a test or a tool), found by comparing addresses as integers and then by
+/// equality, never by a pointer difference (undefined for a class outside the table).
+std::optional<size_t> SoilLibraryIndexOf(const FSoilClass& Class);
 /// Class by identifier, or nullptr when unknown.
 const FSoilClass* FindSoilClass(std::string_view Id);
 /// The valid identifiers, comma separated, for error messages.

@@ -232,3 +232,46 @@ TEST(SoilLibraryClassAt, EveryRowOfTheRuleTable)
     Ctx.OptionClass = "sand";
     EXPECT_STREQ(SoilLibraryClassAt(Ctx, 1000, 1000).Class->Id, "sand");
 }
+
+TEST(SoilTextureAt, IsTheTextureOfTheRuleThatChoseTheClass)
+{
+    // Issue 25: SoilTextureAt read the option, the custom soil and the soil unit by itself, and so named a group
+    // that the chosen class is not in: coarse on a field whose preset is clay, medium under a configured sand.
+    const FMapFiles& M = Acre();
+    FSoilConfig Auto;
+    std::map<std::string, FFieldSoilSetting> Menu;
+    FSoilSelectionContext Ctx;
+    Ctx.Soil = &Auto;
+    Ctx.Map = &M.Polygons;
+    Ctx.Units = &M.SoilUnits;
+    Ctx.Fields = &Menu;
+    const AcreMap::FBox F21 = AcreMap::FieldBox(2, 1);
+    const double X = 0.5 * (F21.MinX + F21.MaxX), Y = 0.5 * (F21.MinY + F21.MaxY);
+    EXPECT_EQ(SoilTextureAt(Ctx, X, Y), ESoilTexture::Medium); // the soil unit (Raub silt loam)
+    Ctx.OptionTexture = ESoilTexture::Coarse;
+    EXPECT_EQ(SoilTextureAt(Ctx, X, Y), ESoilTexture::Coarse); // the option
+    Menu["F21"].PresetClassId = "clay";                        // a preset class id before the option: no group
+    EXPECT_STREQ(SoilLibraryClassAt(Ctx, X, Y).Class->Id, "clay");
+    EXPECT_EQ(SoilTextureAt(Ctx, X, Y), std::nullopt);
+    Menu["F21"].PresetClassId = "fine";                        // a preset group name: that group
+    EXPECT_EQ(SoilTextureAt(Ctx, X, Y), ESoilTexture::Fine);
+    Menu.clear();
+    Ctx.OptionTexture.reset();
+    FSoilConfig Sand;
+    Sand.ClassId = "sand";                                     // a configured class before the soil unit
+    Ctx.Soil = &Sand;
+    EXPECT_STREQ(SoilLibraryClassAt(Ctx, X, Y).Class->Id, "sand");
+    EXPECT_EQ(SoilTextureAt(Ctx, X, Y), std::nullopt);
+    // At every point of a row across the farm the two agree: the texture, when there is one, is the class's group.
+    Ctx.Soil = &Auto;
+    for (double Px = 0.0; Px <= 2000.0; Px += 50.0)
+    {
+        const FSoilClassAt R = SoilLibraryClassAt(Ctx, Px, Y);
+        const std::optional<ESoilTexture> T = SoilTextureAt(Ctx, Px, Y);
+        EXPECT_EQ(T, R.Texture) << Px;
+        if (T)
+        {
+            EXPECT_EQ(&SoilClassFromTexture(*T), R.Class) << Px;
+        }
+    }
+}

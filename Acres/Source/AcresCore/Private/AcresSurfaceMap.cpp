@@ -537,22 +537,6 @@ const FSoilUnit* FSoilUnits::UnitAt(double X, double Y, int64_t* Cell) const
     return nullptr;
 }
 
-std::optional<ESoilTexture> SoilTextureAt(const FSoilSelectionContext& Ctx, double X, double Y)
-{
-    if (Ctx.OptionTexture)
-        return Ctx.OptionTexture;
-    const std::string* Field = Ctx.Map && Ctx.Fields ? Ctx.Map->FieldAt(X, Y) : nullptr; // no settings: no look-up
-    if (Field)
-    {
-        const auto It = Ctx.Fields->find(*Field);
-        if (It != Ctx.Fields->end() && It->second.CustomWiltingTheta)
-            return SoilTextureFromWiltingPoint(*It->second.CustomWiltingTheta);
-    }
-    if (const FSoilUnit* U = Ctx.Units ? Ctx.Units->UnitAt(X, Y) : nullptr)
-        return SoilTextureFromWiltingPoint(U->WiltingTheta);
-    return std::nullopt;
-}
-
 FSoilClassAt SoilLibraryClassAt(const FSoilSelectionContext& Ctx, double X, double Y, int64_t* UnitCell)
 {
     FSoilClassAt R;
@@ -599,6 +583,13 @@ FSoilClassAt SoilLibraryClassAt(const FSoilSelectionContext& Ctx, double X, doub
     R.Class = &SoilClassFromTexture(ESoilTexture::Medium); // silt loam
     R.Rule = ESoilRule::OutsideGrid;
     return R;
+}
+
+// The texture of the rule that chose the class, so that the two never disagree (a preset or a configured class
+// before the option, a configured class before the soil unit).
+std::optional<ESoilTexture> SoilTextureAt(const FSoilSelectionContext& Ctx, double X, double Y)
+{
+    return SoilLibraryClassAt(Ctx, X, Y).Texture;
 }
 
 double UndisturbedDensityKgM3(const FSoilClass& Class, bool bTilled, double TrafficCompaction,

@@ -246,11 +246,12 @@ struct FSoilClassAt
     ESoilRule Rule = ESoilRule::OutsideGrid;
     std::optional<ESoilTexture> Texture;
 };
-/// The texture group at a point by the rules that give one (option, custom soil, soil unit); nullopt otherwise.
-std::optional<ESoilTexture> SoilTextureAt(const FSoilSelectionContext& Context, double X, double Y);
 /// The soil class at a point: the first true rule of the spec's table. UnitCell, when given, gets the soil-unit grid
 /// cell read (rules 4 to 7; -1 for none): the caller's cursor for FU8Grid::PrefetchCell.
 FSoilClassAt SoilLibraryClassAt(const FSoilSelectionContext& Context, double X, double Y, int64_t* UnitCell = nullptr);
+/// The texture group at a point: SoilLibraryClassAt's Texture (the group of the rule that chose the class: a preset
+/// group name, the option, a custom soil, a soil unit); nullopt where a class id or the outside-grid rule chose it.
+std::optional<ESoilTexture> SoilTextureAt(const FSoilSelectionContext& Context, double X, double Y);
 
 /// The density of undisturbed ground: the first value > 0 of the loose density (tilled), the density of the
 /// traffic compaction, soil.density_mg_m3, the firm density (spec, "Surface under a Wheel").

@@ -2,6 +2,7 @@
 // walk, tillage, the memory and the hash.
 #include "AcresRutMap.h"
 
+#include <algorithm>
 #include <cmath>
 #include <gtest/gtest.h>
 
@@ -30,6 +31,33 @@ TEST(Ruts, RuleCapAndCells)
     EXPECT_DOUBLE_EQ(F.DepthAt(10.6, 10.0), 0.0);
     EXPECT_DOUBLE_EQ(F.DepthAt(10.0, 10.5), 0.0);
     EXPECT_EQ(F.CellCountDriven(), 3u * 3u); // 0.5 m x 0.5 m over 0.25 m cells, from 9.8 .. 10.3 and 9.75 .. 10.25
+}
+
+TEST(RutRule, NeverShallowerAndNoDeeperThanTheDeepestPass)
+{
+    // The invariant of RutAfterPass that the footprint press, the farm's layout bound and the save loader rely on:
+    // z_rut <- max(z_rut, RutOfOnePass(z_w)) never lowers a rut, and any sequence of passes leaves the deepest
+    // single pass's rut, DeepestRutM(max z_w).
+    EXPECT_DOUBLE_EQ(RutOfOnePass(0.10), 0.065);  // 0.65 z_w
+    EXPECT_DOUBLE_EQ(RutOfOnePass(1.00), 0.35);   // the cap
+    EXPECT_DOUBLE_EQ(DeepestRutM(0.50), 0.325);   // below the cap
+    EXPECT_DOUBLE_EQ(DeepestRutM(-0.1), 0.0);     // no sinkage: no rut
+    const double Depths[] = {0.0, 0.003, 0.02, 0.065, 0.1, 0.2, 0.3, 0.5, 0.6, 1.0};
+    for (const double Z : Depths)
+        for (const double W : Depths)
+        {
+            const double After = RutAfterPass(Z, W);
+            EXPECT_GE(After, Z) << Z << " " << W;                                  // never shallower
+            EXPECT_EQ(After, std::max(Z, RutOfOnePass(W))) << Z << " " << W;      // the press's one target
+        }
+    // Passes in any order: the deepest pass's rut, never more.
+    for (const double W1 : Depths)
+        for (const double W2 : Depths)
+            for (const double W3 : Depths)
+            {
+                const double Rut = RutAfterPass(RutAfterPass(RutAfterPass(0.0, W1), W2), W3);
+                EXPECT_EQ(Rut, DeepestRutM(std::max({W1, W2, W3}))) << W1 << " " << W2 << " " << W3;
+            }
 }
 
 TEST(Ruts, MemoryGrowsWithTheAreaDriven)

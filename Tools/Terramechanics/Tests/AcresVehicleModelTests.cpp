@@ -321,6 +321,30 @@ TEST(LegacySoil, FixedFootprintAndRollingCoefficient)
     EXPECT_NEAR(Longitudinal(C, 0.1, 0.025), 9958.9, 0.5);
 }
 
+TEST(LegacySoil, CompactionWorkIsTheSoilModelsBekkerWork)
+{
+    // Issue 25: one compaction work. W = b k (z^(n+1) - min(z_rut, z)^(n+1)) / (n + 1) (spec, "Motion Resistance"),
+    // by hand: b = 0.5 m, k = 1e6 Pa/m, n = 1, z = 4 cm: 0.5 1e6 0.0016 / 2 = 400 N; a 2 cm rut: 0.5 1e6 0.0012 / 2
+    // = 300 N; a rut as deep as z or deeper: 0; a negative rut is none.
+    EXPECT_NEAR(BekkerCompactionWorkN(0.5, 1e6, 1.0, 0.04, 0.0), 400.0, 1e-9);
+    EXPECT_NEAR(BekkerCompactionWorkN(0.5, 1e6, 1.0, 0.04, 0.02), 300.0, 1e-9);
+    EXPECT_EQ(BekkerCompactionWorkN(0.5, 1e6, 1.0, 0.04, 0.04), 0.0);
+    EXPECT_EQ(BekkerCompactionWorkN(0.5, 1e6, 1.0, 0.04, 0.5), 0.0);
+    EXPECT_NEAR(BekkerCompactionWorkN(0.5, 1e6, 1.0, 0.04, -0.01), 400.0, 1e-9);
+    // n = 2: b k z^3 / 3 = 0.5 1e6 6.4e-5 / 3 = 10.667 N.
+    EXPECT_NEAR(BekkerCompactionWorkN(0.5, 1e6, 2.0, 0.04, 0.0), 10.6667, 5e-5);
+    // The legacy rolling coefficient is 0.01 + W / N of the contact's own k and z (spec, "Legacy Soil Model").
+    const FLegacySoilParams P;
+    const double N = RearStaticLoadN;
+    for (const double Rut : {0.0, 0.01, 0.03, 0.2})
+    {
+        const FLegacyContact C = SoilContact(P, 0.245, N, 0.9051, 0.65, Rut, 0.35);
+        const double Z = C.SinkageM, Np1 = P.BekkerN + 1.0, Share = std::clamp(Rut / Z, 0.0, 1.0);
+        const double Spec = 0.01 + 0.65 * C.BekkerKPaM * std::pow(Z, Np1) / (Np1 * N) * (1.0 - std::pow(Share, Np1));
+        EXPECT_NEAR(C.RollingCoefficient, Spec, 1e-12) << Rut;
+    }
+}
+
 // Issue 25: the driveline law, not only the goldens. Clutch locked, the axle torque is eta G T_e(w_e): with the
 // wheels off the ground (no tyre force) and heavy (their speed hardly changes in a step), the torque at the
 // driveline's efficiency eta is eta times the torque at eta = 1, at the same engine speed.

@@ -327,7 +327,7 @@ void FRutMap::PressFootprintWith(double XM, double YM, const FSinCos& Heading, d
     // The target depth is the same for the whole footprint: max(z_rut, q) with q the quantized min(0.35, 0.65 z_w)
     // (RutAfterPass), so each point compares integers. The points fall into one or two chunks: keep the last one
     // instead of a hash look-up per point. Cells are floor(x / 0.25) = floor(4 x), chunks are cells >> 4.
-    const uint16_t Target = Quantize(RutAfterPass(0.0, WheelDepthM));
+    const uint16_t Target = Quantize(DeepestRutM(WheelDepthM)); // RutAfterPass(z, w) = max(z, this): its invariant
     if (Target == 0)
         return;
     const int Along = Memo ? FootprintPoints(BackM + AheadM) : 0; // once for the memo's check and its update

@@ -104,11 +104,10 @@ FLegacyContact SoilContact(const FLegacySoilParams& S, double Theta, double Load
     C.SuctionPa = std::min(S.SuctionCapPa, VanGenuchtenSuctionPa(Se, S.VgAlphaPerM, S.VgN));
     C.ShearCapacityN =
         C.ContactAreaM2 * (S.CohesionPa + (C.PressurePa + Se * C.SuctionPa) * std::tan(DegToRad(S.FrictionDeg)));
-    // The soil resistance is part of the rolling coefficient in this model.
-    const double Z = C.SinkageM, Np1 = S.BekkerN + 1.0;
-    const double RutDepthShare = Z > 0.0 ? std::clamp(RutDepthM / Z, 0.0, 1.0) : 1.0;
-    const double SoilPart =
-        N > 0.0 ? B * C.BekkerKPaM * std::pow(Z, Np1) / (Np1 * N) * (1.0 - std::pow(RutDepthShare, Np1)) : 0.0;
+    // The soil resistance is part of the rolling coefficient in this model: f = 0.01 + W / N with the Bekker
+    // compaction work W = b k (z^(n+1) - min(z_rut, z)^(n+1)) / (n + 1) of the soil model (spec, "Legacy Soil
+    // Model": b k z^(n+1) / ((n+1) N) (1 - clamp(z_rut / z, 0, 1)^(n+1)), the same law).
+    const double SoilPart = N > 0.0 ? BekkerCompactionWorkN(B, C.BekkerKPaM, S.BekkerN, C.SinkageM, RutDepthM) / N : 0.0;
     C.RollingCoefficient = 0.01 + SoilPart;
     return C;
 }

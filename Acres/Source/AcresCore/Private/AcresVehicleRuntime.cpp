@@ -285,7 +285,7 @@ bool MakeFarmOfMap(const FVehicleConfig& Config, const FMapFiles& Map, const FSo
     L.Width = static_cast<uint32_t>(std::ceil(MaxX / WaterCellM));
     L.Height = static_cast<uint32_t>(std::ceil(MaxY / WaterCellM));
     // The deepest rut a vehicle sharing this soil block can make: min(0.35, 0.65 z_max) (the loader's check).
-    L.MaxRutDepthM = std::max(RutAfterPass(0.0, std::max(Config.Vehicle.MaxSinkageM, Config.Soil.MaxSinkageM)), 1e-3);
+    L.MaxRutDepthM = std::max(DeepestRutM(std::max(Config.Vehicle.MaxSinkageM, Config.Soil.MaxSinkageM)), 1e-3);
     // The class templates once for the whole grid, not by name per cell sample (two thirds of a drive's start-up).
     const FClassTemplates Templates = MappedTemplates(Config);
     L.ClassAt = [&](double X, double Y) -> const FSoilClass* {

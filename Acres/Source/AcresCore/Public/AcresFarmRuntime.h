@@ -52,7 +52,7 @@ struct FFarmLayout
     std::function<const FSoilClass*(double X, double Y)> ClassAt;   ///< nullptr for a hard surface
     std::function<double(double X, double Y)> TrafficCompactionAt;  ///< 0 .. 1
     std::function<double(double X, double Y)> InitialThetaAt;
-    /// [m] the deepest rut the farm's vehicles can make, min(0.35, 0.65 z_max) of their sinkage limit z_max; the
+    /// [m] the deepest rut the farm's vehicles can make, DeepestRutM(z_max) = min(0.35, 0.65 z_max) of their sinkage limit; the
     /// loader refuses a save with a deeper one.
     double MaxRutDepthM = Acres::MaxRutDepthM;
 };

@@ -21,12 +21,27 @@ inline constexpr double FootprintStepM = 0.125; ///< [m] step of the footprint w
 /// wheel never reads the rut it is making (this project's reading; Docs/Ruts.md).
 inline constexpr double RutLookAheadM = 0.375;
 
+/// The rut one pass of a wheel at depth z_w leaves in fresh ground: min(0.35, 0.65 z_w) (spec, the rut rule).
+inline double RutOfOnePass(double WheelDepthM) { return std::min(MaxRutDepthM, RutShare * WheelDepthM); }
+
 /// The rut rule of the spec: z_rut <- max(z_rut, min(0.35, 0.65 z_w)).
+///
+/// Its invariant, stated here and relied on elsewhere: a pass never makes a rut shallower, and the rut after any
+/// number of passes is the deepest single pass's, RutOfOnePass (no pass adds to the rut before it). So
+///   - FRutMap::PressFootprintWith presses one integer target for a whole footprint and skips cells that hold it;
+///   - the deepest rut of wheels that sink at most z_max is DeepestRutM(z_max): the farm's layout bound
+///     (FFarmLayout::MaxRutDepthM) and the save loader's limit (FAcresFarmRuntime::LoadState).
+/// A per-pass compaction law that deepens a rut with each pass breaks all three: change them with this function.
+/// RutRule tests check the invariant.
 inline double RutAfterPass(double RutDepthM, double WheelDepthM)
 {
-    const double New = std::min(MaxRutDepthM, RutShare * WheelDepthM);
+    const double New = RutOfOnePass(WheelDepthM);
     return RutDepthM > New ? RutDepthM : New;
 }
+
+/// The deepest rut that any number of passes of wheels sinking at most MaxWheelDepthM can leave (RutAfterPass's
+/// invariant: one pass's rut; 0 for a depth <= 0).
+inline double DeepestRutM(double MaxWheelDepthM) { return RutAfterPass(0.0, MaxWheelDepthM); }
 
 /// Sparse map of rut depths and tillage marks in 0.25 m cells, in chunks of 16 x 16 cells (4 m x 4 m).
 class FRutMap

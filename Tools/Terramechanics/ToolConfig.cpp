@@ -4,7 +4,9 @@
 
 #include "AcresFileIO.h"
 
+#include <algorithm>
 #include <filesystem>
+#include <mutex>
 #include <nlohmann/json.hpp>
 
 namespace Acres::Tools
@@ -90,5 +92,38 @@ FVehicleConfig LoadToolVehicle(const std::string& Vehicle, const std::string& Co
     }
     const FVehicleConfig Base = Require(LoadVehicleConfig(Tractor));
     return Require(LoadVehicleConfig(Polaris, &Base));
+}
+std::shared_ptr<const FMapFiles> LoadMapFilesOnce(const std::string& Folder, std::vector<std::string>& Errors)
+{
+    namespace fs = std::filesystem;
+    std::error_code Ec;
+    std::string Key = fs::weakly_canonical(Folder, Ec).string() + "\n";
+    std::vector<std::string> Entries;
+    for (fs::directory_iterator It(Folder, Ec), End; !Ec && It != End; It.increment(Ec))
+    {
+        std::error_code E2;
+        const auto Size = It->is_regular_file(E2) ? It->file_size(E2) : 0;
+        const auto When = It->last_write_time(E2).time_since_epoch().count();
+        Entries.push_back(It->path().filename().string() + " " + std::to_string(Size) + " " + std::to_string(When));
+    }
+    std::sort(Entries.begin(), Entries.end());
+    for (const std::string& E : Entries)
+        Key += E + "\n";
+    static std::mutex Guard;
+    static std::vector<std::pair<std::string, std::shared_ptr<const FMapFiles>>> Kept; // the last few folders
+    {
+        const std::lock_guard<std::mutex> Lock(Guard);
+        for (const auto& [K, M] : Kept)
+            if (K == Key)
+                return M;
+    }
+    auto Map = std::make_shared<FMapFiles>();
+    if (!LoadMapFiles(Folder, *Map, Errors))
+        return nullptr;
+    const std::lock_guard<std::mutex> Lock(Guard);
+    if (Kept.size() >= 4)
+        Kept.erase(Kept.begin());
+    Kept.emplace_back(Key, Map);
+    return Map;
 }
 } // namespace Acres::Tools

@@ -2,9 +2,12 @@
 #pragma once
 
 #include "AcresConfig.h"
+#include "AcresWheelGround.h"
 
+#include <memory>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace Acres::Tools
 {
@@ -24,4 +27,9 @@ FVehicleConfig LoadToolVehicle(const std::string& Vehicle, const std::string& Co
 /// The vehicle's file that LoadToolVehicle reads, spelt as given (relative stays relative, so that runs in other
 /// checkouts record the same text): the tractor.json for "maxxum", the polaris.json for "polaris".
 std::string ToolVehicleFile(const std::string& Vehicle, const std::string& ConfigPath = "");
+
+/// LoadMapFiles of Folder, kept for the rest of the process while the folder's files keep their names, sizes and
+/// write times (a changed file loads again): the CLI tests run many commands in one process on the shipped map,
+/// whose load and polygon bucket table are a fifth of a short drive. nullptr with LoadMapFiles' Errors.
+std::shared_ptr<const FMapFiles> LoadMapFilesOnce(const std::string& Folder, std::vector<std::string>& Errors);
 } // namespace Acres::Tools

@@ -200,10 +200,11 @@ int RunCalibrate(const FCalibrateArgs& A, const FEngineOptions& Engine)
                           "soil.class (the legacy soil model)");
     if (A.bGearGiven && Config.Vehicle.Driveline.Kind != EDrivelineKind::Powershift)
         throw FUsageError(fmt::format("--gear {}: the {} has a CVT and no gears (leave --gear out)", A.Gear, A.Vehicle));
-    FMapFiles Map;
     std::vector<std::string> Errors;
-    if (!LoadMapFiles(Tools::ContentPath("Content/Simulation/ACRE"), Map, Errors))
+    const std::shared_ptr<const FMapFiles> Loaded = Tools::LoadMapFilesOnce(Tools::ContentPath("Content/Simulation/ACRE"), Errors);
+    if (!Loaded)
         throw Tools::FConfigError(Errors.empty() ? "map" : Errors.front());
+    const FMapFiles& Map = *Loaded;
     const AcreMap::FBox Box = ParseField(A.Field);
     const size_t Lanes = A.States.size() * A.PullsKn.size();
     if (40.0 + 6.0 * static_cast<double>(Lanes) > Box.MaxY - Box.MinY)

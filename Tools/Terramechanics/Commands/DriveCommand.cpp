@@ -325,9 +325,11 @@ int RunDrive(const FDriveArgs& A, const FEngineOptions& Engine)
     ApplyFieldOptions(A, Config.FieldSoils);
     if (!std::filesystem::is_directory(Tools::ContentPath(A.Map)))
         throw FUsageError(fmt::format("--map {}: no such map folder ({})", A.Map, Tools::ContentPath(A.Map)));
-    FMapFiles Map;
     std::vector<std::string> Errors;
-    if (LoadMapFiles(Tools::ContentPath(A.Map), Map, Errors))
+    const std::shared_ptr<const FMapFiles> Loaded = Tools::LoadMapFilesOnce(Tools::ContentPath(A.Map), Errors);
+    static const FMapFiles NoMap;
+    const FMapFiles& Map = Loaded ? *Loaded : NoMap;
+    if (Loaded)
         Errors = CheckFieldSoilsOnMap(Config, Map);
     if (!Errors.empty())
     {

@@ -86,6 +86,11 @@ struct FQuat
     FRotator Rotator() const;
 };
 
+struct FTransform
+{
+    FVector InverseTransformPosition(const FVector& V) const;
+};
+
 struct FColor
 {
     uint8 B, G, R, A;

@@ -32,6 +32,16 @@ target_link_libraries(TerramechanicsTooling PUBLIC AcresCore AcreMap nlohmann_js
 target_compile_definitions(TerramechanicsTooling PUBLIC ACRES_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   PRIVATE ACRES_VERSION="${PROJECT_VERSION}")
 
+# The Bullet host (drive --engine bullet): Debian's libbullet-dev in double precision (BulletConfig-float64.cmake).
+# Only the tools link it; the core, the Windows build and the plugin never need it.
+find_package(Bullet REQUIRED CONFIGS BulletConfig-float64.cmake)
+add_library(TerramechanicsBullet STATIC BulletHost.cpp)
+target_include_directories(TerramechanicsBullet SYSTEM PRIVATE ${BULLET_ROOT_DIR}/${BULLET_INCLUDE_DIR})
+target_compile_definitions(TerramechanicsBullet PRIVATE BT_USE_DOUBLE_PRECISION)
+target_link_directories(TerramechanicsBullet PUBLIC ${BULLET_ROOT_DIR}/${BULLET_LIBRARY_DIRS})
+target_link_libraries(TerramechanicsBullet PUBLIC TerramechanicsTooling BulletDynamics-float64 BulletCollision-float64
+  LinearMath-float64 PRIVATE acres_warnings)
+
 if(ACRES_BUILD_TESTS)
   find_package(GTest REQUIRED)
   add_executable(physics_tests
@@ -39,7 +49,9 @@ if(ACRES_BUILD_TESTS)
     TestShards.cpp
     Tests/AcreMapTests.cpp
     Tests/AcresConfigTests.cpp
+    Tests/AcresEngineAdapterTests.cpp
     Tests/AcresEngineBoundaryTests.cpp
+    Tests/BulletHostTests.cpp
     Tests/AcresFarmRuntimeTests.cpp
     Tests/AcresFileIOTests.cpp
     Tests/AcresMapConfigTests.cpp
@@ -71,7 +83,7 @@ if(ACRES_BUILD_TESTS)
     Tests/SoilLibraryFileTests.cpp
     Tests/VerificationFigureTests.cpp
   )
-  target_link_libraries(physics_tests PRIVATE TerramechanicsTooling GTest::gtest fmt::fmt acres_warnings)
+  target_link_libraries(physics_tests PRIVATE TerramechanicsTooling TerramechanicsBullet GTest::gtest fmt::fmt acres_warnings)
   # The fast step's kernels (AcresVehicleStepFast.h), checked against the laws.
   target_include_directories(physics_tests PRIVATE ${PROJECT_SOURCE_DIR}/Acres/Source/AcresCore/Private)
   set(Toolchain "${CMAKE_CXX_COMPILER_ID}-${CMAKE_CXX_COMPILER_VERSION}-${CMAKE_BUILD_TYPE}")
@@ -95,7 +107,7 @@ if(ACRES_BUILD_TOOLS)
     Commands/SweepCommand.cpp
     Commands/TyreCommands.cpp
   )
-  target_link_libraries(terramechanics PRIVATE TerramechanicsTooling CLI11::CLI11 fmt::fmt acres_warnings)
+  target_link_libraries(terramechanics PRIVATE TerramechanicsTooling TerramechanicsBullet CLI11::CLI11 fmt::fmt acres_warnings)
 endif()
 
 if(ACRES_BUILD_TESTS AND ACRES_BUILD_TOOLS)

@@ -1,6 +1,7 @@
 #include "DriveHost.h"
 
 #include "AcreMap.h"
+#include "AcresEngineAdapter.h"
 
 #include <cmath>
 #include <cstring>
@@ -23,8 +24,7 @@ FDriveHost::FDriveHost(const FVehicleConfig& Config, const FMapFiles& InMap, FAc
       Options(InOptions)
 {
     StepPath = InOptions.Step;
-    const FVehicleParameters& Vp = Config.Vehicle;
-    YawInertiaKgM2 = Vp.MassKg * (Vp.WheelbaseM * Vp.WheelbaseM + Vp.Rear.TrackM * Vp.Rear.TrackM) / 12.0 * 1.6;
+    YawInertiaKgM2 = VehicleMassProperties(Config.Vehicle).YawInertiaKgM2; // the engines' too (AcresEngineAdapter.h)
 }
 
 void FDriveHost::Step(const FDriveControls& Controls, double SteerRad, double DrawbarN)
@@ -201,11 +201,19 @@ FRouteFollowerOutput UpdateDriver(const FDriveSetup& Setup, const FDriveHost& H,
     return UpdateRouteFollower(Setup.Follower, Setup.Route, {H.X, H.Y, H.Yaw, H.U, H.StepS()}, State);
 }
 
+FRouteFollowerOutput UpdateDriver(const FDriveSetup& Setup, const IDrivenVehicle& V, FRouteFollowerState& State)
+{
+    const FDrivenPose P = V.Pose();
+    return UpdateRouteFollower(Setup.Follower, Setup.Route, {P.X, P.Y, P.Yaw, P.U, V.StepS()}, State);
+}
+
 namespace
 {
 // Why a drive makes no progress: the wheels' slip (the ground does not hold the pull), or the driveline's pull.
-std::string StuckReason(const FDriveHost& H, const FDriveSetup& S, const FRouteFollowerState& F)
+std::string StuckReason(const IDrivenVehicle& V, const FDriveSetup& S, const FRouteFollowerState& F)
 {
+    const FAcresVehicleRuntime& H = V.Runtime();
+    const FDrivenPose P = V.Pose();
     const double Slip = 0.5 * (H.Last.Forces[RL].SlipValue + H.Last.Forces[RR].SlipValue);
     const double LoadKn = S.Load.TotalN() / 1e3;
     std::string Why;
@@ -220,36 +228,36 @@ std::string StuckReason(const FDriveHost& H, const FDriveSetup& S, const FRouteF
         Why = fmt::format("the vehicle makes no headway at slip {:.2f} under {:.1f} kN of load", Slip, LoadKn);
     return fmt::format("stuck at ({:.1f}, {:.1f}) after {:.1f} s, {:.0f} m along the route's {:.0f} m: less than "
                        "{:g} m of progress in {:g} s; {}",
-                       H.X, H.Y, H.TimeS, F.ProgressM, S.Route.LengthM(), S.Follower.StuckProgressM,
+                       P.X, P.Y, P.TimeS, F.ProgressM, S.Route.LengthM(), S.Follower.StuckProgressM,
                        S.Follower.StuckTimeS, Why);
 }
 } // namespace
 
-FDriveResult DriveRoute(FDriveHost& H, const FDriveSetup& S,
-                        const std::function<std::string(const FRouteFollowerOutput&, const FRouteFollowerState&)>& Observe)
+FDriveResult DriveRoute(IDrivenVehicle& V, const FDriveSetup& S, const FDriveObserver& Observe)
 {
     FDriveResult R;
     FRouteFollowerState& F = R.Follower;
-    while (H.TimeS < S.MaxTimeS - 1e-9)
+    while (V.Pose().TimeS < S.MaxTimeS - 1e-9)
     {
-        const FRouteFollowerOutput D = UpdateDriver(S, H, F);
+        const FRouteFollowerOutput D = UpdateDriver(S, V, F);
+        const FDrivenPose P = V.Pose();
         if (F.Status == ERouteStatus::OffRoute)
         {
             R.Reason = fmt::format("the route cannot be followed: the vehicle is {:.1f} m from it at ({:.1f}, {:.1f}) "
                                    "after {:.1f} s, {:.0f} m along its {:.0f} m",
-                                   std::abs(F.CrossTrackM), H.X, H.Y, H.TimeS, F.ProgressM, S.Route.LengthM());
+                                   std::abs(F.CrossTrackM), P.X, P.Y, P.TimeS, F.ProgressM, S.Route.LengthM());
             break;
         }
         if (F.Status == ERouteStatus::Stuck)
         {
-            R.Reason = StuckReason(H, S, F);
+            R.Reason = StuckReason(V, S, F);
             break;
         }
         if (F.Status == ERouteStatus::Done)
             break;
-        const double X = H.X, Y = H.Y;
-        H.Step(D.Controls, D.SteerRad, ImplementDraftN(S.DrawbarN, H.U));
-        R.DistanceM += std::hypot(H.X - X, H.Y - Y);
+        V.DriveStep(D.Controls, D.SteerRad, ImplementDraftN(S.DrawbarN, P.U));
+        const FDrivenPose After = V.Pose();
+        R.DistanceM += std::hypot(After.X - P.X, After.Y - P.Y);
         if (Observe)
             if (std::string Why = Observe(D, F); !Why.empty())
             {
@@ -260,6 +268,12 @@ FDriveResult DriveRoute(FDriveHost& H, const FDriveSetup& S,
     }
     R.Status = F.Status;
     return R;
+}
+
+FDriveResult DriveRoute(FDriveHost& H, const FDriveSetup& S, const FDriveObserver& Observe)
+{
+    FHeadlessDriven V(H);
+    return DriveRoute(V, S, Observe);
 }
 
 std::optional<FScenario> FindScenario(const std::string& Name)

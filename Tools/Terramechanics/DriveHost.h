@@ -142,17 +142,54 @@ struct FDriveResult
     double DistanceM = 0.0;             ///< [m] driven
     FRouteFollowerState Follower;
 };
+/// The pose a route driver needs of a vehicle, whatever moves its body (the headless host's small rigid body, or a
+/// rigid-body engine: BulletHost.h).
+struct FDrivenPose
+{
+    double X = 0, Y = 0, Yaw = 0;       ///< [m], [rad] the centre of gravity in plan and the heading
+    double U = 0;                       ///< [m/s] forward speed
+    double TimeS = 0;                   ///< [s] since the start
+};
+/// A vehicle that DriveRoute can drive: its pose, its runtime (the wheels' last step) and one physics step.
+class IDrivenVehicle
+{
+public:
+    virtual ~IDrivenVehicle() = default;
+    virtual FDrivenPose Pose() const = 0;
+    virtual double StepS() const = 0;
+    virtual const FAcresVehicleRuntime& Runtime() const = 0;
+    /// One physics step with the controls, the front wheels' steering [rad, + left] and the hitch's pull [N].
+    virtual void DriveStep(const FDriveControls& Controls, double SteerRad, double DrawbarN) = 0;
+    /// The whole state at the end (the drive's "state hash").
+    virtual uint64_t DriveStateHash() const = 0;
+};
+/// The headless host as a driven vehicle.
+class FHeadlessDriven final : public IDrivenVehicle
+{
+public:
+    explicit FHeadlessDriven(FDriveHost& InHost) : H(InHost) {}
+    FDrivenPose Pose() const override { return {H.X, H.Y, H.Yaw, H.U, H.TimeS}; }
+    double StepS() const override { return H.StepS(); }
+    const FAcresVehicleRuntime& Runtime() const override { return H; }
+    void DriveStep(const FDriveControls& C, double SteerRad, double DrawbarN) override { H.Step(C, SteerRad, DrawbarN); }
+    uint64_t DriveStateHash() const override { return H.WholeStateHash(); }
+
+private:
+    FDriveHost& H;
+};
+
 /// The draft of the implement at forward speed U [m/s]: DrawbarN x clamp(U / 0.1 m/s, -1, 1) (it resists the
 /// motion and never pulls a stopped vehicle backwards).
 double ImplementDraftN(double DrawbarN, double U);
 /// Drives the host along the setup's route until the follower ends it (done, stuck, off the route) or MaxTimeS.
 /// Observe runs after each step; a non-empty string from it ends the drive with that reason (status Stuck).
-FDriveResult DriveRoute(FDriveHost& Host, const FDriveSetup& Setup,
-                        const std::function<std::string(const FRouteFollowerOutput&, const FRouteFollowerState&)>&
-                            Observe = {});
+using FDriveObserver = std::function<std::string(const FRouteFollowerOutput&, const FRouteFollowerState&)>;
+FDriveResult DriveRoute(IDrivenVehicle& Vehicle, const FDriveSetup& Setup, const FDriveObserver& Observe = {});
+FDriveResult DriveRoute(FDriveHost& Host, const FDriveSetup& Setup, const FDriveObserver& Observe = {});
 
 /// One step's controls for a host from a follower: the core follower's update with the host's pose and speed.
 FRouteFollowerOutput UpdateDriver(const FDriveSetup& Setup, const FDriveHost& Host, FRouteFollowerState& State);
+FRouteFollowerOutput UpdateDriver(const FDriveSetup& Setup, const IDrivenVehicle& Vehicle, FRouteFollowerState& State);
 
 /// The shipped scenarios: "f21" drives the Maxxum 140 m east across field F21 at 2 m/s in the tutorial's state.
 struct FScenario

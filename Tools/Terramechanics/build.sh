@@ -8,8 +8,8 @@ here=$(cd "$(dirname "$0")" && pwd)
 root=$(cd "$here/../.." && pwd)
 build=${ACRES_BUILD_DIR:-$root/build}
 
-# parallel: the sweep's shards (Docs/Sweeps.md); pybind11 and python3-*: the Python module acres and its tests.
-packages="cmake g++ make nlohmann-json3-dev libfmt-dev libgtest-dev libcli11-dev libbenchmark-dev gnuplot-nox parallel
+# libbullet-dev: drive --engine bullet (BulletHost.h); parallel: the sweep's shards (Docs/Sweeps.md); pybind11 and python3-*: the Python module acres and its tests.
+packages="cmake g++ make nlohmann-json3-dev libfmt-dev libgtest-dev libcli11-dev libbenchmark-dev libbullet-dev gnuplot-nox parallel
   python3-dev pybind11-dev python3-pybind11 python3-pytest python3-numpy python3-pandas python3-matplotlib
   python3-distributed"
 . "$here/ci_packages.sh" # need_packages: installs the missing ones as root with apt, otherwise names them

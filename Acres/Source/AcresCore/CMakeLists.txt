@@ -2,6 +2,7 @@
 # (the test EngineFree.NoEngineHeader greps these folders).
 add_library(AcresCore STATIC
   Private/AcresConfig.cpp
+  Private/AcresEngineAdapter.cpp
   Private/AcresEngineBoundary.cpp
   Private/AcresFarmRuntime.cpp
   Private/AcresFileIO.cpp

@@ -10,6 +10,8 @@ class UActorComponent : public UObject
 };
 class USceneComponent : public UActorComponent
 {
+public:
+    const FTransform& GetComponentTransform() const;
 };
 class UPrimitiveComponent : public USceneComponent
 {
@@ -17,4 +19,7 @@ public:
     virtual void SetSimulatePhysics(bool bSimulate);
     virtual FBodyInstance* GetBodyInstance(FName BoneName = NAME_None, bool bGetWelded = true,
                                            int32 Index = INDEX_NONE) const;
+    virtual void SetMassOverrideInKg(FName BoneName = NAME_None, float MassInKg = 1.f, bool bOverrideMass = true);
+    void SetCenterOfMass(FVector CenterOfMassOffset, FName BoneName = NAME_None); ///< [cm] offset from the computed
+    FVector GetCenterOfMass(FName BoneName = NAME_None) const;                   ///< [cm] world
 };

@@ -8,6 +8,10 @@ namespace Chaos
 {
 using FVec3 = FVector;      // UE5: TVector<FReal, 3>, FReal = double
 using FRotation3 = FQuat;   // UE5: TRotation<FReal, 3>, a quaternion
+struct FVec3f               // UE5: TVec3<FRealSingle>, the inertia's type
+{
+    FVec3f(float InX, float InY, float InZ);
+};
 
 class FRigidBodyHandle_Internal
 {
@@ -21,6 +25,8 @@ public:
     void AddTorque(const FVec3& Torque, bool bInvalidate = true); ///< [kg cm^2/s^2]
     void SetV(const FVec3& V, bool bInvalidate = true);
     void SetW(const FVec3& W, bool bInvalidate = true);
+    void SetI(const FVec3f& InI);       ///< [kg cm^2] principal moments, in the mass frame
+    void SetInvI(const FVec3f& InInvI);
 };
 
 class FSingleParticlePhysicsProxy

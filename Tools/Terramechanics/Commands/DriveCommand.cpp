@@ -1,6 +1,7 @@
 // drive: the headless game host on the ACRE map with the farm runtime; writes the session log and the rut map.
 #include "AcreMap.h"
 #include "AcresRouteFollower.h"
+#include "BulletHost.h"
 #include "Commands.h"
 #include "DriveHost.h"
 #include "FarmMapPlot.h"
@@ -26,6 +27,7 @@ struct FDriveArgs
 {
     std::string Vehicle = "maxxum", RouteFile, Scenario, Surface, FarmState, SaveFarmState, Log, RutMap;
     std::string Step = "fast";
+    std::string EngineName = "headless", Terrain; ///< --engine headless|bullet, --terrain (bullet only)
     std::string Map = "Content/Simulation/ACRE";
     double MaxTimeS = 600.0, SpeedMS = 2.0, RainMmH = 0.0;
     std::string Gear = "config";            ///< N, auto, or config (driveline.gear when it holds the speed)
@@ -236,6 +238,12 @@ std::string RunName(const FDriveArgs& A, const std::string& RouteName, int Gear)
     auto Add = [&N](const std::string& Part) { N += "_" + Part; };
     if (A.Step != "fast")
         Add(A.Step);
+    if (A.EngineName != "headless")
+        Add(A.EngineName);
+    if (!A.Terrain.empty() && A.Terrain != "flat")
+        Add(A.Terrain.rfind("heightmap:", 0) == 0
+                ? "hm-" + std::filesystem::path(A.Terrain.substr(10)).stem().string()
+                : A.Terrain);
     if (A.SpeedMS != 2.0)
         Add(fmt::format("{:g}ms", A.SpeedMS));
     if (A.Gear != "config")
@@ -318,6 +326,19 @@ int RunDrive(const FDriveArgs& A, const FEngineOptions& Engine)
         throw FUsageError("--rain-before-mm-h without --rain-before-h: say how long it rained");
     if (A.TillWidthM > 0.0 && !A.bTill)
         throw FUsageError("--till-width-m without --till");
+    if (A.EngineName != "headless" && A.EngineName != "bullet")
+        throw FUsageError("--engine " + A.EngineName + ": valid: headless, bullet");
+    const bool bBullet = A.EngineName == "bullet";
+    if (!A.Terrain.empty() && !bBullet)
+        throw FUsageError("--terrain " + A.Terrain + ": the headless host's body moves on the flat plane of the map "
+                          "(no roll, no ground height); a terrain needs a rigid-body engine: --engine bullet");
+    BulletHost::FTerrainSpec TerrainSpec;
+    if (bBullet)
+    {
+        std::string Error;
+        if (!BulletHost::ParseTerrain(A.Terrain.empty() ? "flat" : A.Terrain, TerrainSpec, Error))
+            throw FUsageError(Error);
+    }
 
     FVehicleConfig Config = Tools::LoadToolVehicle(A.Vehicle, Engine.VehicleConfig);
     if (const auto Pitch = PitchStepProblem(Config.Vehicle, DtS)) // the loader checked 1/120 s (issue 24, class 6)
@@ -507,7 +528,27 @@ int RunDrive(const FDriveArgs& A, const FEngineOptions& Engine)
     if (A.RainMmH > 0.0)
         Conditions += fmt::format(", rain {:g} mm/h", A.RainMmH);
     const double Yaw0 = std::atan2(Points[1].YM - Y0, Points[1].XM - X0);
-    Host::FDriveHost H(Config, Map, bFarm ? &Farm : nullptr, O, X0, Y0, Yaw0);
+    // The vehicle: the headless host's small rigid body, or Bullet's (--engine bullet) on the --terrain ground.
+    std::unique_ptr<Host::FDriveHost> Headless;
+    std::unique_ptr<Host::FHeadlessDriven> HeadlessDriven;
+    std::unique_ptr<BulletHost::FBulletHost> Bullet;
+    BulletHost::FHeightGrid TerrainGrid;
+    Host::IDrivenVehicle* Driven = nullptr;
+    if (bBullet)
+    {
+        std::string Error;
+        if (!BulletHost::MakeTerrainGrid(TerrainSpec, Extent.MinX, Extent.MinY, Extent.MaxX, Extent.MaxY, TerrainGrid, Error))
+            throw FUsageError(Error);
+        Bullet = std::make_unique<BulletHost::FBulletHost>(Config, Map, bFarm ? &Farm : nullptr, O, TerrainGrid, X0, Y0, Yaw0);
+        Driven = Bullet.get();
+    }
+    else
+    {
+        Headless = std::make_unique<Host::FDriveHost>(Config, Map, bFarm ? &Farm : nullptr, O, X0, Y0, Yaw0);
+        HeadlessDriven = std::make_unique<Host::FHeadlessDriven>(*Headless);
+        Driven = HeadlessDriven.get();
+    }
+    const FAcresVehicleRuntime& Rt = Driven->Runtime();
 
     const std::string RouteName =
         Scenario ? Scenario->Name : std::filesystem::path(A.RouteFile).stem().string();
@@ -523,15 +564,18 @@ int RunDrive(const FDriveArgs& A, const FEngineOptions& Engine)
         Log.emplace(LogPath);
         Log->print("{}", Tools::CsvPreamble()); // the version, the git commit and the command, as every CSV
         Log->print("time_s,wheel,x_m,y_m,surface_index,selection,soil_class,theta,se,density_kg_m3,cone_index_pa,"
-                   "sinkage_m,rut_m,load_n,slip,fx_n,fy_n,speed_m_s\n");
+                   "sinkage_m,rut_m,load_n,slip,fx_n,fy_n,speed_m_s{}\n",
+                   bBullet ? ",roll_rad,pitch_rad" : ""); // --engine bullet: the body's roll and pitch (issue 22)
     }
     static const char* Names[WheelCount] = {"FL", "FR", "RL", "RR"};
     const std::string GearText = Config.Vehicle.Driveline.Kind == EDrivelineKind::Powershift
                                      ? fmt::format("gear {} ({})", Gear, Pick.Source)
                                      : std::string("CVT");
     fmt::print(Info, "Drive: {} on {} from ({:.1f}, {:.1f}), {} points ({:.0f} m) at {:.1f} m/s in {}, dt {:.5f} s, "
-                     "{} step, farm {}{}\n",
+                     "{} step, {}, farm {}{}\n",
                A.Vehicle, A.Map, X0, Y0, Points.size(), Route.LengthM(), Pick.SpeedMS, GearText, DtS, A.Step,
+               bBullet ? "engine bullet on terrain " + (A.Terrain.empty() ? std::string("flat") : A.Terrain)
+                       : std::string("headless host"),
                bFarm ? "on" : "off (the vehicle keeps its own ruts)", Conditions);
     if (!Pick.LoadNote.empty())
         fmt::print(Info, "gear: {}\n", Pick.LoadNote);
@@ -551,8 +595,9 @@ int RunDrive(const FDriveArgs& A, const FEngineOptions& Engine)
     const double TillWidth = A.TillWidthM > 0.0 ? A.TillWidthM
                                                 : Config.Vehicle.Rear.TrackM + Config.Vehicle.Rear.Tyre.WidthM;
     struct FMean { double Sinkage = 0, Ci = 0, Rut = 0, Load = 0, Slip = 0, Theta = 0; int N = 0; } Mean[WheelCount];
-    const Host::FDriveResult Result = Host::DriveRoute(H, Setup, [&](const FRouteFollowerOutput& D,
+    const Host::FDriveResult Result = Host::DriveRoute(*Driven, Setup, [&](const FRouteFollowerOutput& D,
                                                                       const FRouteFollowerState& Follow) -> std::string {
+        const Host::FDrivenPose H = Driven->Pose();
         if (!Inside(Extent, H.X, H.Y))
             return fmt::format("the vehicle left the map at ({:.1f}, {:.1f}) after {:.1f} s", H.X, H.Y, H.TimeS);
         if (A.bTill && H.U > 0.0)
@@ -569,19 +614,26 @@ int RunDrive(const FDriveArgs& A, const FEngineOptions& Engine)
         bReached = bReached || H.U >= 0.95 * Pick.SpeedMS;
         if (D.TargetSpeedMS >= Pick.SpeedMS && bReached)
             SpeedSum += H.U, ++SpeedN; // the speed held on the straight parts, once reached
+        std::string BodyAngles;
+        if (bLogRow && Bullet)
+        {
+            const FEngineBodyPose Body = Bullet->ReadPose();
+            BodyAngles = fmt::format(",{:.5f},{:.5f}", Body.RollRad, Body.PitchRad);
+        }
         for (int I = 0; I < WheelCount; ++I)
         {
-            const FWheelGround& G = H.LastGround[I];
-            const FPreparedWheel& P = H.Last.Prepared[I];
-            const FWheelForces& F = H.Last.Forces[I];
+            const FWheelGround& G = Rt.LastGround[I];
+            const FPreparedWheel& P = Rt.Last.Prepared[I];
+            const FWheelForces& F = Rt.Last.Forces[I];
             const bool bSoil = G.Sample.Model == EGroundModel::SoilLibrary;
             const double Ci = bSoil ? G.Sample.Soil.ConeIndexPa : 0.0;
             if (bLogRow)
-                Log->print("{:.4f},{},{:.3f},{:.3f},{},{},{},{:.5f},{:.4f},{:.1f},{:.0f},{:.6f},{:.6f},{:.1f},{:.5f},{:.1f},{:.1f},{:.4f}\n",
-                      H.TimeS, Names[I], H.ContactPoints[I].X, H.ContactPoints[I].Y, G.Surface.Template->Index,
+                Log->print("{:.4f},{},{:.3f},{:.3f},{},{},{},{:.5f},{:.4f},{:.1f},{:.0f},{:.6f},{:.6f},{:.1f},{:.5f},{:.1f},{:.1f},{:.4f}{}\n",
+                      H.TimeS, Names[I], Rt.ContactPoints[I].X, Rt.ContactPoints[I].Y, G.Surface.Template->Index,
                       G.Surface.SelectionIndex(), SoilColumnLabel(G), G.Sample.Theta,
                       bSoil ? G.Sample.Soil.EffectiveSaturation : 0.0, bSoil ? G.Sample.Soil.DensityKgM3 : 0.0, Ci,
-                      P.WheelDepthM, G.Sample.RutDepthM, P.LoadN, F.SlipValue, F.LongitudinalForceN, F.LateralForceN, H.U);
+                      P.WheelDepthM, G.Sample.RutDepthM, P.LoadN, F.SlipValue, F.LongitudinalForceN, F.LateralForceN, H.U,
+                      BodyAngles); // --engine bullet: ",roll_rad,pitch_rad"
             if (bSteady)
             {
                 FMean& Mn = Mean[I];
@@ -598,6 +650,7 @@ int RunDrive(const FDriveArgs& A, const FEngineOptions& Engine)
         return {};
     });
     const FRouteFollowerState& Follow = Result.Follower;
+    const Host::FDrivenPose H = Driven->Pose();
     const double Distance = Result.DistanceM;
     const std::string Failure = Result.Reason;
     std::string LogError;
@@ -621,6 +674,9 @@ int RunDrive(const FDriveArgs& A, const FEngineOptions& Engine)
     J["config"] = Config.SourcePath;
     J["route"] = RouteName;
     J["speed_asked_m_s"] = A.SpeedMS;
+    J["engine"] = A.EngineName;
+    if (bBullet)
+        J["terrain"] = A.Terrain.empty() ? "flat" : A.Terrain;
     J["step"] = A.Step; // fast or reference: the same bits by design (the state hash), the path named here
     J["dt_s"] = DtS;
     J["farm"] = bFarm;
@@ -684,7 +740,7 @@ int RunDrive(const FDriveArgs& A, const FEngineOptions& Engine)
         const std::string RutPng = A.RutMap.empty() ? Stem + "_ruts.png" : A.RutMap;
         if (const auto Dir = std::filesystem::path(RutPng).parent_path(); !Dir.empty())
             std::filesystem::create_directories(Dir);
-        const FRutMap& Ruts = bFarm ? Farm.Ruts() : H.OwnRuts;
+        const FRutMap& Ruts = bFarm ? Farm.Ruts() : Rt.OwnRuts;
         Tools::FMapBox Box{X0 - 10, Y0 - 10, X0 + 10, Y0 + 10};
         Tools::RuttedBox(Ruts, 4.0, Box);
         Tools::RenderRutMap(Ruts, Box, A.RutScaleCm, RutPng,
@@ -709,7 +765,7 @@ int RunDrive(const FDriveArgs& A, const FEngineOptions& Engine)
     }
     // The whole state at the end (vehicle, driveline, ruts, farm): the same bits for both --step paths. The last line
     // of stdout, or a key of the JSON object with --json.
-    const std::string StateHash = fmt::format("0x{:016x}", H.WholeStateHash());
+    const std::string StateHash = fmt::format("0x{:016x}", Driven->DriveStateHash());
     if (A.bJson)
     {
         J["state_hash"] = StateHash;
@@ -745,6 +801,10 @@ void AddDriveCommand(CLI::App& App, std::vector<FCommand>& Commands, const FEngi
     D->add_option("--dt", A.Dt, "physics step [s] (1/120), a number or a fraction such as 1/240");
     D->add_option("--rain-mm-h", A.RainMmH, "rain during the drive [mm/h]");
     D->add_option("--max-time", A.MaxTimeS, "stop after this time [s] (600)");
+    D->add_option("--engine", A.EngineName, "headless (default: the host's small rigid body) or bullet (the pawn's path "
+                                            "through the Bullet engine; Docs/Engine.md)");
+    D->add_option("--terrain", A.Terrain, "with --engine bullet: flat (default), tilted:PITCH_PCT,ROLL_PCT or "
+                                          "heightmap:FILE.u16 (Docs/Engine.md, \"Heightmaps\")");
     D->add_option("--step", A.Step, "fast (default) or reference: StepWheels or StepWheelsReference (the same bits)");
     D->add_flag("--no-farm", A.bNoFarm, "without the farm runtime: the vehicle keeps its own rut map");
     D->add_option("--theta", A.Theta, "water content of the field at the start [m^3/m^3]");

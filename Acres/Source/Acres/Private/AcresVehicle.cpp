@@ -2,6 +2,7 @@
 // (AcresEngineBoundary.h); every physics value comes from the core's vehicle runtime (AcresVehicleRuntime.h).
 #include "AcresVehicle.h"
 
+#include "AcresEngineAdapter.h"
 #include "AcresEngineBoundary.h"
 #include "Components/InputComponent.h"
 #include "Components/StaticMeshComponent.h"
@@ -24,6 +25,45 @@ FString ToFString(const std::string& Text) { return FString(UTF8_TO_TCHAR(Text.c
 std::string ToStd(const FString& Text) { return std::string(TCHAR_TO_UTF8(*Text)); }
 Acres::FCoreVector CoreOf(const FVector& Cm) { return Acres::ToCore({Cm.X, Cm.Y, Cm.Z}); }
 FVector EngineOf(const Acres::FEngineVector& V) { return FVector(V.X, V.Y, V.Z); }
+
+/// The Chaos body on the physics thread: the adapter's engine calls (AcresEngineAdapter.h), each a conversion of
+/// AcresEngineBoundary.h and one Chaos call. Every decision is the core's StepEngineVehicle.
+class FChaosEngineBody final : public Acres::IAcresEngineBody
+{
+public:
+    explicit FChaosEngineBody(Chaos::FRigidBodyHandle_Internal& InRigid) : Rigid(InRigid) {}
+    Acres::FEngineBodyPose ReadPose() const override
+    {
+        // Centre of mass [cm], rotation, velocity [cm/s], angular velocity [rad/s], into core units.
+        const FQuat Rotation(Rigid.R());
+        const FRotator Angles = Rotation.Rotator();
+        const FVector Spin(Rigid.W());
+        Acres::FEngineBodyPose P;
+        P.CentreOfMassM = CoreOf(FVector(Rigid.X()) + Rotation.RotateVector(FVector(Rigid.CenterOfMass())));
+        P.YawRad = Acres::YawToCore(Angles.Yaw);
+        P.PitchRad = Acres::PitchToCore(Angles.Pitch);
+        P.RollRad = Acres::RollToCore(Angles.Roll);
+        P.VelocityMS = CoreOf(FVector(Rigid.V()));
+        P.AngularVelocityRadS = Acres::AngularVelocityToCore(Spin.X, Spin.Y, Spin.Z);
+        return P;
+    }
+    void AddForceAtCentreOfMass(const Acres::FCoreVector& ForceN) override
+    {
+        Rigid.AddForce(EngineOf(Acres::ForceToEngine(ForceN)));
+    }
+    void AddTorque(const Acres::FCoreVector& TorqueNm) override
+    {
+        Rigid.AddTorque(EngineOf(Acres::TorqueToEngine(TorqueNm)));
+    }
+    void ZeroVelocity() override
+    {
+        Rigid.SetV(FVector::ZeroVector);
+        Rigid.SetW(FVector::ZeroVector);
+    }
+
+private:
+    Chaos::FRigidBodyHandle_Internal& Rigid;
+};
 } // namespace
 
 AAcresVehiclePawn::AAcresVehiclePawn()
@@ -99,7 +139,17 @@ void AAcresVehiclePawn::BeginPlay()
 {
     Super::BeginPlay();
     if (!LoadVehicle())
+    {
         SetActorTickEnabled(false);
+        return;
+    }
+    // The configuration's mass and centre of mass (VehicleMassProperties) before the first physics step. The chassis
+    // mesh's origin is the chassis frame's (the front axle's centre at ground level, Docs/Engine.md): the nudge moves
+    // the mesh's own centre of mass to the configuration's. The inertia follows on the physics thread.
+    const Acres::FVehicleMassProperties Mass = Acres::VehicleMassProperties(Config.Vehicle);
+    Chassis->SetMassOverrideInKg(NAME_None, static_cast<float>(Mass.MassKg), true);
+    const FVector MeshCentre = Chassis->GetComponentTransform().InverseTransformPosition(Chassis->GetCenterOfMass());
+    Chassis->SetCenterOfMass(EngineOf(Acres::ToEngine(Mass.CentreOfMassM)) - MeshCentre);
 }
 
 void AAcresVehiclePawn::ResetRuts()
@@ -235,34 +285,25 @@ void AAcresVehiclePawn::AsyncPhysicsTickActor(float DeltaTime, float SimTime)
         Runtime->SetSurfaceChoice(*PendingChoice);
         PendingChoice.Reset();
     }
-    // The Chaos body: centre of mass [cm], rotation, velocity [cm/s], angular velocity [rad/s], into core units.
-    const FQuat Rotation(Rigid->R());
-    const FVector CentreOfMass = FVector(Rigid->X()) + Rotation.RotateVector(FVector(Rigid->CenterOfMass()));
-    const FRotator Angles = Rotation.Rotator();
-    const FVector Velocity(Rigid->V()), Spin(Rigid->W());
-    const Acres::FVehicleBodyState State = Acres::BodyStateFromWorld(
-        Config.Vehicle, CoreOf(CentreOfMass), Acres::YawToCore(Angles.Yaw), Acres::PitchToCore(Angles.Pitch),
-        Acres::RollToCore(Angles.Roll), CoreOf(Velocity), Acres::AngularVelocityToCore(Spin.X, Spin.Y, Spin.Z), GroundZM);
+    if (!bInertiaSet)
+    {
+        // The principal inertia of the configuration [kg cm^2] (the chassis axes are the mesh's principal axes).
+        const Acres::FVehicleMassProperties Mass = Acres::VehicleMassProperties(Config.Vehicle);
+        const Acres::FEngineVector I = Acres::InertiaToEngine(
+            {Mass.RollInertiaKgM2, Mass.PitchInertiaKgM2, Mass.YawInertiaKgM2});
+        const Acres::FEngineVector InvI = Acres::InverseInertia(I);
+        Rigid->SetI(Chaos::FVec3f(static_cast<float>(I.X), static_cast<float>(I.Y), static_cast<float>(I.Z)));
+        Rigid->SetInvI(Chaos::FVec3f(static_cast<float>(InvI.X), static_cast<float>(InvI.Y), static_cast<float>(InvI.Z)));
+        bInertiaSet = true;
+    }
     Acres::FVehicleStepCommand Command;
     Command.Controls = Controls;
     Command.SteerRad = FMath::DegreesToRadians(MaxSteerAngleDeg) * SteerInput;
     Command.DtS = DeltaTime;
-    // The core: ground, wheels, standstill hold, forces, ruts, the farm's water.
-    Runtime->StepVehicle(State, Command);
-    // Each wheel's force at its point: a force at the centre of mass and the moment (P - C) x F.
+    // The core: the body state, ground, wheels, standstill hold, each force at the centre of mass with its moment
+    // (P - C) x F, ruts, the farm's water, the at-rest rule (AcresEngineAdapter.h).
+    FChaosEngineBody Body(*Rigid);
+    Acres::StepEngineVehicle(*Runtime, Body, GroundZM, Command);
     for (int32 I = 0; I < Acres::WheelCount; ++I)
-    {
-        const Acres::FWorldForce F = Runtime->WorldForce(I);
-        const FVector Force = EngineOf(Acres::ForceToEngine(F.ForceN));
-        const FVector Point = EngineOf(Acres::ToEngine(F.PointM));
-        Rigid->AddForce(Force);
-        Rigid->AddTorque(FVector::CrossProduct(Point - CentreOfMass, Force));
         DebugLines[I] = Runtime->DebugLine(I);
-    }
-    // Braked and held below the hold speed: the core says the body is at rest.
-    if (Runtime->AtRest(State.VelocityMS.X, State.VelocityMS.Y))
-    {
-        Rigid->SetV(FVector::ZeroVector);
-        Rigid->SetW(FVector::ZeroVector);
-    }
 }

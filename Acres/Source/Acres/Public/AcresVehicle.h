@@ -91,4 +91,5 @@ private:
     TOptional<Acres::FSurfaceChoice> PendingChoice;     // a key pressed since the last physics step
     std::array<double, Acres::WheelCount> GroundZM{};   // [m] core frame, from TraceGround
     std::array<std::string, Acres::WheelCount> DebugLines;
+    bool bInertiaSet = false;                           // physics thread: the config's inertia is on the body
 };

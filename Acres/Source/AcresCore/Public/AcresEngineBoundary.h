@@ -30,4 +30,11 @@ double RollToCore(double EngineRollDeg);
 /// [rad/s] engine (the left-handed frame: the same formulas as right-handed ones) -> core. The y flip is a
 /// reflection, under which an angular velocity (an axial vector) turns into -M w: (-w_x, w_y, -w_z).
 FCoreVector AngularVelocityToCore(double EngineXRadS, double EngineYRadS, double EngineZRadS);
+/// [N m] core -> [kg cm^2/s^2] engine. A torque is an axial vector like the angular velocity: (-t_x, t_y, -t_z),
+/// times 100^2; it is the engine's FVector::CrossProduct of the converted arm and force.
+FEngineVector TorqueToEngine(const FCoreVector& TorqueNm);
+/// Principal moments of inertia [kg m^2] about x, y, z -> [kg cm^2] (the y flip keeps a diagonal tensor's values).
+FEngineVector InertiaToEngine(const FCoreVector& PrincipalKgM2);
+/// 1 / I of each principal moment (Chaos keeps both); 0 for a moment of 0.
+FEngineVector InverseInertia(const FEngineVector& Principal);
 } // namespace Acres

@@ -204,9 +204,10 @@ FBulletHost::FBulletHost(const FVehicleConfig& Config, const FMapFiles& Map, FAc
     // The start: the ground under the wheels gives the pitch and the roll; the CG at its height above their mean.
     const FVehicleParameters& Vp = Config.Vehicle;
     FEngineBodyPose Start;
-    Start.CentreOfMassM = {X, Y, 0.0};
+    Start.CentreOfMassM = {X, Y, MaxZ};
     Start.YawRad = YawRad;
-    const std::array<double, WheelCount> G = TraceWheelGround(Vp, Start, *this); // no chassis yet: the ray sees the ground
+    // From above the highest ground to below the lowest (no chassis yet: the rays see the ground alone).
+    const std::array<double, WheelCount> G = TraceWheelGround(Vp, Start, *this, 1.0, MaxZ - MinZ + 1.0);
     const double Pitch = std::atan((0.5 * (G[RL] + G[RR]) - 0.5 * (G[FL] + G[FR])) / Vp.WheelbaseM); // + nose down
     const double Roll = std::atan((0.5 * (G[FL] + G[RL]) - 0.5 * (G[FR] + G[RR])) /
                                   (0.5 * (Vp.Front.TrackM + Vp.Rear.TrackM))); // + left side up

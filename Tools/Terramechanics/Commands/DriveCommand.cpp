@@ -539,6 +539,15 @@ int RunDrive(const FDriveArgs& A, const FEngineOptions& Engine)
         std::string Error;
         if (!BulletHost::MakeTerrainGrid(TerrainSpec, Extent.MinX, Extent.MinY, Extent.MaxX, Extent.MaxY, TerrainGrid, Error))
             throw FUsageError(Error);
+        const double GridMaxX = TerrainGrid.OriginXM + (TerrainGrid.Width - 1) * TerrainGrid.CellM;
+        const double GridMaxY = TerrainGrid.OriginYM + (TerrainGrid.Height - 1) * TerrainGrid.CellM;
+        for (const FRoutePoint& P : Points)
+            if (P.XM < TerrainGrid.OriginXM + 5.0 || P.XM > GridMaxX - 5.0 || P.YM < TerrainGrid.OriginYM + 5.0 ||
+                P.YM > GridMaxY - 5.0)
+                throw FUsageError(fmt::format("--terrain {}: the route's point ({:.1f}, {:.1f}) is not on the ground "
+                                              "(x {:.1f} .. {:.1f}, y {:.1f} .. {:.1f} m, 5 m in from its edges)",
+                                              A.Terrain, P.XM, P.YM, TerrainGrid.OriginXM, GridMaxX,
+                                              TerrainGrid.OriginYM, GridMaxY));
         Bullet = std::make_unique<BulletHost::FBulletHost>(Config, Map, bFarm ? &Farm : nullptr, O, TerrainGrid, X0, Y0, Yaw0);
         Driven = Bullet.get();
     }

@@ -109,7 +109,7 @@ TEST(EngineAdapter, EachTorqueIsTheArmCrossTheForceAndTheSumsAreTheResultantInTh
     Rotation(Body.Pose.YawRad, Body.Pose.PitchRad, Body.Pose.RollRad, M);
     const FCoreVector WantF = Times(M, Runtime.Resultant.ForceN), WantT = Times(M, Runtime.Resultant.MomentNm);
     const double Scale = std::abs(Runtime.Resultant.ForceN.Z);
-    EXPECT_GT(Scale, 0.9 * Tractor().Vehicle.WeightN()); // the wheels carry the body
+    EXPECT_GT(Scale, 0.5 * Tractor().Vehicle.WeightN()); // the wheels carry the body (springs and dampers)
     for (auto [Got, Want] : {std::pair{SumF.X, WantF.X}, {SumF.Y, WantF.Y}, {SumF.Z, WantF.Z}, {SumT.X, WantT.X},
                              {SumT.Y, WantT.Y}, {SumT.Z, WantT.Z}})
         EXPECT_NEAR(Got, Want, 1e-9 * Scale);

@@ -32,10 +32,10 @@ void EulerFromRotation(const double M[3][3], double& YawRad, double& PitchRad, d
 }
 
 std::array<double, WheelCount> TraceWheelGround(const FVehicleParameters& Vp, const FEngineBodyPose& Pose,
-                                                const IAcresEngineGround& Ground)
+                                                const IAcresEngineGround& Ground, double AboveM, double BelowM)
 {
     const double Cy = std::cos(Pose.YawRad), Sy = std::sin(Pose.YawRad);
-    const double Top = Pose.CentreOfMassM.Z + 2.0, Bottom = Top - 7.0;
+    const double Top = Pose.CentreOfMassM.Z + AboveM, Bottom = Pose.CentreOfMassM.Z - BelowM;
     std::array<double, WheelCount> Z{};
     for (int I = 0; I < WheelCount; ++I)
     {
@@ -78,7 +78,10 @@ FEngineStepResult StepEngineVehicle(FAcresVehicleRuntime& Runtime, IAcresEngineB
         R.TorqueNm = {R.TorqueNm.X + Torque.X, R.TorqueNm.Y + Torque.Y, R.TorqueNm.Z + Torque.Z};
     }
     // Braked and held below the hold speed: the core says the body is at rest.
-    if (Runtime.AtRest(R.State.VelocityMS.X, R.State.VelocityMS.Y))
+    bool bOnGround = false;
+    for (int I = 0; I < WheelCount; ++I)
+        bOnGround = bOnGround || Runtime.Last.Prepared[I].bContact;
+    if (bOnGround && Runtime.AtRest(R.State.VelocityMS.X, R.State.VelocityMS.Y))
     {
         Body.ZeroVelocity();
         R.bAtRest = true;

@@ -57,11 +57,12 @@ public:
 /// The yaw, pitch and roll (R = R_z R_y R_x, core frame) of a rotation matrix M (world = M body, rows first).
 void EulerFromRotation(const double M[3][3], double& YawRad, double& PitchRad, double& RollRad);
 
-/// The ground under each wheel: a trace from 2 m above the centre of mass's height down to 5 m below it at each
+/// The ground under each wheel: a trace from AboveM above the centre of mass's height down to BelowM below it at each
 /// wheel's contact point in plan (the wheel's offset turned by the yaw, as the runtime's Begin); the ray's end when
 /// nothing is hit. The pawn traces on the game thread, the Bullet host in the physics step.
 std::array<double, WheelCount> TraceWheelGround(const FVehicleParameters& Vehicle, const FEngineBodyPose& Pose,
-                                                const IAcresEngineGround& Ground);
+                                                const IAcresEngineGround& Ground, double AboveM = 2.0,
+                                                double BelowM = 5.0);
 
 struct FEngineStepResult
 {
@@ -74,7 +75,8 @@ struct FEngineStepResult
 /// One physics step on the engine's body: the pose into BodyStateFromWorld with the wheels' ground, gravity along
 /// the chassis x axis (m g . x_body) added to the command's external force for the standstill hold, the runtime's
 /// StepVehicle, each wheel's WorldForce as a force at the centre of mass plus the moment (P - C) x F, and the
-/// runtime's at-rest rule (AtRest of the body-frame velocity) zeroing the velocity. The engine integrates afterwards
+/// runtime's at-rest rule (AtRest of the body-frame velocity, with a wheel on the ground: a body in the air is never
+/// held by its brakes) zeroing the velocity. The engine integrates afterwards
 /// (with its own gravity).
 FEngineStepResult StepEngineVehicle(FAcresVehicleRuntime& Runtime, IAcresEngineBody& Body,
                                     const std::array<double, WheelCount>& GroundZM, FVehicleStepCommand Command);

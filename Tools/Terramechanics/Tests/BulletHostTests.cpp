@@ -21,7 +21,7 @@ namespace
 const FVehicleConfig& Tractor() { return Acres::Tests::ShippedTractor(); }
 const FMapFiles& Acre() { return Acres::Tests::ShippedAcre(); }
 
-FAcresFarmRuntime F21Farm()
+FAcresFarmRuntime MakeF21Farm()
 {
     FSoilSelectionContext Soil;
     Soil.Soil = &Tractor().Soil;
@@ -33,6 +33,12 @@ FAcresFarmRuntime F21Farm()
     const Host::FScenario S = *Host::FindScenario("f21");
     Farm.SetTheta(S.FieldMinX, S.FieldMinY, S.FieldMaxX, S.FieldMaxY, S.Theta);
     return Farm;
+}
+// A fresh copy of the farm in the tutorial's state (built once: most of a test's start-up).
+FAcresFarmRuntime F21Farm()
+{
+    static const FAcresFarmRuntime Built = MakeF21Farm();
+    return Built;
 }
 
 FHeightGrid Terrain(const std::string& Text)

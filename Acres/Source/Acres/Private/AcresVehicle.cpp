@@ -302,8 +302,8 @@ void AAcresVehiclePawn::AsyncPhysicsTickActor(float DeltaTime, float SimTime)
     Command.DtS = DeltaTime;
     // The core: the body state, ground, wheels, standstill hold, each force at the centre of mass with its moment
     // (P - C) x F, ruts, the farm's water, the at-rest rule (AcresEngineAdapter.h).
-    FChaosEngineBody Body(*Rigid);
-    Acres::StepEngineVehicle(*Runtime, Body, GroundZM, Command);
+    FChaosEngineBody Engine(*Rigid);
+    Acres::StepEngineVehicle(*Runtime, Engine, GroundZM, Command);
     for (int32 I = 0; I < Acres::WheelCount; ++I)
         DebugLines[I] = Runtime->DebugLine(I);
 }

@@ -101,11 +101,11 @@ bool LoadU16Heightmap(const std::string& Path, FHeightGrid& Out, std::string& Er
     if (W < 2 || H < 2 || W > MaxGridPoints || H > MaxGridPoints)
         Error = fmt::format("{}width {} and height {}: each must be 2 .. {} points", Where, W, H, MaxGridPoints);
     else if (!(Cell >= 0.05 && Cell <= 100.0))
-        Error = fmt::format("{}cell {} m: must be 0.05 .. 100 m", Where, Cell);
+        Error = fmt::format("{}cell {:g} m: must be 0.05 .. 100 m", Where, Cell);
     else if (!(Scale >= 1e-6 && Scale <= 0.01))
-        Error = fmt::format("{}height scale {} m: must be 1e-06 .. 0.01 m per unit", Where, Scale);
+        Error = fmt::format("{}height scale {:g} m: must be 1e-06 .. 0.01 m per unit", Where, Scale);
     else if (!(std::abs(Ox) <= 1e6 && std::abs(Oy) <= 1e6))
-        Error = fmt::format("{}origin ({}, {}): each must be within -1e6 .. 1e6 m", Where, Ox, Oy);
+        Error = fmt::format("{}origin ({:g}, {:g}): each must be within -1e6 .. 1e6 m", Where, Ox, Oy);
     else if (Bytes != Header + 2ull * static_cast<uintmax_t>(W) * static_cast<uintmax_t>(H))
         Error = fmt::format("{}{} bytes: a {} x {} heightmap has {}", Where, Bytes, W, H, Header + 2ull * W * H);
     if (!Error.empty())

@@ -11,6 +11,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <gtest/gtest.h>
 
 using namespace Acres;
@@ -237,4 +238,16 @@ TEST(BulletHost, TerrainOptionsAreCheckedAtTheDoor)
     FHeightGrid G;
     EXPECT_FALSE(LoadU16Heightmap("/nonexistent.u16", G, Error));
     EXPECT_NE(Error.find("not a regular file"), std::string::npos);
+    // A heightmap's fields out of range, or a size that is not its header's, are refused naming the field.
+    const std::string Path = (std::filesystem::temp_directory_path() / "acres_bullet_bad.u16").string();
+    G = FHeightGrid{3, 2, 0.01, 0.0, 0.0, std::vector<double>(6, 0.0)};
+    ASSERT_TRUE(SaveU16Heightmap(Path, G, 1e-3, Error));
+    EXPECT_FALSE(LoadU16Heightmap(Path, G, Error));
+    EXPECT_NE(Error.find("cell 0.01"), std::string::npos) << Error;
+    G = FHeightGrid{3, 2, 1.0, 0.0, 0.0, std::vector<double>(6, 0.0)};
+    ASSERT_TRUE(SaveU16Heightmap(Path, G, 1e-3, Error));
+    std::ofstream(Path, std::ios::app) << "xx";
+    EXPECT_FALSE(LoadU16Heightmap(Path, G, Error));
+    EXPECT_NE(Error.find("a 3 x 2 heightmap has 36"), std::string::npos) << Error;
+    std::filesystem::remove(Path);
 }

@@ -620,6 +620,8 @@ TEST(CliOptionCoverage, Drive)
          "m.png.dat", "density_mg_m3"},
         {"--save-farm-state", "drive --max-time 1 --no-log --no-rut-map --save-farm-state f.sav", "f.sav", ""},
         {"--json", "drive --max-time 1 --no-rut-map --json --csv s.csv", "s.csv", "time_s"},
+        {"--engine", "drive --max-time 1 --no-rut-map --engine bullet --csv s.csv", "s.csv",
+         "speed_m_s,roll_rad,pitch_rad\n"}, // the Bullet host's session log gains the body's roll and pitch
     });
     CheckRefusals({
         {"--map", "drive --max-time 1 --no-log --no-rut-map --map nothere", "nothere"},

@@ -33,14 +33,16 @@ target_compile_definitions(TerramechanicsTooling PUBLIC ACRES_SOURCE_DIR="${PROJ
   PRIVATE ACRES_VERSION="${PROJECT_VERSION}")
 
 # The Bullet host (drive --engine bullet): Debian's libbullet-dev in double precision (BulletConfig-float64.cmake).
-# Only the tools link it; the core, the Windows build and the plugin never need it.
-find_package(Bullet REQUIRED CONFIGS BulletConfig-float64.cmake)
-add_library(TerramechanicsBullet STATIC BulletHost.cpp)
-target_include_directories(TerramechanicsBullet SYSTEM PRIVATE ${BULLET_ROOT_DIR}/${BULLET_INCLUDE_DIR})
-target_compile_definitions(TerramechanicsBullet PRIVATE BT_USE_DOUBLE_PRECISION)
-target_link_directories(TerramechanicsBullet PUBLIC ${BULLET_ROOT_DIR}/${BULLET_LIBRARY_DIRS})
-target_link_libraries(TerramechanicsBullet PUBLIC TerramechanicsTooling BulletDynamics-float64 BulletCollision-float64
-  LinearMath-float64 PRIVATE acres_warnings)
+# Only the tool and the tests link it; the core, the Windows and unity builds and the plugin never need it.
+if(ACRES_BUILD_TESTS OR ACRES_BUILD_TOOLS)
+  find_package(Bullet REQUIRED CONFIGS BulletConfig-float64.cmake)
+  add_library(TerramechanicsBullet STATIC BulletHost.cpp)
+  target_include_directories(TerramechanicsBullet SYSTEM PRIVATE ${BULLET_ROOT_DIR}/${BULLET_INCLUDE_DIR})
+  target_compile_definitions(TerramechanicsBullet PRIVATE BT_USE_DOUBLE_PRECISION)
+  target_link_directories(TerramechanicsBullet PUBLIC ${BULLET_ROOT_DIR}/${BULLET_LIBRARY_DIRS})
+  target_link_libraries(TerramechanicsBullet PUBLIC TerramechanicsTooling BulletDynamics-float64 BulletCollision-float64
+    LinearMath-float64 PRIVATE acres_warnings)
+endif()
 
 if(ACRES_BUILD_TESTS)
   find_package(GTest REQUIRED)

@@ -1,7 +1,8 @@
-// AcresVehicle.h: the vehicle pawn. Glue between the engine and the engine-free core: in each physics step it reads
-// the Chaos body's state, converts it at the engine boundary (AcresEngineBoundary.h), runs the core's vehicle runtime
-// (FAcresVehicleRuntime: ground, wheels, standstill hold, forces, ruts, the farm's water) and applies each wheel's force
-// at its point. It decides nothing itself. The engine calls it makes: Docs/Engine.md. CI compiles it against the
+// AcresVehicle.h: the vehicle pawn. Glue between the engine and the engine-free core: each physics step is the core's
+// StepEngineVehicle (AcresEngineAdapter.h, the Bullet host's too) on the Chaos body, whose engine calls (read the pose,
+// add a force and a torque, zero the velocity) the pawn implements with the conversions of AcresEngineBoundary.h; the
+// runtime (FAcresVehicleRuntime: ground, wheels, standstill hold, forces, ruts, the farm's water) does the rest. The
+// mass properties come from the config (VehicleMassProperties). It decides nothing itself. The engine calls it makes: Docs/Engine.md. CI compiles it against the
 // declaration-only stand-ins of Tools/EngineDeclarations (the target AcresPawnSyntax).
 #pragma once
 

@@ -562,6 +562,8 @@ TEST(CliOptionCoverage, Drive)
         {"--dt", Base, "", "--dt 1/240", "/state_hash", EChange::Differs},
         {"--max-time", "drive --no-log --no-rut-map --json", "--max-time 8", "--max-time 6", "/time_s", EChange::Down},
         {"--step", Base, "", "--step reference", "/step", EChange::Differs},
+        {"--engine", Base, "", "--engine bullet", "/engine", EChange::Differs},
+        {"--terrain", Base + " --engine bullet", "", "--terrain tilted:0,15", "/wheels/1/load_n", EChange::Up},
         {"--no-farm", Base, "", "--no-farm", "/state_hash", EChange::Differs},
         {"--theta", Base, "", "--theta 0.33", "/wheels/2/theta", EChange::Up},
         {"--condition", Base, "", "--condition wet", "/wheels/2/theta", EChange::Up},
@@ -616,6 +618,8 @@ TEST(CliOptionCoverage, Drive)
          "m.png.dat", "density_mg_m3"},
         {"--save-farm-state", "drive --max-time 1 --no-log --no-rut-map --save-farm-state f.sav", "f.sav", ""},
         {"--json", "drive --max-time 1 --no-rut-map --json --csv s.csv", "s.csv", "time_s"},
+        {"--engine", "drive --max-time 1 --no-rut-map --engine bullet --csv s.csv", "s.csv",
+         "speed_m_s,roll_rad,pitch_rad\n"}, // the Bullet host's session log gains the body's roll and pitch
     });
     CheckRefusals({
         {"--map", "drive --max-time 1 --no-log --no-rut-map --map nothere", "nothere"},
@@ -626,6 +630,9 @@ TEST(CliOptionCoverage, Drive)
          "none is drawn"},
         {"--surface", "-VehicleSurface=mud drive --max-time 1 --no-log --no-rut-map --surface asphalt", "disagree"},
         {"--step", "drive --step slow", "fast, reference"},
+        {"--engine", "drive --engine chaos", "valid: headless, bullet"},
+        {"--terrain", "drive --terrain tilted:0,15", "--engine bullet"},
+        {"--terrain", "drive --engine bullet --terrain tilted:80,0", "-60 .. 60"},
         {"--rain-before-mm-h", "drive --rain-before-mm-h 9", "say how long it rained"},
         {"--till-width-m", "drive --till-width-m 3", "without --till"},
         {"--farm-map-plot", "drive --farm-map-plot m.png", "say which map"},

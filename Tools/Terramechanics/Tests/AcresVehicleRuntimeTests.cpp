@@ -418,3 +418,29 @@ TEST(VehicleRuntime, WaterDragTurnsTheSteeredHost)
     EXPECT_LT(WetU, DryU - 0.05); // the drag slows it
     EXPECT_NE(WetR, DryR);
 }
+
+TEST(VehicleRuntime, TheFarmsRutLimitIsTheDeepestRutOfTheLargerSinkageLimit)
+{
+    // MakeFarmOfMap's FFarmLayout::MaxRutDepthM is DeepestRutM(max(vehicle z_max, soil z_max)) (RutAfterPass's
+    // invariant): a save with a rut of 0.65 x 0.45 = 0.2925 m loads when either limit is 0.5 m (bound 0.325 m) and is
+    // refused when both are 0.1 m (bound 0.065 m).
+    const FMapFiles& Map = Tests::ShippedAcre();
+    const auto FarmWith = [&Map](double VehicleZmaxM, double SoilZmaxM) {
+        FVehicleConfig C = Tests::ShippedTractor();
+        C.Vehicle.MaxSinkageM = VehicleZmaxM;
+        C.Soil.MaxSinkageM = SoilZmaxM;
+        FAcresFarmRuntime Farm;
+        std::string Error;
+        EXPECT_TRUE(MakeFarmOfMap(C, Map, MakeSoilSelection(C, Map, FGroundOptions{}), Farm, Error)) << Error;
+        return Farm;
+    };
+    FAcresFarmRuntime Deep = FarmWith(0.5, 0.5);
+    Deep.Ruts().Press(100.0, 500.0, 0.45);
+    ASSERT_NEAR(Deep.Ruts().DepthAt(100.0, 500.0), 0.2925, 1e-5);
+    const std::string Save = Deep.Serialize();
+    std::string Error;
+    EXPECT_TRUE(FarmWith(0.5, 0.1).Deserialize(Save, "deep.frm", Error)) << Error; // the vehicle's limit
+    EXPECT_TRUE(FarmWith(0.1, 0.5).Deserialize(Save, "deep.frm", Error)) << Error; // the soil's limit
+    EXPECT_FALSE(FarmWith(0.1, 0.1).Deserialize(Save, "deep.frm", Error));
+    EXPECT_NE(Error.find("made under another configuration"), std::string::npos) << Error;
+}

@@ -550,7 +550,8 @@ TEST(CliOptionCoverage, Sweep)
 
 TEST(CliOptionCoverage, Drive)
 {
-    const std::string Base = "drive --max-time 8 --no-log --no-rut-map --json";
+    // 5 s of simulated driving (the wheels' means start after 4 s): each option below acts within it.
+    const std::string Base = "drive --max-time 5 --no-log --no-rut-map --json";
     const std::string Route = Root() + "/short_route.csv";
     std::ofstream(Route) << "x,y\n60,500\n300,500\n";
     CheckEffects({
@@ -560,7 +561,7 @@ TEST(CliOptionCoverage, Drive)
         {"--speed", Base, "", "--speed 3", "/distance_m", EChange::Up},
         {"--gear", Base, "", "--gear 6", "/state_hash", EChange::Differs},
         {"--dt", Base, "", "--dt 1/240", "/state_hash", EChange::Differs},
-        {"--max-time", "drive --no-log --no-rut-map --json", "--max-time 8", "--max-time 6", "/time_s", EChange::Down},
+        {"--max-time", "drive --no-log --no-rut-map --json", "--max-time 6", "--max-time 5", "/time_s", EChange::Down},
         {"--step", Base, "", "--step reference", "/step", EChange::Differs},
         {"--engine", Base, "", "--engine bullet", "/engine", EChange::Differs},
         {"--terrain", Base + " --engine bullet", "", "--terrain tilted:0,15", "/wheels/1/load_n", EChange::Up},
@@ -646,8 +647,8 @@ TEST(CliOptionCoverage, Calibrate)
     const std::string Out = Root() + "/calibrate";
     // The study's arguments without one option (each case gives its own two values of it).
     const std::vector<std::pair<std::string, std::string>> Study = {
-        {"--states", "field_capacity"}, {"--pulls-kn", "8"},       {"--run-s", "10"},
-        {"--average-s", "5"},           {"--loads-kn", "17.12"},   {"--ratios", "0.25"},
+        {"--states", "field_capacity"}, {"--pulls-kn", "8"},       {"--run-s", "6"},
+        {"--average-s", "3"},           {"--loads-kn", "17.12"},   {"--ratios", "0.25"},
         {"--criterion-pp", "100"},      {"--out", Out}};
     auto Without = [&Study](const std::string& Option) {
         std::string Args = "calibrate --json";
@@ -663,8 +664,8 @@ TEST(CliOptionCoverage, Calibrate)
          EChange::Up},
         {"--pulls-kn", Without("--pulls-kn"), "--pulls-kn 8", "--pulls-kn 12", "/runs/0/stand_rear_slip", EChange::Up},
         {"--gear", Base, "", "--gear 4", "/runs/0/stand_rear_slip", EChange::Differs},
-        {"--run-s", Without("--run-s"), "--run-s 10", "--run-s 12", "/runs/0/game_rear_slip", EChange::Differs},
-        {"--average-s", Without("--average-s"), "--average-s 5", "--average-s 3", "/runs/0/game_rear_slip",
+        {"--run-s", Without("--run-s"), "--run-s 6", "--run-s 8", "/runs/0/game_rear_slip", EChange::Differs},
+        {"--average-s", Without("--average-s"), "--average-s 3", "--average-s 2", "/runs/0/game_rear_slip",
          EChange::Differs},
         {"--criterion-pp", Without("--criterion-pp"), "--criterion-pp 100", "--criterion-pp 60", "/criterion_pp",
          EChange::Down},
@@ -679,8 +680,8 @@ TEST(CliOptionCoverage, Calibrate)
     // The report: --table-pull-kn, --loads-kn and --ratios choose its tables' rows.
     {
         const std::string Dir = CaseDir("calibrate_report");
-        const FToolRun R = Tool(Dir, "calibrate --states field_capacity --pulls-kn 8,12 --table-pull-kn 12 --run-s 10 "
-                                     "--average-s 5 --loads-kn 17.12,33 --ratios 0.2,0.3 --criterion-pp 100 --out r");
+        const FToolRun R = Tool(Dir, "calibrate --states field_capacity --pulls-kn 8,12 --table-pull-kn 12 --run-s 6 "
+                                     "--average-s 3 --loads-kn 17.12,33 --ratios 0.2,0.3 --criterion-pp 100 --out r");
         ASSERT_EQ(R.Status, 0) << R.Out;
         const std::string Md = ReadAll(Dir + "/r/soil_weather_results.md");
         EXPECT_NE(Md.find("## Results at a pull of 12 kN"), std::string::npos) << "--table-pull-kn\n" << Md;
@@ -688,7 +689,7 @@ TEST(CliOptionCoverage, Calibrate)
         EXPECT_NE(Md.find("| 17.12 | 0.20 |"), std::string::npos) << "--loads-kn, --ratios\n" << Md;
     }
     // --csv and --plot: the results table and the criterion chart also where the user asks.
-    const std::string Quick = "calibrate --states field_capacity --pulls-kn 8 --run-s 10 --average-s 5 "
+    const std::string Quick = "calibrate --states field_capacity --pulls-kn 8 --run-s 6 --average-s 3 "
                               "--loads-kn 17.12 --ratios 0.25 --criterion-pp 100 --out r";
     CheckFiles({{"--csv", Quick + " --csv mine/results.csv", "mine/results.csv", "state,pull_n,game_rear_slip"},
                 {"--plot", Quick + " --plot mine.png", "mine.png", ""}});

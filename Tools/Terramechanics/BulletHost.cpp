@@ -313,16 +313,6 @@ uint64_t FBulletHost::WholeStateHash(bool bWithFarm) const
     for (int I = 0; I < 3; ++I)
         H = HashDouble(HashDouble(H, C.getLinearVelocity()[I]), C.getAngularVelocity()[I]);
     H = HashDouble(H, TimeS);
-    for (const FWheelState& S : Vehicle.Wheels.States)
-        for (double Value : {S.SpeedRadS, S.ShearDisplacementM, S.SlipLag, S.LateralForceN})
-            H = HashDouble(H, Value);
-    H = HashDouble(H, Vehicle.Wheels.Driveline.EngineSpeedRadS);
-    H = HashDouble(H, Vehicle.Wheels.Driveline.AxleTorqueNm);
-    H = HashDouble(H, Vehicle.Wheels.Driveline.bClutchLocked ? 1.0 : 0.0);
-    const FAcresFarmRuntime* Farm = Vehicle.FarmRuntime();
-    H = HashDouble(H, static_cast<double>((Farm ? Farm->Ruts() : Vehicle.OwnRuts).Hash()));
-    if (Farm && bWithFarm)
-        H = HashDouble(H, static_cast<double>(Farm->Hash()));
-    return H;
+    return Vehicle.StateHash(H, bWithFarm); // the runtime's whole state after the body's
 }
 } // namespace Acres::BulletHost

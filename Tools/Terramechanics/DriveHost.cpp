@@ -78,28 +78,22 @@ void FDriveHost::EndStep()
     TimeS += Dt;
 }
 
-uint64_t FDriveHost::StateHash() const
+uint64_t FDriveHost::BodyHash() const
 {
     uint64_t H = FnvOffsetBasis;
     for (double Value : {X, Y, Yaw, U, V, R, Z, W, Pitch, Q, TimeS})
         H = HashDouble(H, Value);
-    for (const FWheelState& S : Wheels.States)
-        for (double Value : {S.SpeedRadS, S.ShearDisplacementM, S.SlipLag, S.LateralForceN})
-            H = HashDouble(H, Value);
     return H;
+}
+
+uint64_t FDriveHost::StateHash() const
+{
+    return WheelStatesHash(BodyHash());
 }
 
 uint64_t FDriveHost::WholeStateHash(bool bWithFarm) const
 {
-    uint64_t H = StateHash();
-    H = HashDouble(H, Wheels.Driveline.EngineSpeedRadS);
-    H = HashDouble(H, Wheels.Driveline.AxleTorqueNm);
-    H = HashDouble(H, Wheels.Driveline.bClutchLocked ? 1.0 : 0.0);
-    const FAcresFarmRuntime* TheFarm = FarmRuntime();
-    H = HashDouble(H, static_cast<double>((TheFarm ? TheFarm->Ruts() : OwnRuts).Hash()));
-    if (TheFarm && bWithFarm)
-        H = HashDouble(H, static_cast<double>(TheFarm->Hash()));
-    return H;
+    return FAcresVehicleRuntime::StateHash(BodyHash(), bWithFarm);
 }
 
 FDriveHost& FDriveFleet::Add(std::unique_ptr<FDriveHost> Host)

@@ -63,12 +63,14 @@ public:
     double X = 0, Y = 0, Yaw = 0, U = 0, V = 0, R = 0, Z = 0, W = 0, Pitch = 0, Q = 0, TimeS = 0;
     const FVehicleConfig& Config() const { return VehicleConfig(); }
     double StepS() const { return Options.DtS; } ///< [s] the physics step
+    /// The rigid body's state and the wheels' (the runtime's WheelStatesHash): the per-step hash of the F21 golden.
     uint64_t StateHash() const;
-    /// StateHash plus the driveline state and the ruts (the farm's, or the vehicle's own) and, with WithFarm, the
-    /// farm's whole state (FAcresFarmRuntime::Hash): the bits a save or a replay needs.
+    /// The rigid body's state, then the runtime's whole state (FAcresVehicleRuntime::StateHash: wheels, driveline,
+    /// ruts, farm clock) and, with bWithFarm, the farm's whole state: the bits a save or a replay needs.
     uint64_t WholeStateHash(bool bWithFarm = true) const;
 
 private:
+    uint64_t BodyHash() const;
     FHostOptions Options;
     double YawInertiaKgM2 = 0.0;
     double Drawbar = 0.0;

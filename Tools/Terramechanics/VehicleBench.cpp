@@ -217,10 +217,7 @@ uint64_t FVehicleBench::StateHash() const
     uint64_t H = FnvOffsetBasis;
     for (double V : {X, Z, Pitch, U, W, Q, TimeS, LastPullN})
         H = HashDouble(H, V);
-    for (const FWheelState& S : Wheels.States)
-        for (double V : {S.SpeedRadS, S.ShearDisplacementM, S.SlipLag, S.LateralForceN})
-            H = HashDouble(H, V);
-    return HashDouble(H, Wheels.Driveline.EngineSpeedRadS);
+    return HashDouble(WheelStatesHash(H), Wheels.Driveline.EngineSpeedRadS);
 }
 
 FDrawbarPoint RunSetSlip(const FVehicleConfig& Config, const FSoilCondition& Soil, double SetSlip,

@@ -444,3 +444,28 @@ TEST(VehicleRuntime, TheFarmsRutLimitIsTheDeepestRutOfTheLargerSinkageLimit)
     EXPECT_FALSE(FarmWith(0.1, 0.1).Deserialize(Save, "deep.frm", Error));
     EXPECT_NE(Error.find("made under another configuration"), std::string::npos) << Error;
 }
+
+TEST(VehicleRuntime, TheStateHashCoversTheFarmClock)
+{
+    // Two braked vehicles parked on hard ground, at the rest state of their wheels and driveline: one steps once
+    // more. Only the farm clock (the time to the next water step) differs, and the runtime's state hash sees it.
+    FFixedGround Ground = HardGround();
+    FAcresVehicleRuntime A(Tractor(), Ground), B(Tractor(), Ground);
+    FVehicleStepCommand Command;
+    Command.Controls.Brake = 1.0;
+    const FVehicleBodyState Body;
+    for (int K = 0; K < 240; ++K)
+    {
+        A.StepVehicle(Body, Command);
+        B.StepVehicle(Body, Command);
+    }
+    EXPECT_EQ(A.StateHash(), B.StateHash());
+    B.StepVehicle(Body, Command);
+    ASSERT_EQ(A.WheelStatesHash(), B.WheelStatesHash()); // the wheels at rest: the same bits
+    ASSERT_EQ(A.Wheels.Driveline.EngineSpeedRadS, B.Wheels.Driveline.EngineSpeedRadS);
+    ASSERT_EQ(A.Wheels.Driveline.AxleTorqueNm, B.Wheels.Driveline.AxleTorqueNm);
+    ASSERT_EQ(A.Wheels.Driveline.bClutchLocked, B.Wheels.Driveline.bClutchLocked);
+    ASSERT_EQ(A.OwnRuts.Hash(), B.OwnRuts.Hash());
+    EXPECT_NE(A.StateHash(), B.StateHash());
+    EXPECT_NE(A.StateHash(FnvOffsetBasis, true), B.StateHash(FnvOffsetBasis, true));
+}

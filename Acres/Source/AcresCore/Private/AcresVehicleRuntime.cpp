@@ -38,6 +38,27 @@ void FAcresVehicleRuntime::StepVehicle(const FVehicleBodyState& InBody, const FV
     Finish();
 }
 
+uint64_t FAcresVehicleRuntime::WheelStatesHash(uint64_t H) const
+{
+    for (const FWheelState& S : Wheels.States)
+        for (double Value : {S.SpeedRadS, S.ShearDisplacementM, S.SlipLag, S.LateralForceN})
+            H = HashDouble(H, Value);
+    return H;
+}
+
+uint64_t FAcresVehicleRuntime::StateHash(uint64_t Seed, bool bWithFarm) const
+{
+    uint64_t H = WheelStatesHash(Seed);
+    H = HashDouble(H, Wheels.Driveline.EngineSpeedRadS);
+    H = HashDouble(H, Wheels.Driveline.AxleTorqueNm);
+    H = HashDouble(H, Wheels.Driveline.bClutchLocked ? 1.0 : 0.0);
+    H = HashDouble(H, static_cast<double>((Farm ? Farm->Ruts() : OwnRuts).Hash()));
+    H = HashDouble(H, FarmClock); // the time since the farm's last water step: when the next one comes
+    if (Farm && bWithFarm)
+        H = HashDouble(H, static_cast<double>(Farm->Hash()));
+    return H;
+}
+
 void FAcresVehicleRuntime::PrefetchGround() const
 {
     if (!Source)

@@ -136,6 +136,16 @@ public:
     /// The ground context of the map (its surface source, soil selection, farm, rut map, surface choice).
     const FGroundContext& GroundContext() const { return Context; }
 
+    /// The wheels' states (speed, shear displacement, slip lag, lateral force) folded into Seed (FNV-1a of the
+    /// doubles): the part of the state the hosts' per-step hashes carry (the Determinism goldens).
+    uint64_t WheelStatesHash(uint64_t Seed = FnvOffsetBasis) const;
+    /// The runtime's whole state folded into Seed (a host folds its body's state in first): the wheel states, the
+    /// driveline, the ruts (the farm's, or the vehicle's own), the farm clock and, with bWithFarm and a farm, the
+    /// farm's whole state (FAcresFarmRuntime::Hash). The bits a save or a replay needs.
+    uint64_t StateHash(uint64_t Seed, bool bWithFarm) const;
+    /// The same with the farm's state when this runtime advances the farm (it owns it; a shared farm's owner hashes it).
+    uint64_t StateHash(uint64_t Seed = FnvOffsetBasis) const { return StateHash(Seed, RuntimeOptions.bAdvanceFarm); }
+
     // The step's results (read them after Finish).
     FVehicleWheels Wheels;
     FWheelStepInput In;

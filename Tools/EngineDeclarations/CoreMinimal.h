@@ -32,6 +32,7 @@ public:
     FString& operator=(const FString& Other);
     ~FString();
     const TCHAR* operator*() const;
+    bool IsEmpty() const;
     friend FString operator/(const FString& Left, const FString& Right);
 };
 
@@ -90,6 +91,7 @@ struct FColor
 {
     uint8 B, G, R, A;
     static const FColor White;
+    static const FColor Red;
 };
 
 struct FMath

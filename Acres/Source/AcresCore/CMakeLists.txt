@@ -8,6 +8,7 @@ add_library(AcresCore STATIC
   Private/AcresMapConfig.cpp
   Private/AcresRouteFollower.cpp
   Private/AcresRutMap.cpp
+  Private/AcresSessionLog.cpp
   Private/AcresSimModel.cpp
   Private/AcresSoilModel.cpp
   Private/AcresSurfaceMap.cpp

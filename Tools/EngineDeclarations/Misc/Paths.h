@@ -7,5 +7,6 @@ class FPaths
 {
 public:
     static FString ProjectContentDir();
+    static FString ProjectSavedDir();
     static bool IsRelative(const FString& InPath);
 };

@@ -1,6 +1,7 @@
 // drive: the headless game host on the ACRE map with the farm runtime; writes the session log and the rut map.
 #include "AcreMap.h"
 #include "AcresRouteFollower.h"
+#include "AcresSessionLog.h"
 #include "Commands.h"
 #include "DriveHost.h"
 #include "FarmMapPlot.h"
@@ -34,7 +35,7 @@ struct FDriveArgs
     std::optional<double> Theta;
     double RainBeforeH = 0.0, RainBeforeMmH = 5.0, DrawbarN = 0.0, TillWidthM = 0.0, LogHz = 10.0, RutScaleCm = 5.0;
     bool bTill = false, bNoLog = false, bNoRutMap = false, bJson = false;
-    bool bLogHzGiven = false, bRutScaleGiven = false;
+    bool bLogHzGiven = false, bRutScaleGiven = false, bVehicleGiven = false;
     std::vector<std::string> FieldPresets, FieldCustomSoils; ///< FIELD=VALUE: the menu's settings of a field
 };
 
@@ -71,18 +72,6 @@ void ApplyFieldOptions(const FDriveArgs& A, FFieldSoilSettings& Out)
             throw FUsageError("field " + Field + " (--field-texture-preset / --field-custom-soil): " + Problem);
         Out[Field] = S;
     }
-}
-
-// The soil_class column: the class of the soil library, "legacy" for the legacy soil model, "hard" on a hard surface.
-const char* SoilColumnLabel(const FWheelGround& G)
-{
-    switch (G.Sample.Model)
-    {
-    case EGroundModel::SoilLibrary: return G.Class ? G.Class->Id : "";
-    case EGroundModel::LegacySoil: return "legacy";
-    case EGroundModel::Hard: break;
-    }
-    return "hard";
 }
 
 // The map's extent: the polygons' (or the survey grid's) [m].
@@ -270,7 +259,7 @@ std::string RunName(const FDriveArgs& A, const std::string& RouteName, int Gear)
     return N.substr(0, 160);
 }
 
-int RunDrive(const FDriveArgs& A, const FEngineOptions& Engine)
+int RunDrive(FDriveArgs A, const FEngineOptions& Engine)
 {
     // Options that contradict each other are refused before anything runs.
     if (!A.RouteFile.empty() && !A.Scenario.empty())
@@ -320,6 +309,9 @@ int RunDrive(const FDriveArgs& A, const FEngineOptions& Engine)
         throw FUsageError("--till-width-m without --till");
 
     FVehicleConfig Config = Tools::LoadToolVehicle(A.Vehicle, Engine.VehicleConfig);
+    // Without --vehicle the file says which vehicle it is (the loader recognises a vehicle file: polaris.json).
+    if (!A.bVehicleGiven && !Config.Vehicle.Name.empty())
+        A.Vehicle = Config.Vehicle.Name;
     if (const auto Pitch = PitchStepProblem(Config.Vehicle, DtS)) // the loader checked 1/120 s (issue 24, class 6)
         throw FUsageError(*Pitch);
     ApplyFieldOptions(A, Config.FieldSoils);
@@ -347,25 +339,20 @@ int RunDrive(const FDriveArgs& A, const FEngineOptions& Engine)
         throw FUsageError(fmt::format("--surface {} and -VehicleSurface={} disagree: give one", A.Surface,
                                       Engine.VehicleSurface));
     const std::string SurfaceName = !A.Surface.empty() ? A.Surface : Engine.VehicleSurface;
-    if (!SurfaceName.empty())
     {
+        // -VehicleSurface= (or --surface), -VehicleSoilClass=, -VehicleSoilTexture=: the core's decision, the pawn's.
+        FEngineGroundOptions Given;
+        if (!SurfaceName.empty())
+            Given.Surface = SurfaceName;
+        if (!Engine.VehicleSoilClass.empty())
+            Given.SoilClass = Engine.VehicleSoilClass;
+        if (!Engine.VehicleSoilTexture.empty())
+            Given.SoilTexture = Engine.VehicleSoilTexture;
+        FGroundOptions Ground{O.Choice, O.OptionClass, O.OptionTexture};
         std::string Error;
-        const auto Choice = SurfaceChoiceForName(Config, SurfaceName, Error);
-        if (!Choice)
+        if (!ResolveEngineGroundOptions(Config, Given, Ground, Error))
             throw FUsageError(Error);
-        O.Choice = *Choice;
-    }
-    if (!Engine.VehicleSoilClass.empty())
-    {
-        if (Engine.VehicleSoilClass != "auto" && !FindSoilClass(Engine.VehicleSoilClass))
-            throw FUsageError(fmt::format("-VehicleSoilClass={}: valid: auto, {}", Engine.VehicleSoilClass, SoilClassIdList()));
-        O.OptionClass = Engine.VehicleSoilClass;
-    }
-    if (!Engine.VehicleSoilTexture.empty())
-    {
-        O.OptionTexture = ParseSoilTexture(Engine.VehicleSoilTexture);
-        if (!O.OptionTexture)
-            throw FUsageError("-VehicleSoilTexture=" + Engine.VehicleSoilTexture + ": valid: fine, medium, coarse");
+        O.Choice = Ground.Choice, O.OptionClass = Ground.OptionClass, O.OptionTexture = Ground.OptionTexture;
     }
     // The route: a file, a scenario, or the shipped f21. --speed and --gear apply to either.
     std::optional<Host::FScenario> Scenario;
@@ -420,7 +407,7 @@ int RunDrive(const FDriveArgs& A, const FEngineOptions& Engine)
     if (bFarm)
     {
         std::string Error;
-        if (!Host::MakeFarm(Config, Map, Soil, Farm, Error))
+        if (!MakeVehicleFarm(Config, Map, FGroundOptions{O.Choice, O.OptionClass, O.OptionTexture}, Farm, Error))
             throw std::runtime_error(Error);
         if (Scenario && Scenario->Theta >= 0.0)
             Farm.SetTheta(Scenario->FieldMinX, Scenario->FieldMinY, Scenario->FieldMaxX, Scenario->FieldMaxY, Scenario->Theta);
@@ -516,14 +503,14 @@ int RunDrive(const FDriveArgs& A, const FEngineOptions& Engine)
     FILE* Info = A.bJson ? stderr : stdout;
     const std::string LogPath = A.bNoLog ? std::string() : A.Log.empty() ? Stem + "_session.csv" : A.Log;
     std::optional<Tools::FOutputFile> Log;
+    FAcresSessionLog SessionLog; // the core's writer, the pawn's too
     if (!LogPath.empty())
     {
         if (const auto Dir = std::filesystem::path(LogPath).parent_path(); !Dir.empty())
             std::filesystem::create_directories(Dir);
         Log.emplace(LogPath);
         Log->print("{}", Tools::CsvPreamble()); // the version, the git commit and the command, as every CSV
-        Log->print("time_s,wheel,x_m,y_m,surface_index,selection,soil_class,theta,se,density_kg_m3,cone_index_pa,"
-                   "sinkage_m,rut_m,load_n,slip,fx_n,fy_n,speed_m_s\n");
+        Log->print("{}", SessionLog.Header());
     }
     static const char* Names[WheelCount] = {"FL", "FR", "RL", "RR"};
     const std::string GearText = Config.Vehicle.Driveline.Kind == EDrivelineKind::Powershift
@@ -577,11 +564,7 @@ int RunDrive(const FDriveArgs& A, const FEngineOptions& Engine)
             const bool bSoil = G.Sample.Model == EGroundModel::SoilLibrary;
             const double Ci = bSoil ? G.Sample.Soil.ConeIndexPa : 0.0;
             if (bLogRow)
-                Log->print("{:.4f},{},{:.3f},{:.3f},{},{},{},{:.5f},{:.4f},{:.1f},{:.0f},{:.6f},{:.6f},{:.1f},{:.5f},{:.1f},{:.1f},{:.4f}\n",
-                      H.TimeS, Names[I], H.ContactPoints[I].X, H.ContactPoints[I].Y, G.Surface.Template->Index,
-                      G.Surface.SelectionIndex(), SoilColumnLabel(G), G.Sample.Theta,
-                      bSoil ? G.Sample.Soil.EffectiveSaturation : 0.0, bSoil ? G.Sample.Soil.DensityKgM3 : 0.0, Ci,
-                      P.WheelDepthM, G.Sample.RutDepthM, P.LoadN, F.SlipValue, F.LongitudinalForceN, F.LateralForceN, H.U);
+                Log->print("{}", SessionLog.Row(SessionLogRowOf(I, H.TimeS, G, H.Last, H.ContactPoints[I], H.U)));
             if (bSteady)
             {
                 FMean& Mn = Mean[I];
@@ -770,6 +753,7 @@ void AddDriveCommand(CLI::App& App, std::vector<FCommand>& Commands, const FEngi
               "Outputs and their columns: Docs/Outputs.md.");
     Commands.push_back({D, [D, &Engine] {
                             A.bLogHzGiven = D->count("--log-hz") > 0;
+                            A.bVehicleGiven = D->count("--vehicle") > 0;
                             A.bRutScaleGiven = D->count("--rut-scale-cm") > 0;
                             return RunDrive(A, Engine);
                         },

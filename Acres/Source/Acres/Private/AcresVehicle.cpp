@@ -14,6 +14,7 @@
 #include "PhysicsEngine/BodyInstance.h"
 #include "PhysicsProxy/SingleParticlePhysicsProxy.h"
 
+#include <utility>
 #include <vector>
 
 DEFINE_LOG_CATEGORY_STATIC(LogAcresVehicle, Log, All);
@@ -40,58 +41,81 @@ FString AAcresVehiclePawn::ContentPath(const FString& Path) const
     return FPaths::IsRelative(Path) ? FPaths::ProjectContentDir() / Path : Path;
 }
 
+void AAcresVehiclePawn::RefuseStart(const std::string& Error)
+{
+    UE_LOG(LogAcresVehicle, Error, TEXT("%s"), *ToFString(Error));
+    if (GEngine) // a new line each time (key -1), shown for a minute
+        GEngine->AddOnScreenDebugMessage(static_cast<uint64>(-1), 60.0f, FColor::Red,
+                                         ToFString("Acres: the vehicle did not start: " + Error));
+}
+
 bool AAcresVehiclePawn::LoadVehicle()
 {
     // -VehicleConfig=, -VehicleSoilClass=, -VehicleSurface=, -VehicleSoilTexture= (spec, "Command-Line Options").
+    // The loader recognises the vehicle from the file (a polaris.json shares the tractor.json beside it).
     FString Path = ConfigPath;
     FParse::Value(FCommandLine::Get(), TEXT("-VehicleConfig="), Path);
     const Acres::FConfigResult Loaded = Acres::LoadVehicleConfig(ToStd(ContentPath(Path)));
     if (!Loaded.Config)
     {
-        UE_LOG(LogAcresVehicle, Error, TEXT("%s"), *ToFString(Loaded.ErrorText()));
+        RefuseStart(Loaded.ErrorText());
         return false;
     }
+    for (const std::string& W : Loaded.Warnings)
+        UE_LOG(LogAcresVehicle, Warning, TEXT("%s"), *ToFString(W));
     Config = *Loaded.Config;
     std::vector<std::string> Errors;
     if (!Acres::LoadMapFiles(ToStd(ContentPath(MapFolder)), Map, Errors))
         for (const std::string& E : Errors)
             UE_LOG(LogAcresVehicle, Error, TEXT("%s"), *ToFString(E));
+    else if (const std::vector<std::string> FieldErrors = Acres::CheckFieldSoilsOnMap(Config, Map); !FieldErrors.empty())
+    {
+        RefuseStart(FieldErrors.front()); // a menu setting for a field the map does not have
+        return false;
+    }
 
-    Acres::FRuntimeOptions Options;
+    // An unknown value of an option is refused (the core decides; the pawn shows it and does not start).
+    Acres::FEngineGroundOptions Given;
     FString Value;
     if (FParse::Value(FCommandLine::Get(), TEXT("-VehicleSoilClass="), Value))
-        Options.Ground.OptionClass = ToStd(Value);
+        Given.SoilClass = ToStd(Value);
     if (FParse::Value(FCommandLine::Get(), TEXT("-VehicleSoilTexture="), Value))
-    {
-        Options.Ground.OptionTexture = Acres::ParseSoilTexture(ToStd(Value));
-        if (!Options.Ground.OptionTexture)
-            UE_LOG(LogAcresVehicle, Error, TEXT("-VehicleSoilTexture=%s: not a texture group of soils.json"), *Value);
-    }
+        Given.SoilTexture = ToStd(Value);
     if (FParse::Value(FCommandLine::Get(), TEXT("-VehicleSurface="), Value))
+        Given.Surface = ToStd(Value);
+    Acres::FRuntimeOptions Options;
+    std::string Error;
+    if (!Acres::ResolveEngineGroundOptions(Config, Given, Options.Ground, Error))
     {
-        std::string Error;
-        if (const std::optional<Acres::FSurfaceChoice> Choice = Acres::SurfaceChoiceForName(Config, ToStd(Value), Error))
-            Options.Ground.Choice = *Choice;
-        else
-            UE_LOG(LogAcresVehicle, Error, TEXT("%s"), *ToFString(Error));
+        RefuseStart(Error);
+        return false;
     }
-    // The farm: the game mode's (it steps the water), or the pawn's own farm of the map (the runtime steps it).
+    ShownChoice = Options.Ground.Choice;
+    // The farm: the game mode's (it steps the water), or the pawn's own farm of the map with the fields menu, as the
+    // headless host builds it (MakeVehicleFarm; the runtime steps its water).
     Acres::FAcresFarmRuntime* Farm = SharedFarm;
     Options.bAdvanceFarm = SharedFarm == nullptr;
     if (!Farm)
     {
-        Acres::FSoilSelectionContext Soil;
-        Soil.Soil = &Config.Soil;
-        Soil.Map = &Map.Polygons;
-        Soil.Units = &Map.SoilUnits;
         OwnFarm = MakeUnique<Acres::FAcresFarmRuntime>();
-        std::string Error;
-        if (Acres::MakeFarmOfMap(Config, Map, Soil, *OwnFarm, Error))
+        if (Acres::MakeVehicleFarm(Config, Map, Options.Ground, *OwnFarm, Error))
             Farm = OwnFarm.Get();
         else
             UE_LOG(LogAcresVehicle, Warning, TEXT("no farm (%s): the vehicle keeps its own ruts"), *ToFString(Error));
     }
     Runtime = MakeUnique<Acres::FAcresVehicleRuntime>(Config, Map, Farm, Options);
+    Runtime->AttachSnapshot(&Snapshot);
+    // The session log: the core's writer, the headless drive's columns.
+    if (!SessionLogPath.IsEmpty())
+    {
+        const FString LogFile = FPaths::IsRelative(SessionLogPath) ? FPaths::ProjectSavedDir() / SessionLogPath
+                                                                   : SessionLogPath;
+        if (!SessionLog.Open(ToStd(LogFile),
+                             {"version: Acres pawn (AAcresVehiclePawn)", "config: " + Config.SourcePath,
+                              "command: " + ToStd(FString(FCommandLine::Get()))},
+                             false, Error))
+            UE_LOG(LogAcresVehicle, Error, TEXT("the session log: %s"), *ToFString(Error));
+    }
     return true;
 }
 
@@ -111,19 +135,31 @@ void AAcresVehiclePawn::ResetRuts()
 
 Acres::FSurfaceSelection AAcresVehiclePawn::SampleSurface(const FVector& ContactPointCm) const
 {
+    if (!Runtime)
+        return {};
     const Acres::FCoreVector P = CoreOf(ContactPointCm);
-    const Acres::FGroundContext& Ground = Runtime->GroundContext();
-    return Acres::SampleSurface(Config, Ground.Choice, Ground.Source, P.X, P.Y);
+    Acres::FSurfaceChoice Choice;
+    {
+        FScopeLock Guard(&Lock);
+        Choice = ShownChoice;
+    }
+    // The map's surface source: set at construction, never written by the physics step.
+    return Acres::SampleSurface(Config, Choice, Runtime->GroundContext().Source, P.X, P.Y);
 }
 
 const Acres::FSoilClass* AAcresVehiclePawn::SoilLibraryClassAt(const FVector& ContactPointCm) const
 {
+    if (!Runtime)
+        return nullptr;
     const Acres::FCoreVector P = CoreOf(ContactPointCm);
+    // The soil selection (config, options, menu, map, units): set at construction, never written by the physics step.
     return Acres::SoilLibraryClassAt(Runtime->GroundContext().Soil, P.X, P.Y).Class;
 }
 
 TOptional<Acres::ESoilTexture> AAcresVehiclePawn::SoilTextureAt(const FVector& ContactPointCm) const
 {
+    if (!Runtime)
+        return TOptional<Acres::ESoilTexture>();
     const Acres::FCoreVector P = CoreOf(ContactPointCm);
     const std::optional<Acres::ESoilTexture> T = Acres::SoilTextureAt(Runtime->GroundContext().Soil, P.X, P.Y);
     return T ? TOptional<Acres::ESoilTexture>(*T) : TOptional<Acres::ESoilTexture>();
@@ -133,7 +169,7 @@ void AAcresVehiclePawn::SelectSurfaceKey(int32 Key)
 {
     FScopeLock Guard(&Lock);
     if (const std::optional<Acres::FSurfaceChoice> Choice = Acres::SurfaceChoiceForKey(Key))
-        PendingChoice = *Choice;
+        PendingChoice = ShownChoice = *Choice;
 }
 
 void AAcresVehiclePawn::OnThrottle(float Value)
@@ -188,37 +224,53 @@ void AAcresVehiclePawn::SetupPlayerInputComponent(UInputComponent* Input)
 
 void AAcresVehiclePawn::TraceGround()
 {
-    // Down from 2 m above each wheel's contact to 5 m below: the engine's ground height there (the landscape, or a
-    // road mesh). One frame old when the physics step reads it.
+    // Down from 2 m above each wheel's contact (the last snapshot's) to 5 m below: the engine's ground height there
+    // (the landscape, or a road mesh). One frame old when the physics step reads it.
     UWorld* World = GetWorld();
     if (!World || !Runtime)
         return;
     FCollisionQueryParams Params(TEXT("AcresGround"), false, this);
     std::array<double, Acres::WheelCount> Heights{};
+    const double TopZM = Acres::ToCore({0.0, 0.0, GetActorLocation().Z}).Z + 2.0;
     for (int32 I = 0; I < Acres::WheelCount; ++I)
     {
-        const Acres::FPoint2 P = Runtime->ContactPoints[I];
-        const FVector Top = EngineOf(Acres::ToEngine({P.X, P.Y, GetActorLocation().Z / Acres::EngineUnitsPerMetre + 2.0}));
-        const FVector Bottom = Top - FVector(0.0, 0.0, 7.0 * Acres::EngineUnitsPerMetre);
+        const Acres::FPoint2 P = Shown.ContactPoints[I];
+        const FVector Top = EngineOf(Acres::ToEngine({P.X, P.Y, TopZM}));
+        const FVector Bottom = EngineOf(Acres::ToEngine({P.X, P.Y, TopZM - 7.0}));
         FHitResult Hit;
         Heights[I] = World->LineTraceSingleByChannel(Hit, Top, Bottom, ECC_WorldStatic, Params)
                          ? CoreOf(Hit.ImpactPoint).Z
-                         : CoreOf(Bottom).Z;
+                         : TopZM - 7.0;
     }
     FScopeLock Guard(&Lock);
     GroundZM = Heights;
 }
 
+void AAcresVehiclePawn::WriteSessionLog()
+{
+    if (!SessionLog.IsOpen() || Shown.Step == 0 || Shown.TimeS < NextLogS - 1e-9)
+        return;
+    NextLogS = Shown.TimeS + 1.0 / FMath::Max(static_cast<double>(SessionLogHz), 1e-3);
+    if (!SessionLog.Write(Shown.LogRows))
+        UE_LOG(LogAcresVehicle, Error, TEXT("the session log stopped: %s"), *ToFString(SessionLog.Error()));
+}
+
 void AAcresVehiclePawn::Tick(float DeltaSeconds)
 {
     Super::Tick(DeltaSeconds);
+    // The game thread reads only the snapshot the physics step published (never Runtime's step results).
+    Acres::FVehicleSnapshot Newer;
+    if (Snapshot.ReadIfNewer(Shown.Step, Newer))
+    {
+        Shown = std::move(Newer);
+        WriteSessionLog();
+    }
     TraceGround();
     if (!bShowWheelDebug || !GEngine)
         return;
-    FScopeLock Guard(&Lock);
     for (int32 I = 0; I < Acres::WheelCount; ++I)
         GEngine->AddOnScreenDebugMessage(static_cast<uint64>(GetUniqueID()) * 8 + I, 0.0f, FColor::White,
-                                         ToFString(DebugLines[I]));
+                                         ToFString(Shown.DebugLines[I]));
 }
 
 void AAcresVehiclePawn::AsyncPhysicsTickActor(float DeltaTime, float SimTime)

@@ -12,7 +12,9 @@
 
 #include "AcresConfig.h"
 #include "AcresFarmRuntime.h"
+#include "AcresSessionLog.h"
 #include "AcresVehicleRuntime.h"
+#include "AcresVehicleSnapshot.h"
 #include "AcresWheelGround.h"
 
 #include <array>
@@ -48,6 +50,13 @@ public:
     /// One on-screen line per wheel: surface, soil class, theta, cone index, sinkage, slip.
     UPROPERTY(EditAnywhere, BlueprintReadWrite, Category = "Acres")
     bool bShowWheelDebug = true;
+    /// The session log (Docs/Outputs.md, "Session log columns"), relative to the project's Saved folder or absolute;
+    /// empty: none. Written on the game thread from the physics step's snapshots.
+    UPROPERTY(EditAnywhere, BlueprintReadOnly, Category = "Acres")
+    FString SessionLogPath = TEXT("Acres/session.csv");
+    /// Session log rows per second per wheel (at most one per published physics step).
+    UPROPERTY(EditAnywhere, BlueprintReadOnly, Category = "Acres")
+    float SessionLogHz = 10.0f;
     /// The chassis: the simulated rigid body the wheel forces act on.
     UPROPERTY(VisibleAnywhere, BlueprintReadOnly, Category = "Acres")
     UStaticMeshComponent* Chassis = nullptr;
@@ -60,6 +69,8 @@ public:
 
     /// The surface template at a contact point (spec, AAcresVehiclePawn::SampleSurface): the core's SampleSurface with
     /// the vehicle's surface choice. The physics step selects through the runtime (GroundUnderWheel), which calls it.
+    /// These three are game-thread calls: they read only what the physics thread never writes (the map, the soil
+    /// selection, the game thread's copy of the surface choice), and nothing before the vehicle loaded.
     Acres::FSurfaceSelection SampleSurface(const FVector& ContactPointCm) const;
     /// The soil class at a contact point (spec, SoilLibraryClassAt) and its texture group (SoilTextureAt).
     const Acres::FSoilClass* SoilLibraryClassAt(const FVector& ContactPointCm) const;
@@ -76,7 +87,9 @@ private:
     void OnGearDown();
     FString ContentPath(const FString& Path) const;
     bool LoadVehicle();                     // config, map, farm, runtime; false (logged) on bad input
+    void RefuseStart(const std::string& Error); // the error on screen and in the log; the vehicle does not start
     void TraceGround();                     // the ground height under each wheel, on the game thread
+    void WriteSessionLog();                 // the snapshot's rows at SessionLogHz, on the game thread
 
     Acres::FVehicleConfig Config;
     Acres::FMapFiles Map;
@@ -85,10 +98,17 @@ private:
     TUniquePtr<Acres::FAcresVehicleRuntime> Runtime;
 
     // Shared between the game thread (input, traces, debug lines) and the physics thread, under Lock.
-    FCriticalSection Lock;
+    mutable FCriticalSection Lock;
     Acres::FDriveControls Controls;
     double SteerInput = 0.0;                            // [-1, 1]
     TOptional<Acres::FSurfaceChoice> PendingChoice;     // a key pressed since the last physics step
     std::array<double, Acres::WheelCount> GroundZM{};   // [m] core frame, from TraceGround
     std::array<std::string, Acres::WheelCount> DebugLines;
+    Acres::FSurfaceChoice ShownChoice;                  // the game thread's copy of the surface choice (SampleSurface)
+
+    // The thread rule (AcresVehicleSnapshot.h): the physics thread owns Runtime; the game thread reads Shown only.
+    Acres::FVehicleSnapshotChannel Snapshot;            // published by the runtime at the end of each physics step
+    Acres::FVehicleSnapshot Shown;                      // game thread: the latest snapshot read
+    Acres::FAcresSessionLogFile SessionLog;             // game thread
+    double NextLogS = 0.0;                              // [s] simulated time of the next session log row
 };

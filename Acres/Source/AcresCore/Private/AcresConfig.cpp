@@ -741,6 +741,19 @@ FConfigResult ParseVehicleConfig(std::string_view Text, const std::string& FileN
     return Result;
 }
 
+bool IsVehicleOnlyConfig(std::string_view Text)
+{
+    // Only the top-level keys are kept (the loader checks the rest, nesting included).
+    const Json J = Json::parse(Text, [](int Depth, Json::parse_event_t, Json&) { return Depth <= 1; }, false);
+    return J.is_object() && !J.contains("soil") && !J.contains("surfaces") && !J.contains("fields");
+}
+
+std::string SharedConfigPathFor(const std::string& Path)
+{
+    const size_t Slash = Path.find_last_of("/\\");
+    return (Slash == std::string::npos ? std::string() : Path.substr(0, Slash + 1)) + "tractor.json";
+}
+
 FConfigResult LoadVehicleConfig(const std::string& Path, const FVehicleConfig* Shared)
 {
     std::string Error;
@@ -750,6 +763,28 @@ FConfigResult LoadVehicleConfig(const std::string& Path, const FVehicleConfig* S
         FConfigResult R;
         R.Errors.push_back(Error);
         return R;
+    }
+    // A vehicle file (polaris.json: vehicle and driveline only) takes the soil, the surfaces and the fields of the
+    // tractor.json beside it (spec, "Shared Use by the Polaris"). Without one (or when it is this file), the plain
+    // parse reports the missing blocks as before.
+    if (!Shared && IsVehicleOnlyConfig(*Text))
+    {
+        const std::string SharedPath = SharedConfigPathFor(Path);
+        std::string SharedError;
+        const auto SharedText = SharedPath == Path ? std::nullopt : ReadWholeFile(SharedPath, SharedError, MaxJsonFileBytes);
+        if (SharedText && !IsVehicleOnlyConfig(*SharedText))
+        {
+            FConfigResult Base = ParseVehicleConfig(*SharedText, SharedPath);
+            if (!Base.Config)
+            {
+                Base.Errors.push_back(Path + ": a vehicle file (no soil or surfaces block): its soil, surfaces and "
+                                      "fields come from " + SharedPath + ", which did not load");
+                return Base;
+            }
+            FConfigResult R = ParseVehicleConfig(*Text, Path, &*Base.Config);
+            R.Warnings.insert(R.Warnings.begin(), Base.Warnings.begin(), Base.Warnings.end());
+            return R;
+        }
     }
     return ParseVehicleConfig(*Text, Path, Shared);
 }

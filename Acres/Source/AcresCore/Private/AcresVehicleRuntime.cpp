@@ -183,6 +183,26 @@ void FAcresVehicleRuntime::Finish()
         Farm->Advance(FarmClock, RuntimeOptions.Weather);
         FarmClock = 0.0;
     }
+    ClockS += Dt;
+    ++StepCount;
+    if (SnapshotChannel)
+        PublishSnapshot();
+}
+
+void FAcresVehicleRuntime::PublishSnapshot()
+{
+    FVehicleSnapshot S;
+    S.Step = StepCount;
+    S.TimeS = ClockS;
+    S.ContactPoints = ContactPoints;
+    for (int I = 0; I < WheelCount; ++I)
+    {
+        S.DebugLines[I] = DebugLine(I);
+        S.LogRows[I] = SessionLogRowOf(I, ClockS, LastGround[I], Last, ContactPoints[I], StepBody.VelocityMS.X);
+        S.LogRows[I].RollRad = StepBody.RollRad;
+        S.LogRows[I].PitchRad = StepBody.PitchRad;
+    }
+    SnapshotChannel->Publish(S);
 }
 
 FWorldForce FAcresVehicleRuntime::WorldForce(int I) const
@@ -299,5 +319,11 @@ bool MakeFarmOfMap(const FVehicleConfig& Config, const FMapFiles& Map, const FSo
         return S.Template ? S.Template->TrafficCompaction : 0.0;
     };
     return Farm.Init(L, Error);
+}
+
+bool MakeVehicleFarm(const FVehicleConfig& Config, const FMapFiles& Map, const FGroundOptions& Options,
+                     FAcresFarmRuntime& Farm, std::string& Error)
+{
+    return MakeFarmOfMap(Config, Map, MakeSoilSelection(Config, Map, Options), Farm, Error);
 }
 } // namespace Acres

@@ -9,6 +9,39 @@
 
 namespace Acres
 {
+bool ResolveEngineGroundOptions(const FVehicleConfig& Config, const FEngineGroundOptions& Given, FGroundOptions& Out,
+                                std::string& Error)
+{
+    FGroundOptions R = Out;
+    if (Given.Surface)
+    {
+        const std::optional<FSurfaceChoice> Choice = SurfaceChoiceForName(Config, *Given.Surface, Error);
+        if (!Choice)
+            return false;
+        R.Choice = *Choice;
+    }
+    if (Given.SoilClass)
+    {
+        if (*Given.SoilClass != "auto" && !FindSoilClass(*Given.SoilClass))
+        {
+            Error = "-VehicleSoilClass=" + *Given.SoilClass + ": valid: auto, " + SoilClassIdList();
+            return false;
+        }
+        R.OptionClass = *Given.SoilClass;
+    }
+    if (Given.SoilTexture)
+    {
+        R.OptionTexture = ParseSoilTexture(*Given.SoilTexture);
+        if (!R.OptionTexture)
+        {
+            Error = "-VehicleSoilTexture=" + *Given.SoilTexture + ": valid: fine, medium, coarse";
+            return false;
+        }
+    }
+    Out = R;
+    return true;
+}
+
 FSurfaceSource FMapFiles::Source() const
 {
     FSurfaceSource S;

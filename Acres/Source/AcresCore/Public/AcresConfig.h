@@ -150,8 +150,15 @@ std::string ConfigKeyReference();
 /// surfaces are taken from Shared and must not be in the text; without it they are required.
 FConfigResult ParseVehicleConfig(std::string_view Text, const std::string& FileName,
                                  const FVehicleConfig* Shared = nullptr);
-/// Reads and parses a file. A missing file is an error that names it.
+/// Reads and parses a file. A missing file is an error that names it. Without Shared, the vehicle is recognised from
+/// the file: one with the blocks soil or surfaces (or fields) is a tractor.json; one with neither (polaris.json,
+/// vehicle and driveline only) takes them from the tractor.json beside it (SharedConfigPathFor); without that file
+/// it is refused as before ("soil: missing block").
 FConfigResult LoadVehicleConfig(const std::string& Path, const FVehicleConfig* Shared = nullptr);
+/// True when the text's top-level object has none of the shared blocks soil, surfaces and fields (a vehicle file).
+bool IsVehicleOnlyConfig(std::string_view Text);
+/// The tractor.json beside a vehicle file, whose soil, surfaces and fields it shares.
+std::string SharedConfigPathFor(const std::string& Path);
 
 /// The built-in defaults (the shipped tractor.json and polaris.json are written from the same values).
 FVehicleConfig DefaultMaxxumConfig();

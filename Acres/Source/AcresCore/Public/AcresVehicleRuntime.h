@@ -18,6 +18,7 @@
 #include "AcresEngineBoundary.h"
 #include "AcresFarmRuntime.h"
 #include "AcresRutMap.h"
+#include "AcresVehicleSnapshot.h"
 #include "AcresVehicleStep.h"
 #include "AcresWheelGround.h"
 
@@ -127,6 +128,11 @@ public:
     /// After Finish: the debug line of wheel I (the pawn's on-screen line): surface, soil class, theta, cone index,
     /// sinkage, slip.
     std::string DebugLine(int I) const;
+    /// The channel that Finish publishes each step's snapshot into (the engine's game thread reads it; the thread
+    /// rule: AcresVehicleSnapshot.h). nullptr (the default): no snapshot, no cost. Channel must outlive the runtime.
+    void AttachSnapshot(FVehicleSnapshotChannel* Channel) { SnapshotChannel = Channel; }
+    /// [s] the simulated time: the sum of the steps' DtS.
+    double TimeS() const { return ClockS; }
     /// Clears the vehicle's own rut map (a reset of the game without a farm).
     void ResetOwnRuts() { OwnRuts.Clear(); }
     const FVehicleConfig& VehicleConfig() const { return SharedConfig; }
@@ -165,6 +171,10 @@ private:
     FVehicleStepCommand StepCommand;
     double StaticCompression[WheelCount] = {};
     double FarmClock = 0.0;
+    double ClockS = 0.0;
+    uint64_t StepCount = 0;
+    FVehicleSnapshotChannel* SnapshotChannel = nullptr;
+    void PublishSnapshot();
     std::array<double, WheelCount> Steer{};
     std::array<double, WheelCount> BeforeShear{};
     // cos and sin of the yaw, the steering and the heading where the rut is read and pressed: computed again only
@@ -188,4 +198,9 @@ FVehicleBodyState BodyStateFromWorld(const FVehicleParameters& Vehicle, const FC
 /// capacity of each class as the initial water content. The pawn (when no farm is given) and the host call it.
 bool MakeFarmOfMap(const FVehicleConfig& Config, const FMapFiles& Map, const FSoilSelectionContext& Soil,
                    FAcresFarmRuntime& Farm, std::string& Error);
+/// The farm of a vehicle on a map, as the host and the pawn build it: the soil selection of the configuration (its
+/// fields menu, FVehicleConfig::FieldSoils) and the engine options (MakeSoilSelection), then MakeFarmOfMap. With
+/// F21.texture_preset = clay every farm cell of F21 holds clay.
+bool MakeVehicleFarm(const FVehicleConfig& Config, const FMapFiles& Map, const FGroundOptions& Options,
+                     FAcresFarmRuntime& Farm, std::string& Error);
 } // namespace Acres

@@ -51,6 +51,17 @@ struct FGroundOptions
     std::string OptionClass;                    ///< -VehicleSoilClass=
     std::optional<ESoilTexture> OptionTexture;  ///< -VehicleSoilTexture=
 };
+/// The spec's engine options as given on the command line (spec, "Command-Line Options"); nullopt: not given.
+struct FEngineGroundOptions
+{
+    std::optional<std::string> SoilClass;       ///< -VehicleSoilClass=: auto or a class id of soils.json
+    std::optional<std::string> Surface;         ///< -VehicleSurface=: mapped or a template of the config's surfaces
+    std::optional<std::string> SoilTexture;     ///< -VehicleSoilTexture=: fine, medium or coarse
+};
+/// The engine options into Out (the pawn's and the drive's one decision). An unknown value is refused: false, and
+/// Error names the option and lists the accepted names; Out is then unchanged.
+bool ResolveEngineGroundOptions(const FVehicleConfig& Config, const FEngineGroundOptions& Given, FGroundOptions& Out,
+                                std::string& Error);
 /// The soil selection of a vehicle on a map (SoilLibraryClassAt's context): soil.class, the options, the menu's
 /// field settings of the configuration (FVehicleConfig::FieldSoils), the field polygons and the soil units. The farm
 /// (MakeFarm) and MakeGroundContext use it, so a cell of the farm and a wheel on it get the same class.

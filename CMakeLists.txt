@@ -18,6 +18,11 @@ option(ACRES_BUILD_PAWN_CHECK "Compile the Unreal pawn against Tools/EngineDecla
 option(ACRES_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(ACRES_BUILD_PYTHON "Build the Python module acres into build/python (needs pybind11-dev)" ON)
 option(ACRES_WINDOWS_TESTS "The windows preset: the core and its tests for MinGW-w64, run under Wine" OFF)
+option(ACRES_TSAN "The tsan preset: the core and the snapshot's thread test under ThreadSanitizer" OFF)
+if(ACRES_TSAN)
+  include(Tools/Terramechanics/cmake/TsanTests.cmake) # the core and one test file only
+  return()
+endif()
 if(ACRES_WINDOWS_TESTS)
   include(Tools/Terramechanics/cmake/WindowsTests.cmake) # the core and the core's tests only (no CLI, no tools)
   return()

@@ -3,6 +3,7 @@
 # linked (nothing here is defined). A change of the core's API that breaks the pawn fails this target, and so the
 # README's build and CI.
 add_library(AcresPawnSyntax OBJECT
+  ${PROJECT_SOURCE_DIR}/Acres/Source/Acres/Private/AcresGameMode.cpp
   ${PROJECT_SOURCE_DIR}/Acres/Source/Acres/Private/AcresVehicle.cpp
   ${PROJECT_SOURCE_DIR}/Acres/Source/Acres/Private/AcresModule.cpp
   ${PROJECT_SOURCE_DIR}/Acres/Source/AcresCore/Module/AcresCoreModule.cpp

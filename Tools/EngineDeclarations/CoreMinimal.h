@@ -87,6 +87,11 @@ struct FQuat
     FRotator Rotator() const;
 };
 
+struct FTransform
+{
+    FTransform();
+};
+
 struct FColor
 {
     uint8 B, G, R, A;
@@ -121,7 +126,8 @@ void StandInLog(const FLogCategoryStandIn& Category, ELogVerbosity::Type Verbosi
     static FLogCategoryStandIn Name(TEXT(#Name), ELogVerbosity::Default, ELogVerbosity::Compile)
 #define UE_LOG(Category, Verbosity, Format, ...) StandInLog(Category, ELogVerbosity::Verbosity, Format __VA_OPT__(, ) __VA_ARGS__)
 
-// UObject (UObject/Object.h).
+// UObject (UObject/Object.h) and UClass (UObject/Class.h).
+class UClass;
 class UObject
 {
 public:

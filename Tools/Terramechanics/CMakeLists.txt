@@ -43,6 +43,7 @@ if(ACRES_BUILD_TESTS)
     Tests/AcresFarmRuntimeTests.cpp
     Tests/AcresFileIOTests.cpp
     Tests/AcresMapConfigTests.cpp
+    Tests/AcresPawnCoreTests.cpp
     Tests/AcresRouteFollowerTests.cpp
     Tests/AcresRutMapTests.cpp
     Tests/AcresSimModelTests.cpp
@@ -68,6 +69,7 @@ if(ACRES_BUILD_TESTS)
     Tests/MenuSoilTests.cpp
     Tests/OptionChecksTests.cpp
     Tests/RainContinuityTests.cpp
+    Tests/SnapshotThreadTests.cpp
     Tests/SoilLibraryFileTests.cpp
     Tests/VerificationFigureTests.cpp
   )

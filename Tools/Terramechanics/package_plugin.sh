@@ -1,6 +1,7 @@
 #!/bin/sh
 # Stages the drop-in Unreal plugin at DIR/Acres (Docs/Engine.md, "Install"):
 #   Acres.uplugin
+#   Config/DefaultInput.ini             the pawn's axis mappings (AcresThrottle, AcresBrake, AcresSteer)
 #   Source/Acres                        the pawn module (glue only)
 #   Source/AcresCore                    the engine-free core (Public, Private, Module, AcresCore.Build.cs)
 #   Source/ThirdParty/NlohmannJson      NlohmannJson.Build.cs, include/nlohmann/ (json.hpp and the headers it
@@ -30,9 +31,10 @@ case "$out" in
   "$root"/Acres) echo "package_plugin.sh: DIR must not be the repository root (it would replace Acres/)" >&2; exit 2 ;;
 esac
 rm -rf -- "$out"
-mkdir -p "$out/Source/AcresCore" "$out/Source/ThirdParty/NlohmannJson/include" "$out/Content/Simulation/ACRE"
+mkdir -p "$out/Config" "$out/Source/AcresCore" "$out/Source/ThirdParty/NlohmannJson/include" "$out/Content/Simulation/ACRE"
 
 cp "$root/Acres/Acres.uplugin" "$out/"
+cp "$root/Acres/Config/DefaultInput.ini" "$out/Config/"
 cp -R "$root/Acres/Source/Acres" "$out/Source/"
 for part in Public Private Module AcresCore.Build.cs; do
   cp -R "$root/Acres/Source/AcresCore/$part" "$out/Source/AcresCore/"
@@ -46,7 +48,7 @@ cp "$sim/tractor.json" "$sim/polaris.json" "$sim/soil_library.json" "$out/Conten
 cp "$sim/ACRE/"*.json "$sim/ACRE/"*.u8 "$sim/ACRE/README.md" "$out/Content/Simulation/ACRE/"
 
 # A staged plugin holds no build-system file of this repository and nothing outside the list above.
-for f in "$out/Content/Simulation/ACRE/surfaces.u8" "$out/Content/Simulation/ACRE/soil_units.u8" \
+for f in "$out/Config/DefaultInput.ini" "$out/Content/Simulation/ACRE/surfaces.u8" "$out/Content/Simulation/ACRE/soil_units.u8" \
          "$out/Source/ThirdParty/NlohmannJson/include/nlohmann/json.hpp"; do
   [ -s "$f" ] || { echo "package_plugin.sh: $f is missing or empty" >&2; exit 1; }
 done

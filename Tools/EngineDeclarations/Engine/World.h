@@ -4,6 +4,8 @@
 #include "CoreMinimal.h"
 
 class AActor;
+class APawn;
+enum class ESpawnActorCollisionHandlingMethod : uint8 { Undefined, AlwaysSpawn };
 
 enum ECollisionChannel : int { ECC_WorldStatic = 0, ECC_WorldDynamic = 1, ECC_Visibility = 2 };
 
@@ -29,4 +31,10 @@ public:
                                   const FCollisionQueryParams& Params = FCollisionQueryParams(FName()),
                                   const FCollisionResponseParams& ResponseParam =
                                       FCollisionResponseParams::DefaultResponseParam) const;
+    /// An actor spawned without BeginPlay until AActor::FinishSpawning.
+    template <class T>
+    T* SpawnActorDeferred(UClass* Class, const FTransform& Transform, AActor* Owner = nullptr,
+                          APawn* Instigator = nullptr,
+                          ESpawnActorCollisionHandlingMethod CollisionHandlingOverride =
+                              ESpawnActorCollisionHandlingMethod::Undefined);
 };

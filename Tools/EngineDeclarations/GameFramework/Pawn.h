@@ -19,6 +19,8 @@ public:
     /// Called every physics step when bAsyncPhysicsTickEnabled (UE 5.1 and later).
     virtual void AsyncPhysicsTickActor(float DeltaTime, float SimTime);
     void SetActorTickEnabled(bool bEnabled);
+    /// Ends a deferred spawn (UWorld::SpawnActorDeferred): runs the construction scripts and BeginPlay.
+    void FinishSpawning(const FTransform& Transform, bool bIsDefaultTransform = false);
     FVector GetActorLocation() const;
     virtual UWorld* GetWorld() const;
 

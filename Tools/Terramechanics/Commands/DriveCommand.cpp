@@ -312,6 +312,9 @@ int RunDrive(FDriveArgs A, const FEngineOptions& Engine)
     // Without --vehicle the file says which vehicle it is (the loader recognises a vehicle file: polaris.json).
     if (!A.bVehicleGiven && !Config.Vehicle.Name.empty())
         A.Vehicle = Config.Vehicle.Name;
+    else if (A.bVehicleGiven && A.Vehicle == "maxxum" && Config.Vehicle.Name == "polaris")
+        throw FUsageError(fmt::format("--vehicle maxxum and -VehicleConfig={} (the Polaris's file) disagree: give one",
+                                      Engine.VehicleConfig));
     if (const auto Pitch = PitchStepProblem(Config.Vehicle, DtS)) // the loader checked 1/120 s (issue 24, class 6)
         throw FUsageError(*Pitch);
     ApplyFieldOptions(A, Config.FieldSoils);
@@ -748,8 +751,8 @@ void AddDriveCommand(CLI::App& App, std::vector<FCommand>& Commands, const FEngi
                   "FIELD=CLASS: the menu's texture preset of a field (a class id or fine, medium, coarse); repeatable");
     D->add_option("--field-custom-soil", A.FieldCustomSoils,
                   "FIELD=WILTING_THETA: the menu's custom soil of a field by its wilting point [m^3/m^3]; repeatable");
-    D->footer("Reads -VehicleConfig=PATH (default Content/Simulation/tractor.json; --vehicle polaris reads polaris.json "
-              "beside it), the map folder (--map), and -VehicleSurface=, -VehicleSoilClass=, -VehicleSoilTexture=. "
+    D->footer("Reads -VehicleConfig=PATH (default Content/Simulation/tractor.json; either vehicle's file: a polaris.json "
+              "takes the tractor.json beside it; --vehicle polaris picks the shipped polaris.json), the map folder (--map), and -VehicleSurface=, -VehicleSoilClass=, -VehicleSoilTexture=. "
               "Outputs and their columns: Docs/Outputs.md.");
     Commands.push_back({D, [D, &Engine] {
                             A.bLogHzGiven = D->count("--log-hz") > 0;

@@ -1,0 +1,11 @@
+// AcresGameMode.generated.h (stand-in): what UnrealHeaderTool generates for AcresGameMode.h, reduced to what the
+// compiler needs here: GENERATED_BODY() declares Super, the base class, and StaticClass.
+#pragma once
+
+#undef ACRES_GENERATED_BODY_STANDIN
+#define ACRES_GENERATED_BODY_STANDIN                                                                                 \
+public:                                                                                                              \
+    using Super = AGameModeBase;                                                                                     \
+    static UClass* StaticClass();                                                                                    \
+                                                                                                                     \
+private:

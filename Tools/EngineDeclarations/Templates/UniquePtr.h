@@ -10,6 +10,7 @@ public:
     TUniquePtr& operator=(TUniquePtr&& Other);
     ~TUniquePtr();
     T* Get() const;
+    void Reset(T* NewPtr = nullptr);
     T* operator->() const;
     T& operator*() const;
     explicit operator bool() const;

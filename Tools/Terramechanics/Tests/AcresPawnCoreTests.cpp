@@ -93,6 +93,12 @@ TEST(PawnConfig, DriveLoadsThePolarisFromItsFileAlone)
     const bool bPolaris = Run.Out.find("\"vehicle\": \"polaris\"") != std::string::npos ||
                           Run.Out.find("\"vehicle\":\"polaris\"") != std::string::npos;
     EXPECT_TRUE(bPolaris) << Run.Out;
+    // --vehicle maxxum with the Polaris's file: refused, not driven as the other vehicle.
+    const auto Both = Acres::Tests::RunTerramechanics(
+        "drive --vehicle maxxum -VehicleConfig=Content/Simulation/polaris.json --max-time 0.5 --no-log --no-rut-map");
+    EXPECT_EQ(Both.Status, 2) << Both.Out;
+    EXPECT_NE(Both.Out.find("--vehicle maxxum and -VehicleConfig=Content/Simulation/polaris.json"), std::string::npos)
+        << Both.Out;
 }
 
 // ---- The session log ----

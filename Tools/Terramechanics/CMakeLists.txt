@@ -43,7 +43,7 @@ if(ACRES_BUILD_TESTS)
     Tests/AcresFarmRuntimeTests.cpp
     Tests/AcresFileIOTests.cpp
     Tests/AcresMapConfigTests.cpp
-    Tests/AcresPawnCoreTests.cpp
+    Tests/AcresSessionLogTests.cpp
     Tests/AcresRouteFollowerTests.cpp
     Tests/AcresRutMapTests.cpp
     Tests/AcresSimModelTests.cpp
@@ -68,6 +68,7 @@ if(ACRES_BUILD_TESTS)
     Tests/LegacySoilLimitTests.cpp
     Tests/MenuSoilTests.cpp
     Tests/OptionChecksTests.cpp
+    Tests/PawnCoreTests.cpp
     Tests/RainContinuityTests.cpp
     Tests/SnapshotThreadTests.cpp
     Tests/SoilLibraryFileTests.cpp

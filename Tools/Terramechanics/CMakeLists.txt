@@ -57,6 +57,7 @@ if(ACRES_BUILD_TESTS)
     Tests/AcresFarmRuntimeTests.cpp
     Tests/AcresFileIOTests.cpp
     Tests/AcresMapConfigTests.cpp
+    Tests/AcresSessionLogTests.cpp
     Tests/AcresRouteFollowerTests.cpp
     Tests/AcresRutMapTests.cpp
     Tests/AcresSimModelTests.cpp
@@ -81,7 +82,9 @@ if(ACRES_BUILD_TESTS)
     Tests/LegacySoilLimitTests.cpp
     Tests/MenuSoilTests.cpp
     Tests/OptionChecksTests.cpp
+    Tests/PawnCoreTests.cpp
     Tests/RainContinuityTests.cpp
+    Tests/SnapshotThreadTests.cpp
     Tests/SoilLibraryFileTests.cpp
     Tests/VerificationFigureTests.cpp
   )

@@ -99,45 +99,21 @@ uint64_t FDriveHost::WholeStateHash(bool bWithFarm) const
 FDriveHost& FDriveFleet::Add(std::unique_ptr<FDriveHost> Host)
 {
     Hosts.push_back(std::move(Host));
-    Items.reserve(Hosts.size());
-    return *Hosts.back();
-}
-
-void FDriveFleet::Prefetch(size_t I) const
-{
-    // Two deep: the state of the vehicle after next, and the ground of the next one (its state is in the cache).
-    if (I + 2 < Hosts.size())
-        PrefetchBytes(Hosts[I + 2].get(), sizeof(FDriveHost));
-    if (I + 1 < Hosts.size())
-        Hosts[I + 1]->PrefetchGround();
+    FDriveHost& Added = *Hosts.back();
+    Fleet.Add(static_cast<FAcresVehicleRuntime&>(Added), &Added, sizeof(FDriveHost));
+    return Added;
 }
 
 void FDriveFleet::Step(const FDriveControls& Controls, double SteerRad, double DrawbarN)
 {
-    for (size_t I = 0; I < Hosts.size(); ++I)
-    {
-        Prefetch(I);
-        Hosts[I]->Step(Controls, SteerRad, DrawbarN);
-    }
+    Fleet.Step([&](size_t I) { Hosts[I]->BeginStep(Controls, SteerRad, DrawbarN); },
+               [&](size_t I) { Hosts[I]->EndStep(); });
 }
 
 void FDriveFleet::StepBatched(const FDriveControls& Controls, double SteerRad, double DrawbarN, size_t BlockVehicles)
 {
-    const size_t Block = std::max<size_t>(1, BlockVehicles);
-    for (size_t First = 0; First < Hosts.size(); First += Block)
-    {
-        const size_t End = std::min(Hosts.size(), First + Block);
-        Items.clear();
-        for (size_t I = First; I < End; ++I)
-        {
-            Prefetch(I);
-            Hosts[I]->BeginStep(Controls, SteerRad, DrawbarN);
-            Items.push_back(Hosts[I]->BatchItem());
-        }
-        StepWheelsBatch(Items);
-        for (size_t I = First; I < End; ++I)
-            Hosts[I]->EndStep(); // the block's hosts and rut chunks are in the cache since BeginStep
-    }
+    Fleet.StepBatched([&](size_t I) { Hosts[I]->BeginStep(Controls, SteerRad, DrawbarN); },
+                      [&](size_t I) { Hosts[I]->EndStep(); }, BlockVehicles);
 }
 
 bool MakeFarm(const FVehicleConfig& Config, const FMapFiles& Map, const FSoilSelectionContext& Soil,

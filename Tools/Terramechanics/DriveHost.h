@@ -7,6 +7,7 @@
 
 #include "AcresFarmRuntime.h"
 #include "AcresRouteFollower.h"
+#include "AcresVehicleFleet.h"
 #include "AcresVehicleRuntime.h"
 #include "AcresVehicleStep.h"
 #include "AcresWheelGround.h"
@@ -77,11 +78,9 @@ private:
     FSinCosMemo YawMemo; // cos and sin of the yaw for the integration (the same bits as FSinCos::Of)
 };
 
-/// Many vehicles stepped in order, the way a game steps its fleet. While one vehicle steps, the state of the vehicle
-/// after next (7.8 KB) and the ground of the next one (its surface bucket, farm cells and rut chunks) are fetched
-/// into the cache (PrefetchBytes, FDriveHost::PrefetchGround): at 1,000 vehicles the fleet and the ground it stands
-/// on no longer fit the cache, and each vehicle would otherwise wait for each of its lines. The order and so the
-/// results are those of stepping each host in turn, bit for bit.
+/// The hosts as a fleet: the core's FAcresVehicleFleet (AcresVehicleFleet.h: the order, the prefetching, the
+/// batches) over the hosts' runtimes, each host's BeginStep and EndStep around the wheels. The results are those of
+/// stepping each host in turn, bit for bit.
 class FDriveFleet
 {
 public:
@@ -91,17 +90,13 @@ public:
     const FDriveHost& operator[](size_t I) const { return *Hosts[I]; }
     /// One step of every vehicle with the same controls and steering: FDriveHost::Step of each in turn.
     void Step(const FDriveControls& Controls, double SteerRad, double DrawbarN = 0.0);
-    /// The same with the wheels of the vehicles in batches of StepWheelsBatch: for each block of BlockVehicles,
-    /// BeginStep of each, the batch, EndStep of each. A block's hosts (16 x 7.8 KB) stay in the cache from BeginStep
-    /// to EndStep. Vehicles of one block do not see each other's ruts of this step (those of earlier blocks they do);
-    /// vehicles apart give the bits of Step.
+    /// The same with the wheels of the vehicles in batches of StepWheelsBatch (FAcresVehicleFleet::StepBatched).
     void StepBatched(const FDriveControls& Controls, double SteerRad, double DrawbarN = 0.0,
                      size_t BlockVehicles = 16);
 
 private:
-    void Prefetch(size_t I) const;
     std::vector<std::unique_ptr<FDriveHost>> Hosts;
-    std::vector<FWheelBatchItem> Items;
+    FAcresVehicleFleet Fleet;
 };
 
 /// Builds the farm runtime of a map (MakeFarmOfMap of the core, AcresVehicleRuntime.h).

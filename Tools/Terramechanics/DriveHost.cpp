@@ -20,17 +20,16 @@ FRuntimeOptions RuntimeOptionsOf(const FHostOptions& O)
 
 FDriveHost::FDriveHost(const FVehicleConfig& Config, const FMapFiles& InMap, FAcresFarmRuntime* InFarm,
                        const FHostOptions& InOptions, double InX, double InY, double InYaw)
-    : FAcresVehicleRuntime(Config, InMap, InFarm, RuntimeOptionsOf(InOptions)), X(InX), Y(InY), Yaw(InYaw),
-      Options(InOptions)
+    : X(InX), Y(InY), Yaw(InYaw), Vehicle(Config, InMap, InFarm, RuntimeOptionsOf(InOptions)), Options(InOptions)
 {
-    StepPath = InOptions.Step;
+    Vehicle.StepPath = InOptions.Step;
     YawInertiaKgM2 = VehicleMassProperties(Config.Vehicle).YawInertiaKgM2; // the engines' too (AcresEngineAdapter.h)
 }
 
 void FDriveHost::Step(const FDriveControls& Controls, double SteerRad, double DrawbarN)
 {
     BeginStep(Controls, SteerRad, DrawbarN);
-    StepWheelsAlone();
+    Vehicle.StepWheelsAlone();
     EndStep();
 }
 
@@ -39,7 +38,7 @@ void FDriveHost::BeginStep(const FDriveControls& Controls, double SteerRad, doub
     Drawbar = DrawbarN;
     // The body in the runtime's frame: the host's pitch and pitch rate are nose up, the runtime's right-handed.
     FVehicleBodyState Body;
-    Body.XM = X, Body.YM = Y, Body.ZM = VehicleConfig().Vehicle.CgHeightM + Z;
+    Body.XM = X, Body.YM = Y, Body.ZM = Vehicle.VehicleConfig().Vehicle.CgHeightM + Z;
     Body.HeaveM = Z, Body.YawRad = Yaw, Body.PitchRad = -Pitch;
     Body.VelocityMS = {U, V, W};
     Body.AngularVelocityRadS = {0.0, -Q, R};
@@ -48,13 +47,14 @@ void FDriveHost::BeginStep(const FDriveControls& Controls, double SteerRad, doub
     Command.SteerRad = SteerRad;
     Command.DtS = Options.DtS;
     Command.ExternalForwardN = -DrawbarN;
-    Begin(Body, Command);
+    Vehicle.Begin(Body, Command);
 }
 
 void FDriveHost::EndStep()
 {
-    Finish();
-    const FVehicleParameters& Vp = VehicleConfig().Vehicle;
+    Vehicle.Finish();
+    const FVehicleParameters& Vp = Vehicle.VehicleConfig().Vehicle;
+    const FBodyResultant& Resultant = Vehicle.Resultant;
     const double Dt = Options.DtS, M = Vp.MassKg;
     // The wheels' resultant and the drawbar at the hitch (backwards along x, at the hitch height).
     const double SumX = Resultant.ForceN.X - Drawbar, SumY = Resultant.ForceN.Y, SumZ = Resultant.ForceN.Z;
@@ -66,7 +66,7 @@ void FDriveHost::EndStep()
     R += Dt * Mz / YawInertiaKgM2;
     W += Dt * (SumZ / M - GravityMS2);
     Q += Dt * My / Vp.PitchInertiaKgM2;
-    if (AtRest(U, V))
+    if (Vehicle.AtRest(U, V))
         U = V = R = 0.0;
     const FSinCos YawTrig = YawMemo.Of(Yaw);
     const double C2 = YawTrig.Cos, S2 = YawTrig.Sin;
@@ -88,19 +88,19 @@ uint64_t FDriveHost::BodyHash() const
 
 uint64_t FDriveHost::StateHash() const
 {
-    return WheelStatesHash(BodyHash());
+    return Vehicle.WheelStatesHash(BodyHash());
 }
 
 uint64_t FDriveHost::WholeStateHash(bool bWithFarm) const
 {
-    return FAcresVehicleRuntime::StateHash(BodyHash(), bWithFarm);
+    return Vehicle.StateHash(BodyHash(), bWithFarm);
 }
 
 FDriveHost& FDriveFleet::Add(std::unique_ptr<FDriveHost> Host)
 {
     Hosts.push_back(std::move(Host));
     FDriveHost& Added = *Hosts.back();
-    Fleet.Add(static_cast<FAcresVehicleRuntime&>(Added), &Added, sizeof(FDriveHost));
+    Fleet.Add(Added.Runtime(), &Added, sizeof(FDriveHost));
     return Added;
 }
 

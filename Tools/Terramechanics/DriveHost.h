@@ -36,8 +36,8 @@ struct FHostOptions
 };
 
 /// The host: the vehicle runtime (AcresVehicleRuntime.h: kinematics, ground, wheels, standstill hold, forces, ruts,
-/// the farm's water) and the small rigid body that its resultant moves.
-class FDriveHost : public FAcresVehicleRuntime
+/// the farm's water), held as a member, and the small rigid body that its resultant moves.
+class FDriveHost
 {
 public:
     /// The configuration, the map and the farm live outside the host and outlive it (the farm may be nullptr: the
@@ -55,14 +55,17 @@ public:
     /// of an implement at the hitch [N, backwards along the heading].
     void Step(const FDriveControls& Controls, double SteerRad, double DrawbarN = 0.0);
     /// The step in three parts, so that a fleet can step the wheels of all its vehicles in one batch:
-    /// BeginStep (the runtime's Begin), StepWheels or StepWheelsBatch on BatchItem(), EndStep (the runtime's Finish,
-    /// then the rigid body).
+    /// BeginStep (the runtime's Begin), StepWheels or StepWheelsBatch on Runtime().BatchItem(), EndStep (the
+    /// runtime's Finish, then the rigid body).
     void BeginStep(const FDriveControls& Controls, double SteerRad, double DrawbarN = 0.0);
     void EndStep();
 
     // Rigid body: world position and yaw, body-frame velocities, heave and pitch (+ nose up), pitch rate (+ nose up).
     double X = 0, Y = 0, Yaw = 0, U = 0, V = 0, R = 0, Z = 0, W = 0, Pitch = 0, Q = 0, TimeS = 0;
-    const FVehicleConfig& Config() const { return VehicleConfig(); }
+    const FVehicleConfig& Config() const { return Vehicle.VehicleConfig(); }
+    /// The vehicle runtime the host moves (its wheels, ground, forces and ruts of the last step).
+    FAcresVehicleRuntime& Runtime() { return Vehicle; }
+    const FAcresVehicleRuntime& Runtime() const { return Vehicle; }
     double StepS() const { return Options.DtS; } ///< [s] the physics step
     /// The rigid body's state and the wheels' (the runtime's WheelStatesHash): the per-step hash of the F21 golden.
     uint64_t StateHash() const;
@@ -72,6 +75,7 @@ public:
 
 private:
     uint64_t BodyHash() const;
+    FAcresVehicleRuntime Vehicle;
     FHostOptions Options;
     double YawInertiaKgM2 = 0.0;
     double Drawbar = 0.0;
@@ -167,7 +171,7 @@ public:
     explicit FHeadlessDriven(FDriveHost& InHost) : H(InHost) {}
     FDrivenPose Pose() const override { return {H.X, H.Y, H.Yaw, H.U, H.TimeS}; }
     double StepS() const override { return H.StepS(); }
-    const FAcresVehicleRuntime& Runtime() const override { return H; }
+    const FAcresVehicleRuntime& Runtime() const override { return H.Runtime(); }
     void DriveStep(const FDriveControls& C, double SteerRad, double DrawbarN) override { H.Step(C, SteerRad, DrawbarN); }
     uint64_t DriveStateHash() const override { return H.WholeStateHash(); }
 

@@ -301,7 +301,7 @@ static void WheelPhysics(benchmark::State& State, bool bBatched)
     for (size_t I = 0; I < Fleet.Vehicles.Size(); ++I)
     {
         Fleet.Vehicles[I].BeginStep(FFleet::Controls(), 0.0);
-        Items.push_back(Fleet.Vehicles[I].BatchItem());
+        Items.push_back(Fleet.Vehicles[I].Runtime().BatchItem());
     }
     for (auto _ : State)
     {

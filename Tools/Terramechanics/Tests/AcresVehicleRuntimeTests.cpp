@@ -408,7 +408,7 @@ TEST(VehicleRuntime, WaterDragTurnsTheSteeredHost)
         Host::FDriveHost H(Config, Map, nullptr, O, 100.0, 100.0, 0.0);
         H.U = 2.0;
         for (int I = 0; I < WheelCount; ++I)
-            H.Wheels.States[I].SpeedRadS = 2.0 / H.Wheels.Params[I].Tyre.RadiusM;
+            H.Runtime().Wheels.States[I].SpeedRadS = 2.0 / H.Runtime().Wheels.Params[I].Tyre.RadiusM;
         for (int K = 0; K < 120; ++K)
             H.Step(FDriveControls{}, 0.4);
         return std::pair{H.R, H.U};

@@ -81,9 +81,9 @@ struct FBenchSetup
 };
 } // namespace Detail
 
-/// One planar vehicle on the stand: the vehicle runtime (AcresVehicleRuntime.h) on the stand's uniform ground, and
-/// the stand's constraint (the pitch plane; in set-slip mode the kinematic wheel speeds and the held travel speed).
-class FVehicleBench : private Detail::FBenchSetup, private IWheelGroundSource, public FAcresVehicleRuntime
+/// One planar vehicle on the stand: the vehicle runtime (AcresVehicleRuntime.h, a member) on the stand's uniform
+/// ground, and the stand's constraint (the pitch plane; in set-slip mode the kinematic wheel speeds and the held travel speed).
+class FVehicleBench : private Detail::FBenchSetup, private IWheelGroundSource
 {
 public:
     FVehicleBench(const FVehicleConfig& Config, const FSoilCondition& Soil, const FBenchOptions& Options);
@@ -112,8 +112,12 @@ public:
     double LoadSumN() const;
     /// A hash of the whole state (FNV-1a over the bytes of every double), for determinism tests.
     uint64_t StateHash() const;
+    /// The vehicle runtime the stand moves (its wheels, ground, forces and ruts of the last step).
+    FAcresVehicleRuntime& Runtime() { return VehicleRuntime; }
+    const FAcresVehicleRuntime& Runtime() const { return VehicleRuntime; }
 
 private:
+    FAcresVehicleRuntime VehicleRuntime;
     /// The runtime's step at the pose, and what the stand's constraint makes of it.
     struct FStandForces
     {

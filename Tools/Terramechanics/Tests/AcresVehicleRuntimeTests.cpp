@@ -1,12 +1,15 @@
 // Tests of the vehicle runtime (AcresVehicleRuntime.h): the kinematics of a moving, yawing, pitching and rolling body
 // at each wheel, the force application points and the resultant, the rut pressing, the standstill hold, the water
 // drag on a steered wheel (issue 17), the farm's water step.
+#include "AcresVehicleFleet.h"
 #include "AcresVehicleRuntime.h"
 #include "DriveHost.h"
 #include "TestSupport.h"
 
 #include <array>
 #include <cmath>
+#include <memory>
+#include <vector>
 #include <gtest/gtest.h>
 
 using namespace Acres;
@@ -468,4 +471,40 @@ TEST(VehicleRuntime, TheStateHashCoversTheFarmClock)
     ASSERT_EQ(A.OwnRuts.Hash(), B.OwnRuts.Hash());
     EXPECT_NE(A.StateHash(), B.StateHash());
     EXPECT_NE(A.StateHash(FnvOffsetBasis, true), B.StateHash(FnvOffsetBasis, true));
+}
+
+TEST(VehicleRuntime, TheFleetGivesTheBitsOfEachVehicleInTurn)
+{
+    // Three runtimes on soil stepped by the core's fleet (in order, and batched in blocks of 2) and three stepped
+    // one by one (StepVehicle) with the same bodies and commands: the same state hash after every step (invariant:
+    // vehicles apart, the fleet changes no result).
+    FFixedGround Ground = SoilGround();
+    std::vector<std::unique_ptr<FAcresVehicleRuntime>> Alone, InFleet, InBatch;
+    FAcresVehicleFleet Fleet, Batched;
+    for (int V = 0; V < 3; ++V)
+    {
+        Alone.push_back(std::make_unique<FAcresVehicleRuntime>(Tractor(), Ground));
+        InFleet.push_back(std::make_unique<FAcresVehicleRuntime>(Tractor(), Ground));
+        InBatch.push_back(std::make_unique<FAcresVehicleRuntime>(Tractor(), Ground));
+        Fleet.Add(*InFleet.back());
+        Batched.Add(*InBatch.back());
+    }
+    FVehicleStepCommand Command;
+    Command.Controls.Gear = 3;
+    Command.Controls.Throttle = 0.8;
+    auto BodyOf = [](size_t V) { return Moving(1.0 + 0.5 * static_cast<double>(V), 0.0, 0.02); };
+    for (int K = 0; K < 60; ++K)
+    {
+        for (size_t V = 0; V < 3; ++V)
+            Alone[V]->StepVehicle(BodyOf(V), Command);
+        Fleet.Step([&](size_t V) { Fleet[V].Begin(BodyOf(V), Command); }, [&](size_t V) { Fleet[V].Finish(); });
+        Batched.StepBatched([&](size_t V) { Batched[V].Begin(BodyOf(V), Command); },
+                            [&](size_t V) { Batched[V].Finish(); }, 2);
+        for (size_t V = 0; V < 3; ++V)
+        {
+            ASSERT_EQ(Alone[V]->StateHash(), Fleet[V].StateHash()) << V << " step " << K;
+            ASSERT_EQ(Alone[V]->StateHash(), Batched[V].StateHash()) << V << " step " << K;
+        }
+    }
+    EXPECT_NE(Alone[0]->StateHash(), Alone[2]->StateHash()); // the vehicles differ
 }

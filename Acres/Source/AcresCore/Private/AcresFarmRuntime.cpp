@@ -8,6 +8,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <utility>
+#include <vector>
 
 namespace Acres
 {
@@ -89,21 +91,33 @@ bool FAcresFarmRuntime::Init(const FFarmLayout& L, std::string& Error)
     for (const FSoilClass& Cls : SoilLibrary())
         ClassWater.push_back({SaturatedThetaAtDensity(Cls, Cls.FirmDensityKgM3), FieldCapacityTheta(Cls), WiltingTheta(Cls)});
     LayoutHash = FnvOffsetBasis;
+    // The class's field capacity, theta_s and table index, computed once per run of cells of one class (pure
+    // functions of the class: the same values as a call per cell).
+    const FSoilClass* LastClass = nullptr;
+    double LastFieldCapacity = 0.0, LastThetaS = 0.0;
+    std::optional<size_t> LastIndex;
+    const FSoilClass* const DefaultClass = L.ClassAt ? nullptr : FindSoilClass("silt_loam");
     for (uint32_t R = 0; R < GridHeight; ++R)
         for (uint32_t C = 0; C < GridWidth; ++C)
         {
             const double X = OriginX + (C + 0.5) * WaterCellM, Y = OriginY + (R + 0.5) * WaterCellM;
             const size_t I = Index(C, R);
-            Classes[I] = L.ClassAt ? L.ClassAt(X, Y) : FindSoilClass("silt_loam");
+            Classes[I] = L.ClassAt ? L.ClassAt(X, Y) : DefaultClass;
             Compaction[I] = static_cast<float>(L.TrafficCompactionAt ? std::clamp(L.TrafficCompactionAt(X, Y), 0.0, 1.0) : 0.0);
+            if (Classes[I] && Classes[I] != LastClass)
+            {
+                LastClass = Classes[I];
+                LastFieldCapacity = FieldCapacityTheta(*LastClass);
+                LastThetaS = SaturatedThetaAtDensity(*LastClass, LastClass->FirmDensityKgM3);
+                LastIndex = SoilLibraryIndexOf(*LastClass);
+            }
             if (Classes[I])
             {
-                const double T = L.InitialThetaAt ? L.InitialThetaAt(X, Y) : FieldCapacityTheta(*Classes[I]);
-                Theta[I] = static_cast<float>(std::clamp(T, Classes[I]->ThetaResidual,
-                                                         SaturatedThetaAtDensity(*Classes[I], Classes[I]->FirmDensityKgM3)));
+                const double T = L.InitialThetaAt ? L.InitialThetaAt(X, Y) : LastFieldCapacity;
+                Theta[I] = static_cast<float>(std::clamp(T, Classes[I]->ThetaResidual, LastThetaS));
             }
             // The class's table index (-1 hard; -2 and its id for a class outside the table).
-            const std::optional<size_t> ClassIndex = Classes[I] ? SoilLibraryIndexOf(*Classes[I]) : std::nullopt;
+            const std::optional<size_t> ClassIndex = Classes[I] ? LastIndex : std::nullopt;
             const char Id = !Classes[I] ? char(-1) : ClassIndex ? static_cast<char>(*ClassIndex) : char(-2);
             LayoutHash = Fnv1a(&Id, 1, LayoutHash);
             if (Classes[I] && !ClassIndex)
@@ -345,10 +359,37 @@ void FAcresFarmRuntime::Advance(double Dt, const FFarmWeather& W)
     // The class's table row, looked up once per run of cells of the same class (neighbours share it).
     const FSoilClass* RowOf = nullptr;
     std::optional<size_t> RowIndex;
+    // The rut volumes of the cells that have a chunk, in cell order: one pass over the (sparse) chunks instead of a
+    // hash look-up per cell. The origin is on 4 m (Init) and a chunk is 4 m, so the chunk (Cx, Cy) is the cell
+    // (Cx - origin / 4 m, Cy - origin / 4 m), the chunk that RutVolumeM3 finds at the cell's centre; a cell without
+    // a chunk has the volume 0, as there.
+    std::vector<std::pair<size_t, float>> ChunkVolumes;
+    ChunkVolumes.reserve(RutMap.AllChunks().size());
+    {
+        const int64_t Cx0 = static_cast<int64_t>(std::floor(OriginX / WaterCellM)),
+                      Cy0 = static_cast<int64_t>(std::floor(OriginY / WaterCellM));
+        for (const auto& [Key, Chunk] : RutMap.AllChunks())
+        {
+            int64_t Cx = 0, Cy = 0;
+            FRutMap::ChunkCoords(Key, Cx, Cy);
+            if (Cx >= Cx0 && Cy >= Cy0 && Cx - Cx0 < GridWidth && Cy - Cy0 < GridHeight)
+                ChunkVolumes.emplace_back(Index(static_cast<uint32_t>(Cx - Cx0), static_cast<uint32_t>(Cy - Cy0)),
+                                          Chunk.VolumeM3);
+        }
+        std::sort(ChunkVolumes.begin(), ChunkVolumes.end());
+    }
+    size_t NextChunk = 0;
+    // Mualem's K(S_e) of the last cell that drained: neighbours of one class and one water content have the same
+    // S_e, and the law is a function of (S_e, class) alone, so the memo gives the same bits as the call.
+    const FSoilClass* MualemClass = nullptr;
+    double MualemSe = -1.0, MualemK = 0.0;
     for (uint32_t R = 0; R < GridHeight; ++R)
         for (uint32_t C = 0; C < GridWidth; ++C)
         {
             const size_t I = Index(C, R);
+            double CellRutVolumeM3 = 0.0;
+            if (NextChunk < ChunkVolumes.size() && ChunkVolumes[NextChunk].first == I)
+                CellRutVolumeM3 = ChunkVolumes[NextChunk++].second;
             // Rain film: d(film)/dt = rain - film / tau, exactly integrated over the step.
             Film[I] = static_cast<float>(Rain * RainFilmTimeS + (Film[I] - Rain * RainFilmTimeS) * FilmDecay);
             double PondM = Pond[I] / CellAreaM2 + Rain * Dt;                  // [m] water on the surface
@@ -374,7 +415,7 @@ void FAcresFarmRuntime::Advance(double Dt, const FFarmWeather& W)
             double Th = Theta[I];
             const double Se = EffectiveSaturation(Th, Cls->ThetaResidual, ThetaS);
             // Infiltration: K_s with a suction boost when dry (Green-Ampt in spirit), less on compacted cells.
-            const double RuttedShare = std::min(1.0, RutVolumeM3(C, R) / (CellAreaM2 * 0.02));
+            const double RuttedShare = std::min(1.0, CellRutVolumeM3 / (CellAreaM2 * 0.02));
             const double Compacted = std::max<double>(Compaction[I], RuttedShare);
             const double Capacity = Cls->ConductivityMS * (1.0 + 2.0 * (1.0 - Se)) * (1.0 - 0.8 * Compacted);
             const double Infiltration = std::min({PondM, Capacity * Dt, std::max(0.0, ThetaS - Th) * SoilLayerM});
@@ -385,7 +426,9 @@ void FAcresFarmRuntime::Advance(double Dt, const FFarmWeather& W)
             if (Th > ThetaFc)
             {
                 const double SeNow = EffectiveSaturation(Th, Cls->ThetaResidual, ThetaS);
-                const double Drain = std::min(MualemConductivityMS(SeNow, Cls->ConductivityMS, Cls->VgN) * Dt,
+                if (Cls != MualemClass || !(SeNow == MualemSe))
+                    MualemClass = Cls, MualemSe = SeNow, MualemK = MualemConductivityMS(SeNow, Cls->ConductivityMS, Cls->VgN);
+                const double Drain = std::min(MualemK * Dt,
                                               (Th - ThetaFc) * SoilLayerM);
                 Th -= Drain / SoilLayerM;
             }

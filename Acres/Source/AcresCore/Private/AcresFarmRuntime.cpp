@@ -447,9 +447,18 @@ void FAcresFarmRuntime::Advance(double Dt, const FFarmWeather& W)
 //   f64 origin x, origin y, time; u32 width, height; u64 layout hash; f32 theta[], pond[], film[];
 //   u64 chunk count; per chunk: u64 key, u16 depth[256], u8 tilled[32]; u64 end marker.
 
-std::string FAcresFarmRuntime::Serialize() const
+std::string FAcresFarmRuntime::SerializedPayload() const
 {
+    // Chunks in key order, so the same state gives the same bytes.
+    std::vector<uint64_t> Keys;
+    Keys.reserve(RutMap.AllChunks().size());
+    for (const auto& [Key, Chunk] : RutMap.AllChunks())
+        Keys.push_back(Key);
+    std::sort(Keys.begin(), Keys.end());
     std::string P;
+    P.reserve(3 * sizeof(double) + 2 * sizeof(uint32_t) + 3 * sizeof(uint64_t) +
+              (Theta.size() + Pond.size() + Film.size()) * sizeof(float) +
+              Keys.size() * (sizeof(uint64_t) + sizeof(FRutMap::FChunk::Depth) + sizeof(FRutMap::FChunk::Tilled)));
     Put(P, OriginX);
     Put(P, OriginY);
     Put(P, Time);
@@ -458,12 +467,6 @@ std::string FAcresFarmRuntime::Serialize() const
     Put(P, LayoutHash);
     for (const std::vector<float>* V : {&Theta, &Pond, &Film})
         P.append(reinterpret_cast<const char*>(V->data()), V->size() * sizeof(float));
-    // Chunks in key order, so the same state gives the same bytes.
-    std::vector<uint64_t> Keys;
-    Keys.reserve(RutMap.AllChunks().size());
-    for (const auto& [Key, Chunk] : RutMap.AllChunks())
-        Keys.push_back(Key);
-    std::sort(Keys.begin(), Keys.end());
     Put<uint64_t>(P, Keys.size());
     for (uint64_t Key : Keys)
     {
@@ -473,12 +476,25 @@ std::string FAcresFarmRuntime::Serialize() const
         P.append(reinterpret_cast<const char*>(C.Tilled), sizeof C.Tilled);
     }
     Put<uint64_t>(P, 0x454e44534156454eull); // "NEVASDNE": the end marker
+    return P;
+}
+
+std::string FAcresFarmRuntime::SerializedHeader(const std::string& Payload)
+{
     std::string Out(SaveMagic, 8);
     Put(Out, SaveVersion);
     Put<uint32_t>(Out, 0);
-    Put<uint64_t>(Out, P.size());
-    Put<uint64_t>(Out, Fnv1a(P.data(), P.size()));
-    return Out + P;
+    Put<uint64_t>(Out, Payload.size());
+    Put<uint64_t>(Out, Fnv1a(Payload.data(), Payload.size()));
+    return Out;
+}
+
+std::string FAcresFarmRuntime::Serialize() const
+{
+    const std::string P = SerializedPayload();
+    std::string Out = SerializedHeader(P);
+    Out.reserve(Out.size() + P.size());
+    return Out.append(P);
 }
 
 bool FAcresFarmRuntime::Deserialize(const std::string& Bytes, const std::string& FileName, std::string& Error)
@@ -668,8 +684,10 @@ bool FAcresFarmRuntime::Load(const std::string& Path, std::string& Error)
 
 uint64_t FAcresFarmRuntime::Hash() const
 {
-    const std::string S = Serialize();
-    return Fnv1a(S.data(), S.size());
+    // FNV-1a of Serialize()'s bytes, the header and then the payload, without joining them.
+    const std::string P = SerializedPayload();
+    const std::string H = SerializedHeader(P);
+    return Fnv1a(P.data(), P.size(), Fnv1a(H.data(), H.size()));
 }
 
 size_t FAcresFarmRuntime::MemoryBytes() const

@@ -124,6 +124,9 @@ public:
     size_t MemoryBytes() const;         ///< water grid plus rut map
 
 private:
+    /// Serialize's payload (state and chunks) and its header (magic, version, size, the payload's FNV-1a).
+    std::string SerializedPayload() const;
+    static std::string SerializedHeader(const std::string& Payload);
     /// Deserialize's checks and parse into Next (a copy of this farm); this farm is not changed.
     bool ParseSaved(const std::string& Bytes, const std::string& FileName, FAcresFarmRuntime& Next,
                     std::string& Error) const;

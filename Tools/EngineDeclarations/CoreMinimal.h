@@ -32,6 +32,7 @@ public:
     FString& operator=(const FString& Other);
     ~FString();
     const TCHAR* operator*() const;
+    bool IsEmpty() const;
     friend FString operator/(const FString& Left, const FString& Right);
 };
 
@@ -88,6 +89,7 @@ struct FQuat
 
 struct FTransform
 {
+    FTransform();
     FVector InverseTransformPosition(const FVector& V) const;
 };
 
@@ -95,6 +97,7 @@ struct FColor
 {
     uint8 B, G, R, A;
     static const FColor White;
+    static const FColor Red;
 };
 
 struct FMath
@@ -124,7 +127,8 @@ void StandInLog(const FLogCategoryStandIn& Category, ELogVerbosity::Type Verbosi
     static FLogCategoryStandIn Name(TEXT(#Name), ELogVerbosity::Default, ELogVerbosity::Compile)
 #define UE_LOG(Category, Verbosity, Format, ...) StandInLog(Category, ELogVerbosity::Verbosity, Format __VA_OPT__(, ) __VA_ARGS__)
 
-// UObject (UObject/Object.h).
+// UObject (UObject/Object.h) and UClass (UObject/Class.h).
+class UClass;
 class UObject
 {
 public:

@@ -57,7 +57,9 @@ def test_a_list_longer_than_the_limit_is_refused_at_once():
 def test_ctrl_c_interrupts_a_long_drawbar_series():
     # 100,000 points take minutes; SIGINT after 1 s must end it as KeyboardInterrupt within a few seconds.
     child = subprocess.Popen([sys.executable, "-c", textwrap.dedent("""
-        import acres, sys
+        import acres, signal, sys
+        # A terminal's Ctrl-C: Python leaves SIGINT ignored when it starts ignored (CI started with & by a script).
+        signal.signal(signal.SIGINT, signal.default_int_handler)
         print("start", flush=True)
         try:
             acres.drawbar_csv(slips=[0.1 + 0.000001 * i for i in range(100000)])
@@ -79,7 +81,9 @@ def test_ctrl_c_interrupts_a_long_drawbar_series():
 
 def test_ctrl_c_interrupts_a_sweep():
     child = subprocess.Popen([sys.executable, "-c", textwrap.dedent("""
-        import acres, sys
+        import acres, signal, sys
+        # A terminal's Ctrl-C: Python leaves SIGINT ignored when it starts ignored (CI started with & by a script).
+        signal.signal(signal.SIGINT, signal.default_int_handler)
         print("start", flush=True)
         try:
             acres.sweep_csv(slips="0.05:0.9:0.0001", speed=[1, 2, 3, 4])

@@ -19,6 +19,7 @@ option(ACRES_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitize
 option(ACRES_BUILD_PYTHON "Build the Python module acres into build/python (needs pybind11-dev)" ON)
 option(ACRES_WINDOWS_TESTS "The windows preset: the core and its tests for MinGW-w64, run under Wine" OFF)
 option(ACRES_TSAN "The tsan preset: the core and the snapshot's thread test under ThreadSanitizer" OFF)
+option(ACRES_PCH "Precompile GoogleTest and the standard headers for physics_tests" ON)
 if(ACRES_TSAN)
   include(Tools/Terramechanics/cmake/TsanTests.cmake) # the core and one test file only
   return()

@@ -91,6 +91,12 @@ if(ACRES_BUILD_TESTS)
   target_link_libraries(physics_tests PRIVATE TerramechanicsTooling TerramechanicsBullet GTest::gtest fmt::fmt acres_warnings)
   # The fast step's kernels (AcresVehicleStepFast.h), checked against the laws.
   target_include_directories(physics_tests PRIVATE ${PROJECT_SOURCE_DIR}/Acres/Source/AcresCore/Private)
+  # Precompiled: GoogleTest and the standard headers every test file parses (Docs/Testing.md, "CI"). The same
+  # machine code; only the parse is shared. -DACRES_PCH=OFF builds without.
+  if(ACRES_PCH)
+    target_precompile_headers(physics_tests PRIVATE <gtest/gtest.h> <array> <cmath> <cstdint> <filesystem> <map>
+      <span> <string> <vector>)
+  endif()
   set(Toolchain "${CMAKE_CXX_COMPILER_ID}-${CMAKE_CXX_COMPILER_VERSION}-${CMAKE_BUILD_TYPE}")
   if(ACRES_SANITIZE)
     string(APPEND Toolchain "-asan")

@@ -38,7 +38,14 @@ inline bool HasError(const FConfigResult& R, const std::string& Text)
 }
 
 /// The repository root (compile-time path of the checkout that built the tests).
-inline std::string RepoPath(const std::string& Relative) { return std::string(ACRES_SOURCE_DIR) + "/" + Relative; }
+/// (Appended in place: GCC 12 gives a false -Warray-bounds for std::string's operator+ when the string headers
+/// come from the tests' precompiled header.)
+inline std::string RepoPath(const std::string& Relative)
+{
+    std::string Path = ACRES_SOURCE_DIR;
+    Path.append("/").append(Relative);
+    return Path;
+}
 
 /// The shipped tractor.json and ACRE map, loaded once per test process (they load without error: Config tests).
 inline const FVehicleConfig& ShippedTractor()

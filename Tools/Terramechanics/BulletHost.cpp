@@ -181,7 +181,7 @@ FBulletHost::FBulletHost(const FVehicleConfig& Config, const FMapFiles& Map, FAc
                               O.Weather}),
       Options(O), World(std::make_unique<FBulletWorld>())
 {
-    Vehicle.StepPath = O.Step;
+    Vehicle.SetStepPath(O.Step);
     FBulletWorld& B = *World;
     B.World.setGravity({0.0, 0.0, -GravityMS2});
     // The ground: the heightfield, centred on its box (Bullet's convention), cells scaled to metres.

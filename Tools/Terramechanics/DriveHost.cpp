@@ -22,7 +22,7 @@ FDriveHost::FDriveHost(const FVehicleConfig& Config, const FMapFiles& InMap, FAc
                        const FHostOptions& InOptions, double InX, double InY, double InYaw)
     : X(InX), Y(InY), Yaw(InYaw), Vehicle(Config, InMap, InFarm, RuntimeOptionsOf(InOptions)), Options(InOptions)
 {
-    Vehicle.StepPath = InOptions.Step;
+    Vehicle.SetStepPath(InOptions.Step);
     YawInertiaKgM2 = VehicleMassProperties(Config.Vehicle).YawInertiaKgM2; // the engines' too (AcresEngineAdapter.h)
 }
 
@@ -54,7 +54,7 @@ void FDriveHost::EndStep()
 {
     Vehicle.Finish();
     const FVehicleParameters& Vp = Vehicle.VehicleConfig().Vehicle;
-    const FBodyResultant& Resultant = Vehicle.Resultant;
+    const FBodyResultant& Resultant = Vehicle.Resultant();
     const double Dt = Options.DtS, M = Vp.MassKg;
     // The wheels' resultant and the drawbar at the hitch (backwards along x, at the hitch height).
     const double SumX = Resultant.ForceN.X - Drawbar, SumY = Resultant.ForceN.Y, SumZ = Resultant.ForceN.Z;
@@ -184,7 +184,7 @@ std::string StuckReason(const IDrivenVehicle& V, const FDriveSetup& S, const FRo
 {
     const FAcresVehicleRuntime& H = V.Runtime();
     const FDrivenPose P = V.Pose();
-    const double Slip = 0.5 * (H.Last.Forces[RL].SlipValue + H.Last.Forces[RR].SlipValue);
+    const double Slip = 0.5 * (H.StepOutput().Forces[RL].SlipValue + H.StepOutput().Forces[RR].SlipValue);
     const double LoadKn = S.Load.TotalN() / 1e3;
     std::string Why;
     if (Slip > S.StallSlip)

@@ -60,14 +60,13 @@ FVehicleBench::FVehicleBench(const FVehicleConfig& InConfig, const FSoilConditio
                              const FBenchOptions& InOptions)
     : Detail::FBenchSetup{InConfig, InSoil, InOptions}, VehicleRuntime(Config, *this)
 {
-    VehicleRuntime.StepPath = Options.Step;
+    VehicleRuntime.SetStepPath(Options.Step);
     // Ruts of earlier passes: bands of the tyre width along both tracks, from 10 m behind to 400 m ahead.
     if (Options.bRuts && Options.InitialRutM > 0.0)
         for (int I : {RL, RR})
             for (double X0 = -10.0; X0 < 400.0; X0 += 0.1)
-                VehicleRuntime.OwnRuts.PressFootprint(X0, WheelY(I), 0.0, 0.0, 0.0,
-                                                      VehicleRuntime.Wheels.Params[I].Tyre.WidthM,
-                                                      Options.InitialRutM / RutShare);
+                VehicleRuntime.PressOwnRuts(X0, WheelY(I), 0.0, 0.0, 0.0, VehicleRuntime.Wheels().Params[I].Tyre.WidthM,
+                                            Options.InitialRutM / RutShare);
 }
 
 double FVehicleBench::WheelX(int I) const { return Config.Vehicle.WheelForwardOfCgM(I); }
@@ -77,7 +76,7 @@ double FVehicleBench::WheelY(int I) const { return Config.Vehicle.WheelLeftOfCgM
 double FVehicleBench::LoadSumN() const
 {
     double Sum = 0.0;
-    for (const FPreparedWheel& P : VehicleRuntime.Last.Prepared)
+    for (const FPreparedWheel& P : VehicleRuntime.StepOutput().Prepared)
         Sum += P.LoadN;
     return Sum;
 }
@@ -99,7 +98,7 @@ void FVehicleBench::SampleWheel(int, const FPoint2&, const FPoint2& Read, FWheel
     }
     G.SurfaceIndex = 3; // a deformable template
     // The rut ahead of the contact, where the tyre meets the ground it has not yet pressed.
-    G.RutDepthM = Options.bRuts ? VehicleRuntime.OwnRuts.DepthAt(Read.X, Read.Y) : 0.0;
+    G.RutDepthM = Options.bRuts ? VehicleRuntime.OwnRuts().DepthAt(Read.X, Read.Y) : 0.0;
     if (Soil.Model == EGroundModel::LegacySoil)
     {
         G.Legacy = &Soil.Legacy;
@@ -143,13 +142,13 @@ FVehicleBench::FStandForces FVehicleBench::StepForces(const FDriveControls& Cont
     VehicleRuntime.StepVehicle(Body, Command);
 
     // The stand's constraint: motion in the pitch plane; in set-slip mode the drawbar holds the travel speed.
-    const double Fx = VehicleRuntime.Resultant.ForceN.X, Fz = VehicleRuntime.Resultant.ForceN.Z;
+    const double Fx = VehicleRuntime.Resultant().ForceN.X, Fz = VehicleRuntime.Resultant().ForceN.Z;
     const double Pull = Command.bPrescribedSpeeds ? Fx + Gravity : DrawbarN;
     LastPullN = Pull;
     FStandForces F;
     F.ForwardN = Command.bPrescribedSpeeds ? 0.0 : Fx + Gravity - Pull;
     F.NormalN = Fz - M * GravityMS2 * CosB;
-    F.PitchUpNm = -VehicleRuntime.Resultant.MomentNm.Y - (V.CgHeightM + Z - V.HitchHeightM) * Pull;
+    F.PitchUpNm = -VehicleRuntime.Resultant().MomentNm.Y - (V.CgHeightM + Z - V.HitchHeightM) * Pull;
     return F;
 }
 
@@ -160,7 +159,7 @@ void FVehicleBench::Step(const FDriveControls& Controls, double DrawbarN, double
     const FStandForces F = StepForces(Controls, DrawbarN, SetSlip);
     // Semi-implicit Euler.
     U += Dt * F.ForwardN / M;
-    if (VehicleRuntime.bLastHeld)
+    if (VehicleRuntime.WasHeldLastStep())
         U = 0.0;
     W += Dt * F.NormalN / M;
     Q += Dt * F.PitchUpNm / V.PitchInertiaKgM2;
@@ -177,7 +176,7 @@ void FVehicleBench::StepStatic(const FDriveControls& Controls, double DrawbarN, 
     double HeaveRate = 0.0, PitchRate = 0.0; // [N/m], [Nm/rad] sum k and sum k x^2 of the springs
     for (int I = 0; I < WheelCount; ++I)
     {
-        const double K = VehicleRuntime.Wheels.Params[I].Suspension.RateNM, Xi = WheelX(I);
+        const double K = VehicleRuntime.Wheels().Params[I].Suspension.RateNM, Xi = WheelX(I);
         HeaveRate += K;
         PitchRate += K * Xi * Xi;
     }
@@ -195,14 +194,14 @@ void FVehicleBench::StartAtStaticSinkage(double SetSlip)
     for (int I = 0; I < WheelCount; ++I)
     {
         // The slip of the set wheel speed on the undisturbed surface, s = 1 - v / (omega r) (spec, "Slip").
-        const double RadiusM = VehicleRuntime.Wheels.Params[I].Tyre.RadiusM;
+        const double RadiusM = VehicleRuntime.Wheels().Params[I].Tyre.RadiusM;
         const bool bFree = IsFrontWheel(I) && !Config.Vehicle.Driveline.bFrontDriveEngaged; // 2WD: rolls free
         const double Slip = bFree ? 0.0 : 1.0 - U / ((IsFrontWheel(I) ? Front : Rear) * RadiusM);
-        VehicleRuntime.Wheels.States[I].SlipLag = std::clamp(std::abs(Slip), 0.0, 0.9);
+        VehicleRuntime.SetWheelSlipLag(I, std::clamp(std::abs(Slip), 0.0, 0.9));
         FWheelGround Ground;
         SampleWheel(I, {WheelX(I), WheelY(I)}, {WheelX(I), WheelY(I)}, Ground);
-        const FWheelParams& Wp = VehicleRuntime.Wheels.Params[I];
-        DepthM[I] = WheelDepthAtLoad(Ground.Sample, Wp.Tyre, Wp.StaticLoadN, VehicleRuntime.Wheels.States[I].SlipLag);
+        const FWheelParams& Wp = VehicleRuntime.Wheels().Params[I];
+        DepthM[I] = WheelDepthAtLoad(Ground.Sample, Wp.Tyre, Wp.StaticLoadN, VehicleRuntime.Wheels().States[I].SlipLag);
     }
     // Each spring at its static compression on the sunk wheel: -z - a sin(theta) = z_w,front (the fronts a ahead of
     // the CG) and -z + b sin(theta) = z_w,rear (the rears b behind it).
@@ -218,7 +217,7 @@ uint64_t FVehicleBench::StateHash() const
     uint64_t H = FnvOffsetBasis;
     for (double V : {X, Z, Pitch, U, W, Q, TimeS, LastPullN})
         H = HashDouble(H, V);
-    return HashDouble(VehicleRuntime.WheelStatesHash(H), VehicleRuntime.Wheels.Driveline.EngineSpeedRadS);
+    return HashDouble(VehicleRuntime.WheelStatesHash(H), VehicleRuntime.Wheels().Driveline.EngineSpeedRadS);
 }
 
 FDrawbarPoint RunSetSlip(const FVehicleConfig& Config, const FSoilCondition& Soil, double SetSlip,
@@ -228,7 +227,7 @@ FDrawbarPoint RunSetSlip(const FVehicleConfig& Config, const FSoilCondition& Soi
     B.U = Options.SpeedMS;
     if (!Config.Vehicle.Driveline.bFrontDriveEngaged)
         for (int I : {FL, FR})
-            B.Runtime().Wheels.States[I].SpeedRadS = B.U / B.Runtime().Wheels.Params[I].Tyre.RadiusM; // fronts roll
+            B.Runtime().SetWheelSpeed(I, B.U / B.Runtime().Wheels().Params[I].Tyre.RadiusM); // fronts roll
     const FDriveControls Controls;
     const double Dt = Options.DtS, Weight = Config.Vehicle.WeightN();
     const int StaticSteps = Options.bConverge ? static_cast<int>(std::lround(Options.StaticStartS / Dt)) : 0;
@@ -257,7 +256,7 @@ FDrawbarPoint RunSetSlip(const FVehicleConfig& Config, const FSoilCondition& Soi
         {
             const size_t K = static_cast<size_t>(S % Window);
             RingPull[K] = B.LastPullN / Weight;
-            RingSlip[K] = B.Runtime().Last.Forces[FL].SlipValue;
+            RingSlip[K] = B.Runtime().StepOutput().Forces[FL].SlipValue;
             if (S + 1 >= std::max(MinSettle, Window))
             {
                 const auto [PullLo, PullHi] = std::minmax_element(RingPull.begin(), RingPull.end());
@@ -277,16 +276,16 @@ FDrawbarPoint RunSetSlip(const FVehicleConfig& Config, const FSoilCondition& Soi
             continue;
         ++N;
         P.PullN += B.LastPullN;
-        P.FrontSlip += B.Runtime().Last.Forces[FL].SlipValue;
+        P.FrontSlip += B.Runtime().StepOutput().Forces[FL].SlipValue;
         for (int I = 0; I < WheelCount; ++I)
         {
-            const FPreparedWheel& W = B.Runtime().Last.Prepared[I];
-            const FWheelForces& F = B.Runtime().Last.Forces[I];
+            const FPreparedWheel& W = B.Runtime().StepOutput().Prepared[I];
+            const FWheelForces& F = B.Runtime().StepOutput().Forces[I];
             (IsFrontWheel(I) ? P.FrontLoadN : P.RearLoadN) += W.LoadN;
             (IsFrontWheel(I) ? P.FrontSinkageM : P.RearSinkageM) += 0.5 * W.WheelDepthM;
-            (IsFrontWheel(I) ? P.FrontRutM : P.RearRutM) += 0.5 * B.Runtime().LastGround[I].Sample.RutDepthM;
+            (IsFrontWheel(I) ? P.FrontRutM : P.RearRutM) += 0.5 * B.Runtime().Ground(I).Sample.RutDepthM;
             P.RollingResistanceN += F.EffectiveResistanceN + F.RollingTorqueNm / W.RadiusM;
-            Power += F.DriveTorqueNm * B.Runtime().Wheels.States[I].SpeedRadS;
+            Power += F.DriveTorqueNm * B.Runtime().Wheels().States[I].SpeedRadS;
         }
     }
     P.Steps = S;
@@ -431,10 +430,10 @@ FSetPullResult RunSetPull(const FVehicleConfig& Config, const FSoilCondition& So
             continue;
         ++N;
         R.SpeedMS += B.U;
-        R.EngineSpeedRadS += B.Runtime().Wheels.Driveline.EngineSpeedRadS;
-        R.Add(B.Runtime().Last);
+        R.EngineSpeedRadS += B.Runtime().Wheels().Driveline.EngineSpeedRadS;
+        R.Add(B.Runtime().StepOutput());
         for (int I = 0; I < WheelCount; ++I)
-            R.AxlePowerW += B.Runtime().Last.Forces[I].DriveTorqueNm * B.Runtime().Wheels.States[I].SpeedRadS;
+            R.AxlePowerW += B.Runtime().StepOutput().Forces[I].DriveTorqueNm * B.Runtime().Wheels().States[I].SpeedRadS;
     }
     R.Steps = Steps;
     R.AxlePowerW /= N;
@@ -468,7 +467,7 @@ FParkedResult RunParked(const FVehicleConfig& Config, const FSoilCondition& Soil
         R.MaxPitchRateRadS = std::max(R.MaxPitchRateRadS, std::abs(B.Q));
     }
     R.DriftM = std::abs(B.X - XStart);
-    R.bHeld = B.Runtime().bLastHeld;
+    R.bHeld = B.Runtime().WasHeldLastStep();
     R.LoadSumN = B.LoadSumN();
     R.WeightNormalN = Config.Vehicle.WeightN() * std::cos(Options.SlopeRad);
     return R;
@@ -485,7 +484,7 @@ FCoastResult RunCoastDown(const FVehicleConfig& Config, const FSoilCondition& So
         B.Step(Hold, 0.0);
     B.U = SpeedMS;
     for (int I = 0; I < WheelCount; ++I)
-        B.Runtime().Wheels.States[I].SpeedRadS = SpeedMS / B.Runtime().Wheels.Params[I].Tyre.RadiusM;
+        B.Runtime().SetWheelSpeed(I, SpeedMS / B.Runtime().Wheels().Params[I].Tyre.RadiusM);
     const double X0 = B.X, T0 = B.TimeS;
     const FDriveControls Neutral;
     while (B.U > 0.05 && B.TimeS - T0 < MaxTimeS)

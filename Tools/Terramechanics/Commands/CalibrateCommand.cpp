@@ -149,7 +149,7 @@ FResult RunGame(const FVehicleConfig& Config, const FMapFiles& Map, FAcresFarmRu
             continue;
         ++N;
         R.SpeedMS += H.U;
-        R.Add(H.Runtime().Last);
+        R.Add(H.Runtime().StepOutput());
     }
     R.Divide(std::max(1, N));
     R.SpeedMS /= std::max(1, N);

@@ -619,14 +619,14 @@ int RunDrive(FDriveArgs A, const FEngineOptions& Engine)
             Body = Bullet->ReadPose();
         for (int I = 0; I < WheelCount; ++I)
         {
-            const FWheelGround& G = Rt.LastGround[I];
-            const FPreparedWheel& P = Rt.Last.Prepared[I];
-            const FWheelForces& F = Rt.Last.Forces[I];
+            const FWheelGround& G = Rt.Ground(I);
+            const FPreparedWheel& P = Rt.StepOutput().Prepared[I];
+            const FWheelForces& F = Rt.StepOutput().Forces[I];
             const bool bSoil = G.Sample.Model == EGroundModel::SoilLibrary;
             const double Ci = bSoil ? G.Sample.Soil.ConeIndexPa : 0.0;
             if (bLogRow)
             {
-                FSessionLogRow Row = SessionLogRowOf(I, H.TimeS, G, Rt.Last, Rt.ContactPoints[I], H.U);
+                FSessionLogRow Row = SessionLogRowOf(I, H.TimeS, G, Rt.StepOutput(), Rt.ContactPoint(I), H.U);
                 Row.RollRad = Body.RollRad, Row.PitchRad = Body.PitchRad;
                 Log->print("{}", SessionLog.Row(Row));
             }
@@ -736,7 +736,7 @@ int RunDrive(FDriveArgs A, const FEngineOptions& Engine)
         const std::string RutPng = A.RutMap.empty() ? Stem + "_ruts.png" : A.RutMap;
         if (const auto Dir = std::filesystem::path(RutPng).parent_path(); !Dir.empty())
             std::filesystem::create_directories(Dir);
-        const FRutMap& Ruts = bFarm ? Farm.Ruts() : Rt.OwnRuts;
+        const FRutMap& Ruts = bFarm ? Farm.Ruts() : Rt.OwnRuts();
         Tools::FMapBox Box{X0 - 10, Y0 - 10, X0 + 10, Y0 + 10};
         Tools::RuttedBox(Ruts, 4.0, Box);
         Tools::RenderRutMap(Ruts, Box, A.RutScaleCm, RutPng,

@@ -107,8 +107,8 @@ TEST(EngineAdapter, EachTorqueIsTheArmCrossTheForceAndTheSumsAreTheResultantInTh
     }
     double M[3][3];
     Rotation(Body.Pose.YawRad, Body.Pose.PitchRad, Body.Pose.RollRad, M);
-    const FCoreVector WantF = Times(M, Runtime.Resultant.ForceN), WantT = Times(M, Runtime.Resultant.MomentNm);
-    const double Scale = std::abs(Runtime.Resultant.ForceN.Z);
+    const FCoreVector WantF = Times(M, Runtime.Resultant().ForceN), WantT = Times(M, Runtime.Resultant().MomentNm);
+    const double Scale = std::abs(Runtime.Resultant().ForceN.Z);
     EXPECT_GT(Scale, 0.5 * Tractor().Vehicle.WeightN()); // the wheels carry the body (springs and dampers)
     for (auto [Got, Want] : {std::pair{SumF.X, WantF.X}, {SumF.Y, WantF.Y}, {SumF.Z, WantF.Z}, {SumT.X, WantT.X},
                              {SumT.Y, WantT.Y}, {SumT.Z, WantT.Z}})
@@ -136,7 +136,7 @@ TEST(EngineAdapter, ABrakedBodyAtRestIsZeroedAndItsHoldCancelsGravityAlongTheCha
     EXPECT_TRUE(R.bAtRest);
     EXPECT_EQ(Body.Zeroed, 1);
     const double Gravity = Tractor().Vehicle.WeightN() * std::sin(0.1);
-    EXPECT_NEAR(Runtime.Resultant.ForceN.X, -Gravity, 1e-6 * Gravity);
+    EXPECT_NEAR(Runtime.Resultant().ForceN.X, -Gravity, 1e-6 * Gravity);
 
     FAcresVehicleRuntime Moving(Tractor(), Ground);
     FRecordingBody Body2;
@@ -203,7 +203,7 @@ TEST(EngineAdapter, TheWheelsAreTracedUnderTheirContactPoints)
     Body.Pose = Pose;
     StepEngineVehicle(Runtime, Body, Z, FVehicleStepCommand{});
     for (int I = 0; I < WheelCount; ++I)
-        EXPECT_NEAR(Z[I], 0.1 * Runtime.ContactPoints[I].X + 0.2 * Runtime.ContactPoints[I].Y, 1e-12);
+        EXPECT_NEAR(Z[I], 0.1 * Runtime.ContactPoint(I).X + 0.2 * Runtime.ContactPoint(I).Y, 1e-12);
     Plane.bMiss = true;
     EXPECT_DOUBLE_EQ(TraceWheelGround(Tractor().Vehicle, Pose, Plane)[0], Pose.CentreOfMassM.Z - 5.0);
 }

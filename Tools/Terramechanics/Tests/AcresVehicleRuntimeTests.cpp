@@ -84,7 +84,7 @@ TEST(VehicleRuntime, ContactVelocitiesOfAYawingBodyAreThoseOfItsContactPoints)
     FVehicleStepCommand Command;
     Command.SteerRad = 0.25;
     Runtime.Begin(Body, Command);
-    const auto Motion = Runtime.In.Motion;
+    const auto Motion = Runtime.StepInput().Motion;
     const auto Moved = [&](double Dt) {
         FVehicleBodyState B = Body;
         const double Yaw = B.YawRad + 0.5 * Dt * B.AngularVelocityRadS.Z; // the midpoint heading of the move
@@ -93,7 +93,10 @@ TEST(VehicleRuntime, ContactVelocitiesOfAYawingBodyAreThoseOfItsContactPoints)
         B.YawRad += Dt * B.AngularVelocityRadS.Z;
         FAcresVehicleRuntime R(Tractor(), Ground);
         R.Begin(B, Command);
-        return R.ContactPoints;
+        std::array<FPoint2, WheelCount> Points;
+        for (int I = 0; I < WheelCount; ++I)
+            Points[I] = R.ContactPoint(I);
+        return Points;
     };
     const double H = 1e-6;
     const auto Ahead = Moved(H), Behind = Moved(-H);
@@ -110,7 +113,7 @@ TEST(VehicleRuntime, ContactVelocitiesOfAYawingBodyAreThoseOfItsContactPoints)
     const FVehicleParameters& Vp = Tractor().Vehicle;
     for (int I = 0; I < WheelCount; ++I)
     {
-        const FWheelKinematics& K = Spinning.In.Motion[I];
+        const FWheelKinematics& K = Spinning.StepInput().Motion[I];
         EXPECT_NEAR(std::hypot(K.VxMS, K.VyMS), 2.0 * std::hypot(Vp.WheelForwardOfCgM(I), Vp.WheelLeftOfCgM(I)), 1e-12);
         // In the body frame (no steering) v = (-r y_i, r x_i): v_x = -2 y_i, v_y (right) = -2 x_i.
         EXPECT_DOUBLE_EQ(K.VxMS, -2.0 * Vp.WheelLeftOfCgM(I)) << I;
@@ -136,12 +139,14 @@ TEST(VehicleRuntime, PitchRollHeaveAndGroundRiseMoveTheSprings)
     {
         const double Xi = Vp.WheelForwardOfCgM(I), Yi = Vp.WheelLeftOfCgM(I);
         const double Expected = -0.01 + Xi * std::sin(0.02) - Yi * std::sin(-0.03) + B.GroundRiseM[I];
-        EXPECT_NEAR(Tilted.In.Motion[I].CompressionM - Level.In.Motion[I].CompressionM, Expected, 1e-15) << I;
+        EXPECT_NEAR(Tilted.StepInput().Motion[I].CompressionM - Level.StepInput().Motion[I].CompressionM, Expected,
+                    1e-15)
+            << I;
         const double Up = 0.1 + 0.2 * Yi * std::cos(-0.03) - (-0.1) * Xi * std::cos(0.02);
-        EXPECT_NEAR(Tilted.In.Motion[I].CompressionRateMS, -Up, 1e-15) << I;
+        EXPECT_NEAR(Tilted.StepInput().Motion[I].CompressionRateMS, -Up, 1e-15) << I;
     }
-    EXPECT_GT(Level.In.Motion[FL].CompressionM, 0.0); // at rest: the static compression N_0 / k
-    EXPECT_DOUBLE_EQ(Level.In.Motion[FL].CompressionM, StaticCompressionM(Level.Wheels.Params[FL]));
+    EXPECT_GT(Level.StepInput().Motion[FL].CompressionM, 0.0); // at rest: the static compression N_0 / k
+    EXPECT_DOUBLE_EQ(Level.StepInput().Motion[FL].CompressionM, StaticCompressionM(Level.Wheels().Params[FL]));
 }
 
 TEST(VehicleRuntime, ForcesActAtTheContactsAndTheResultantIsTheirSum)
@@ -163,8 +168,8 @@ TEST(VehicleRuntime, ForcesActAtTheContactsAndTheResultantIsTheirSum)
     FCoreVector Force, Moment;
     for (int I = 0; I < WheelCount; ++I)
     {
-        const FWheelAppliedForce& A = Runtime.Applied[I];
-        const FPreparedWheel& P = Runtime.Last.Prepared[I];
+        const FWheelAppliedForce& A = Runtime.AppliedForce(I);
+        const FPreparedWheel& P = Runtime.StepOutput().Prepared[I];
         ASSERT_TRUE(P.bContact);
         EXPECT_DOUBLE_EQ(A.PointM.X, Vp.WheelForwardOfCgM(I));
         EXPECT_DOUBLE_EQ(A.PointM.Y, Vp.WheelLeftOfCgM(I));
@@ -172,8 +177,8 @@ TEST(VehicleRuntime, ForcesActAtTheContactsAndTheResultantIsTheirSum)
         EXPECT_GT(P.WheelDepthM, 0.001); // on soil: the point lies below the ground surface
         EXPECT_DOUBLE_EQ(A.ForceN.Z, P.LoadN);
         // The tyre force turned by the steering angle: its length is that of (F_x, F_y) of the wheel.
-        EXPECT_NEAR(std::hypot(A.ForceN.X, A.ForceN.Y),
-                    std::hypot(Runtime.Last.Forces[I].LongitudinalForceN, Runtime.Last.Forces[I].LateralForceN), 1e-9);
+        const FWheelForces& Tyre = Runtime.StepOutput().Forces[I];
+        EXPECT_NEAR(std::hypot(A.ForceN.X, A.ForceN.Y), std::hypot(Tyre.LongitudinalForceN, Tyre.LateralForceN), 1e-9);
         const FCoreVector R = A.PointM, F = A.ForceN;
         Force.X += F.X, Force.Y += F.Y, Force.Z += F.Z;
         Moment.X += R.Y * F.Z - R.Z * F.Y, Moment.Y += R.Z * F.X - R.X * F.Z, Moment.Z += R.X * F.Y - R.Y * F.X;
@@ -187,17 +192,17 @@ TEST(VehicleRuntime, ForcesActAtTheContactsAndTheResultantIsTheirSum)
         EXPECT_NEAR(Wf.PointM.Y, Body.YM + R.X * S + R.Y * C, 1e-12);
         EXPECT_NEAR(Wf.PointM.Z, Body.ZM + R.Z, 1e-12);
         // The contact's plan position is the arm turned by the yaw.
-        EXPECT_NEAR(Runtime.ContactPoints[I].X, Wf.PointM.X, 1e-12);
-        EXPECT_NEAR(Runtime.ContactPoints[I].Y, Wf.PointM.Y, 1e-12);
+        EXPECT_NEAR(Runtime.ContactPoint(I).X, Wf.PointM.X, 1e-12);
+        EXPECT_NEAR(Runtime.ContactPoint(I).Y, Wf.PointM.Y, 1e-12);
     }
-    const FBodyResultant& Sum = Runtime.Resultant;
+    const FBodyResultant& Sum = Runtime.Resultant();
     for (auto [A, B] : {std::pair{Sum.ForceN.X, Force.X}, {Sum.ForceN.Y, Force.Y}, {Sum.ForceN.Z, Force.Z},
                         {Sum.MomentNm.X, Moment.X}, {Sum.MomentNm.Y, Moment.Y}, {Sum.MomentNm.Z, Moment.Z}})
         EXPECT_NEAR(A, B, 1e-9 * (1.0 + std::abs(B)));
     // The body is held at its heave while the tyres sink for 30 steps, so the springs carry less than the weight;
     // every wheel still carries a load.
     for (int I = 0; I < WheelCount; ++I)
-        EXPECT_GT(Runtime.Applied[I].ForceN.Z, 0.0) << I;
+        EXPECT_GT(Runtime.AppliedForce(I).ForceN.Z, 0.0) << I;
 }
 
 TEST(VehicleRuntime, PitchedAndRolledWorldForcesKeepTheirLength)
@@ -211,7 +216,7 @@ TEST(VehicleRuntime, PitchedAndRolledWorldForcesKeepTheirLength)
     for (int I = 0; I < WheelCount; ++I)
     {
         const FWorldForce W = Runtime.WorldForce(I);
-        const FWheelAppliedForce& A = Runtime.Applied[I];
+        const FWheelAppliedForce& A = Runtime.AppliedForce(I);
         EXPECT_NEAR(std::hypot(W.ForceN.X, W.ForceN.Y, W.ForceN.Z), std::hypot(A.ForceN.X, A.ForceN.Y, A.ForceN.Z),
                     1e-9);
         EXPECT_NEAR(std::hypot(W.PointM.X - Body.XM, W.PointM.Y - Body.YM, W.PointM.Z - Body.ZM),
@@ -239,29 +244,29 @@ TEST(VehicleRuntime, RutsArePressedIntoTheVehiclesOwnMapOnSoilOnly)
     FFixedGround Soil = SoilGround();
     FAcresVehicleRuntime OnSoil(Tractor(), Soil);
     Drive(Soil, OnSoil);
-    ASSERT_GT(OnSoil.OwnRuts.ChunkCount(), 0u);
+    ASSERT_GT(OnSoil.OwnRuts().ChunkCount(), 0u);
     for (int I : {FL, FR})
     {
-        const double Depth = OnSoil.Last.Prepared[I].WheelDepthM;
+        const double Depth = OnSoil.StepOutput().Prepared[I].WheelDepthM;
         EXPECT_GT(Depth, 0.002);
         // Behind the contact, where the flat part has passed: the rut of this wheel.
-        const FPoint2 C = OnSoil.ContactPoints[I];
-        EXPECT_NEAR(OnSoil.OwnRuts.DepthAt(C.X - 0.5, C.Y), RutShare * Depth, 2e-4) << I;
-        EXPECT_DOUBLE_EQ(OnSoil.OwnRuts.DepthAt(C.X - 0.5, C.Y + 1.0), 0.0) << I; // beside the tyre (0.6 m wide)
+        const FPoint2 C = OnSoil.ContactPoint(I);
+        EXPECT_NEAR(OnSoil.OwnRuts().DepthAt(C.X - 0.5, C.Y), RutShare * Depth, 2e-4) << I;
+        EXPECT_DOUBLE_EQ(OnSoil.OwnRuts().DepthAt(C.X - 0.5, C.Y + 1.0), 0.0) << I; // beside the tyre (0.6 m wide)
     }
     OnSoil.ResetOwnRuts();
-    EXPECT_EQ(OnSoil.OwnRuts.ChunkCount(), 0u);
+    EXPECT_EQ(OnSoil.OwnRuts().ChunkCount(), 0u);
 
     FFixedGround Hard = HardGround();
     Hard.bReadsRuts = true;
     FAcresVehicleRuntime OnHard(Tractor(), Hard);
     Drive(Hard, OnHard);
-    EXPECT_EQ(OnHard.OwnRuts.ChunkCount(), 0u);
+    EXPECT_EQ(OnHard.OwnRuts().ChunkCount(), 0u);
     FFixedGround Key = SoilGround();
     Key.bReadsRuts = false;
     FAcresVehicleRuntime OnKey(Tractor(), Key);
     Drive(Key, OnKey);
-    EXPECT_EQ(OnKey.OwnRuts.ChunkCount(), 0u);
+    EXPECT_EQ(OnKey.OwnRuts().ChunkCount(), 0u);
     EXPECT_EQ(Key.Calls, 240 * WheelCount); // the source gave every wheel's ground in every step
 }
 
@@ -278,28 +283,30 @@ TEST(VehicleRuntime, StandstillHoldCancelsTheExternalForce)
         Runtime.StepVehicle(Body, Command);
     Body.VelocityMS.X = 0.02;
     Command.ExternalForwardN = -8000.0;
-    const double Before = Runtime.Wheels.States[RL].ShearDisplacementM;
+    const double Before = Runtime.Wheels().States[RL].ShearDisplacementM;
     Runtime.StepVehicle(Body, Command);
-    ASSERT_TRUE(Runtime.bLastHeld);
+    ASSERT_TRUE(Runtime.WasHeldLastStep());
     EXPECT_TRUE(Runtime.WheelsHeldByBrakes());
     const double Mass = Tractor().Vehicle.MassKg;
     const double Required = 8000.0 - Mass * 0.02 / Command.DtS;
-    EXPECT_NEAR(Runtime.Resultant.ForceN.X, Required, 1e-6 * std::abs(Required));
+    EXPECT_NEAR(Runtime.Resultant().ForceN.X, Required, 1e-6 * std::abs(Required));
     double LoadSum = 0.0;
-    for (const FPreparedWheel& P : Runtime.Last.Prepared)
+    for (const FPreparedWheel& P : Runtime.StepOutput().Prepared)
         LoadSum += P.LoadN;
     for (int I = 0; I < WheelCount; ++I)
-        EXPECT_NEAR(Runtime.Applied[I].ForceN.X, Required * Runtime.Last.Prepared[I].LoadN / LoadSum, 1e-6) << I;
-    EXPECT_EQ(Runtime.Wheels.States[RL].ShearDisplacementM, Before);
+        EXPECT_NEAR(Runtime.AppliedForce(I).ForceN.X, Required * Runtime.StepOutput().Prepared[I].LoadN / LoadSum,
+                    1e-6)
+            << I;
+    EXPECT_EQ(Runtime.Wheels().States[RL].ShearDisplacementM, Before);
     // Too fast to hold (0.2 m/s): the spec's forces act.
     Body.VelocityMS.X = 0.2;
     Runtime.StepVehicle(Body, Command);
-    EXPECT_FALSE(Runtime.bLastHeld);
+    EXPECT_FALSE(Runtime.WasHeldLastStep());
     // Without the brake: no hold.
     Body.VelocityMS.X = 0.0;
     Command.Controls.Brake = 0.0;
     Runtime.StepVehicle(Body, Command);
-    EXPECT_FALSE(Runtime.bLastHeld);
+    EXPECT_FALSE(Runtime.WasHeldLastStep());
     EXPECT_FALSE(Runtime.WheelsHeldByBrakes());
 }
 
@@ -319,28 +326,29 @@ TEST(VehicleRuntime, WaterDragOnASteeredWheelIsTheWholeVector)
     const FVehicleParameters& Vp = Tractor().Vehicle;
     for (int I = 0; I < WheelCount; ++I)
     {
-        const FWheelParams& W = Runtime.Wheels.Params[I];
+        const FWheelParams& W = Runtime.Wheels().Params[I];
         const double Area = W.Tyre.WidthM * std::min(2.0 * W.Tyre.RadiusM, 0.3);
         const double Expected = -0.5 * WaterDensityKgM3 * W.WaterDragCd * Area * 2.0 * 2.0;
-        EXPECT_NEAR(Runtime.Applied[I].WaterDragN.X, Expected, 1e-9 * std::abs(Expected)) << I;
-        EXPECT_NEAR(Runtime.Applied[I].WaterDragN.Y, 0.0, 1e-9 * std::abs(Expected)) << I;
+        EXPECT_NEAR(Runtime.AppliedForce(I).WaterDragN.X, Expected, 1e-9 * std::abs(Expected)) << I;
+        EXPECT_NEAR(Runtime.AppliedForce(I).WaterDragN.Y, 0.0, 1e-9 * std::abs(Expected)) << I;
         EXPECT_LT(Expected, -100.0); // a real force: some 500 N per wheel
         // It reaches the wheel's force: the applied force is the tyre force turned by the steering plus the drag.
         const double Steer = I == FL || I == FR ? 0.4 : 0.0;
-        const double Long = Runtime.Last.Forces[I].LongitudinalForceN, Lat = Runtime.Last.Forces[I].LateralForceN;
+        const FWheelForces& Tyre = Runtime.StepOutput().Forces[I];
+        const double Long = Tyre.LongitudinalForceN, Lat = Tyre.LateralForceN;
         const double TyreX = Long * std::cos(Steer) + Lat * std::sin(Steer);
-        EXPECT_NEAR(Runtime.Applied[I].ForceN.X, TyreX + Expected, 1e-9 * std::abs(Expected)) << I;
-        DragY += Runtime.Applied[I].WaterDragN.Y;
-        DragMz += Vp.WheelForwardOfCgM(I) * Runtime.Applied[I].WaterDragN.Y -
-                  Vp.WheelLeftOfCgM(I) * Runtime.Applied[I].WaterDragN.X;
+        EXPECT_NEAR(Runtime.AppliedForce(I).ForceN.X, TyreX + Expected, 1e-9 * std::abs(Expected)) << I;
+        DragY += Runtime.AppliedForce(I).WaterDragN.Y;
+        DragMz += Vp.WheelForwardOfCgM(I) * Runtime.AppliedForce(I).WaterDragN.Y -
+                  Vp.WheelLeftOfCgM(I) * Runtime.AppliedForce(I).WaterDragN.X;
     }
     // Straight ahead, left and right alike: the drag has no lateral sum and no yaw moment.
     EXPECT_NEAR(DragY, 0.0, 1e-9);
     EXPECT_NEAR(DragMz, 0.0, 1e-6);
     // On the steered fronts the wheel frame's F_w has a lateral part: the rotation back gives the body's -x.
-    const FVec2 WheelFrame = Runtime.Last.Prepared[FL].WaterDragN;
+    const FVec2 WheelFrame = Runtime.StepOutput().Prepared[FL].WaterDragN;
     EXPECT_GT(std::abs(WheelFrame.Y), 0.3 * std::abs(WheelFrame.X));
-    EXPECT_NEAR(WheelFrame.X, Runtime.Applied[FL].WaterDragN.X * std::cos(0.4), 1e-9 * std::abs(WheelFrame.X));
+    EXPECT_NEAR(WheelFrame.X, Runtime.AppliedForce(FL).WaterDragN.X * std::cos(0.4), 1e-9 * std::abs(WheelFrame.X));
 
     // A yawing vehicle in water: the drag opposes each contact's motion, so its moment opposes the yaw rate, and the
     // resultant carries the lateral part and the moment.
@@ -349,7 +357,7 @@ TEST(VehicleRuntime, WaterDragOnASteeredWheelIsTheWholeVector)
     double Mz = 0.0, Fy = 0.0, TyreMz = 0.0, TyreFy = 0.0;
     for (int I = 0; I < WheelCount; ++I)
     {
-        const FWheelAppliedForce& A = Yawing.Applied[I];
+        const FWheelAppliedForce& A = Yawing.AppliedForce(I);
         const double Xi = Vp.WheelForwardOfCgM(I), Yi = Vp.WheelLeftOfCgM(I);
         Mz += Xi * A.WaterDragN.Y - Yi * A.WaterDragN.X;
         Fy += A.WaterDragN.Y;
@@ -357,8 +365,8 @@ TEST(VehicleRuntime, WaterDragOnASteeredWheelIsTheWholeVector)
         TyreFy += A.ForceN.Y - A.WaterDragN.Y;
     }
     EXPECT_LT(Mz, -50.0);
-    EXPECT_NEAR(Yawing.Resultant.MomentNm.Z, TyreMz + Mz, 1e-9 * std::abs(TyreMz + Mz) + 1e-9);
-    EXPECT_NEAR(Yawing.Resultant.ForceN.Y, TyreFy + Fy, 1e-9 * std::abs(TyreFy + Fy) + 1e-9);
+    EXPECT_NEAR(Yawing.Resultant().MomentNm.Z, TyreMz + Mz, 1e-9 * std::abs(TyreMz + Mz) + 1e-9);
+    EXPECT_NEAR(Yawing.Resultant().ForceN.Y, TyreFy + Fy, 1e-9 * std::abs(TyreFy + Fy) + 1e-9);
     EXPECT_GT(std::abs(Fy), 10.0);
 }
 
@@ -411,7 +419,7 @@ TEST(VehicleRuntime, WaterDragTurnsTheSteeredHost)
         Host::FDriveHost H(Config, Map, nullptr, O, 100.0, 100.0, 0.0);
         H.U = 2.0;
         for (int I = 0; I < WheelCount; ++I)
-            H.Runtime().Wheels.States[I].SpeedRadS = 2.0 / H.Runtime().Wheels.Params[I].Tyre.RadiusM;
+            H.Runtime().SetWheelSpeed(I, 2.0 / H.Runtime().Wheels().Params[I].Tyre.RadiusM);
         for (int K = 0; K < 120; ++K)
             H.Step(FDriveControls{}, 0.4);
         return std::pair{H.R, H.U};
@@ -465,10 +473,10 @@ TEST(VehicleRuntime, TheStateHashCoversTheFarmClock)
     EXPECT_EQ(A.StateHash(), B.StateHash());
     B.StepVehicle(Body, Command);
     ASSERT_EQ(A.WheelStatesHash(), B.WheelStatesHash()); // the wheels at rest: the same bits
-    ASSERT_EQ(A.Wheels.Driveline.EngineSpeedRadS, B.Wheels.Driveline.EngineSpeedRadS);
-    ASSERT_EQ(A.Wheels.Driveline.AxleTorqueNm, B.Wheels.Driveline.AxleTorqueNm);
-    ASSERT_EQ(A.Wheels.Driveline.bClutchLocked, B.Wheels.Driveline.bClutchLocked);
-    ASSERT_EQ(A.OwnRuts.Hash(), B.OwnRuts.Hash());
+    ASSERT_EQ(A.Wheels().Driveline.EngineSpeedRadS, B.Wheels().Driveline.EngineSpeedRadS);
+    ASSERT_EQ(A.Wheels().Driveline.AxleTorqueNm, B.Wheels().Driveline.AxleTorqueNm);
+    ASSERT_EQ(A.Wheels().Driveline.bClutchLocked, B.Wheels().Driveline.bClutchLocked);
+    ASSERT_EQ(A.OwnRuts().Hash(), B.OwnRuts().Hash());
     EXPECT_NE(A.StateHash(), B.StateHash());
     EXPECT_NE(A.StateHash(FnvOffsetBasis, true), B.StateHash(FnvOffsetBasis, true));
 }

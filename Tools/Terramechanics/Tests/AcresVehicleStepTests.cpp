@@ -133,9 +133,9 @@ TEST(VehicleStep, ReferenceAndFastStepsAgreeOnTheDrawbarSweep)
                 A.Step(FDriveControls{}, 0.0, SetSlip);
                 B.Step(FDriveControls{}, 0.0, SetSlip);
                 ASSERT_EQ(A.StateHash(), B.StateHash()) << SetSlip << " " << bRuts << " step " << K;
-                const auto& Sa = A.Runtime().Wheels.States;
-                ASSERT_EQ(std::memcmp(Sa.data(), B.Runtime().Wheels.States.data(), sizeof Sa), 0) << K;
-                ASSERT_EQ(A.Runtime().OwnRuts.Hash(), B.Runtime().OwnRuts.Hash()) << K;
+                const auto& Sa = A.Runtime().Wheels().States;
+                ASSERT_EQ(std::memcmp(Sa.data(), B.Runtime().Wheels().States.data(), sizeof Sa), 0) << K;
+                ASSERT_EQ(A.Runtime().OwnRuts().Hash(), B.Runtime().OwnRuts().Hash()) << K;
             }
         }
 }

@@ -73,9 +73,9 @@ FMeans DriveF21(Host::IDrivenVehicle& V, double Seconds, double FromS)
         const FAcresVehicleRuntime& R = V.Runtime();
         for (int I = 0; I < WheelCount; ++I)
         {
-            M.Sinkage[I] += R.Last.Prepared[I].WheelDepthM;
-            M.Load[I] += R.Last.Prepared[I].LoadN;
-            M.Ci[I] += R.LastGround[I].Sample.Soil.ConeIndexPa;
+            M.Sinkage[I] += R.StepOutput().Prepared[I].WheelDepthM;
+            M.Load[I] += R.StepOutput().Prepared[I].LoadN;
+            M.Ci[I] += R.Ground(I).Sample.Soil.ConeIndexPa;
         }
         ++M.N;
         return {};

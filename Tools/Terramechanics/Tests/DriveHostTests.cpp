@@ -59,17 +59,17 @@ FRunResult Drive(FAcresFarmRuntime* Farm, const FHostOptions& O, double Seconds 
         if (H->TimeS < 15.0)
             continue;
         ++N;
-        R.FrontSinkage += H->Runtime().Last.Prepared[FL].WheelDepthM;
-        R.RearSinkage += H->Runtime().Last.Prepared[RL].WheelDepthM;
-        R.FrontCi += H->Runtime().LastGround[FL].Sample.Soil.ConeIndexPa;
-        R.RearCi += H->Runtime().LastGround[RL].Sample.Soil.ConeIndexPa;
-        R.FrontRut += H->Runtime().LastGround[FL].Sample.RutDepthM;
-        R.RearRut += H->Runtime().LastGround[RL].Sample.RutDepthM;
-        R.RearDensity += H->Runtime().LastGround[RL].Sample.Soil.DensityKgM3;
+        R.FrontSinkage += H->Runtime().StepOutput().Prepared[FL].WheelDepthM;
+        R.RearSinkage += H->Runtime().StepOutput().Prepared[RL].WheelDepthM;
+        R.FrontCi += H->Runtime().Ground(FL).Sample.Soil.ConeIndexPa;
+        R.RearCi += H->Runtime().Ground(RL).Sample.Soil.ConeIndexPa;
+        R.FrontRut += H->Runtime().Ground(FL).Sample.RutDepthM;
+        R.RearRut += H->Runtime().Ground(RL).Sample.RutDepthM;
+        R.RearDensity += H->Runtime().Ground(RL).Sample.Soil.DensityKgM3;
     }
     for (double* V : {&R.FrontSinkage, &R.RearSinkage, &R.FrontCi, &R.RearCi, &R.FrontRut, &R.RearRut, &R.RearDensity})
         *V /= N;
-    R.Class = H->Runtime().LastGround[RL].Class ? H->Runtime().LastGround[RL].Class->Id : "";
+    R.Class = H->Runtime().Ground(RL).Class ? H->Runtime().Ground(RL).Class->Id : "";
     R.Hash = H->StateHash();
     if (Keep)
     {
@@ -124,9 +124,9 @@ TEST(DriveF21, WithoutAFarmTheVehicleKeepsItsOwnRutsAndAResetClearsThem)
     FDriveHost* H = nullptr;
     const FRunResult R = Drive(nullptr, FHostOptions{}, 30.0, &H);
     EXPECT_NEAR(R.RearRut, 0.65 * R.FrontSinkage, 2e-5);
-    EXPECT_GT(H->Runtime().OwnRuts.ChunkCount(), 0u);
+    EXPECT_GT(H->Runtime().OwnRuts().ChunkCount(), 0u);
     H->Runtime().ResetOwnRuts();
-    EXPECT_EQ(H->Runtime().OwnRuts.ChunkCount(), 0u);
+    EXPECT_EQ(H->Runtime().OwnRuts().ChunkCount(), 0u);
 }
 
 TEST(DriveF21, KeysOneToSixDoNotReadTheRuts)
@@ -158,9 +158,9 @@ TEST(DriveF21, TillageLoosensTheTrack)
     Farm.Till(120.0, 610.0, 0.0, 6.0, 200.0);
     FDriveHost* H = nullptr;
     Drive(&Farm, FHostOptions{}, 20.0, &H);
-    EXPECT_TRUE(H->Runtime().LastGround[FL].bTilled);
-    EXPECT_DOUBLE_EQ(H->Runtime().LastGround[FL].UndisturbedDensityKgM3, FindSoilClass("silt_loam")->LooseDensityKgM3);
-    EXPECT_GT(H->Runtime().Last.Prepared[FL].WheelDepthM, 0.02); // loose soil sinks more than firm F21 (1.1 cm)
+    EXPECT_TRUE(H->Runtime().Ground(FL).bTilled);
+    EXPECT_DOUBLE_EQ(H->Runtime().Ground(FL).UndisturbedDensityKgM3, FindSoilClass("silt_loam")->LooseDensityKgM3);
+    EXPECT_GT(H->Runtime().StepOutput().Prepared[FL].WheelDepthM, 0.02); // loose soil sinks more than firm F21 (1.1 cm)
 }
 
 TEST(Calibration, GameAndStandRearSlipAgreeWithinPointThreePercent)
@@ -186,7 +186,10 @@ TEST(Calibration, GameAndStandRearSlipAgreeWithinPointThreePercent)
             const FRouteFollowerOutput D = UpdateDriver(Driver, H, Follow);
             H.Step(D.Controls, D.SteerRad, 12000.0 * std::min(1.0, H.TimeS / 2.0));
             if (H.TimeS >= 12.0)
-                Game += 0.5 * (H.Runtime().Last.Forces[RL].SlipValue + H.Runtime().Last.Forces[RR].SlipValue), ++N;
+            {
+                const FWheelStepOutput& Out = H.Runtime().StepOutput();
+                Game += 0.5 * (Out.Forces[RL].SlipValue + Out.Forces[RR].SlipValue), ++N;
+            }
         }
         Game /= N;
         Bench::FBenchOptions O;

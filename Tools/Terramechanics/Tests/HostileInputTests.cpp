@@ -1426,8 +1426,8 @@ TEST(HostileConfig, AtTheSmallestAcceptedPitchInertiaTheLoadsStayPositiveAndSumT
         double Sum = 0.0;
         for (int I = 0; I < WheelCount; ++I)
         {
-            MinLoad = std::min(MinLoad, H.Runtime().Last.Prepared[I].LoadN);
-            Sum += H.Runtime().Last.Prepared[I].LoadN;
+            MinLoad = std::min(MinLoad, H.Runtime().StepOutput().Prepared[I].LoadN);
+            Sum += H.Runtime().StepOutput().Prepared[I].LoadN;
         }
         WorstSum = std::max(WorstSum, std::abs(Sum - Weight) / Weight);
         SumOfSums += Sum;

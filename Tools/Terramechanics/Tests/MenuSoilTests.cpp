@@ -69,7 +69,7 @@ FClassOnF21 ClassOnF21(const FVehicleConfig& Config)
         const FRouteFollowerOutput D = UpdateDriver(Driver, *H, Follow);
         H->Step(D.Controls, D.SteerRad);
     }
-    R.DrivenWheel = H->Runtime().LastGround[RL].Class ? H->Runtime().LastGround[RL].Class->Id : "";
+    R.DrivenWheel = H->Runtime().Ground(RL).Class ? H->Runtime().Ground(RL).Class->Id : "";
     return R;
 }
 

@@ -63,17 +63,18 @@ FRainDrive DriveInRain(double RainMmH)
         H->Step(D.Controls, D.SteerRad);
         for (int I = 0; I < WheelCount; ++I)
         {
-            const double Theta = H->Runtime().LastGround[I].Sample.Theta;
+            const double Theta = H->Runtime().Ground(I).Sample.Theta;
             EXPECT_TRUE(std::isfinite(Theta));
             const double Change = N > 0 ? std::abs(Theta - Last[I]) : 0.0;
             if (Change > R.MaxThetaStep[I])
-                R.MaxThetaStep[I] = Change, R.MaxThetaStepX[I] = H->Runtime().ContactPoints[I].X;
-            const double X = H->Runtime().ContactPoints[I].X;
+                R.MaxThetaStep[I] = Change, R.MaxThetaStepX[I] = H->Runtime().ContactPoint(I).X;
+            const double X = H->Runtime().ContactPoint(I).X;
             if (X > S.StartX + 20.0 && X < S.StartX + 120.0)
                 R.SteadyMaxThetaStep[I] = std::max(R.SteadyMaxThetaStep[I], Change);
             Last[I] = Theta;
             // The standing water and the wetness the wheel meets (the soil state's wetness: the one its friction takes).
-            const double Water = H->Runtime().LastGround[I].Sample.WaterDepthM, Wet = H->Runtime().LastGround[I].Sample.Soil.Wetness;
+            const FGroundSample& Sample = H->Runtime().Ground(I).Sample;
+            const double Water = Sample.WaterDepthM, Wet = Sample.Soil.Wetness;
             EXPECT_TRUE(std::isfinite(Water) && std::isfinite(Wet));
             if (N > 0 && std::abs(Water - LastWater[I]) > R.MaxWaterStepM[I])
                 R.MaxWaterStepM[I] = std::abs(Water - LastWater[I]), R.MaxWaterStepX[I] = X;
@@ -83,7 +84,7 @@ FRainDrive DriveInRain(double RainMmH)
             R.MaxWaterM = std::max(R.MaxWaterM, Water), R.MaxWetness = std::max(R.MaxWetness, Wet);
             R.MeanTheta[I] += Theta;
         }
-        TrackY = H->Runtime().ContactPoints[RL].Y;
+        TrackY = H->Runtime().ContactPoint(RL).Y;
         ++N;
     }
     for (double& M : R.MeanTheta)

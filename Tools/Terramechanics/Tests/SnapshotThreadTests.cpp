@@ -93,9 +93,9 @@ TEST(VehicleSnapshot, NoChannelNoSnapshot)
     EXPECT_NEAR(S.TimeS, 2.0 * DefaultStepS, 1e-12);
     for (int I = 0; I < WheelCount; ++I)
     {
-        EXPECT_EQ(S.ContactPoints[I].X, Runtime.ContactPoints[I].X);
-        EXPECT_EQ(S.ContactPoints[I].Y, Runtime.ContactPoints[I].Y);
+        EXPECT_EQ(S.ContactPoints[I].X, Runtime.ContactPoint(I).X);
+        EXPECT_EQ(S.ContactPoints[I].Y, Runtime.ContactPoint(I).Y);
         EXPECT_EQ(S.DebugLines[I], Runtime.DebugLine(I));
-        EXPECT_EQ(S.LogRows[I].LoadN, Runtime.Last.Prepared[I].LoadN);
+        EXPECT_EQ(S.LogRows[I].LoadN, Runtime.StepOutput().Prepared[I].LoadN);
     }
 }

@@ -119,10 +119,10 @@ TEST(Moisture, SiltLoamFromSe03ToSaturation)
         B.U = 2.0;
         for (int K = 0; K < 960; ++K)
             B.Step(FDriveControls{}, 0.0, 0.15);
-        const double Load = B.Runtime().Last.Prepared[RL].LoadN;
+        const double Load = B.Runtime().StepOutput().Prepared[RL].LoadN;
         EXPECT_NEAR(Load / 1e3, 20.0, 1.0) << Saturations[I];
-        EXPECT_NEAR(B.Runtime().Last.Forces[RL].LongitudinalForceN / Load, Spec[I], 0.01) << Saturations[I];
-        EXPECT_NEAR(B.Runtime().Last.Prepared[RL].WheelDepthM * 100, SpecSinkageCm[I], 0.005) << Saturations[I];
+        EXPECT_NEAR(B.Runtime().StepOutput().Forces[RL].LongitudinalForceN / Load, Spec[I], 0.01) << Saturations[I];
+        EXPECT_NEAR(B.Runtime().StepOutput().Prepared[RL].WheelDepthM * 100, SpecSinkageCm[I], 0.005) << Saturations[I];
     }
 }
 
@@ -170,7 +170,7 @@ TEST(StaticEquilibrium, LoadsSumToTheWeightAndParkedDoesNotMove)
     Brake.Brake = 1.0;
     for (int K = 0; K < 600; ++K)
         B.Step(Brake, 0.0);
-    EXPECT_NEAR(B.Runtime().Last.Prepared[RL].LoadN / 1e3, 17.12, 0.01);
+    EXPECT_NEAR(B.Runtime().StepOutput().Prepared[RL].LoadN / 1e3, 17.12, 0.01);
     EXPECT_NEAR(B.LoadSumN(), Maxxum().Vehicle.WeightN(), 1e-3 * Maxxum().Vehicle.WeightN());
 }
 

@@ -80,7 +80,7 @@ FEngineStepResult StepEngineVehicle(FAcresVehicleRuntime& Runtime, IAcresEngineB
     // Braked and held below the hold speed: the core says the body is at rest.
     bool bOnGround = false;
     for (int I = 0; I < WheelCount; ++I)
-        bOnGround = bOnGround || Runtime.Last.Prepared[I].bContact;
+        bOnGround = bOnGround || Runtime.StepOutput().Prepared[I].bContact;
     if (bOnGround && Runtime.AtRest(R.State.VelocityMS.X, R.State.VelocityMS.Y))
     {
         Body.ZeroVelocity();

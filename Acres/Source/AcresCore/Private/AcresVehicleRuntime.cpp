@@ -6,28 +6,42 @@
 
 namespace Acres
 {
+/// Each wheel's ground look-up inputs and rut hints, its rut press cursor, and the cos and sin of the yaw, the
+/// steering and the heading where the rut is read and pressed (computed again only when the angle changes; driving
+/// straight, never). Hints and memos: a fresh scratch gives the same bits.
+struct FAcresVehicleRuntime::FRuntimeScratch
+{
+    std::array<FSoilInputs, WheelCount> SoilInputs;
+    std::array<FRutPresser, WheelCount> Pressers;
+    FSinCosMemo YawMemo;
+    std::array<FSinCosMemo, WheelCount> SteerMemo, ReadMemo, PressMemo;
+};
+
 FAcresVehicleRuntime::FAcresVehicleRuntime(const FVehicleConfig& Config, const FMapFiles& Map,
                                            FAcresFarmRuntime* InFarm, const FRuntimeOptions& InOptions)
-    : Wheels(MakeVehicleWheels(Config.Vehicle)), SharedConfig(Config), Farm(InFarm), RuntimeOptions(InOptions)
+    : SharedConfig(Config), Farm(InFarm), RuntimeOptions(InOptions), VehicleWheels(MakeVehicleWheels(Config.Vehicle))
 {
-    Context = MakeGroundContext(SharedConfig, Map, Farm, &OwnRuts, RuntimeOptions.Ground);
+    Context = MakeGroundContext(SharedConfig, Map, Farm, &VehicleRuts, RuntimeOptions.Ground);
     Init();
 }
 
 FAcresVehicleRuntime::FAcresVehicleRuntime(const FVehicleConfig& Config, IWheelGroundSource& InSource)
-    : Wheels(MakeVehicleWheels(Config.Vehicle)), SharedConfig(Config), Source(&InSource)
+    : SharedConfig(Config), Source(&InSource), VehicleWheels(MakeVehicleWheels(Config.Vehicle))
 {
     Context.Config = &SharedConfig;
-    Context.VehicleRuts = &OwnRuts;
+    Context.VehicleRuts = &VehicleRuts;
     Init();
 }
 
+FAcresVehicleRuntime::~FAcresVehicleRuntime() = default;
+
 void FAcresVehicleRuntime::Init()
 {
+    Scratch = std::make_unique<FRuntimeScratch>();
     for (int I = 0; I < WheelCount; ++I)
     {
-        StaticCompression[I] = StaticCompressionM(Wheels.Params[I]);
-        Last.Prepared[I].ContactLengthM = 0.3; // the first step's rut read point (no contact yet)
+        StaticCompression[I] = StaticCompressionM(VehicleWheels.Params[I]);
+        Output.Prepared[I].ContactLengthM = 0.3; // the first step's rut read point (no contact yet)
     }
 }
 
@@ -40,7 +54,7 @@ void FAcresVehicleRuntime::StepVehicle(const FVehicleBodyState& InBody, const FV
 
 uint64_t FAcresVehicleRuntime::WheelStatesHash(uint64_t H) const
 {
-    for (const FWheelState& S : Wheels.States)
+    for (const FWheelState& S : VehicleWheels.States)
         for (double Value : {S.SpeedRadS, S.ShearDisplacementM, S.SlipLag, S.LateralForceN})
             H = HashDouble(H, Value);
     return H;
@@ -49,10 +63,10 @@ uint64_t FAcresVehicleRuntime::WheelStatesHash(uint64_t H) const
 uint64_t FAcresVehicleRuntime::StateHash(uint64_t Seed, bool bWithFarm) const
 {
     uint64_t H = WheelStatesHash(Seed);
-    H = HashDouble(H, Wheels.Driveline.EngineSpeedRadS);
-    H = HashDouble(H, Wheels.Driveline.AxleTorqueNm);
-    H = HashDouble(H, Wheels.Driveline.bClutchLocked ? 1.0 : 0.0);
-    H = HashDouble(H, static_cast<double>((Farm ? Farm->Ruts() : OwnRuts).Hash()));
+    H = HashDouble(H, VehicleWheels.Driveline.EngineSpeedRadS);
+    H = HashDouble(H, VehicleWheels.Driveline.AxleTorqueNm);
+    H = HashDouble(H, VehicleWheels.Driveline.bClutchLocked ? 1.0 : 0.0);
+    H = HashDouble(H, static_cast<double>((Farm ? Farm->Ruts() : VehicleRuts).Hash()));
     H = HashDouble(H, FarmClock); // the time since the farm's last water step: when the next one comes
     if (Farm && bWithFarm)
         H = HashDouble(H, static_cast<double>(Farm->Hash()));
@@ -63,7 +77,7 @@ void FAcresVehicleRuntime::PrefetchGround() const
 {
     if (!Source)
         for (int I = 0; I < WheelCount; ++I)
-            PrefetchGroundUnderWheel(Context, SoilInputs[I]);
+            PrefetchGroundUnderWheel(Context, Scratch->SoilInputs[I]);
 }
 
 void FAcresVehicleRuntime::Begin(const FVehicleBodyState& InBody, const FVehicleStepCommand& InCommand)
@@ -71,12 +85,12 @@ void FAcresVehicleRuntime::Begin(const FVehicleBodyState& InBody, const FVehicle
     StepBody = InBody;
     StepCommand = InCommand;
     const FVehicleParameters& Vp = SharedConfig.Vehicle;
-    const FSinCos YawTrig = YawMemo.Of(StepBody.YawRad);
+    const FSinCos YawTrig = Scratch->YawMemo.Of(StepBody.YawRad);
     const double Cy = YawTrig.Cos, Sy = YawTrig.Sin;
-    In.Controls = StepCommand.Controls;
-    In.DtS = StepCommand.DtS;
-    In.bPrescribedSpeeds = StepCommand.bPrescribedSpeeds;
-    In.PrescribedSpeedRadS = StepCommand.PrescribedSpeedRadS;
+    Input.Controls = StepCommand.Controls;
+    Input.DtS = StepCommand.DtS;
+    Input.bPrescribedSpeeds = StepCommand.bPrescribedSpeeds;
+    Input.PrescribedSpeedRadS = StepCommand.PrescribedSpeedRadS;
     const double U = StepBody.VelocityMS.X, V = StepBody.VelocityMS.Y, W = StepBody.VelocityMS.Z;
     const double P = StepBody.AngularVelocityRadS.X, Q = StepBody.AngularVelocityRadS.Y, R = StepBody.AngularVelocityRadS.Z;
     const double SinPitch = std::sin(StepBody.PitchRad), CosPitch = std::cos(StepBody.PitchRad); // once for the four wheels
@@ -88,13 +102,13 @@ void FAcresVehicleRuntime::Begin(const FVehicleBodyState& InBody, const FVehicle
         Steer[I] = IsFrontWheel(I) ? StepCommand.SteerRad : 0.0;
         const double Heading = StepBody.YawRad + Steer[I];
         // The contact's plan position: the wheel's offset turned by the yaw (pitch and roll move it by a few cm).
-        ContactPoints[I] = {StepBody.XM + Xi * Cy - Yi * Sy, StepBody.YM + Xi * Sy + Yi * Cy};
+        Contacts[I] = {StepBody.XM + Xi * Cy - Yi * Sy, StepBody.YM + Xi * Sy + Yi * Cy};
         // The contact point's velocity in the body frame, v + omega x r with r = (x_i, y_i, -(h_cg + heave)), then in
         // the wheel frame of the spec (v_x along the wheel, v_y to its right).
         const double Vcx = U - R * Yi - Q * ContactBelowCgM, Vcy = V + R * Xi + P * ContactBelowCgM;
-        const FSinCos& SteerTrig = SteerMemo[I].Of(Steer[I]);
+        const FSinCos& SteerTrig = Scratch->SteerMemo[I].Of(Steer[I]);
         const double Cs = SteerTrig.Cos, Ss = SteerTrig.Sin;
-        FWheelKinematics& K = In.Motion[I];
+        FWheelKinematics& K = Input.Motion[I];
         K.VxMS = Vcx * Cs + Vcy * Ss;
         K.VyMS = -(-Vcx * Ss + Vcy * Cs);
         // The spring's compression: the static one, less the heave, plus the pitch (nose down presses the fronts) and
@@ -102,20 +116,20 @@ void FAcresVehicleRuntime::Begin(const FVehicleBodyState& InBody, const FVehicle
         // mount's vertical velocity w + (omega x r)_z.
         K.CompressionM = StaticCompression[I] - StepBody.HeaveM + Xi * SinPitch - Yi * SinRoll + StepBody.GroundRiseM[I];
         K.CompressionRateMS = -(W - Xi * Q * CosPitch + Yi * P * CosRoll);
-        const FPoint2 Read = RutReadPoint(ContactPoints[I].X, ContactPoints[I].Y, ReadMemo[I].Of(Heading),
-                                          WheelFootprint(Last.Prepared[I], 0.0));
+        const FPoint2 Read = RutReadPoint(Contacts[I].X, Contacts[I].Y, Scratch->ReadMemo[I].Of(Heading),
+                                          WheelFootprint(Output.Prepared[I], 0.0));
         if (Source)
-            Source->SampleWheel(I, ContactPoints[I], Read, LastGround[I]);
-        else if (StepPath == EStepPath::Reference)
-            LastGround[I] = GroundUnderWheel(Context, ContactPoints[I].X, ContactPoints[I].Y, Read.X, Read.Y,
-                                             SharedConfig.MaxSinkageM()); // afresh: no reuse of the soil state
+            Source->SampleWheel(I, Contacts[I], Read, Grounds[I]);
+        else if (Path == EStepPath::Reference)
+            Grounds[I] = GroundUnderWheel(Context, Contacts[I].X, Contacts[I].Y, Read.X, Read.Y,
+                                          SharedConfig.MaxSinkageM()); // afresh: no reuse of the soil state
         else
-            UpdateGroundUnderWheel(Context, ContactPoints[I].X, ContactPoints[I].Y, Read.X, Read.Y,
-                                   SharedConfig.MaxSinkageM(), SoilInputs[I], LastGround[I]);
-        In.Ground[I] = &LastGround[I].Sample;
+            UpdateGroundUnderWheel(Context, Contacts[I].X, Contacts[I].Y, Read.X, Read.Y,
+                                   SharedConfig.MaxSinkageM(), Scratch->SoilInputs[I], Grounds[I]);
+        Input.Ground[I] = &Grounds[I].Sample;
     }
     for (int I = 0; I < WheelCount; ++I)
-        BeforeShear[I] = Wheels.States[I].ShearDisplacementM;
+        BeforeShear[I] = VehicleWheels.States[I].ShearDisplacementM;
 }
 
 void FAcresVehicleRuntime::Finish()
@@ -129,33 +143,33 @@ void FAcresVehicleRuntime::Finish()
     double DragX = 0.0;
     for (int I = 0; I < WheelCount; ++I)
     {
-        const FSinCos& SteerTrig = SteerMemo[I].Of(Steer[I]);
+        const FSinCos& SteerTrig = Scratch->SteerMemo[I].Of(Steer[I]);
         const double Cs = SteerTrig.Cos, Ss = SteerTrig.Sin;
-        const double Long = Last.Forces[I].LongitudinalForceN, Left = -Last.Forces[I].LateralForceN;
+        const double Long = Output.Forces[I].LongitudinalForceN, Left = -Output.Forces[I].LateralForceN;
         Fx[I] = Long * Cs - Left * Ss;
         Fy[I] = Long * Ss + Left * Cs;
         // Spec, "Standing Water": F_w acts on the wheel, the whole vector (issue 17: its lateral part and its moment).
-        const FVec2 Drag = Last.Prepared[I].WaterDragN;
+        const FVec2 Drag = Output.Prepared[I].WaterDragN;
         const double DragLeft = -Drag.Y;
         Applied[I].WaterDragN = {Drag.X * Cs - DragLeft * Ss, Drag.X * Ss + DragLeft * Cs, 0.0};
         DragX += Applied[I].WaterDragN.X;
     }
     // The standstill hold (AcresVehicleModel.h): the tyre forces along the chassis that stop it in this step.
-    bLastHeld = false;
-    if (!In.bPrescribedSpeeds && In.Controls.Brake > 0.0)
+    bHeldLastStep = false;
+    if (!Input.bPrescribedSpeeds && Input.Controls.Brake > 0.0)
     {
-        const FStandstillHold Hold = StandstillHold(Last.Prepared, Wheels.States, StepBody.VelocityMS.X,
+        const FStandstillHold Hold = StandstillHold(Output.Prepared, VehicleWheels.States, StepBody.VelocityMS.X,
                                                     DragX + StepCommand.ExternalForwardN, Vp.MassKg, Dt);
         if (Hold.bHeld)
         {
-            bLastHeld = true;
+            bHeldLastStep = true;
             for (int I = 0; I < WheelCount; ++I)
             {
                 Fx[I] = Hold.LongitudinalForceN[I];
-                Wheels.States[I].ShearDisplacementM = BeforeShear[I]; // the contact does not slide
-                Last.Forces[I].LongitudinalForceN = Fx[I];
-                Last.Forces[I].ShearForceN = Fx[I];
-                Last.Forces[I].EffectiveResistanceN = 0.0;
+                VehicleWheels.States[I].ShearDisplacementM = BeforeShear[I]; // the contact does not slide
+                Output.Forces[I].LongitudinalForceN = Fx[I];
+                Output.Forces[I].ShearForceN = Fx[I];
+                Output.Forces[I].EffectiveResistanceN = 0.0;
             }
         }
     }
@@ -165,7 +179,7 @@ void FAcresVehicleRuntime::Finish()
     double PitchUp = 0.0; // sum x_i N + h_i F_x, the nose-up moment
     for (int I = 0; I < WheelCount; ++I)
     {
-        const FPreparedWheel& P = Last.Prepared[I];
+        const FPreparedWheel& P = Output.Prepared[I];
         const double Xi = Vp.WheelForwardOfCgM(I), Yi = Vp.WheelLeftOfCgM(I);
         const double Hi = Vp.CgHeightM + StepBody.HeaveM + P.WheelDepthM - StepBody.GroundRiseM[I];
         FWheelAppliedForce& A = Applied[I];
@@ -179,23 +193,23 @@ void FAcresVehicleRuntime::Finish()
         PitchUp += Xi * A.ForceN.Z + Hi * A.ForceN.X;
     }
     Sum.MomentNm.Y = -PitchUp;
-    Resultant = Sum;
+    BodyResultant = Sum;
 
     // The ruts: into the farm on the mapped surface, else into the vehicle's own map.
     for (int I = 0; I < WheelCount; ++I)
     {
-        const FPreparedWheel& P = Last.Prepared[I];
-        if (!P.bContact || P.Model == EGroundModel::Hard || !LastGround[I].bReadsRuts)
+        const FPreparedWheel& P = Output.Prepared[I];
+        if (!P.bContact || P.Model == EGroundModel::Hard || !Grounds[I].bReadsRuts)
             continue;
-        const FFootprint F = WheelFootprint(P, Dt * In.Motion[I].VxMS);
-        const FSinCos& Heading = PressMemo[I].Of(StepBody.YawRad + Steer[I]);
-        const double Width = Wheels.Params[I].Tyre.WidthM;
-        FRutMap& Ruts = Farm ? Farm->Ruts() : OwnRuts;
-        if (StepPath == EStepPath::Reference) // every press walked, no cursor
-            Ruts.PressFootprint(ContactPoints[I].X, ContactPoints[I].Y, Heading, F.BackM, F.AheadM, Width, P.WheelDepthM);
+        const FFootprint F = WheelFootprint(P, Dt * Input.Motion[I].VxMS);
+        const FSinCos& Heading = Scratch->PressMemo[I].Of(StepBody.YawRad + Steer[I]);
+        const double Width = VehicleWheels.Params[I].Tyre.WidthM;
+        FRutMap& Ruts = Farm ? Farm->Ruts() : VehicleRuts;
+        if (Path == EStepPath::Reference) // every press walked, no cursor
+            Ruts.PressFootprint(Contacts[I].X, Contacts[I].Y, Heading, F.BackM, F.AheadM, Width, P.WheelDepthM);
         else
-            Pressers[I].Press(Ruts, ContactPoints[I].X, ContactPoints[I].Y, Heading, F.BackM, F.AheadM, Width,
-                              P.WheelDepthM);
+            Scratch->Pressers[I].Press(Ruts, Contacts[I].X, Contacts[I].Y, Heading, F.BackM, F.AheadM, Width,
+                                       P.WheelDepthM);
     }
     // The farm's water model, when this vehicle owns the farm.
     FarmClock += Dt;
@@ -215,11 +229,11 @@ void FAcresVehicleRuntime::PublishSnapshot()
     FVehicleSnapshot S;
     S.Step = StepCount;
     S.TimeS = ClockS;
-    S.ContactPoints = ContactPoints;
+    S.ContactPoints = Contacts;
     for (int I = 0; I < WheelCount; ++I)
     {
         S.DebugLines[I] = DebugLine(I);
-        S.LogRows[I] = SessionLogRowOf(I, ClockS, LastGround[I], Last, ContactPoints[I], StepBody.VelocityMS.X);
+        S.LogRows[I] = SessionLogRowOf(I, ClockS, Grounds[I], Output, Contacts[I], StepBody.VelocityMS.X);
         S.LogRows[I].RollRad = StepBody.RollRad;
         S.LogRows[I].PitchRad = StepBody.PitchRad;
     }
@@ -243,10 +257,10 @@ FWorldForce FAcresVehicleRuntime::WorldForce(int I) const
 
 bool FAcresVehicleRuntime::WheelsHeldByBrakes() const
 {
-    if (!(In.Controls.Brake > 0.0))
+    if (!(Input.Controls.Brake > 0.0))
         return false;
     for (int I = 0; I < WheelCount; ++I)
-        if (Last.Prepared[I].bContact && Wheels.States[I].SpeedRadS != 0.0)
+        if (Output.Prepared[I].bContact && VehicleWheels.States[I].SpeedRadS != 0.0)
             return false;
     return true;
 }
@@ -260,8 +274,8 @@ bool FAcresVehicleRuntime::AtRest(double ForwardMS, double LeftMS) const
 std::string FAcresVehicleRuntime::DebugLine(int I) const
 {
     static constexpr const char* Names[WheelCount] = {"FL", "FR", "RL", "RR"};
-    const FWheelGround& G = LastGround[I];
-    const FPreparedWheel& P = Last.Prepared[I];
+    const FWheelGround& G = Grounds[I];
+    const FPreparedWheel& P = Output.Prepared[I];
     const char* Surface = G.Surface.Template ? G.Surface.Template->Name.c_str() : "stand";
     const char* Class = G.Class ? G.Class->Id
                                 : (G.Sample.Model == EGroundModel::LegacySoil ? "legacy" : "-");
@@ -269,7 +283,7 @@ std::string FAcresVehicleRuntime::DebugLine(int I) const
     char Line[200];
     std::snprintf(Line, sizeof Line, "%s %s%s  class %s  theta %.3f  CI %.2f MPa  sinkage %.2f cm  slip %.3f",
                   Names[I], Surface, G.Surface.bMapped && G.Surface.Template ? " (mapped)" : "", Class,
-                  G.Sample.Theta, ConeIndexMPa, 100.0 * P.WheelDepthM, Last.Forces[I].SlipValue);
+                  G.Sample.Theta, ConeIndexMPa, 100.0 * P.WheelDepthM, Output.Forces[I].SlipValue);
     return Line;
 }
 

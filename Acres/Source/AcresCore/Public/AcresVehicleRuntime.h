@@ -23,6 +23,7 @@
 #include "AcresWheelGround.h"
 
 #include <array>
+#include <memory>
 #include <string>
 
 namespace Acres
@@ -106,42 +107,84 @@ public:
     FAcresVehicleRuntime(const FVehicleConfig& Config, IWheelGroundSource& Source);
     FAcresVehicleRuntime(const FAcresVehicleRuntime&) = delete; // the ground context points into this object
     FAcresVehicleRuntime& operator=(const FAcresVehicleRuntime&) = delete;
+    ~FAcresVehicleRuntime();
 
+    // The step.
     /// The whole step of one vehicle: Begin, StepWheels, Finish.
     void StepVehicle(const FVehicleBodyState& Body, const FVehicleStepCommand& Command);
     /// The step in three parts, so that a fleet can step the wheels of many vehicles in one StepWheelsBatch.
     void Begin(const FVehicleBodyState& Body, const FVehicleStepCommand& Command);
-    FWheelBatchItem BatchItem() { return {&SharedConfig.Vehicle, &Wheels, &In, &Last}; }
-    void StepWheelsAlone() { StepWheels(StepPath, SharedConfig.Vehicle, Wheels, In, Last); }
+    FWheelBatchItem BatchItem() { return {&SharedConfig.Vehicle, &VehicleWheels, &Input, &Output}; }
+    void StepWheelsAlone() { StepWheels(Path, SharedConfig.Vehicle, VehicleWheels, Input, Output); }
     void Finish();
+    /// The fast step (StepWheels, UpdateGroundUnderWheel with the wheel's scratch, the rut hints and press memos),
+    /// or the reference (StepWheelsReference, GroundUnderWheel afresh, plain presses): the same bits
+    /// (terramechanics drive --step).
+    EStepPath StepPath() const { return Path; }
+    void SetStepPath(EStepPath InPath) { Path = InPath; }
 
+    // The writes a host or a stand makes between steps.
+    /// Wheel I spins at SpeedRadS [rad/s] (a stand or a test releasing the vehicle at speed).
+    void SetWheelSpeed(int I, double SpeedRadS) { VehicleWheels.States[I].SpeedRadS = SpeedRadS; }
+    /// Wheel I's slip lag (the stand starting at the static sinkage of its set slip).
+    void SetWheelSlipLag(int I, double SlipLag) { VehicleWheels.States[I].SlipLag = SlipLag; }
+    /// Presses a footprint into the vehicle's own rut map (FRutMap::PressFootprint: the stand's ruts of earlier
+    /// passes).
+    void PressOwnRuts(double XM, double YM, double HeadingRad, double BackM, double AheadM, double WidthM,
+                      double WheelDepthM)
+    {
+        VehicleRuts.PressFootprint(XM, YM, HeadingRad, BackM, AheadM, WidthM, WheelDepthM);
+    }
+    /// Clears the vehicle's own rut map (a reset of the game without a farm).
+    void ResetOwnRuts() { VehicleRuts.Clear(); }
+
+    // The ground.
     /// Asks the cache for the ground the next Begin reads (PrefetchGroundUnderWheel): a hint, no result changes.
     void PrefetchGround() const;
-    /// After Finish: the force of wheel I and its point in the world frame (the pose of Begin).
-    FWorldForce WorldForce(int I) const;
-    /// After Finish: the brake holds every wheel in contact at zero speed. With the chassis slower than
-    /// StandstillHoldSpeedMS the body is at rest (the host and the pawn then zero its velocity).
-    bool WheelsHeldByBrakes() const;
-    /// After Finish: the body moving at ForwardMS, LeftMS [m/s] (body frame) is at rest: both below
-    /// StandstillHoldSpeedMS and the wheels held by the brakes. The host and the pawn then zero its velocity.
-    bool AtRest(double ForwardMS, double LeftMS) const;
-    /// After Finish: the debug line of wheel I (the pawn's on-screen line): surface, soil class, theta, cone index,
-    /// sinkage, slip.
-    std::string DebugLine(int I) const;
-    /// The channel that Finish publishes each step's snapshot into (the engine's game thread reads it; the thread
-    /// rule: AcresVehicleSnapshot.h). nullptr (the default): no snapshot, no cost. Channel must outlive the runtime.
-    void AttachSnapshot(FVehicleSnapshotChannel* Channel) { SnapshotChannel = Channel; }
-    /// [s] the simulated time: the sum of the steps' DtS.
-    double TimeS() const { return ClockS; }
-    /// Clears the vehicle's own rut map (a reset of the game without a farm).
-    void ResetOwnRuts() { OwnRuts.Clear(); }
-    const FVehicleConfig& VehicleConfig() const { return SharedConfig; }
-    FAcresFarmRuntime* FarmRuntime() const { return Farm; }
     /// The surface choice (keys 0 .. 6) of the map's ground context.
     void SetSurfaceChoice(const FSurfaceChoice& Choice) { Context.Choice = Choice; }
     /// The ground context of the map (its surface source, soil selection, farm, rut map, surface choice).
     const FGroundContext& GroundContext() const { return Context; }
+    /// After Begin: the ground under wheel I.
+    const FWheelGround& Ground(int I) const { return Grounds[I]; }
+    /// After Begin: [m] the world plan position of wheel I's contact.
+    const FPoint2& ContactPoint(int I) const { return Contacts[I]; }
+    /// The vehicle's own rut map (its ruts without a farm).
+    const FRutMap& OwnRuts() const { return VehicleRuts; }
 
+    // The results (read them after Finish).
+    /// The wheels: parameters, states, driveline.
+    const FVehicleWheels& Wheels() const { return VehicleWheels; }
+    /// The wheel step's input (after Begin: controls, kinematics, ground) and output (prepared wheels, forces).
+    const FWheelStepInput& StepInput() const { return Input; }
+    const FWheelStepOutput& StepOutput() const { return Output; }
+    /// What wheel I puts on the body, in the body frame.
+    const FWheelAppliedForce& AppliedForce(int I) const { return Applied[I]; }
+    /// The sum of the wheels' forces and their moment about the centre of gravity.
+    const FBodyResultant& Resultant() const { return BodyResultant; }
+    /// The standstill hold acted in the last step.
+    bool WasHeldLastStep() const { return bHeldLastStep; }
+    /// The force of wheel I and its point in the world frame (the pose of Begin).
+    FWorldForce WorldForce(int I) const;
+    /// The brake holds every wheel in contact at zero speed. With the chassis slower than StandstillHoldSpeedMS the
+    /// body is at rest (the host and the pawn then zero its velocity).
+    bool WheelsHeldByBrakes() const;
+    /// The body moving at ForwardMS, LeftMS [m/s] (body frame) is at rest: both below StandstillHoldSpeedMS and the
+    /// wheels held by the brakes. The host and the pawn then zero its velocity.
+    bool AtRest(double ForwardMS, double LeftMS) const;
+    /// The debug line of wheel I (the pawn's on-screen line): surface, soil class, theta, cone index, sinkage, slip.
+    std::string DebugLine(int I) const;
+    /// [s] the simulated time: the sum of the steps' DtS.
+    double TimeS() const { return ClockS; }
+    const FVehicleConfig& VehicleConfig() const { return SharedConfig; }
+    FAcresFarmRuntime* FarmRuntime() const { return Farm; }
+
+    // The snapshot.
+    /// The channel that Finish publishes each step's snapshot into (the engine's game thread reads it; the thread
+    /// rule: AcresVehicleSnapshot.h). nullptr (the default): no snapshot, no cost. Channel must outlive the runtime.
+    void AttachSnapshot(FVehicleSnapshotChannel* Channel) { SnapshotChannel = Channel; }
+
+    // The hashes.
     /// The wheels' states (speed, shear displacement, slip lag, lateral force) folded into Seed (FNV-1a of the
     /// doubles): the part of the state the hosts' per-step hashes carry (the Determinism goldens).
     uint64_t WheelStatesHash(uint64_t Seed = FnvOffsetBasis) const;
@@ -152,45 +195,38 @@ public:
     /// The same with the farm's state when this runtime advances the farm (it owns it; a shared farm's owner hashes it).
     uint64_t StateHash(uint64_t Seed = FnvOffsetBasis) const { return StateHash(Seed, RuntimeOptions.bAdvanceFarm); }
 
-    // The step's results (read them after Finish).
-    FVehicleWheels Wheels;
-    FWheelStepInput In;
-    FWheelStepOutput Last;
-    std::array<FWheelGround, WheelCount> LastGround;
-    std::array<FPoint2, WheelCount> ContactPoints;      ///< [m] world plan position of each contact
-    std::array<FWheelAppliedForce, WheelCount> Applied;
-    FBodyResultant Resultant;
-    bool bLastHeld = false;                             ///< the standstill hold acted in the last step
-    FRutMap OwnRuts;
-    // Per-wheel scratch of the ground look-ups and the rut presses (hints and memos: no result depends on them).
-    /// The fast step (StepWheels, UpdateGroundUnderWheel with the wheel's scratch, the rut hints and press memos),
-    /// or the reference (StepWheelsReference, GroundUnderWheel afresh, plain presses): the same bits
-    /// (terramechanics drive --step).
-    EStepPath StepPath = EStepPath::Fast;
-    std::array<FSoilInputs, WheelCount> SoilInputs;
-    std::array<FRutPresser, WheelCount> Pressers; ///< each wheel's rut press cursor (the fast step)
-
 private:
     void Init();
+    void PublishSnapshot();
     const FVehicleConfig& SharedConfig;
     FAcresFarmRuntime* Farm = nullptr;
     IWheelGroundSource* Source = nullptr;
     FRuntimeOptions RuntimeOptions;
     FGroundContext Context;
+    EStepPath Path = EStepPath::Fast;
+    FVehicleSnapshotChannel* SnapshotChannel = nullptr;
+    // The state and the last step's results.
+    FVehicleWheels VehicleWheels;
+    FWheelStepInput Input;
+    FWheelStepOutput Output;
+    std::array<FWheelGround, WheelCount> Grounds;       ///< updated in place by the fast step (UpdateGroundUnderWheel)
+    std::array<FPoint2, WheelCount> Contacts;
+    std::array<FWheelAppliedForce, WheelCount> Applied;
+    FBodyResultant BodyResultant;
+    bool bHeldLastStep = false;
+    FRutMap VehicleRuts;
     FVehicleBodyState StepBody;         ///< of the last Begin
     FVehicleStepCommand StepCommand;
+    std::array<double, WheelCount> Steer{};
+    std::array<double, WheelCount> BeforeShear{};
     double StaticCompression[WheelCount] = {};
     double FarmClock = 0.0;
     double ClockS = 0.0;
     uint64_t StepCount = 0;
-    FVehicleSnapshotChannel* SnapshotChannel = nullptr;
-    void PublishSnapshot();
-    std::array<double, WheelCount> Steer{};
-    std::array<double, WheelCount> BeforeShear{};
-    // cos and sin of the yaw, the steering and the heading where the rut is read and pressed: computed again only
-    // when the angle changes (driving straight, never).
-    FSinCosMemo YawMemo;
-    std::array<FSinCosMemo, WheelCount> SteerMemo, ReadMemo, PressMemo;
+    // The ground look-ups' and rut presses' hints and the trig memos (AcresVehicleRuntime.cpp): no result depends on
+    // them, so they stay out of this header.
+    struct FRuntimeScratch;
+    std::unique_ptr<FRuntimeScratch> Scratch;
 };
 
 /// The body state of an engine's rigid body, all in core units and the core's world frame: the centre of gravity CgM,

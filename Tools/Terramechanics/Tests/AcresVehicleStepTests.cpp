@@ -216,9 +216,8 @@ TEST(VehicleStep, KnownFlexibleModeIsTyreSinkage)
             for (const auto Field : Fields)
                 ASSERT_EQ(std::memcmp(&(A.*Field), &(B.*Field), sizeof(double)), 0) << I << " " << N;
             const bool bSkipped = N > Star;
-            ASSERT_TRUE(A.bRigidComputed) << I;
-            ASSERT_EQ(B.bRigidComputed, !bSkipped) << I;
             ASSERT_EQ(B.RigidSinkageM, bSkipped ? 0.0 : A.RigidSinkageM) << I;
+            ASSERT_EQ(B.RigidPressurePa, bSkipped ? 0.0 : A.RigidPressurePa) << I;
             ASSERT_GT(A.RigidPressurePa, bSkipped ? W.Tyre.GroundPressurePa() : 0.0) << I; // flexible there, indeed
             Skipped += N == Random && bSkipped;
             Computed += N == Random && !bSkipped;

@@ -1,5 +1,6 @@
 // AcresSoilModel.cpp: the soil library table and SoilStateAt. See AcresSoilModel.h for the references.
 #include "AcresSoilModel.h"
+#include "AcresSoilModelFast.h"
 
 #include "AcresSimModel.h"
 #include "AcresUnits.h"
@@ -632,7 +633,6 @@ FTyreSinkage FlexibleTyreSinkage(const FTyreParams& Tyre, double LoadN, double S
     FTyreSinkage Z;
     if (!(LoadN > 0.0) || !std::isfinite(LoadN))
         return Z;
-    Z.bRigidComputed = false;
     FlexibleMode(Tyre, LoadN, SlipLag, SinkageLimitM(MaxSinkageM), FlatSinkageM, Z);
     return Z;
 }
@@ -729,7 +729,6 @@ void TyreContactAtSinkage(const FSoilState& Soil, const FTyreParams& Tyre, doubl
     C.LoadN = N;
     C.BekkerKPaM = K;
     C.Mode = Z.Mode;
-    C.bRigidComputed = Z.bRigidComputed;
     C.RigidSinkageM = Z.RigidSinkageM;
     C.RigidPressurePa = Z.RigidPressurePa;
     C.SinkageM = Z.SinkageM;

@@ -1,5 +1,6 @@
 // AcresVehicleModel.cpp: tyre force laws and the wheels of a vehicle. See AcresVehicleModel.h.
 #include "AcresVehicleModel.h"
+#include "AcresVehicleModelFast.h"
 
 #include "AcresSimModel.h"
 #include "AcresSoilModel.h"

@@ -3,6 +3,8 @@
 // and the model fuzzer check them against the plain laws (WheelLoadBisection, TyreSinkage) bit for bit.
 #pragma once
 
+#include "AcresSoilModelFast.h"
+#include "AcresVehicleModelFast.h"
 #include "AcresVehicleStep.h"
 
 #include <span>

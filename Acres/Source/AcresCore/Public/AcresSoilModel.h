@@ -269,7 +269,6 @@ enum class ETyreMode : int
 struct FTyreContact
 {
     ETyreMode Mode = ETyreMode::None;
-    bool bRigidComputed = true;         ///< false: the mode was known (FlexibleTyreSinkage), z_0 and p_gcr are left 0
     double LoadN = 0;                   ///< [N] N
     double BekkerKPaM = 0;              ///< [Pa/m^n] k = k_c / b + k_phi
     double RigidSinkageM = 0;           ///< [m] z_0 (Bekker)
@@ -303,7 +302,6 @@ struct FTyreContact
 struct FTyreSinkage
 {
     ETyreMode Mode = ETyreMode::None;
-    bool bRigidComputed = true; ///< false: FlexibleTyreSinkage (the mode was known), z_0 and p_gcr are left 0
     double RigidSinkageM = 0;   ///< [m] z_0
     double RigidPressurePa = 0; ///< [Pa] p_gcr
     double SinkageM = 0;        ///< [m] z
@@ -342,13 +340,6 @@ double LyaskoSlipSinkageM(double SinkageM, double SlipLag);
 /// mode, z, l_f and delta, z_s = min(z, z_max), z_j = min(Lyasko(z), z_max). A load of zero or less: Mode None.
 FTyreSinkage TyreSinkage(const FSoilState& Soil, const FTyreParams& Tyre, double LoadN, double SlipLag,
                          double MaxSinkageM);
-/// The same in the flexible mode, for a caller that knows the mode from the load (LoadN above
-/// FlexibleThresholdLoadN, with a margin beyond its rounding) and holds z_f = FlexibleSinkageM(p_g, k, n): the same
-/// expressions, so the same bits as TyreSinkage there, without z_0 and p_gcr (left 0, bRigidComputed false), which
-/// decide nothing above N* (test VehicleStep.KnownFlexibleModeIsTyreSinkage).
-FTyreSinkage FlexibleTyreSinkage(const FTyreParams& Tyre, double LoadN, double SlipLag, double MaxSinkageM,
-                                 double FlatSinkageM);
-
 /// The contact of the spec: the rear half of the flat part plus the front arc up to the soil surface.
 struct FContactGeometry
 {
@@ -384,9 +375,9 @@ double InterfaceShare(double LugAreaRatio, double LugEmbedding, double Undrained
 /// Shear capacity H = H_soil - eta_i max(0, H_soil - H_int) [N] (spec, "Shear Capacity").
 double ShearCapacityN(double SoilCapacityN, double InterfaceCapacityN, double InterfaceShare);
 
-/// The contact of a tyre at a sinkage already found (TyreSinkage or FlexibleTyreSinkage at this load): the contact
-/// geometry, R_c, R_b, the lugs and the shear capacity, written into Out (every field; a load of zero or less gives
-/// Mode None and no force). TyreOnSoil is TyreSinkage followed by this.
+/// The contact of a tyre at a sinkage already found (TyreSinkage at this load, or the fast step's equal one): the
+/// contact geometry, R_c, R_b, the lugs and the shear capacity, written into Out (every field; a load of zero or less
+/// gives Mode None and no force). TyreOnSoil is TyreSinkage followed by this.
 void TyreContactAtSinkage(const FSoilState& Soil, const FTyreParams& Tyre, double LoadN, double RutDepthM,
                           const FTyreSinkage& Sinkage, FTyreContact& Out);
 

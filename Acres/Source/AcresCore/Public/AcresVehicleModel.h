@@ -262,12 +262,6 @@ FPreparedWheel PrepareWheel(const FWheelParams& Wheel, const FGroundSample& Grou
 /// PrepareWheel after its bisection: the contact, the lateral force and the friction circle at the load N.
 FPreparedWheel PrepareWheelWithLoad(const FWheelParams& Wheel, const FGroundSample& Ground,
                                     const FWheelKinematics& Motion, FWheelState& State, double DtS, double LoadN);
-/// The same at a soil sinkage already found at this load (TyreSinkage at LoadN and State.SlipLag, or
-/// FlexibleTyreSinkage where the mode is known; used only on the soil library), written in place: the fast step's
-/// form, without a copy of the prepared wheel.
-void PrepareWheelAtSinkage(const FWheelParams& Wheel, const FGroundSample& Ground, const FWheelKinematics& Motion,
-                           FWheelState& State, double DtS, double LoadN, const FTyreSinkage& Sinkage,
-                           FPreparedWheel& Out);
 /// The Polaris calls the same function with the wheel parameters of polaris.json (spec, "Shared Use by the Polaris").
 FPreparedWheel PrepareUtvWheel(const FWheelParams& Wheel, const FGroundSample& Ground, const FWheelKinematics& Motion,
                                FWheelState& State, double DtS);
@@ -281,22 +275,6 @@ double ShearForceAtSpeed(const FPreparedWheel& Wheel, const FWheelState& State, 
 /// The same with its slope dF_s/dw, from ShearDisplacementAndSlope (or SlipAndSlope) and TyreForceAndSlope.
 FValueSlope ShearForceAndSlope(const FPreparedWheel& Wheel, const FWheelState& State, double SpeedRadS, double DtS,
                                double* ShearDisplacementOut = nullptr);
-
-/// What the driveline solve found for each wheel at the speed it returned: F_s and j+ of its last trial there
-/// (bKnown false where the last trial was at another speed, or none was made). An output of one solve for its own
-/// prepared wheels, states and step, which SettleWheels of the same step may take instead of a fifth evaluation: the
-/// same inputs, so the same bits (test VehicleModel.SettleWithTheSolvesShearIsSettle).
-struct FSolvedShear
-{
-    struct FWheel
-    {
-        bool bKnown = false;
-        double SpeedRadS = 0.0;         ///< [rad/s] the trial speed
-        double ForceN = 0.0;            ///< [N] F_s at it
-        double ShearDisplacementM = 0.0;///< [m] j+ at it
-    };
-    std::array<FWheel, 4> Wheels{}; ///< FL, FR, RL, RR
-};
 
 /// The end-of-step speed of a wheel driven by an axle torque, with a Coulomb brake of capacity BrakeTorqueNm:
 /// exactly 0 when the brake can hold it [rad/s].
@@ -371,18 +349,11 @@ inline bool IsFrontWheel(int Index) { return Index < 2; }
 void SolveDriveline(const FDrivelineParameters& Params, const FDriveControls& Controls,
                     std::span<const FPreparedWheel, WheelCount> Wheels, std::span<FWheelState, WheelCount> States,
                     FDrivelineState& Driveline, double DtS);
-/// The same, also handing back the shear force of each wheel's last trial (FSolvedShear; the same speeds).
-void SolveDriveline(const FDrivelineParameters& Params, const FDriveControls& Controls,
-                    std::span<const FPreparedWheel, WheelCount> Wheels, std::span<FWheelState, WheelCount> States,
-                    FDrivelineState& Driveline, double DtS, FSolvedShear& Solved);
 /// The Polaris: constant-power CVT-style drive limited by the low ratio and the top speed, hydraulic brakes
 /// (line pressure times a torque gain per wheel), all-wheel drive without lead.
 void SolveUtvDriveline(const FDrivelineParameters& Params, const FDriveControls& Controls,
                        std::span<const FPreparedWheel, WheelCount> Wheels, std::span<FWheelState, WheelCount> States,
                        FDrivelineState& Driveline, double DtS);
-void SolveUtvDriveline(const FDrivelineParameters& Params, const FDriveControls& Controls,
-                       std::span<const FPreparedWheel, WheelCount> Wheels, std::span<FWheelState, WheelCount> States,
-                       FDrivelineState& Driveline, double DtS, FSolvedShear& Solved);
 
 /// The forces of one wheel after the wheel speeds are known (spec, SettleWheels).
 struct FWheelForces
@@ -399,9 +370,6 @@ struct FWheelForces
 /// Applies the shear displacement step, F_s, R_eff, F_x = F_s - R_eff and the slip lag to each wheel.
 void SettleWheels(std::span<const FPreparedWheel, WheelCount> Wheels, std::span<FWheelState, WheelCount> States,
                   std::span<FWheelForces, WheelCount> Forces, double DtS);
-/// The same, taking F_s and j+ from the driveline solve of this step where it knows them at the solved speed.
-void SettleWheels(std::span<const FPreparedWheel, WheelCount> Wheels, std::span<FWheelState, WheelCount> States,
-                  const FSolvedShear& Solved, std::span<FWheelForces, WheelCount> Forces, double DtS);
 
 // ---- Standstill hold (this project's brake design; the page Maxxum 150 Dynamics is not available) ---------------
 

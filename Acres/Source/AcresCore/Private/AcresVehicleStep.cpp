@@ -44,6 +44,7 @@ FVehicleWheels MakeVehicleWheels(const FVehicleParameters& V)
 
 double StaticCompressionM(const FWheelParams& Wheel) { return Wheel.StaticLoadN / Wheel.Suspension.RateNM; }
 
+FVehicleStepScratch::FVehicleStepScratch() { MakeStored<FVehicleStepCaches>(Bytes); }
 
 void FSinkageCache::Fill(const FSoilState& S, const FTyreParams& T)
 {
@@ -309,7 +310,7 @@ void StepWheels(const FVehicleParameters& Vehicle, FVehicleWheels& Wheels, const
     {
         const FWheelParams& P = Wheels.Params[I];
         FWheelState& S = Wheels.States[I];
-        FSinkageCache& Cache = Wheels.Scratch.Sinkage[I];
+        FSinkageCache& Cache = StepCaches(Wheels.Scratch).Sinkage[I];
         const double N = WheelLoadBisectionFast(P, *In.Ground[I], In.Motion[I], S.SlipLag, Cache);
         PrepareFast(P, *In.Ground[I], In.Motion[I], S, Cache, In.DtS, N, Out.Prepared[I]);
     }
@@ -345,7 +346,7 @@ void StepWheelsBatch(std::span<const FWheelBatchItem> Items)
             Grounds[W] = Items[V].Input->Ground[I];
             Motions[W] = &Items[V].Input->Motion[I];
             SlipLags[W] = Items[V].Wheels->States[I].SlipLag;
-            Caches[W] = &Items[V].Wheels->Scratch.Sinkage[I];
+            Caches[W] = &StepCaches(Items[V].Wheels->Scratch).Sinkage[I];
         }
     WheelLoadBisectionBatch(Params, Grounds, Motions, SlipLags, Caches, Loads);
     // A batch of a few vehicles (the fleet's blocks of 16) is still in the cache from their BeginStep; a long one is
@@ -361,7 +362,8 @@ void StepWheelsBatch(std::span<const FWheelBatchItem> Items)
         }
         for (int I = 0; I < WheelCount; ++I)
             PrepareFast(B.Wheels->Params[I], *B.Input->Ground[I], B.Input->Motion[I], B.Wheels->States[I],
-                        B.Wheels->Scratch.Sinkage[I], B.Input->DtS, Loads[V * WheelCount + I], B.Output->Prepared[I]);
+                        StepCaches(B.Wheels->Scratch).Sinkage[I], B.Input->DtS, Loads[V * WheelCount + I],
+                        B.Output->Prepared[I]);
         FinishStep(*B.Vehicle, *B.Wheels, *B.Input, *B.Output);
     }
 }

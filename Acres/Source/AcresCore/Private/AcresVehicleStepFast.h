@@ -1,16 +1,48 @@
-// AcresVehicleStepFast.h: the fast step's internal kernels, which take the stepper's sinkage cache (the scratch of
+// AcresVehicleStepFast.h: the fast step's caches and internal kernels (the sinkage cache in the stepper's
 // FVehicleStepScratch). Not part of the core's public API: StepWheels and StepWheelsBatch call them, and the tests
 // and the model fuzzer check them against the plain laws (WheelLoadBisection, TyreSinkage) bit for bit.
 #pragma once
 
+#include "AcresFastStorage.h"
 #include "AcresSoilModelFast.h"
 #include "AcresVehicleModelFast.h"
 #include "AcresVehicleStep.h"
 
+#include <array>
+#include <cmath>
 #include <span>
 
 namespace Acres
 {
+/// z_f = FlexibleSinkageM(p_g, k, n) and N* = FlexibleThresholdLoadN (times 1 + 1e-9, a margin far beyond its
+/// rounding) of the soil and the tyre a wheel stood on last, kept while the moduli and the tyre keep their bits:
+/// the fast step's load bisection answers every trial load above N* with the constant flexible depth.
+struct FSinkageCache
+{
+    double Kc = NAN, Kphi = NAN, N = NAN, GroundPressurePa = NAN, WidthM = NAN, RadiusM = NAN; ///< the keys
+    double FlatSinkageM = 0.0;      ///< [m] z_f
+    double ThresholdN = INFINITY;   ///< [N] N* (1 + 1e-9)
+    /// The cache holds this soil's and tyre's values (NaN keys, before the first fill, never match).
+    bool Matches(const FSoilState& S, const FTyreParams& T) const
+    {
+        return Kc == S.BekkerKc && Kphi == S.BekkerKphi && N == S.BekkerN && GroundPressurePa == T.GroundPressurePa() &&
+               WidthM == T.WidthM && RadiusM == T.RadiusM;
+    }
+    /// z_f and N* of this soil and tyre, from the laws.
+    void Fill(const FSoilState& S, const FTyreParams& T);
+};
+
+/// What FVehicleStepScratch's bytes hold.
+struct FVehicleStepCaches
+{
+    std::array<FSinkageCache, WheelCount> Sinkage;
+};
+/// The caches of a vehicle's scratch.
+inline FVehicleStepCaches& StepCaches(FVehicleStepScratch& Scratch)
+{
+    return StoredAs<FVehicleStepCaches>(Scratch.Bytes);
+}
+
 /// The fast step's load bisection: the decisions of WheelLoadBisection, bit for bit, with trial loads above the
 /// cached N* answered by the constant flexible depth (the cache is filled for this soil and tyre first).
 double WheelLoadBisectionFast(const FWheelParams& Wheel, const FGroundSample& Ground, const FWheelKinematics& Motion,

@@ -18,29 +18,13 @@
 
 namespace Acres
 {
-/// z_f = FlexibleSinkageM(p_g, k, n) and N* = FlexibleThresholdLoadN (times 1 + 1e-9, a margin far beyond its
-/// rounding) of the soil and the tyre a wheel stood on last, kept while the moduli and the tyre keep their bits:
-/// the fast step's load bisection answers every trial load above N* with the constant flexible depth.
-struct FSinkageCache
-{
-    double Kc = NAN, Kphi = NAN, N = NAN, GroundPressurePa = NAN, WidthM = NAN, RadiusM = NAN; ///< the keys
-    double FlatSinkageM = 0.0;      ///< [m] z_f
-    double ThresholdN = INFINITY;   ///< [N] N* (1 + 1e-9)
-    /// The cache holds this soil's and tyre's values (NaN keys, before the first fill, never match).
-    bool Matches(const FSoilState& S, const FTyreParams& T) const
-    {
-        return Kc == S.BekkerKc && Kphi == S.BekkerKphi && N == S.BekkerN && GroundPressurePa == T.GroundPressurePa() &&
-               WidthM == T.WidthM && RadiusM == T.RadiusM;
-    }
-    /// z_f and N* of this soil and tyre, from the laws.
-    void Fill(const FSoilState& S, const FTyreParams& T);
-};
-
-/// The fast step's caches of one vehicle: never state (a save, a replay or a hash ignores them, and a fresh scratch
-/// gives the same bits), owned by whoever steps the vehicle.
+/// The fast step's caches of one vehicle (each wheel's flexible-mode sinkage and threshold load): never state (a save,
+/// a replay or a hash ignores them, and a fresh scratch gives the same bits), owned by whoever steps the vehicle. Only
+/// their bytes are here; the core's private AcresVehicleStepFast.h defines what they hold.
 struct FVehicleStepScratch
 {
-    std::array<FSinkageCache, WheelCount> Sinkage;
+    FVehicleStepScratch(); ///< empty caches
+    alignas(8) unsigned char Bytes[WheelCount * 64]; ///< opaque outside the core's fast step
 };
 
 /// The four wheels of one vehicle: parameters from FVehicleParameters (constant after MakeVehicleWheels), their

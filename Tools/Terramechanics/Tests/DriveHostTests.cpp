@@ -5,6 +5,7 @@
 #include "DriveHost.h"
 #include "VehicleBench.h"
 #include "TestSupport.h"
+#include "AcresRutMapFast.h"     // the rut hints and memos, checked against the plain map
 #include "AcresVehicleStepFast.h" // the fast kernels, checked against the laws
 
 #include <bit>
@@ -395,7 +396,7 @@ TEST(Optimisations, GroundUpdateIsAFreshLookUp)
         ASSERT_TRUE(Kept.Rule == ESoilRule::SoilUnit ? Inputs.UnitCell >= 0
                                                      : A.Model == EGroundModel::SoilLibrary || Inputs.UnitCell < 0)
             << Step;
-        const FRutMap::FHint& Hint = Inputs.ContactHint;
+        const FRutMapFastAccess::FHint& Hint = FRutMapFastAccess::Hint(Inputs.ContactRuts);
         if (A.Model == EGroundModel::SoilLibrary)
         {
             ASSERT_EQ(Hint.Read ? Hint.Read->IsTilled(Hint.ReadIndex) : false, Kept.bTilled) << Step;
@@ -420,7 +421,7 @@ TEST(Optimisations, RutHintsChangeNothing)
     // the same map, byte for byte, over a random drive that crosses negative coordinates, with tillage and a Clear.
     FRutMap Hinted, Plain;
     FRutPresser Presser;
-    FRutMap::FHint ReadHint;
+    FRutMapFastAccess::FHint ReadHint;
     std::mt19937_64 Rng(5);
     std::uniform_real_distribution<double> U(0.0, 1.0);
     double X = -6.0, Y = 3.0, Heading = 0.3;
@@ -437,8 +438,8 @@ TEST(Optimisations, RutHintsChangeNothing)
         if (Step == 12000)
             Hinted.Clear(), Plain.Clear();
         const double Rx = X + 2.0 * (U(Rng) - 0.5), Ry = Y + 2.0 * (U(Rng) - 0.5);
-        ASSERT_EQ(Hinted.DepthAt(Rx, Ry, ReadHint), Plain.DepthAt(Rx, Ry)) << Step;
-        const FRutMap::FCellView A = Hinted.CellAt(Rx, Ry, ReadHint), B = Plain.CellAt(Rx, Ry);
+        ASSERT_EQ(FRutMapFastAccess::DepthAt(Hinted, Rx, Ry, ReadHint), Plain.DepthAt(Rx, Ry)) << Step;
+        const FRutMap::FCellView A = FRutMapFastAccess::CellAt(Hinted, Rx, Ry, ReadHint), B = Plain.CellAt(Rx, Ry);
         ASSERT_EQ(A.DepthM, B.DepthM) << Step;
         ASSERT_EQ(A.bTilled, B.bTilled) << Step;
         ASSERT_EQ(A.ChunkVolumeM3, B.ChunkVolumeM3) << Step;
@@ -455,7 +456,7 @@ TEST(Optimisations, RutHintsChangeNothing)
 
 TEST(Optimisations, PressMemoSkipsOnlyPressesThatChangeNothing)
 {
-    // A wheel's press memo (FRutMap::FPressMemo) against the plain walk: the same map, byte for byte, after every
+    // A wheel's press memo (FRutMapFastAccess::FPressMemo) against the plain walk: the same map, byte for byte, after every
     // step of drives along the axes, at 45 degrees, turning, creeping, reversing, on a cell edge, with the depth
     // and the contact's back and front varying, tillage under the wheel and a Clear. The memo must also skip: two in
     // three presses driving along an axis here, a few at 45 degrees (more distinct cell edges), none while turning
@@ -497,7 +498,10 @@ TEST(Optimisations, PressMemoSkipsOnlyPressesThatChangeNothing)
             Presser.Press(Memoed, X, Y, H, Back, Ahead, 0.65, Depth);
             Plain.PressFootprint(X, Y, H, Back, Ahead, 0.65, Depth);
             if (Depth > 0.0)
-                (Presser.LastWalk().XM == X && Presser.LastWalk().YM == Y ? Pressed : Skipped) += 1;
+            {
+                const FRutMapFastAccess::FPressMemo& Last = FRutMapFastAccess::LastWalk(Presser);
+                (Last.XM == X && Last.YM == Y ? Pressed : Skipped) += 1;
+            }
             if (Step % 301 == 300) // tillage under the wheel: the cells the memo vouches for become shallower
                 Memoed.Till(X, Y), Plain.Till(X, Y), Memoed.Till(X - 0.2 * H.Cos, Y - 0.2 * H.Sin),
                     Plain.Till(X - 0.2 * H.Cos, Y - 0.2 * H.Sin);

@@ -1,4 +1,5 @@
 #include "AcresRutMap.h"
+#include "AcresRutMapFast.h"
 
 #include "AcresSimModel.h"
 
@@ -157,49 +158,57 @@ uint64_t FRutMap::NextGeneration()
     return Counter.fetch_add(1, std::memory_order_relaxed);
 }
 
-const FRutMap::FChunk* FRutMap::FindHinted(int64_t CellX, int64_t CellY, int& Index, FHint& Hint) const
+// ---- The fast path: a wheel's chunk hint and press memo (AcresRutMapFast.h) ------------------------------------
+
+FRutCursor::FRutCursor() { MakeStored<FRutMapFastAccess::FHint>(Bytes); }
+FRutPresser::FRutPresser() { MakeStored<FRutMapFastAccess::FPresser>(Bytes); }
+
+const FRutMap::FChunk* FRutMapFastAccess::FindHinted(const FRutMap& Map, int64_t CellX, int64_t CellY, int& Index,
+                                                     FHint& Hint)
 {
-    const uint64_t Key = ChunkKey(CellX >> 4, CellY >> 4);
+    const uint64_t Key = FRutMap::ChunkKey(CellX >> 4, CellY >> 4);
     Index = static_cast<int>(((CellY & 15) << 4) | (CellX & 15));
-    const FChunk* C = HintedChunk(&Hint, Key);
+    const FChunk* C = HintedChunk(Map, &Hint, Key);
     if (!C)
     {
-        const auto It = Chunks.find(Key);
-        if (It == Chunks.end())
+        const auto It = Map.Chunks.find(Key);
+        if (It == Map.Chunks.end())
         {
             Hint.Read = nullptr;
             return nullptr;
         }
         C = &It->second;
-        Hint.Remember(Key, C, Generation);
+        Hint.Remember(Key, C, Map.Generation);
     }
     Hint.Read = C, Hint.ReadIndex = Index;
     return C;
 }
 
-void FRutMap::PrefetchRead(const FHint& Hint) const
+void FRutMapFastAccess::PrefetchRead(const FRutMap& Map, const FHint& Hint)
 {
-    if (!Hint.Read || Hint.Generation != Generation)
+    if (!Hint.Read || Hint.Generation != Map.Generation)
         return;
     PrefetchBytes(&Hint.Read->Depth[Hint.ReadIndex], sizeof(uint16_t));
     PrefetchBytes(&Hint.Read->Tilled[0], sizeof(Hint.Read->Tilled) + sizeof(float));
 }
 
-double FRutMap::DepthAt(double XM, double YM, FHint& Hint) const
+double FRutMapFastAccess::DepthAt(const FRutMap& Map, double XM, double YM, FHint& Hint)
 {
     int Index = 0;
-    const FChunk* C = FindHinted(CellOf(XM), CellOf(YM), Index, Hint);
-    return C ? C->Depth[Index] * DepthUnitM : 0.0;
+    const FChunk* C = FindHinted(Map, FRutMap::CellOf(XM), FRutMap::CellOf(YM), Index, Hint);
+    return C ? C->Depth[Index] * FRutMap::DepthUnitM : 0.0;
 }
 
-FRutMap::FCellView FRutMap::CellAt(double XM, double YM, FHint& Hint) const
+FRutMap::FCellView FRutMapFastAccess::CellAt(const FRutMap& Map, double XM, double YM, FHint& Hint)
 {
     int Index = 0;
-    const FChunk* C = FindHinted(CellOf(XM), CellOf(YM), Index, Hint);
+    const FChunk* C = FindHinted(Map, FRutMap::CellOf(XM), FRutMap::CellOf(YM), Index, Hint);
     if (!C)
         return {};
-    return {C->Depth[Index] * DepthUnitM, C->IsTilled(Index), C->VolumeM3};
+    return {C->Depth[Index] * FRutMap::DepthUnitM, C->IsTilled(Index), C->VolumeM3};
 }
+
+// ---- The plain map ---------------------------------------------------------------------------------------------
 
 FRutMap::FChunk& FRutMap::Get(int64_t CellX, int64_t CellY, int& Index)
 {
@@ -287,13 +296,15 @@ bool FRutMap::IsTilled(double XM, double YM) const
 void FRutMap::PressFootprint(double XM, double YM, double HeadingRad, double BackM, double AheadM, double WidthM,
                              double WheelDepthM)
 {
-    PressFootprintWith(XM, YM, FSinCos::Of(HeadingRad), BackM, AheadM, WidthM, WheelDepthM, nullptr, nullptr);
+    FRutMapFastAccess::PressFootprintWith(*this, XM, YM, FSinCos::Of(HeadingRad), BackM, AheadM, WidthM, WheelDepthM,
+                                          nullptr, nullptr);
 }
 
 void FRutMap::PressFootprint(double XM, double YM, const FSinCos& Heading, double BackM, double AheadM, double WidthM,
                              double WheelDepthM)
 {
-    PressFootprintWith(XM, YM, Heading, BackM, AheadM, WidthM, WheelDepthM, nullptr, nullptr);
+    FRutMapFastAccess::PressFootprintWith(*this, XM, YM, Heading, BackM, AheadM, WidthM, WheelDepthM, nullptr,
+                                          nullptr);
 }
 
 namespace
@@ -301,10 +312,11 @@ namespace
 bool SameBits(double A, double B) { return std::bit_cast<uint64_t>(A) == std::bit_cast<uint64_t>(B); }
 } // namespace
 
-bool FRutMap::PressChangesNothing(double XM, double YM, const FSinCos& Heading, double BackM, double AheadM,
-                                  double WidthM, uint16_t Target, int Along, const FPressMemo& M) const
+bool FRutMapFastAccess::PressChangesNothing(const FRutMap& Map, double XM, double YM, const FSinCos& Heading,
+                                            double BackM, double AheadM, double WidthM, uint16_t Target, int Along,
+                                            const FPressMemo& M)
 {
-    if (!M.bValid || M.Generation != Generation || M.Lowerings != Lowerings || Target > M.Target ||
+    if (!M.bValid || M.Generation != Map.Generation || M.Lowerings != Map.Lowerings || Target > M.Target ||
         !SameBits(M.Cos, Heading.Cos) || !SameBits(M.Sin, Heading.Sin) || !SameBits(M.WidthM, WidthM) ||
         M.Along != Along) // the same width: the same points across
         return false;
@@ -319,8 +331,16 @@ bool FRutMap::PressChangesNothing(double XM, double YM, const FSinCos& Heading, 
     return Dx + Sx < M.UpX && Sx - Dx < M.DownX && Dy + Sy < M.UpY && Sy - Dy < M.DownY;
 }
 
-void FRutMap::PressFootprintWith(double XM, double YM, const FSinCos& Heading, double BackM, double AheadM,
-                                 double WidthM, double WheelDepthM, FHint* Hint, FPressMemo* Memo)
+void FRutPresser::Press(FRutMap& Map, double XM, double YM, const FSinCos& Heading, double BackM, double AheadM,
+                        double WidthM, double WheelDepthM)
+{
+    FRutMapFastAccess::FPresser& P = FRutMapFastAccess::Presser(*this);
+    FRutMapFastAccess::PressFootprintWith(Map, XM, YM, Heading, BackM, AheadM, WidthM, WheelDepthM, &P.Hint, &P.Memo);
+}
+
+void FRutMapFastAccess::PressFootprintWith(FRutMap& Map, double XM, double YM, const FSinCos& Heading, double BackM,
+                                           double AheadM, double WidthM, double WheelDepthM, FHint* Hint,
+                                           FPressMemo* Memo)
 {
     if (!(WheelDepthM > 0.0) || !FootprintInRange(XM, YM, Heading, BackM, AheadM, WidthM))
         return;
@@ -331,26 +351,26 @@ void FRutMap::PressFootprintWith(double XM, double YM, const FSinCos& Heading, d
     if (Target == 0)
         return;
     const int Along = Memo ? FootprintPoints(BackM + AheadM) : 0; // once for the memo's check and its update
-    if (Memo && PressChangesNothing(XM, YM, Heading, BackM, AheadM, WidthM, Target, Along, *Memo))
+    if (Memo && PressChangesNothing(Map, XM, YM, Heading, BackM, AheadM, WidthM, Target, Along, *Memo))
         return; // every cell the walk would visit holds at least the target already
-    static_assert(ChunkCells == 16, "the shifts below assume 16 cells per chunk");
+    static_assert(FRutMap::ChunkCells == 16, "the shifts below assume 16 cells per chunk");
     uint64_t LastKey = ~0ull;
     FChunk* Chunk = nullptr;
     uint16_t Least = UINT16_MAX; // the shallowest cell of the walk, after it (for the memo)
     // A point in the cell of the point before is not visited: already pressed.
     const auto Press = [&](int64_t CellX, int64_t CellY) ACRES_INLINE {
-        const uint64_t Key = ChunkKey(CellX >> 4, CellY >> 4);
+        const uint64_t Key = FRutMap::ChunkKey(CellX >> 4, CellY >> 4);
         const int Index = static_cast<int>(((CellY & 15) << 4) | (CellX & 15));
         if (Key != LastKey)
         {
-            if (const FChunk* Hinted = HintedChunk(Hint, Key))
+            if (const FChunk* Hinted = HintedChunk(Map, Hint, Key))
                 Chunk = const_cast<FChunk*>(Hinted); // the map owns it; the hint only remembers it
             else
             {
-                const auto It = Chunks.find(Key);
-                Chunk = It == Chunks.end() ? nullptr : &It->second;
+                const auto It = Map.Chunks.find(Key);
+                Chunk = It == Map.Chunks.end() ? nullptr : &It->second;
                 if (Chunk && Hint)
-                    Hint->Remember(Key, Chunk, Generation);
+                    Hint->Remember(Key, Chunk, Map.Generation);
             }
             LastKey = Key;
         }
@@ -361,11 +381,11 @@ void FRutMap::PressFootprintWith(double XM, double YM, const FSinCos& Heading, d
         }
         if (!Chunk)
         {
-            Chunk = &Chunks[Key]; // made only when a cell deepens
+            Chunk = &Map.Chunks[Key]; // made only when a cell deepens
             if (Hint)
-                Hint->Remember(Key, Chunk, Generation);
+                Hint->Remember(Key, Chunk, Map.Generation);
         }
-        SetDepth(*Chunk, Index, Target);
+        Map.SetDepth(*Chunk, Index, Target);
         Least = Target;
     };
     if (!Memo)
@@ -376,8 +396,8 @@ void FRutMap::PressFootprintWith(double XM, double YM, const FSinCos& Heading, d
     double Margins[4] = {0.0, 0.0, 0.0, 0.0}; // the scalar walk measures none: a memo without margins skips nothing
     const bool bMargins = ForEachFootprintCell(XM, YM, Heading, BackM, AheadM, WidthM, true, Press, Margins);
     // Every cell the walk visited holds at least Least now. Lowerings is read after the walk: a walk only deepens.
-    *Memo = FPressMemo{bMargins, Least, Along, Generation,
-                       Lowerings, XM, YM, BackM, AheadM, WidthM, Heading.Cos, Heading.Sin,
+    *Memo = FPressMemo{bMargins, Least, Along, Map.Generation,
+                       Map.Lowerings, XM, YM, BackM, AheadM, WidthM, Heading.Cos, Heading.Sin,
                        Margins[0], Margins[1], Margins[2], Margins[3]};
 }
 

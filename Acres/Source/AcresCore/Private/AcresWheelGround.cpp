@@ -1,4 +1,5 @@
 #include "AcresWheelGround.h"
+#include "AcresRutMapFast.h"
 
 #include "AcresFileIO.h"
 
@@ -238,7 +239,7 @@ void FillGround(const FGroundContext& Ctx, double X, double Y, double RutX, doub
     }
 
     const FRutMap* Ruts = bFarm ? &Ctx.Farm->Ruts() : (G.Surface.bMapped ? Ctx.VehicleRuts : nullptr);
-    S.RutDepthM = Ruts ? Ruts->DepthAt(RutX, RutY, Inputs.ReadHint) : 0.0;
+    S.RutDepthM = Ruts ? FRutMapFastAccess::DepthAt(*Ruts, RutX, RutY, Inputs.ReadRuts) : 0.0;
     S.Theta = T.Theta;
     double Wetness = T.Wetness;
     S.WaterDepthM = T.WaterDepthM;
@@ -261,7 +262,8 @@ void FillGround(const FGroundContext& Ctx, double X, double Y, double RutX, doub
     G.Class = C.Class;
     G.Rule = C.Rule;
     // The farm's water needs the density, the density needs the tillage: read the cell once, the water after.
-    const FRutMap::FCellView Cell = Ruts ? Ruts->CellAt(X, Y, Inputs.ContactHint) : FRutMap::FCellView{};
+    const FRutMap::FCellView Cell =
+        Ruts ? FRutMapFastAccess::CellAt(*Ruts, X, Y, Inputs.ContactRuts) : FRutMap::FCellView{};
     G.bTilled = Cell.bTilled;
     // Tilled ground: the loose density, no root cohesion, no traffic compaction.
     const double Compaction = G.bTilled ? 0.0 : T.TrafficCompaction;
@@ -301,7 +303,7 @@ void PrefetchGroundUnderWheel(const FGroundContext& Ctx, const FSoilInputs& Inpu
         Ctx.Farm->PrefetchCell(Inputs.FarmCell);
     // The rut cell of the contact (the read point lies a few cells ahead, mostly in the same row of the same chunk).
     if (const FRutMap* Ruts = Ctx.Farm ? &Ctx.Farm->Ruts() : Ctx.VehicleRuts)
-        Ruts->PrefetchRead(Inputs.ContactHint);
+        FRutMapFastAccess::PrefetchRead(*Ruts, FRutMapFastAccess::Hint(Inputs.ContactRuts));
 }
 
 FWheelGround GroundUnderWheel(const FGroundContext& Ctx, double X, double Y, double RutX, double RutY,

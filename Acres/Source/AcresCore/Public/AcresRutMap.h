@@ -28,7 +28,7 @@ inline double RutOfOnePass(double WheelDepthM) { return std::min(MaxRutDepthM, R
 ///
 /// Its invariant, stated here and relied on elsewhere: a pass never makes a rut shallower, and the rut after any
 /// number of passes is the deepest single pass's, RutOfOnePass (no pass adds to the rut before it). So
-///   - FRutMap::PressFootprintWith presses one integer target for a whole footprint and skips cells that hold it;
+///   - FRutMap::PressFootprint presses one integer target for a whole footprint and skips cells that hold it;
 ///   - the deepest rut of wheels that sink at most z_max is DeepestRutM(z_max): the farm's layout bound
 ///     (FFarmLayout::MaxRutDepthM) and the save loader's limit (FAcresFarmRuntime::LoadState).
 /// A per-pass compaction law that deepens a rut with each pass breaks all three: change them with this function.
@@ -66,36 +66,6 @@ public:
         double ChunkVolumeM3 = 0.0;
     };
     FCellView CellAt(double XM, double YM) const;
-    /// A wheel's memory of the two chunks it used last: a look-up in one of them skips the hash table (a footprint
-    /// on a chunk edge goes back and forth between two). Only chunks that exist are remembered (a chunk made later is
-    /// found by the next full look-up); chunks are never removed but by Clear, which changes the map's generation
-    /// and so forgets every hint.
-    struct FChunk;
-    struct FHint
-    {
-        uint64_t Key[2] = {~0ull, ~0ull};
-        const FChunk* Chunk[2] = {nullptr, nullptr};
-        uint64_t Generation = 0;
-        const FChunk* Read = nullptr; ///< the chunk and cell the last hinted look-up read (PrefetchRead)
-        int ReadIndex = 0;
-        /// Remembers a chunk the map holds, in front of the one used before it.
-        void Remember(uint64_t InKey, const FChunk* InChunk, uint64_t InGeneration)
-        {
-            if (Generation != InGeneration)
-                *this = FHint{};
-            if (Key[0] != InKey)
-            {
-                Key[1] = Key[0], Chunk[1] = Chunk[0];
-                Key[0] = InKey, Chunk[0] = InChunk;
-            }
-            Generation = InGeneration;
-        }
-    };
-    double DepthAt(double XM, double YM, FHint& Hint) const;
-    /// Asks the cache for the cell the hint's last look-up read and for its chunk's tillage bits and rut volume (a
-    /// hint ahead of CellAt at the same place; nothing for a hint of another generation, whose chunk may be gone).
-    void PrefetchRead(const FHint& Hint) const;
-    FCellView CellAt(double XM, double YM, FHint& Hint) const;
     void Clear() { Chunks.clear(); Generation = NextGeneration(); }
     FRutMap() : Generation(NextGeneration()) {}
     FRutMap(const FRutMap& Other) : Chunks(Other.Chunks), Generation(NextGeneration()) {}
@@ -109,21 +79,6 @@ public:
         return *this;
     }
 
-    /// A wheel's last walked footprint, so that the next press can be skipped where it provably changes no cell:
-    /// every point of the walk stays in its cell (the footprint moved less than the points' distance to their cell
-    /// edges, with the same heading, width and point count), the target depth is not deeper than the shallowest cell
-    /// the walk left, and no cell was made shallower since (Till, Clear, a load, write access to the chunks). Then
-    /// every cell the walk would visit holds at least the target, and the press would write nothing: the map keeps
-    /// its bits.
-    struct FPressMemo
-    {
-        bool bValid = false;
-        uint16_t Target = 0;                ///< [10 um] every cell the walk visited holds at least this
-        int Along = 0;                      ///< the walk's last point index along the heading
-        uint64_t Generation = 0, Lowerings = 0;
-        double XM = 0, YM = 0, BackM = 0, AheadM = 0, WidthM = 0, Cos = 0, Sin = 0;
-        double DownX = 0, DownY = 0, UpX = 0, UpY = 0; ///< [cells] least distance of a point to its cell's edges
-    };
     /// Walks the footprint of a tyre: along the heading from BackM behind the point to AheadM ahead of it, and
     /// across the width, in steps of 0.125 m, pressing every cell it touches with the wheel depth.
     void PressFootprint(double XM, double YM, double HeadingRad, double BackM, double AheadM, double WidthM,
@@ -149,7 +104,7 @@ public:
         bool IsTilled(int Index) const { return (Tilled[Index >> 3] >> (Index & 7)) & 1; }
     };
     /// The chunks by key, for saving; the key packs the chunk coordinates (ChunkKey). Read only: every write of a
-    /// depth goes through SetDepth, which is what keeps the press memos honest.
+    /// depth goes through SetDepth, which counts the writes that make a cell shallower (FRutPresser relies on it).
     const std::unordered_map<uint64_t, FChunk>& AllChunks() const { return Chunks; }
     /// Puts a chunk read from a save into the map (replacing one of the same key; it may make cells shallower).
     void RestoreChunk(uint64_t Key, const FChunk& Chunk);
@@ -162,48 +117,37 @@ public:
                                double WidthM, bool bVector, std::vector<std::pair<int64_t, int64_t>>& Cells);
 
 private:
-    friend class FRutPresser;
-    /// PressFootprint with a wheel's chunk hint and press memo (either may be nullptr): FRutPresser::Press.
-    void PressFootprintWith(double XM, double YM, const FSinCos& Heading, double BackM, double AheadM, double WidthM,
-                            double WheelDepthM, FHint* Hint, FPressMemo* Memo);
+    friend struct FRutMapFastAccess; // the fast path's hinted look-ups and presses (the core's AcresRutMapFast.h)
     const FChunk* Find(int64_t CellX, int64_t CellY, int& Index) const;
-    const FChunk* FindHinted(int64_t CellX, int64_t CellY, int& Index, FHint& Hint) const;
-    /// The hint's chunk when it remembers this key of this generation of the map, else nullptr.
-    const FChunk* HintedChunk(const FHint* Hint, uint64_t Key) const
-    {
-        if (!Hint || Hint->Generation != Generation)
-            return nullptr;
-        return Hint->Key[0] == Key ? Hint->Chunk[0] : (Hint->Key[1] == Key ? Hint->Chunk[1] : nullptr);
-    }
     FChunk& Get(int64_t CellX, int64_t CellY, int& Index);
     /// The one writer of a cell's depth (and of the chunk's rut volume): counts every write that makes a cell
-    /// shallower in Lowerings, so the validity of a press memo is decided here and nowhere else.
+    /// shallower in Lowerings, so whether a wheel's last walk still holds is decided here and nowhere else.
     void SetDepth(FChunk& C, int Index, uint16_t Depth);
-    /// The memo proves that this press changes no cell (FPressMemo).
-    bool PressChangesNothing(double XM, double YM, const FSinCos& Heading, double BackM, double AheadM, double WidthM,
-                             uint16_t Target, int Along, const FPressMemo& Memo) const;
     static uint64_t NextGeneration();
     std::unordered_map<uint64_t, FChunk> Chunks;
     uint64_t Generation;
-    uint64_t Lowerings = 0; ///< counts the writes that made a cell shallower (SetDepth, RestoreChunk; FPressMemo)
+    uint64_t Lowerings = 0; ///< counts the writes that made a cell shallower (SetDepth, RestoreChunk)
 };
 
-/// A wheel's press cursor, kept by the stepper (FAcresVehicleRuntime, one per wheel): the wheel's last rut chunks
-/// and its press memo. Press is FRutMap::PressFootprint with them: the same cells and depths, the map's bits; only
-/// the look-ups and the walks that provably change nothing are saved.
+/// A wheel's rut look-up cursor, kept by the stepper beside the wheel (FSoilInputs): the chunks its look-ups used
+/// last. Only its bytes are here (the core's private AcresRutMapFast.h defines them); a fresh one gives the same
+/// depths, it only saves hash look-ups.
+struct FRutCursor
+{
+    FRutCursor(); ///< remembers nothing
+    alignas(8) unsigned char Bytes[56]; ///< opaque outside the core's fast path
+};
+
+/// A wheel's press cursor, kept by the stepper (FAcresVehicleRuntime, one per wheel): the wheel's last rut chunks and
+/// its last walk (bytes here, defined in the core's private AcresRutMapFast.h). Press is FRutMap::PressFootprint with
+/// them: the same cells and depths, the map's bits; only the look-ups and the walks that provably change nothing are
+/// saved.
 class FRutPresser
 {
 public:
+    FRutPresser(); ///< remembers nothing
     void Press(FRutMap& Map, double XM, double YM, const FSinCos& Heading, double BackM, double AheadM, double WidthM,
-               double WheelDepthM)
-    {
-        Map.PressFootprintWith(XM, YM, Heading, BackM, AheadM, WidthM, WheelDepthM, &Hint, &Memo);
-    }
-    /// The memo of the last walked press (XM, YM are that press's point): which presses were skipped.
-    const FRutMap::FPressMemo& LastWalk() const { return Memo; }
-
-private:
-    FRutMap::FHint Hint;
-    FRutMap::FPressMemo Memo;
+               double WheelDepthM);
+    alignas(8) unsigned char Bytes[168]; ///< opaque outside the core's fast path
 };
 } // namespace Acres

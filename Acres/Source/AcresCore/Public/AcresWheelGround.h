@@ -104,12 +104,12 @@ FPoint2 RutReadPoint(double X, double Y, const FSinCos& Heading, const FFootprin
 /// A wheel's ground scratch, which the stepper keeps beside the wheel's FWheelGround (never state: a fresh one gives
 /// the same ground): the inputs of the soil state the FWheelGround holds (UpdateGroundUnderWheel runs SoilStateAt
 /// again only when one of them changed in any bit, so the state is exactly the one a fresh call would give), the
-/// wheel's rut hints, and the cursor of its look-ups (the cells they read, for the next step's prefetch).
+/// wheel's rut cursors, and the cursor of its look-ups (the cells they read, for the next step's prefetch).
 struct FSoilInputs
 {
     const FSoilClass* Class = nullptr;
     double Theta = NAN, DensityKgM3 = NAN, Wetness = NAN, RootCohesionPa = NAN;
-    FRutMap::FHint ReadHint, ContactHint; ///< the wheel's last rut chunks (the read point, the contact)
+    FRutCursor ReadRuts, ContactRuts; ///< the wheel's last rut chunks (the read point, the contact)
     /// The cursor: where the last look-ups read, -1 for none: the polygon bucket, the soil-unit cell, the farm's
     /// water cell (the look-ups write them; their results carry no index).
     int64_t SurfaceBucket = -1, UnitCell = -1, FarmCell = -1;

@@ -9,6 +9,7 @@
 #include <iterator>
 #include <set>
 #include <string>
+#include <utility>
 
 namespace
 {
@@ -127,4 +128,47 @@ TEST(Layout, TopLevelHoldsOnlyTheProjectFolders)
             continue;
         EXPECT_TRUE(Allowed.count(Name) == 1) << Name << "/: a top-level folder outside the project's shape";
     }
+}
+
+// Issue 25 ("Walls"): the public headers are the laws, not the caches. The fast path's caches, hints and memos and
+// the kernels that take them live in the core's private headers (Private/*Fast.h); a public holder keeps them only
+// as opaque bytes (FVehicleStepScratch, FRutCursor, FRutPresser).
+TEST(Layout, PublicHeadersCarryNoFastPathCache)
+{
+    namespace fs = std::filesystem;
+    const auto TextOf = [](const fs::path& File) {
+        std::ifstream In(File);
+        return std::string((std::istreambuf_iterator<char>(In)), std::istreambuf_iterator<char>());
+    };
+    const auto HeadersIn = [&](const char* Folder) {
+        std::string All;
+        int Count = 0;
+        for (const auto& Entry : fs::directory_iterator(Acres::Tests::RepoPath(Folder)))
+            if (Entry.path().extension() == ".h")
+            {
+                All += TextOf(Entry.path());
+                ++Count;
+            }
+        EXPECT_GT(Count, 2) << Folder;
+        return All;
+    };
+    // Each name a public header must not carry, and whether a private header defines it now (else it is gone).
+    const std::pair<const char*, bool> Names[] = {
+        {"FSinkageCache", true},      {"PrepareWheelAtSinkage", true}, {"FSolvedShear", true},
+        {"FlexibleTyreSinkage", true}, {"bRigidComputed", false},      {"FHint", true},
+        {"FPressMemo", true},         {"PressFootprintWith", true},    {"FindHinted", true},
+        {"HintedChunk", true},        {"PrefetchRead", true},          {"ReadHint", false},
+        {"ContactHint", false},
+    };
+    const std::string Private = HeadersIn("Acres/Source/AcresCore/Private");
+    for (const auto& Entry : fs::directory_iterator(Acres::Tests::RepoPath("Acres/Source/AcresCore/Public")))
+    {
+        if (Entry.path().extension() != ".h")
+            continue;
+        const std::string Text = TextOf(Entry.path());
+        for (const auto& Name : Names)
+            EXPECT_EQ(Text.find(Name.first), std::string::npos) << Entry.path() << " names " << Name.first;
+    }
+    for (const auto& [Name, bPrivate] : Names)
+        EXPECT_EQ(Private.find(Name) != std::string::npos, bPrivate) << Name;
 }

@@ -10,12 +10,12 @@ Each mutation is a small plausible change to a law of the core (a constant, an e
 and reports whether a test other than the goldens caught it, and which.
 
 It refuses to run on a tree with uncommitted changes (the restore puts back the committed text) and rebuilds the
-unmutated physics_tests at the end. A tool to run before a change lands, not a CI step: the 40 mutants took 25
-minutes on 2 shared cores with --fail-fast (Docs/Testing.md has the filter and the table). Usage, from the
+unmutated physics_tests at the end. A tool to run before a change lands, not a CI step (CI runs only --check:
+every old text still occurs once): the 40 mutants took 25 minutes on 2 shared cores with --fail-fast (Docs/Testing.md has the filter and the table). Usage, from the
 repository root after the build:
 
     nice python3 Tools/Terramechanics/mutants.py [--build build] [--only 1,5,9] [--filter GTEST_FILTER]
-                                                 [--report out/mutants.md] [--fail-fast] [--list]
+                                                 [--report out/mutants.md] [--fail-fast] [--list] [--check]
 """
 import argparse
 import os
@@ -170,6 +170,8 @@ def main():
     ap.add_argument("--fail-fast", action="store_true",
                     help="stop the suite at the first failing test (faster; names the first test that caught it)")
     ap.add_argument("--list", action="store_true", help="list the mutants and exit")
+    ap.add_argument("--check", action="store_true",
+                    help="check that each mutant's old text occurs exactly once in its file, and exit (CI)")
     ap.add_argument("--timeout", type=float, default=900.0, help="per build or run [s]")
     A = ap.parse_args()
 
@@ -177,6 +179,16 @@ def main():
         for N, (F, _, _, What) in enumerate(MUTANTS, 1):
             print(f"{N:3d}  {F.split('/')[-1]:28s} {What}")
         return 0
+    if A.check:  # a refactor that moves a law must move its mutants with it (no build, no run)
+        Stale = [(N, F, open(os.path.join(ROOT, F), encoding="utf-8").read().count(Old))
+                 for N, (F, Old, _, _) in enumerate(MUTANTS, 1)]
+        for N, F, Count in Stale:
+            if Count != 1:
+                print(f"mutants.py: mutant {N} is stale: its old text occurs {Count} times in {F} (must be 1)",
+                      file=sys.stderr)
+        Bad = sum(1 for _, _, Count in Stale if Count != 1)
+        print(f"mutants.py --check: {len(MUTANTS) - Bad} of {len(MUTANTS)} mutants apply")
+        return 1 if Bad else 0
     Dirty = run(["git", "status", "--porcelain", "--untracked-files=no"]).stdout.strip()
     if Dirty:
         print("mutants.py: the tree has uncommitted changes; commit or stash them first (the restore puts back the "

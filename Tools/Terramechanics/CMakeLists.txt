@@ -51,6 +51,8 @@ if(ACRES_BUILD_TESTS)
     TestShards.cpp
     Tests/AcreMapTests.cpp
     Tests/AcresConfigTests.cpp
+    Tests/AcresContactLawsTests.cpp
+    Tests/AcresDrivelineTests.cpp
     Tests/AcresEngineAdapterTests.cpp
     Tests/AcresEngineBoundaryTests.cpp
     Tests/BulletHostTests.cpp
@@ -58,15 +60,16 @@ if(ACRES_BUILD_TESTS)
     Tests/AcresFileIOTests.cpp
     Tests/AcresMapConfigTests.cpp
     Tests/AcresSessionLogTests.cpp
+    Tests/AcresSettlingTests.cpp
     Tests/AcresRouteFollowerTests.cpp
     Tests/AcresRutMapTests.cpp
     Tests/AcresSimModelTests.cpp
     Tests/AcresSoilModelTests.cpp
     Tests/AcresSurfaceMapTests.cpp
     Tests/AcresVehicleRuntimeTests.cpp
-    Tests/AcresVehicleModelTests.cpp
     Tests/AcresVehicleStepTests.cpp
     Tests/AcresWheelGroundTests.cpp
+    Tests/AcresWheelLoadTests.cpp
     Tests/CliTests.cpp
     Tests/CliOptionTests.cpp
     Tests/CliOptionCoverageTests.cpp

@@ -2,6 +2,8 @@
 # (the test EngineFree.NoEngineHeader greps these folders).
 add_library(AcresCore STATIC
   Private/AcresConfig.cpp
+  Private/AcresContactLaws.cpp
+  Private/AcresDriveline.cpp
   Private/AcresEngineAdapter.cpp
   Private/AcresEngineBoundary.cpp
   Private/AcresFarmRuntime.cpp
@@ -10,13 +12,14 @@ add_library(AcresCore STATIC
   Private/AcresRouteFollower.cpp
   Private/AcresRutMap.cpp
   Private/AcresSessionLog.cpp
+  Private/AcresSettling.cpp
   Private/AcresSimModel.cpp
   Private/AcresSoilModel.cpp
   Private/AcresSurfaceMap.cpp
-  Private/AcresVehicleModel.cpp
   Private/AcresVehicleRuntime.cpp
   Private/AcresVehicleStep.cpp
   Private/AcresWheelGround.cpp
+  Private/AcresWheelLoad.cpp
   Private/Platform/AcresPlatformFilePosix.cpp   # compiles to nothing on Windows
   Private/Platform/AcresPlatformFileWindows.cpp # compiles to nothing elsewhere
 )

@@ -33,15 +33,18 @@ set(Tests ${PROJECT_SOURCE_DIR}/Tools/Terramechanics/Tests)
 add_executable(physics_tests_windows
   ${Tests}/AcreMapTests.cpp
   ${Tests}/AcresConfigTests.cpp
+  ${Tests}/AcresContactLawsTests.cpp
+  ${Tests}/AcresDrivelineTests.cpp
   ${Tests}/AcresEngineBoundaryTests.cpp
   ${Tests}/AcresFileIOTests.cpp
   ${Tests}/AcresMapConfigTests.cpp
   ${Tests}/AcresRutMapTests.cpp
+  ${Tests}/AcresSettlingTests.cpp
   ${Tests}/AcresSimModelTests.cpp
   ${Tests}/AcresSoilModelTests.cpp
   ${Tests}/AcresSurfaceMapTests.cpp
-  ${Tests}/AcresVehicleModelTests.cpp
   ${Tests}/AcresWheelGroundTests.cpp
+  ${Tests}/AcresWheelLoadTests.cpp
 )
 target_include_directories(physics_tests_windows PRIVATE ${PROJECT_SOURCE_DIR}/Tools/Terramechanics
   ${PROJECT_SOURCE_DIR}/Acres/Source/AcresCore/Private)

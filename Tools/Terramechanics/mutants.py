@@ -32,7 +32,7 @@ GOLDENS = "Determinism.GoldenStateHashes*"
 # (file, old, new, what it breaks). Only .cpp files: a header would rebuild every test file.
 MUTANTS = [
     # Issue 25's first list: not caught before.
-    (CORE + "AcresContactLaws.cpp", "std::exp(-DtS * std::max(SlipSpeedFloorMS, std::abs(VxMS)) / RelaxationLengthM)",
+    (CORE + "AcresVehicleModelInternal.h", "std::exp(-DtS * std::max(SlipSpeedFloorMS, std::abs(VxMS)) / RelaxationLengthM)",
      "std::exp(-DtS * std::abs(VxMS) / RelaxationLengthM)", "lateral relaxation: speed floor dropped"),
     (CORE + "AcresSoilModel.cpp", "return SaturatedConductivityMS * std::sqrt(S) * Inner * Inner;",
      "return SaturatedConductivityMS * S * Inner * Inner;", "Mualem: sqrt(S_e) -> S_e"),
@@ -102,9 +102,9 @@ MUTANTS = [
     (CORE + "AcresSoilModel.cpp", "double LegacyHardWetFactor(double Wetness) { return 1.0 - 0.35 * std::clamp(Wetness, 0.0, 1.0); }",
      "double LegacyHardWetFactor(double Wetness) { return 1.0 - 0.25 * std::clamp(Wetness, 0.0, 1.0); }",
      "legacy wet factor 0.35 -> 0.25"),
-    (CORE + "AcresContactLaws.cpp", "return std::sqrt(std::max(0.0, GripForceN * GripForceN - LateralForceN * LateralForceN));",
+    (CORE + "AcresVehicleModelInternal.h", "return std::sqrt(std::max(0.0, GripForceN * GripForceN - LateralForceN * LateralForceN));",
      "return std::max(0.0, GripForceN - std::abs(LateralForceN));", "friction circle -> friction diamond"),
-    (CORE + "AcresContactLaws.cpp", "const double Scale = -0.5 * WaterDensityKgM3 * DragCd * Aw * Speed;",
+    (CORE + "AcresVehicleModelInternal.h", "const double Scale = -0.5 * WaterDensityKgM3 * DragCd * Aw * Speed;",
      "const double Scale = -WaterDensityKgM3 * DragCd * Aw * Speed;", "water drag: 1/2 dropped"),
     (CORE + "AcresSimModel.cpp", "return std::atan2(VyMS, std::max(SlipSpeedFloorMS, std::abs(VxMS)));",
      "return std::atan2(VyMS, std::abs(VxMS) + 1e-9);", "slip angle: speed floor dropped"),

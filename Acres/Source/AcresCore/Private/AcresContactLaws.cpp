@@ -2,6 +2,7 @@
 // their slopes, the effective resistance, the slip lag, the lateral force, water drag, the legacy soil contact.
 // See AcresVehicleModel.h.
 #include "AcresVehicleModel.h"
+#include "AcresVehicleModelInternal.h"
 
 #include "AcresSimModel.h"
 #include "AcresSoilModel.h"
@@ -62,29 +63,25 @@ double LagSlip(double SlipLag, double SlipValue, double ContactLengthM, double V
     return std::clamp(Abs + (SlipLag - Abs) * std::exp(-DtS / Ts), 0.0, 0.9);
 }
 
+// The lateral laws and water drag: their bodies are in AcresVehicleModelInternal.h (inline for PrepareWheel).
 double LateralForceTarget(double CorneringStiffnessPerLoad, double LoadN, double SlipAngleRad, double GripForceN)
 {
-    const double Limit = std::max(0.0, GripForceN);
-    return std::clamp(-CorneringStiffnessPerLoad * LoadN * SlipAngleRad, -Limit, Limit);
+    return ContactLaws::LateralForceTarget(CorneringStiffnessPerLoad, LoadN, SlipAngleRad, GripForceN);
 }
 
 double RelaxLateralForce(double LateralForceN, double TargetN, double VxMS, double RelaxationLengthM, double DtS)
 {
-    return TargetN + (LateralForceN - TargetN) *
-                         std::exp(-DtS * std::max(SlipSpeedFloorMS, std::abs(VxMS)) / RelaxationLengthM);
+    return ContactLaws::RelaxLateralForce(LateralForceN, TargetN, VxMS, RelaxationLengthM, DtS);
 }
 
 double FrictionCircleLimit(double GripForceN, double LateralForceN)
 {
-    return std::sqrt(std::max(0.0, GripForceN * GripForceN - LateralForceN * LateralForceN));
+    return ContactLaws::FrictionCircleLimit(GripForceN, LateralForceN);
 }
 
 FVec2 WaterDrag(FVec2 V, double WidthM, double RadiusM, double WaterDepthM, double DragCd)
 {
-    const double Aw = WidthM * std::clamp(WaterDepthM, 0.0, 2.0 * RadiusM);
-    const double Speed = std::hypot(V.X, V.Y);
-    const double Scale = -0.5 * WaterDensityKgM3 * DragCd * Aw * Speed;
-    return {Scale * V.X, Scale * V.Y};
+    return ContactLaws::WaterDrag(V, WidthM, RadiusM, WaterDepthM, DragCd);
 }
 
 FLegacyContact SoilContact(const FLegacySoilParams& S, double Theta, double LoadN, double RadiusM, double WidthM,

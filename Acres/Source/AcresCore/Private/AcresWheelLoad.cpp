@@ -2,6 +2,7 @@
 // that load: contact, lateral force, friction circle (PrepareWheel). See AcresVehicleModel.h.
 #include "AcresVehicleModel.h"
 #include "AcresVehicleModelFast.h"
+#include "AcresVehicleModelInternal.h"
 
 #include "AcresSimModel.h"
 #include "AcresSoilModel.h"
@@ -120,14 +121,14 @@ void FillPreparedWheel(const FWheelParams& Wheel, const FGroundSample& Ground, c
 
     // Lateral force: target, relaxation over L_r, then the friction circle with lateral priority.
     const double Alpha = SlipAngle(Motion.VyMS, Motion.VxMS);
-    const double Target = LateralForceTarget(Wheel.CorneringStiffnessPerLoad, N, Alpha, P.GripForceN);
-    State.LateralForceN = std::clamp(
-        RelaxLateralForce(State.LateralForceN, Target, Motion.VxMS, Wheel.LateralRelaxationM, DtS), -P.GripForceN,
-        P.GripForceN);
+    const double Target = ContactLaws::LateralForceTarget(Wheel.CorneringStiffnessPerLoad, N, Alpha, P.GripForceN);
+    const double Relaxed =
+        ContactLaws::RelaxLateralForce(State.LateralForceN, Target, Motion.VxMS, Wheel.LateralRelaxationM, DtS);
+    State.LateralForceN = std::clamp(Relaxed, -P.GripForceN, P.GripForceN);
     P.LateralForceN = State.LateralForceN;
-    P.LimitN = FrictionCircleLimit(P.GripForceN, P.LateralForceN);
-    P.WaterDragN = WaterDrag({Motion.VxMS, Motion.VyMS}, Wheel.Tyre.WidthM, Wheel.Tyre.RadiusM, Ground.WaterDepthM,
-                             Wheel.WaterDragCd);
+    P.LimitN = ContactLaws::FrictionCircleLimit(P.GripForceN, P.LateralForceN);
+    P.WaterDragN = ContactLaws::WaterDrag({Motion.VxMS, Motion.VyMS}, Wheel.Tyre.WidthM, Wheel.Tyre.RadiusM,
+                                          Ground.WaterDepthM, Wheel.WaterDragCd);
 }
 } // namespace
 

@@ -502,7 +502,7 @@ TEST(Optimisations, PressMemoSkipsOnlyPressesThatChangeNothing)
             Plain.PressFootprint(X, Y, H, Back, Ahead, 0.65, Depth);
             if (Depth > 0.0)
             {
-                const FRutMapFastAccess::FPressMemo& Last = FRutMapFastAccess::LastWalk(Presser);
+                const FRutMapFastAccess::FPressMemo& Last = Presser.Memo;
                 (Last.XM == X && Last.YM == Y ? Pressed : Skipped) += 1;
             }
             if (Step % 301 == 300) // tillage under the wheel: the cells the memo vouches for become shallower

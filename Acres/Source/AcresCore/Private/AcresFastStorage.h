@@ -1,4 +1,4 @@
-// AcresFastStorage.h: the object in a public holder's fixed bytes (FVehicleStepScratch, FRutCursor, FRutPresser): a
+// AcresFastStorage.h: the object in a public holder's fixed bytes (FVehicleStepScratch, FRutCursor): a
 // fast path's cache whose type only the core's private headers define. The holder is alignas(8) unsigned char
 // Bytes[sizeof(T)], its constructor makes the T (out of line, where T is known), and a copy copies the bytes (T is
 // trivially copyable), so the holder stays a plain value of the same size and bits.

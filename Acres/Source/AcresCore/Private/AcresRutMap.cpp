@@ -161,7 +161,6 @@ uint64_t FRutMap::NextGeneration()
 // ---- The fast path: a wheel's chunk hint and press memo (AcresRutMapFast.h) ------------------------------------
 
 FRutCursor::FRutCursor() { MakeStored<FRutMapFastAccess::FHint>(Bytes); }
-FRutPresser::FRutPresser() { MakeStored<FRutMapFastAccess::FPresser>(Bytes); }
 
 const FRutMap::FChunk* FRutMapFastAccess::FindHinted(const FRutMap& Map, int64_t CellX, int64_t CellY, int& Index,
                                                      FHint& Hint)
@@ -334,8 +333,7 @@ bool FRutMapFastAccess::PressChangesNothing(const FRutMap& Map, double XM, doubl
 void FRutPresser::Press(FRutMap& Map, double XM, double YM, const FSinCos& Heading, double BackM, double AheadM,
                         double WidthM, double WheelDepthM)
 {
-    FRutMapFastAccess::FPresser& P = FRutMapFastAccess::Presser(*this);
-    FRutMapFastAccess::PressFootprintWith(Map, XM, YM, Heading, BackM, AheadM, WidthM, WheelDepthM, &P.Hint, &P.Memo);
+    FRutMapFastAccess::PressFootprintWith(Map, XM, YM, Heading, BackM, AheadM, WidthM, WheelDepthM, &Hint, &Memo);
 }
 
 void FRutMapFastAccess::PressFootprintWith(FRutMap& Map, double XM, double YM, const FSinCos& Heading, double BackM,

@@ -1,5 +1,5 @@
 // AcresRutMapFast.h: the rut map's fast path, a wheel's chunk hint and press memo and the look-ups and the press that
-// use them (what FRutCursor and FRutPresser hold). Not part of the core's public API, whose rut map is the plain
+// use them (FRutCursor's bytes, FRutPresser). Not part of the core's public API, whose rut map is the plain
 // DepthAt, CellAt and PressFootprint: the ground (AcresWheelGround.cpp) and the presser call these, and the tests
 // check them against the plain map bit for bit.
 #pragma once
@@ -56,18 +56,8 @@ struct FRutMapFastAccess
         double DownX = 0, DownY = 0, UpX = 0, UpY = 0; ///< [cells] least distance of a point to its cell's edges
     };
 
-    /// What FRutPresser's bytes hold.
-    struct FPresser
-    {
-        FHint Hint;
-        FPressMemo Memo;
-    };
-
     static FHint& Hint(FRutCursor& Cursor) { return StoredAs<FHint>(Cursor.Bytes); }
     static const FHint& Hint(const FRutCursor& Cursor) { return StoredAs<FHint>(Cursor.Bytes); }
-    static FPresser& Presser(FRutPresser& P) { return StoredAs<FPresser>(P.Bytes); }
-    /// The memo of the presser's last walked press (XM, YM are that press's point): which presses were skipped.
-    static const FPressMemo& LastWalk(const FRutPresser& P) { return StoredAs<FPresser>(P.Bytes).Memo; }
 
     /// FRutMap::DepthAt and CellAt with a wheel's chunk hint: the same results.
     static double DepthAt(const FRutMap& Map, double XM, double YM, FHint& Hint);
@@ -99,5 +89,16 @@ struct FRutMapFastAccess
     /// The memo proves that this press changes no cell (FPressMemo).
     static bool PressChangesNothing(const FRutMap& Map, double XM, double YM, const FSinCos& Heading, double BackM,
                                     double AheadM, double WidthM, uint16_t Target, int Along, const FPressMemo& Memo);
+};
+
+/// A wheel's press cursor, kept by the runtime (FRuntimeScratch, one per wheel): the wheel's last rut chunks and its
+/// last walk. Press is FRutMap::PressFootprint with them: the same cells and depths, the map's bits; only the
+/// look-ups and the walks that provably change nothing are saved.
+struct FRutPresser
+{
+    FRutMapFastAccess::FHint Hint;
+    FRutMapFastAccess::FPressMemo Memo; ///< the last walked press (XM, YM are its point): which presses were skipped
+    void Press(FRutMap& Map, double XM, double YM, const FSinCos& Heading, double BackM, double AheadM, double WidthM,
+               double WheelDepthM);
 };
 } // namespace Acres

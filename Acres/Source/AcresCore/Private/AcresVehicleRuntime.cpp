@@ -1,4 +1,5 @@
 #include "AcresVehicleRuntime.h"
+#include "AcresRutMapFast.h"
 
 #include <algorithm>
 #include <cmath>

@@ -83,7 +83,7 @@ public:
     /// A wheel pass: presses the footprint (BackM behind to AheadM ahead of the point, over the width) with the
     /// wheel depth z_w, by the rut rule.
     void Wheel(double X, double Y, double HeadingRad, double BackM, double AheadM, double WidthM, double WheelDepthM);
-    /// The same with the heading's cosine and sine (a stepper with a wheel's cursor presses Ruts() by FRutPresser).
+    /// The same with the heading's cosine and sine (the runtime presses Ruts() with a wheel's hint and memo).
     void Wheel(double X, double Y, const FSinCos& Heading, double BackM, double AheadM, double WidthM,
                double WheelDepthM);
 

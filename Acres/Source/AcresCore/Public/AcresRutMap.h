@@ -83,7 +83,7 @@ public:
     /// across the width, in steps of 0.125 m, pressing every cell it touches with the wheel depth.
     void PressFootprint(double XM, double YM, double HeadingRad, double BackM, double AheadM, double WidthM,
                         double WheelDepthM);
-    /// The same with the heading's cosine and sine (FRutPresser::Press: the same with a wheel's cursor).
+    /// The same with the heading's cosine and sine (the runtime presses with a wheel's hint and memo: the same bits).
     void PressFootprint(double XM, double YM, const FSinCos& Heading, double BackM, double AheadM, double WidthM,
                         double WheelDepthM);
 
@@ -104,7 +104,7 @@ public:
         bool IsTilled(int Index) const { return (Tilled[Index >> 3] >> (Index & 7)) & 1; }
     };
     /// The chunks by key, for saving; the key packs the chunk coordinates (ChunkKey). Read only: every write of a
-    /// depth goes through SetDepth, which counts the writes that make a cell shallower (FRutPresser relies on it).
+    /// depth goes through SetDepth, which counts the writes that make a cell shallower (the press memo relies on it).
     const std::unordered_map<uint64_t, FChunk>& AllChunks() const { return Chunks; }
     /// Puts a chunk read from a save into the map (replacing one of the same key; it may make cells shallower).
     void RestoreChunk(uint64_t Key, const FChunk& Chunk);
@@ -136,18 +136,5 @@ struct FRutCursor
 {
     FRutCursor(); ///< remembers nothing
     alignas(8) unsigned char Bytes[56]; ///< opaque outside the core's fast path
-};
-
-/// A wheel's press cursor, kept by the stepper (FAcresVehicleRuntime, one per wheel): the wheel's last rut chunks and
-/// its last walk (bytes here, defined in the core's private AcresRutMapFast.h). Press is FRutMap::PressFootprint with
-/// them: the same cells and depths, the map's bits; only the look-ups and the walks that provably change nothing are
-/// saved.
-class FRutPresser
-{
-public:
-    FRutPresser(); ///< remembers nothing
-    void Press(FRutMap& Map, double XM, double YM, const FSinCos& Heading, double BackM, double AheadM, double WidthM,
-               double WheelDepthM);
-    alignas(8) unsigned char Bytes[168]; ///< opaque outside the core's fast path
 };
 } // namespace Acres

@@ -68,7 +68,7 @@ void FDriveHost::EndStep()
     Q += Dt * My / Vp.PitchInertiaKgM2;
     if (Vehicle.AtRest(U, V))
         U = V = R = 0.0;
-    const FSinCos YawTrig = YawMemo.Of(Yaw);
+    const FSinCos YawTrig = FSinCos::Of(Yaw);
     const double C2 = YawTrig.Cos, S2 = YawTrig.Sin;
     X += Dt * (U * C2 - V * S2);
     Y += Dt * (U * S2 + V * C2);

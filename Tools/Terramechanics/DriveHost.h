@@ -79,7 +79,6 @@ private:
     FHostOptions Options;
     double YawInertiaKgM2 = 0.0;
     double Drawbar = 0.0;
-    FSinCosMemo YawMemo; // cos and sin of the yaw for the integration (the same bits as FSinCos::Of)
 };
 
 /// The hosts as a fleet: the core's FAcresVehicleFleet (AcresVehicleFleet.h: the order, the prefetching, the

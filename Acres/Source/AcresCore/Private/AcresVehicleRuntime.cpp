@@ -1,5 +1,6 @@
 #include "AcresVehicleRuntime.h"
 #include "AcresRutMapFast.h"
+#include "AcresSimModelFast.h"
 
 #include <algorithm>
 #include <cmath>

@@ -74,24 +74,6 @@ struct FSinCos
     double Cos = 1.0, Sin = 0.0;
     static FSinCos Of(double AngleRad) { return {std::cos(AngleRad), std::sin(AngleRad)}; }
 };
-/// FSinCos::Of, computed again only when the angle changes in any bit: a vehicle that drives straight keeps its
-/// heading and its steering from step to step, and its step needs them several times. The same bits as Of.
-class FSinCosMemo
-{
-public:
-    const FSinCos& Of(double AngleRad)
-    {
-        if (!bValid || std::memcmp(&AngleRad, &Angle, sizeof Angle) != 0)
-            Value = FSinCos::Of(AngleRad), Angle = AngleRad, bValid = true;
-        return Value;
-    }
-
-private:
-    double Angle = 0.0;
-    FSinCos Value;
-    bool bValid = false;
-};
-
 /// std::tanh(x) without the call where it is +-1 exactly: tanh x = 1 - 2 / (e^(2x) + 1), and 2 / (e^39 + 1) = 2.3e-17
 /// is below half an ulp of 1 (5.6e-17), so |x| >= 19.5 rounds to +-1 (glibc computes that expression up to 22 and
 /// returns 1 beyond). The rolling torque's smoothing tanh(w r / 0.1) is there at every speed over 1.95 m/s. The same

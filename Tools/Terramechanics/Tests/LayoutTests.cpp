@@ -132,7 +132,7 @@ TEST(Layout, TopLevelHoldsOnlyTheProjectFolders)
 
 // Issue 25 ("Walls"): the public headers are the laws, not the caches. The fast path's caches, hints and memos and
 // the kernels that take them live in the core's private headers (Private/*Fast.h); a public holder keeps them only
-// as opaque bytes (FVehicleStepScratch, FRutCursor, FRutPresser).
+// as opaque bytes (FVehicleStepScratch, FRutCursor). The rut presser and the cos/sin memo are private types.
 TEST(Layout, PublicHeadersCarryNoFastPathCache)
 {
     namespace fs = std::filesystem;
@@ -158,7 +158,8 @@ TEST(Layout, PublicHeadersCarryNoFastPathCache)
         {"FlexibleTyreSinkage", true}, {"bRigidComputed", false},      {"FHint", true},
         {"FPressMemo", true},         {"PressFootprintWith", true},    {"FindHinted", true},
         {"HintedChunk", true},        {"PrefetchRead", true},          {"ReadHint", false},
-        {"ContactHint", false},
+        {"ContactHint", false},       {"FRutPresser", true},           {"FPresser", false},
+        {"LastWalk", false},          {"FSinCosMemo", true},
     };
     const std::string Private = HeadersIn("Acres/Source/AcresCore/Private");
     for (const auto& Entry : fs::directory_iterator(Acres::Tests::RepoPath("Acres/Source/AcresCore/Public")))

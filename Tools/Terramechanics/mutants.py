@@ -92,9 +92,9 @@ MUTANTS = [
      "interface capacity: adhesion halved"),
     (CORE + "AcresSoilModel.cpp", "D.RollingCoefficient = Tyre.Hysteresis * D.DeflectionM / std::max(0.05, B * Tyre.AspectRatio);",
      "D.RollingCoefficient = Tyre.Hysteresis * D.DeflectionM / std::max(0.05, B);", "hard rolling: aspect ratio dropped"),
-    (CORE + "AcresContactLaws.cpp", "const double E = std::exp(-std::abs(SlipT) * ContactLengthM / (2.0 * ShearModulusM));",
+    (CORE + "AcresVehicleModelInternal.h", "const double E = std::exp(-std::abs(SlipT) * ContactLengthM / (2.0 * ShearModulusM));",
      "const double E = std::exp(-std::abs(SlipT) * ContactLengthM / ShearModulusM);", "Janosi: l / (2 K) -> l / K"),
-    (CORE + "AcresContactLaws.cpp", "const double Hr = std::max(0.05, RelaxationLengthM);\n    const double Rate",
+    (CORE + "AcresVehicleModelInternal.h", "const double Hr = std::max(0.05, RelaxationLengthM);\n    const double Rate",
      "const double Hr = std::max(0.02, RelaxationLengthM);\n    const double Rate", "shear displacement: h_r floor 0.05 -> 0.02"),
     # Hard surfaces, lateral, water.
     (CORE + "AcresSoilModel.cpp", "return DryFriction * (1.0 - std::clamp(Wetness, 0.0, 1.0) * (1.0 - WetToDryRatio));",

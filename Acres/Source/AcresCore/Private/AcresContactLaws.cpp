@@ -12,43 +12,21 @@
 
 namespace Acres
 {
+// The shear displacement, Janosi-Hanamoto and the friction circle: their bodies are in AcresVehicleModelInternal.h
+// (inline for the wheel-speed solve's ShearForceAndSlope in AcresDriveline.cpp).
 FValueSlope ShearDisplacementAndSlope(double ShearDisplacementM, double TreadSpeedMS, double VxMS,
                                       double RelaxationLengthM, double DtS, double TreadSpeedSlope)
 {
-    // ShearDisplacement's expressions, j+ = Num / Den, and d/dx of it where the clamp does not hold it.
-    const double Hr = std::max(0.05, RelaxationLengthM);
-    const double Rate = std::max({std::abs(TreadSpeedMS), std::abs(VxMS), SlipSpeedFloorMS});
-    const double Num = ShearDisplacementM + DtS * (TreadSpeedMS - VxMS), Den = 1.0 + DtS * Rate / Hr;
-    const double Free = Num / Den;
-    FValueSlope J{std::clamp(Free, -Hr, Hr), 0.0};
-    if (std::abs(Free) < Hr)
-    {
-        // The rate follows |w r| where that is the largest of the three.
-        const double Sign = TreadSpeedMS > 0.0 ? 1.0 : (TreadSpeedMS < 0.0 ? -1.0 : 0.0);
-        const double DRate =
-            std::abs(TreadSpeedMS) >= std::max(std::abs(VxMS), SlipSpeedFloorMS) ? TreadSpeedSlope * Sign : 0.0;
-        J.Slope = (DtS * TreadSpeedSlope * Den - Num * DtS * DRate / Hr) / (Den * Den);
-    }
-    return J;
+    return ContactLaws::ShearDisplacementAndSlope(ShearDisplacementM, TreadSpeedMS, VxMS, RelaxationLengthM, DtS,
+                                                  TreadSpeedSlope);
 }
 
 FValueSlope JanosiForceAndSlope(double ShearCapacityN, double SlipT, double ContactLengthM, double ShearModulusM)
 {
-    const double E = std::exp(-std::abs(SlipT) * ContactLengthM / (2.0 * ShearModulusM));
-    const double Magnitude = ShearCapacityN * (1.0 - E);
-    return {SlipT >= 0.0 ? Magnitude : -Magnitude, ShearCapacityN * (ContactLengthM / (2.0 * ShearModulusM)) * E};
+    return ContactLaws::JanosiForceAndSlope(ShearCapacityN, SlipT, ContactLengthM, ShearModulusM);
 }
 
-FValueSlope TyreForceAndSlope(const FTyreForceInput& In)
-{
-    FValueSlope F = In.Law == EContactLaw::Soil
-                        ? JanosiForceAndSlope(In.GripForceN, In.SlipT, In.ContactLengthM, In.ShearModulusM)
-                        : HardSurfaceForceAtGripAndSlope(In.GripForceN, In.SlipT, In.SlipStiffness);
-    const double Limit = std::max(0.0, In.LimitN);
-    if (std::abs(F.Value) >= Limit)
-        F = {std::clamp(F.Value, -Limit, Limit), 0.0}; // the friction circle holds it
-    return F;
-}
+FValueSlope TyreForceAndSlope(const FTyreForceInput& In) { return ContactLaws::TyreForceAndSlope(In); }
 
 double EffectiveResistance(double ResistanceN, double VxMS, double StaticLoadN, double DtS)
 {

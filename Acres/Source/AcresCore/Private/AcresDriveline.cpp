@@ -2,6 +2,7 @@
 // that couple the wheels to the engine (SolveDriveline, powershift; SolveUtvDriveline, CVT). See AcresVehicleModel.h.
 #include "AcresVehicleModel.h"
 #include "AcresVehicleModelFast.h"
+#include "AcresVehicleModelInternal.h"
 
 #include "AcresSimModel.h"
 
@@ -78,12 +79,13 @@ FValueSlope ShearForceAndSlope(const FPreparedWheel& W, const FWheelState& State
     else
     {
         const double Hr = std::max(0.05, W.RelaxationLengthM);
-        const FValueSlope J = ShearDisplacementAndSlope(State.ShearDisplacementM, Tread, W.VxMS, Hr, Dt, R);
+        const FValueSlope J =
+            ContactLaws::ShearDisplacementAndSlope(State.ShearDisplacementM, Tread, W.VxMS, Hr, Dt, R);
         St = {J.Value / Hr, J.Slope / Hr};
         if (JOut)
             *JOut = J.Value;
     }
-    const FValueSlope F = TyreForceAndSlope(
+    const FValueSlope F = ContactLaws::TyreForceAndSlope(
         {W.Law, W.GripForceN, St.Value, W.ContactLengthM, W.ShearModulusM, W.SlipStiffness, W.LimitN});
     return {F.Value, F.Slope * St.Slope};
 }

@@ -4,6 +4,7 @@
 // is zeroed; the mass properties of the configuration; the Euler angles of a rotation; the wheels' traces.
 #include "AcresEngineAdapter.h"
 #include "AcresSimModel.h"
+#include "FixedGround.h"
 #include "TestSupport.h"
 
 #include <cmath>
@@ -16,17 +17,6 @@ namespace
 {
 const FVehicleConfig& Tractor() { return Acres::Tests::ShippedTractor(); }
 
-class FHardGround : public IWheelGroundSource
-{
-public:
-    void SampleWheel(int, const FPoint2&, const FPoint2&, FWheelGround& Out) override
-    {
-        Out.Sample.Model = EGroundModel::Hard;
-        Out.Sample.Friction = 0.8;
-        Out.Sample.Rolling = 0.015;
-        Out.bReadsRuts = false;
-    }
-};
 
 /// The engine's body: a pose given, every call recorded.
 class FRecordingBody : public IAcresEngineBody
@@ -77,7 +67,7 @@ TEST(EngineAdapter, EachTorqueIsTheArmCrossTheForceAndTheSumsAreTheResultantInTh
 {
     // Invariant: the engine gets F_i at the centre of mass and (P_i - C) x F_i; their sums are R F_body and
     // R M_body of the runtime's resultant (a rotation keeps cross products), to rounding (1e-9 relative).
-    FHardGround Ground;
+    Acres::Tests::FFixedGround Ground = Acres::Tests::HardGround();
     FAcresVehicleRuntime Runtime(Tractor(), Ground);
     FRecordingBody Body;
     Body.Pose = MovingPose();
@@ -124,7 +114,7 @@ TEST(EngineAdapter, ABrakedBodyAtRestIsZeroedAndItsHoldCancelsGravityAlongTheCha
     // A braked, still body pitched 0.1 rad nose down: the standstill hold's tyre forces along the chassis cancel
     // m g sin(0.1) (the gravity the engine applies), so the body-frame resultant along x is -m g sin(0.1), and the
     // engine is told to zero the velocity. Moving at 1 m/s it is not.
-    FHardGround Ground;
+    Acres::Tests::FFixedGround Ground = Acres::Tests::HardGround();
     FAcresVehicleRuntime Runtime(Tractor(), Ground);
     FRecordingBody Body;
     Body.Pose.CentreOfMassM = {5.0, 5.0, 0.3 + Tractor().Vehicle.CgHeightM};
@@ -195,7 +185,7 @@ TEST(EngineAdapter, TheWheelsAreTracedUnderTheirContactPoints)
             return 0.1 * X + 0.2 * Y;
         }
     } Plane;
-    FHardGround Ground;
+    Acres::Tests::FFixedGround Ground = Acres::Tests::HardGround();
     FAcresVehicleRuntime Runtime(Tractor(), Ground);
     const FEngineBodyPose Pose = MovingPose();
     const std::array<double, WheelCount> Z = TraceWheelGround(Tractor().Vehicle, Pose, Plane);

@@ -173,18 +173,36 @@ TEST(SampleSurface, UserOverMappedOverMapAndTheTemplateTable)
 
 // ---- Soil class at a point ----------------------------------------------------------------------------------------
 
-TEST(SoilLibraryClassAt, EveryRowOfTheRuleTable)
+namespace
 {
-    const FMapFiles& M = Acre();
+/// The soil selection on the ACRE map with an automatic soil and an empty fields menu, and the centre of F21.
+struct FF21Selection
+{
     FSoilConfig Auto;
     std::map<std::string, FFieldSoilSetting> Menu;
     FSoilSelectionContext Ctx;
-    Ctx.Soil = &Auto;
-    Ctx.Map = &M.Polygons;
-    Ctx.Units = &M.SoilUnits;
-    Ctx.Fields = &Menu;
-    const AcreMap::FBox F21 = AcreMap::FieldBox(2, 1);
-    const double X = 0.5 * (F21.MinX + F21.MaxX), Y = 0.5 * (F21.MinY + F21.MaxY);
+    double X = 0.0, Y = 0.0;
+    FF21Selection()
+    {
+        const FMapFiles& M = Acre();
+        Ctx.Soil = &Auto;
+        Ctx.Map = &M.Polygons;
+        Ctx.Units = &M.SoilUnits;
+        Ctx.Fields = &Menu;
+        const AcreMap::FBox F21 = AcreMap::FieldBox(2, 1);
+        X = 0.5 * (F21.MinX + F21.MaxX), Y = 0.5 * (F21.MinY + F21.MaxY);
+    }
+    FF21Selection(const FF21Selection&) = delete; // Ctx points into this object
+};
+} // namespace
+
+TEST(SoilLibraryClassAt, EveryRowOfTheRuleTable)
+{
+    FF21Selection S;
+    FSoilSelectionContext& Ctx = S.Ctx;
+    FSoilConfig& Auto = S.Auto;
+    std::map<std::string, FFieldSoilSetting>& Menu = S.Menu;
+    const double X = S.X, Y = S.Y;
     // The soil unit: F21 is Raub silt loam (wilting point 0.14, medium) -> silt_loam.
     FSoilClassAt R = SoilLibraryClassAt(Ctx, X, Y);
     EXPECT_STREQ(R.Class->Id, "silt_loam");
@@ -237,16 +255,11 @@ TEST(SoilTextureAt, IsTheTextureOfTheRuleThatChoseTheClass)
 {
     // Issue 25: SoilTextureAt read the option, the custom soil and the soil unit by itself, and so named a group
     // that the chosen class is not in: coarse on a field whose preset is clay, medium under a configured sand.
-    const FMapFiles& M = Acre();
-    FSoilConfig Auto;
-    std::map<std::string, FFieldSoilSetting> Menu;
-    FSoilSelectionContext Ctx;
-    Ctx.Soil = &Auto;
-    Ctx.Map = &M.Polygons;
-    Ctx.Units = &M.SoilUnits;
-    Ctx.Fields = &Menu;
-    const AcreMap::FBox F21 = AcreMap::FieldBox(2, 1);
-    const double X = 0.5 * (F21.MinX + F21.MaxX), Y = 0.5 * (F21.MinY + F21.MaxY);
+    FF21Selection S;
+    FSoilSelectionContext& Ctx = S.Ctx;
+    FSoilConfig& Auto = S.Auto;
+    std::map<std::string, FFieldSoilSetting>& Menu = S.Menu;
+    const double X = S.X, Y = S.Y;
     EXPECT_EQ(SoilTextureAt(Ctx, X, Y), ESoilTexture::Medium); // the soil unit (Raub silt loam)
     Ctx.OptionTexture = ESoilTexture::Coarse;
     EXPECT_EQ(SoilTextureAt(Ctx, X, Y), ESoilTexture::Coarse); // the option

@@ -4,6 +4,7 @@
 #include "AcresVehicleFleet.h"
 #include "AcresVehicleRuntime.h"
 #include "DriveHost.h"
+#include "FixedGround.h"
 #include "TestSupport.h"
 
 #include <array>
@@ -18,42 +19,9 @@ namespace
 {
 const FVehicleConfig& Tractor() { return Acres::Tests::ShippedTractor(); }
 
-/// One ground for every wheel: a hard surface or a soil class, with standing water; ruts pressed when asked.
-class FFixedGround : public IWheelGroundSource
-{
-public:
-    FGroundSample Sample;
-    bool bReadsRuts = false;
-    int Calls = 0;
-    void SampleWheel(int, const FPoint2&, const FPoint2&, FWheelGround& Out) override
-    {
-        Out.Sample = Sample;
-        Out.bReadsRuts = bReadsRuts;
-        ++Calls;
-    }
-};
-
-FFixedGround HardGround(double WaterDepthM = 0.0)
-{
-    FFixedGround G;
-    G.Sample.Model = EGroundModel::Hard;
-    G.Sample.Friction = 0.8;
-    G.Sample.Rolling = 0.015;
-    G.Sample.WaterDepthM = WaterDepthM;
-    return G;
-}
-
-FFixedGround SoilGround()
-{
-    FFixedGround G;
-    const FSoilClass& Loam = *FindSoilClass("loam");
-    G.Sample.Model = EGroundModel::SoilLibrary;
-    G.Sample.SurfaceIndex = 3;
-    G.Sample.Soil = SoilStateAt(Loam, ThetaAtSaturation(Loam, 0.6, Loam.FirmDensityKgM3), Loam.FirmDensityKgM3);
-    G.Sample.MaxSinkageM = 0.35;
-    G.bReadsRuts = true;
-    return G;
-}
+using Acres::Tests::FFixedGround;
+using Acres::Tests::HardGround;
+using Acres::Tests::SoilGround;
 
 FVehicleBodyState Moving(double ForwardMS, double LeftMS, double YawRateRadS)
 {

@@ -3,6 +3,7 @@
 // core alone, so that acres_tsan_tests (ACRES_TSAN=ON: the core and this file under -fsanitize=thread, run by
 // .ci/run) finds a data race between the two; physics_tests runs it too.
 #include "AcresVehicleRuntime.h"
+#include "FixedGround.h"
 
 #include <atomic>
 #include <cmath>
@@ -11,25 +12,10 @@
 
 using namespace Acres;
 
-namespace
-{
-class FHardGround : public IWheelGroundSource
-{
-public:
-    void SampleWheel(int, const FPoint2&, const FPoint2&, FWheelGround& Out) override
-    {
-        Out.Sample.Model = EGroundModel::Hard;
-        Out.Sample.Friction = 0.8;
-        Out.Sample.Rolling = 0.015;
-        Out.bReadsRuts = false;
-    }
-};
-} // namespace
-
 TEST(VehicleSnapshot, StepOnOneThreadReadOnAnother)
 {
     const FVehicleConfig Config = DefaultMaxxumConfig();
-    FHardGround Ground;
+    Acres::Tests::FFixedGround Ground = Acres::Tests::HardGround();
     FAcresVehicleRuntime Runtime(Config, Ground);
     FVehicleSnapshotChannel Channel;
     Runtime.AttachSnapshot(&Channel);
@@ -79,7 +65,7 @@ TEST(VehicleSnapshot, StepOnOneThreadReadOnAnother)
 TEST(VehicleSnapshot, NoChannelNoSnapshot)
 {
     const FVehicleConfig Config = DefaultMaxxumConfig();
-    FHardGround Ground;
+    Acres::Tests::FFixedGround Ground = Acres::Tests::HardGround();
     FAcresVehicleRuntime Runtime(Config, Ground);
     FVehicleSnapshotChannel Channel;
     FVehicleBodyState Body;

@@ -30,8 +30,8 @@ struct FHostOptions
     double FarmStepS = 1.0;                 ///< the water model advances every second
     bool bAdvanceFarm = true;               ///< false when the farm is shared and advanced by its owner
     FFarmWeather Weather;
-    /// --step: the fast step (StepWheels, UpdateGroundUnderWheel with the wheel's scratch, the rut hints and press
-    /// memos), or the reference (StepWheelsReference, GroundUnderWheel afresh, plain presses). The same bits.
+    /// --step: the fast step (StepWheels, the ground updated in place with each wheel's hints, the rut press memos),
+    /// or the reference (StepWheelsReference, GroundUnderWheel afresh, plain presses). The same bits.
     EStepPath Step = EStepPath::Fast;
 };
 

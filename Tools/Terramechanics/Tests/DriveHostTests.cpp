@@ -6,6 +6,7 @@
 #include "VehicleBench.h"
 #include "TestSupport.h"
 #include "AcresRutMapFast.h"     // the rut hints and memos, checked against the plain map
+#include "AcresWheelGroundFast.h" // the ground update with its scratch, checked against GroundUnderWheel
 #include "AcresVehicleStepFast.h" // the fast kernels, checked against the laws
 
 #include <bit>
@@ -399,7 +400,7 @@ TEST(Optimisations, GroundUpdateIsAFreshLookUp)
         ASSERT_TRUE(Kept.Rule == ESoilRule::SoilUnit ? Inputs.UnitCell >= 0
                                                      : A.Model == EGroundModel::SoilLibrary || Inputs.UnitCell < 0)
             << Step;
-        const FRutMapFastAccess::FHint& Hint = FRutMapFastAccess::Hint(Inputs.ContactRuts);
+        const FRutMapFastAccess::FHint& Hint = Inputs.ContactRuts;
         if (A.Model == EGroundModel::SoilLibrary)
         {
             ASSERT_EQ(Hint.Read ? Hint.Read->IsTilled(Hint.ReadIndex) : false, Kept.bTilled) << Step;

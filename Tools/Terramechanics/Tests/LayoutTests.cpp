@@ -130,9 +130,10 @@ TEST(Layout, TopLevelHoldsOnlyTheProjectFolders)
     }
 }
 
-// Issue 25 ("Walls"): the public headers are the laws, not the caches. The fast path's caches, hints and memos and
-// the kernels that take them live in the core's private headers (Private/*Fast.h); a public holder keeps them only
-// as opaque bytes (FVehicleStepScratch, FRutCursor). The rut presser and the cos/sin memo are private types.
+// Issue 25 ("Walls"): the public headers are the laws, not the caches. The fast path's caches, hints and memos, the
+// scratch that holds them (FSoilInputs) and the kernels that take them live in the core's private headers
+// (Private/*Fast.h); a public holder keeps them only as opaque bytes (FVehicleStepScratch; FRutCursor is gone). The
+// rut presser and the cos/sin memo are private types.
 TEST(Layout, PublicHeadersCarryNoFastPathCache)
 {
     namespace fs = std::filesystem;
@@ -159,7 +160,8 @@ TEST(Layout, PublicHeadersCarryNoFastPathCache)
         {"FPressMemo", true},         {"PressFootprintWith", true},    {"FindHinted", true},
         {"HintedChunk", true},        {"PrefetchRead", true},          {"ReadHint", false},
         {"ContactHint", false},       {"FRutPresser", true},           {"FPresser", false},
-        {"LastWalk", false},          {"FSinCosMemo", true},
+        {"LastWalk", false},          {"FSinCosMemo", true},           {"FRutCursor", false},
+        {"FSoilInputs", true},        {"UpdateGroundUnderWheel", true}, {"PrefetchGroundUnderWheel", true},
     };
     const std::string Private = HeadersIn("Acres/Source/AcresCore/Private");
     for (const auto& Entry : fs::directory_iterator(Acres::Tests::RepoPath("Acres/Source/AcresCore/Public")))

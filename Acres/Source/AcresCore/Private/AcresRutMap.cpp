@@ -160,7 +160,6 @@ uint64_t FRutMap::NextGeneration()
 
 // ---- The fast path: a wheel's chunk hint and press memo (AcresRutMapFast.h) ------------------------------------
 
-FRutCursor::FRutCursor() { MakeStored<FRutMapFastAccess::FHint>(Bytes); }
 
 const FRutMap::FChunk* FRutMapFastAccess::FindHinted(const FRutMap& Map, int64_t CellX, int64_t CellY, int& Index,
                                                      FHint& Hint)

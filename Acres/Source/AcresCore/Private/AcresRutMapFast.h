@@ -1,10 +1,9 @@
 // AcresRutMapFast.h: the rut map's fast path, a wheel's chunk hint and press memo and the look-ups and the press that
-// use them (FRutCursor's bytes, FRutPresser). Not part of the core's public API, whose rut map is the plain
-// DepthAt, CellAt and PressFootprint: the ground (AcresWheelGround.cpp) and the presser call these, and the tests
-// check them against the plain map bit for bit.
+// use them (FHint, held in a wheel's FSoilInputs; FRutPresser). Not part of the core's public API, whose rut map is
+// the plain DepthAt, CellAt and PressFootprint: the ground (AcresWheelGround.cpp) and the presser call these, and the
+// tests check them against the plain map bit for bit.
 #pragma once
 
-#include "AcresFastStorage.h"
 #include "AcresRutMap.h"
 
 #include <cstdint>
@@ -56,21 +55,9 @@ struct FRutMapFastAccess
         double DownX = 0, DownY = 0, UpX = 0, UpY = 0; ///< [cells] least distance of a point to its cell's edges
     };
 
-    static FHint& Hint(FRutCursor& Cursor) { return StoredAs<FHint>(Cursor.Bytes); }
-    static const FHint& Hint(const FRutCursor& Cursor) { return StoredAs<FHint>(Cursor.Bytes); }
-
     /// FRutMap::DepthAt and CellAt with a wheel's chunk hint: the same results.
     static double DepthAt(const FRutMap& Map, double XM, double YM, FHint& Hint);
     static FRutMap::FCellView CellAt(const FRutMap& Map, double XM, double YM, FHint& Hint);
-    /// The same with a wheel's cursor (FSoilInputs).
-    static double DepthAt(const FRutMap& Map, double XM, double YM, FRutCursor& Cursor)
-    {
-        return DepthAt(Map, XM, YM, Hint(Cursor));
-    }
-    static FRutMap::FCellView CellAt(const FRutMap& Map, double XM, double YM, FRutCursor& Cursor)
-    {
-        return CellAt(Map, XM, YM, Hint(Cursor));
-    }
     /// Asks the cache for the cell the hint's last look-up read and for its chunk's tillage bits and rut volume (a
     /// hint ahead of CellAt at the same place; nothing for a hint of another generation, whose chunk may be gone).
     static void PrefetchRead(const FRutMap& Map, const FHint& Hint);

@@ -1,6 +1,7 @@
 #include "AcresVehicleRuntime.h"
 #include "AcresRutMapFast.h"
 #include "AcresSimModelFast.h"
+#include "AcresWheelGroundFast.h"
 
 #include <algorithm>
 #include <cmath>

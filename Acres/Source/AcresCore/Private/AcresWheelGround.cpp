@@ -1,5 +1,5 @@
 #include "AcresWheelGround.h"
-#include "AcresRutMapFast.h"
+#include "AcresWheelGroundFast.h"
 
 #include "AcresFileIO.h"
 
@@ -303,7 +303,7 @@ void PrefetchGroundUnderWheel(const FGroundContext& Ctx, const FSoilInputs& Inpu
         Ctx.Farm->PrefetchCell(Inputs.FarmCell);
     // The rut cell of the contact (the read point lies a few cells ahead, mostly in the same row of the same chunk).
     if (const FRutMap* Ruts = Ctx.Farm ? &Ctx.Farm->Ruts() : Ctx.VehicleRuts)
-        FRutMapFastAccess::PrefetchRead(*Ruts, FRutMapFastAccess::Hint(Inputs.ContactRuts));
+        FRutMapFastAccess::PrefetchRead(*Ruts, Inputs.ContactRuts);
 }
 
 FWheelGround GroundUnderWheel(const FGroundContext& Ctx, double X, double Y, double RutX, double RutY,

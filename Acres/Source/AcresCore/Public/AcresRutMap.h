@@ -129,12 +129,4 @@ private:
     uint64_t Lowerings = 0; ///< counts the writes that made a cell shallower (SetDepth, RestoreChunk)
 };
 
-/// A wheel's rut look-up cursor, kept by the stepper beside the wheel (FSoilInputs): the chunks its look-ups used
-/// last. Only its bytes are here (the core's private AcresRutMapFast.h defines them); a fresh one gives the same
-/// depths, it only saves hash look-ups.
-struct FRutCursor
-{
-    FRutCursor(); ///< remembers nothing
-    alignas(8) unsigned char Bytes[56]; ///< opaque outside the core's fast path
-};
 } // namespace Acres

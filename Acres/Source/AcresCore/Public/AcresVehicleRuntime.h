@@ -117,8 +117,8 @@ public:
     FWheelBatchItem BatchItem() { return {&SharedConfig.Vehicle, &VehicleWheels, &Input, &Output}; }
     void StepWheelsAlone() { StepWheels(Path, SharedConfig.Vehicle, VehicleWheels, Input, Output); }
     void Finish();
-    /// The fast step (StepWheels, UpdateGroundUnderWheel with the wheel's scratch, the rut hints and press memos),
-    /// or the reference (StepWheelsReference, GroundUnderWheel afresh, plain presses): the same bits
+    /// The fast step (StepWheels, the ground updated in place with each wheel's hints, the rut press memos), or the
+    /// reference (StepWheelsReference, GroundUnderWheel afresh, plain presses): the same bits
     /// (terramechanics drive --step).
     EStepPath StepPath() const { return Path; }
     void SetStepPath(EStepPath InPath) { Path = InPath; }
@@ -139,7 +139,8 @@ public:
     void ResetOwnRuts() { VehicleRuts.Clear(); }
 
     // The ground.
-    /// Asks the cache for the ground the next Begin reads (PrefetchGroundUnderWheel): a hint, no result changes.
+    /// Asks the cache for the ground the next Begin reads (the cells of each wheel's last look-ups): a hint, no result
+    /// changes.
     void PrefetchGround() const;
     /// The surface choice (keys 0 .. 6) of the map's ground context.
     void SetSurfaceChoice(const FSurfaceChoice& Choice) { Context.Choice = Choice; }
@@ -209,7 +210,7 @@ private:
     FVehicleWheels VehicleWheels;
     FWheelStepInput Input;
     FWheelStepOutput Output;
-    std::array<FWheelGround, WheelCount> Grounds;       ///< updated in place by the fast step (UpdateGroundUnderWheel)
+    std::array<FWheelGround, WheelCount> Grounds;       ///< updated in place by the fast step
     std::array<FPoint2, WheelCount> Contacts;
     std::array<FWheelAppliedForce, WheelCount> Applied;
     FBodyResultant BodyResultant;

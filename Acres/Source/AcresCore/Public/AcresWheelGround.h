@@ -101,30 +101,9 @@ FFootprint WheelFootprint(const FPreparedWheel& Wheel, double TravelM);
 FPoint2 RutReadPoint(double X, double Y, double HeadingRad, const FFootprint& Footprint);
 FPoint2 RutReadPoint(double X, double Y, const FSinCos& Heading, const FFootprint& Footprint);
 
-/// A wheel's ground scratch, which the stepper keeps beside the wheel's FWheelGround (never state: a fresh one gives
-/// the same ground): the inputs of the soil state the FWheelGround holds (UpdateGroundUnderWheel runs SoilStateAt
-/// again only when one of them changed in any bit, so the state is exactly the one a fresh call would give), the
-/// wheel's rut cursors, and the cursor of its look-ups (the cells they read, for the next step's prefetch).
-struct FSoilInputs
-{
-    const FSoilClass* Class = nullptr;
-    double Theta = NAN, DensityKgM3 = NAN, Wetness = NAN, RootCohesionPa = NAN;
-    FRutCursor ReadRuts, ContactRuts; ///< the wheel's last rut chunks (the read point, the contact)
-    /// The cursor: where the last look-ups read, -1 for none: the polygon bucket, the soil-unit cell, the farm's
-    /// water cell (the look-ups write them; their results carry no index).
-    int64_t SurfaceBucket = -1, UnitCell = -1, FarmCell = -1;
-};
-
-/// Asks the cache for what the wheel's last UpdateGroundUnderWheel read, which the next one reads again unless the
-/// wheel moved to another cell: the surface bucket, the soil-unit cell, the farm's cells, the rut cell at the contact.
-/// A loop over many vehicles calls it for the next vehicle while it steps this one (a hint; no effect on any result).
-void PrefetchGroundUnderWheel(const FGroundContext& Context, const FSoilInputs& Inputs);
-
 /// The ground at the contact point (X, Y); the rut is read at (RutX, RutY), ahead of the contact.
+/// Every look-up afresh; the vehicle runtime's per-step path gives the same ground with its wheels' hints (the core's
+/// private AcresWheelGroundFast.h).
 FWheelGround GroundUnderWheel(const FGroundContext& Context, double X, double Y, double RutX, double RutY,
                               double MaxSinkageM);
-/// The same, in place: the wheel's FWheelGround of the last step is updated, its soil state only when its inputs
-/// changed (the per-step path of the host and the pawn).
-void UpdateGroundUnderWheel(const FGroundContext& Context, double X, double Y, double RutX, double RutY,
-                            double MaxSinkageM, FSoilInputs& Inputs, FWheelGround& InOut);
 } // namespace Acres

@@ -55,8 +55,8 @@ public:
     /// of an implement at the hitch [N, backwards along the heading].
     void Step(const FDriveControls& Controls, double SteerRad, double DrawbarN = 0.0);
     /// The step in three parts, so that a fleet can step the wheels of all its vehicles in one batch:
-    /// BeginStep (the runtime's Begin), StepWheels or StepWheelsBatch on Runtime().BatchItem(), EndStep (the
-    /// runtime's Finish, then the rigid body).
+    /// BeginStep (the runtime's Begin), the runtime's StepWheelsAlone (or FAcresVehicleRuntime::StepWheelsBatch over
+    /// many hosts' Runtime()), EndStep (the runtime's Finish, then the rigid body).
     void BeginStep(const FDriveControls& Controls, double SteerRad, double DrawbarN = 0.0);
     void EndStep();
 

@@ -291,25 +291,25 @@ BENCHMARK(BM_VehicleStepBatched)
     ->ComputeStatistics("min", MinOf);
 
 // The wheel physics alone (prepare with its bisection, driveline, settle) for many vehicles whose ground was sampled:
-// one by one (StepWheels) and batched (StepWheelsBatch, the bisections interleaved).
+// one by one (the runtime's StepWheelsAlone) and batched (StepWheelsBatch, the bisections interleaved).
 static void WheelPhysics(benchmark::State& State, bool bBatched)
 {
     FFleet Fleet(static_cast<int>(State.range(0)));
     for (int I = 0; I < 120; ++I)
         Fleet.Step();
-    std::vector<FWheelBatchItem> Items;
+    std::vector<FAcresVehicleRuntime*> Runtimes;
     for (size_t I = 0; I < Fleet.Vehicles.Size(); ++I)
     {
         Fleet.Vehicles[I].BeginStep(FFleet::Controls(), 0.0);
-        Items.push_back(Fleet.Vehicles[I].Runtime().BatchItem());
+        Runtimes.push_back(&Fleet.Vehicles[I].Runtime());
     }
     for (auto _ : State)
     {
         if (bBatched)
-            StepWheelsBatch(Items);
+            FAcresVehicleRuntime::StepWheelsBatch(Runtimes);
         else
-            for (const FWheelBatchItem& B : Items)
-                StepWheels(*B.Vehicle, *B.Wheels, *B.Input, *B.Output);
+            for (FAcresVehicleRuntime* R : Runtimes)
+                R->StepWheelsAlone();
     }
     const double Vehicles = static_cast<double>(State.range(0));
     SetCounters(State, Vehicles * WheelCount, Vehicles);

@@ -142,7 +142,8 @@ TEST(VehicleStep, ReferenceAndFastStepsAgreeOnTheDrawbarSweep)
 
 TEST(VehicleStep, StepPathsGiveTheSameBitsOnRandomVehicles)
 {
-    // StepWheels(EStepPath): both paths on one step of random vehicles on random soils, every output the same bits.
+    // StepWheels (fresh caches) and StepWheelsReference on one step of random vehicles on random soils, every output
+    // the same bits.
     std::mt19937_64 Rng(5);
     std::uniform_real_distribution<double> U(0.0, 1.0);
     for (int I = 0; I < 200; ++I)
@@ -165,8 +166,8 @@ TEST(VehicleStep, StepPathsGiveTheSameBitsOnRandomVehicles)
         In.Controls.Throttle = U(Rng);
         FVehicleWheels B = A;
         FWheelStepOutput Oa, Ob;
-        StepWheels(EStepPath::Fast, Maxxum().Vehicle, A, In, Oa);
-        StepWheels(EStepPath::Reference, Maxxum().Vehicle, B, In, Ob);
+        StepWheels(Maxxum().Vehicle, A, In, Oa);
+        StepWheelsReference(Maxxum().Vehicle, B, In, Ob);
         ASSERT_EQ(std::memcmp(A.States.data(), B.States.data(), sizeof A.States), 0) << I;
         ASSERT_EQ(std::memcmp(&A.Driveline.EngineSpeedRadS, &B.Driveline.EngineSpeedRadS, sizeof(double)), 0) << I;
         ASSERT_EQ(std::memcmp(&A.Driveline.AxleTorqueNm, &B.Driveline.AxleTorqueNm, sizeof(double)), 0) << I;

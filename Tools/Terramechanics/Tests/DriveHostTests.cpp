@@ -230,18 +230,18 @@ TEST(Batch, StepWheelsBatchIsBitIdenticalToStepWheels)
     FDriveControls Controls;
     Controls.Gear = 3;
     Controls.Throttle = 0.8;
-    std::vector<FWheelBatchItem> Items;
+    std::vector<FAcresVehicleRuntime*> Batch;
     for (int Step = 0; Step < 300; ++Step)
     {
         for (auto& H : A)
             H->Step(Controls, 0.05, 3000.0);
-        Items.clear();
+        Batch.clear();
         for (auto& H : B)
         {
             H->BeginStep(Controls, 0.05, 3000.0);
-            Items.push_back(H->Runtime().BatchItem());
+            Batch.push_back(&H->Runtime());
         }
-        StepWheelsBatch(Items);
+        FAcresVehicleRuntime::StepWheelsBatch(Batch);
         for (auto& H : B)
             H->EndStep();
         C.Step(Controls, 0.05, 3000.0);

@@ -7,6 +7,7 @@
 #include <fstream>
 #include <gtest/gtest.h>
 #include <iterator>
+#include <regex>
 #include <set>
 #include <string>
 #include <utility>
@@ -132,8 +133,8 @@ TEST(Layout, TopLevelHoldsOnlyTheProjectFolders)
 
 // Issue 25 ("Walls"): the public headers are the laws, not the caches. The fast path's caches, hints and memos, the
 // scratch that holds them (FSoilInputs) and the kernels that take them live in the core's private headers
-// (Private/*Fast.h); a public holder keeps them only as opaque bytes (FVehicleStepScratch; FRutCursor is gone). The
-// rut presser and the cos/sin memo are private types.
+// (Private/*Fast.h); no public type holds them, not even as opaque bytes (FRutCursor is gone, and no
+// "alignas(8) unsigned char Bytes[N]" holder may come back). The rut presser and the cos/sin memo are private types.
 TEST(Layout, PublicHeadersCarryNoFastPathCache)
 {
     namespace fs = std::filesystem;
@@ -162,7 +163,11 @@ TEST(Layout, PublicHeadersCarryNoFastPathCache)
         {"ContactHint", false},       {"FRutPresser", true},           {"FPresser", false},
         {"LastWalk", false},          {"FSinCosMemo", true},           {"FRutCursor", false},
         {"FSoilInputs", true},        {"UpdateGroundUnderWheel", true}, {"PrefetchGroundUnderWheel", true},
+        {"StoredAs", false},          {"MakeStored", false},           {"FVehicleStepScratch", false},
+        {"FVehicleStepCaches", true}, {"FWheelBatchItem", true},
     };
+    // A holder of opaque bytes: a char or std::byte array member, alignas, or aligned storage.
+    const std::regex Holder(R"(\bchar\s+\w+\s*\[|std::byte\s+\w+\s*\[|\balignas\s*\(|aligned_storage|aligned_union)");
     const std::string Private = HeadersIn("Acres/Source/AcresCore/Private");
     for (const auto& Entry : fs::directory_iterator(Acres::Tests::RepoPath("Acres/Source/AcresCore/Public")))
     {
@@ -171,6 +176,8 @@ TEST(Layout, PublicHeadersCarryNoFastPathCache)
         const std::string Text = TextOf(Entry.path());
         for (const auto& Name : Names)
             EXPECT_EQ(Text.find(Name.first), std::string::npos) << Entry.path() << " names " << Name.first;
+        std::smatch Match;
+        EXPECT_FALSE(std::regex_search(Text, Match, Holder)) << Entry.path() << " holds opaque bytes: " << Match.str();
     }
     for (const auto& [Name, bPrivate] : Names)
         EXPECT_EQ(Private.find(Name) != std::string::npos, bPrivate) << Name;

@@ -1,19 +1,23 @@
 #include "AcresVehicleRuntime.h"
 #include "AcresRutMapFast.h"
 #include "AcresSimModelFast.h"
+#include "AcresVehicleStepFast.h"
 #include "AcresWheelGroundFast.h"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <vector>
 
 namespace Acres
 {
-/// Each wheel's ground look-up inputs and rut hints, its rut press cursor, and the cos and sin of the yaw, the
-/// steering and the heading where the rut is read and pressed (computed again only when the angle changes; driving
-/// straight, never). Hints and memos: a fresh scratch gives the same bits.
+/// The fast step's caches (each wheel's flexible sinkage and threshold load), each wheel's ground look-up inputs and
+/// rut hints, its rut press cursor, and the cos and sin of the yaw, the steering and the heading where the rut is read
+/// and pressed (computed again only when the angle changes; driving straight, never). Caches, hints and memos: a
+/// fresh scratch gives the same bits.
 struct FAcresVehicleRuntime::FRuntimeScratch
 {
+    FVehicleStepCaches StepCaches;
     std::array<FSoilInputs, WheelCount> SoilInputs;
     std::array<FRutPresser, WheelCount> Pressers;
     FSinCosMemo YawMemo;
@@ -55,6 +59,23 @@ void FAcresVehicleRuntime::StepVehicle(const FVehicleBodyState& InBody, const FV
     Finish();
 }
 
+void FAcresVehicleRuntime::StepWheelsAlone()
+{
+    if (Path == EStepPath::Reference)
+        StepWheelsReference(SharedConfig.Vehicle, VehicleWheels, Input, Output);
+    else
+        StepWheels(SharedConfig.Vehicle, VehicleWheels, Input, Output, Scratch->StepCaches);
+}
+
+void FAcresVehicleRuntime::StepWheelsBatch(std::span<FAcresVehicleRuntime* const> Runtimes)
+{
+    static thread_local std::vector<FWheelBatchItem> Items; // kept: no allocation per step
+    Items.clear();
+    for (FAcresVehicleRuntime* R : Runtimes)
+        Items.push_back({&R->SharedConfig.Vehicle, &R->VehicleWheels, &R->Input, &R->Output, &R->Scratch->StepCaches});
+    Acres::StepWheelsBatch(Items);
+}
+
 uint64_t FAcresVehicleRuntime::WheelStatesHash(uint64_t H) const
 {
     for (const FWheelState& S : VehicleWheels.States)
@@ -78,6 +99,7 @@ uint64_t FAcresVehicleRuntime::StateHash(uint64_t Seed, bool bWithFarm) const
 
 void FAcresVehicleRuntime::PrefetchGround() const
 {
+    PrefetchBytes(&Scratch->StepCaches, sizeof(FVehicleStepCaches)); // the step reads them after Begin
     if (!Source)
         for (int I = 0; I < WheelCount; ++I)
             PrefetchGroundUnderWheel(Context, Scratch->SoilInputs[I]);

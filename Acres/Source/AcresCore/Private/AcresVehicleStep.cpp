@@ -44,8 +44,6 @@ FVehicleWheels MakeVehicleWheels(const FVehicleParameters& V)
 
 double StaticCompressionM(const FWheelParams& Wheel) { return Wheel.StaticLoadN / Wheel.Suspension.RateNM; }
 
-FVehicleStepScratch::FVehicleStepScratch() { MakeStored<FVehicleStepCaches>(Bytes); }
-
 void FSinkageCache::Fill(const FSoilState& S, const FTyreParams& T)
 {
     const double K = BekkerModulusPaM(S.BekkerKc, S.BekkerKphi, T.WidthM);
@@ -303,27 +301,25 @@ void StepWheelsReference(const FVehicleParameters& Vehicle, FVehicleWheels& Whee
 }
 
 void StepWheels(const FVehicleParameters& Vehicle, FVehicleWheels& Wheels, const FWheelStepInput& In,
-                FWheelStepOutput& Out)
+                FWheelStepOutput& Out, FVehicleStepCaches& Caches)
 {
-    // StepWheelsReference's order, with the scratch's caches.
+    // StepWheelsReference's order, with the stepper's caches.
     for (int I = 0; I < WheelCount; ++I)
     {
         const FWheelParams& P = Wheels.Params[I];
         FWheelState& S = Wheels.States[I];
-        FSinkageCache& Cache = StepCaches(Wheels.Scratch).Sinkage[I];
+        FSinkageCache& Cache = Caches.Sinkage[I];
         const double N = WheelLoadBisectionFast(P, *In.Ground[I], In.Motion[I], S.SlipLag, Cache);
         PrepareFast(P, *In.Ground[I], In.Motion[I], S, Cache, In.DtS, N, Out.Prepared[I]);
     }
     FinishStep(Vehicle, Wheels, In, Out);
 }
 
-void StepWheels(EStepPath Path, const FVehicleParameters& Vehicle, FVehicleWheels& Wheels, const FWheelStepInput& In,
+void StepWheels(const FVehicleParameters& Vehicle, FVehicleWheels& Wheels, const FWheelStepInput& In,
                 FWheelStepOutput& Out)
 {
-    if (Path == EStepPath::Reference)
-        StepWheelsReference(Vehicle, Wheels, In, Out);
-    else
-        StepWheels(Vehicle, Wheels, In, Out);
+    FVehicleStepCaches Fresh; // empty: filled for this step's soils and tyres, then dropped
+    StepWheels(Vehicle, Wheels, In, Out, Fresh);
 }
 
 void StepWheelsBatch(std::span<const FWheelBatchItem> Items)
@@ -346,7 +342,7 @@ void StepWheelsBatch(std::span<const FWheelBatchItem> Items)
             Grounds[W] = Items[V].Input->Ground[I];
             Motions[W] = &Items[V].Input->Motion[I];
             SlipLags[W] = Items[V].Wheels->States[I].SlipLag;
-            Caches[W] = &StepCaches(Items[V].Wheels->Scratch).Sinkage[I];
+            Caches[W] = &Items[V].Caches->Sinkage[I];
         }
     WheelLoadBisectionBatch(Params, Grounds, Motions, SlipLags, Caches, Loads);
     // A batch of a few vehicles (the fleet's blocks of 16) is still in the cache from their BeginStep; a long one is
@@ -358,12 +354,12 @@ void StepWheelsBatch(std::span<const FWheelBatchItem> Items)
         if (bPrefetch && V + 1 < Items.size())
         {
             PrefetchBytes(Items[V + 1].Wheels, sizeof(FVehicleWheels));
+            PrefetchBytes(Items[V + 1].Caches, sizeof(FVehicleStepCaches));
             PrefetchBytes(Items[V + 1].Output, sizeof(FWheelStepOutput));
         }
         for (int I = 0; I < WheelCount; ++I)
             PrepareFast(B.Wheels->Params[I], *B.Input->Ground[I], B.Input->Motion[I], B.Wheels->States[I],
-                        StepCaches(B.Wheels->Scratch).Sinkage[I], B.Input->DtS, Loads[V * WheelCount + I],
-                        B.Output->Prepared[I]);
+                        B.Caches->Sinkage[I], B.Input->DtS, Loads[V * WheelCount + I], B.Output->Prepared[I]);
         FinishStep(*B.Vehicle, *B.Wheels, *B.Input, *B.Output);
     }
 }

@@ -1,9 +1,9 @@
-// AcresVehicleStepFast.h: the fast step's caches and internal kernels (the sinkage cache in the stepper's
-// FVehicleStepScratch). Not part of the core's public API: StepWheels and StepWheelsBatch call them, and the tests
-// and the model fuzzer check them against the plain laws (WheelLoadBisection, TyreSinkage) bit for bit.
+// AcresVehicleStepFast.h: the fast step with its caches (FVehicleStepCaches, which the stepper owns: the vehicle
+// runtime's private scratch), its batch over many vehicles, and its internal kernels. Not part of the core's public
+// API: the runtime calls the step and the batch, and the tests and the model fuzzer check the kernels against the
+// plain laws (WheelLoadBisection, TyreSinkage) bit for bit.
 #pragma once
 
-#include "AcresFastStorage.h"
 #include "AcresSoilModelFast.h"
 #include "AcresVehicleModelFast.h"
 #include "AcresVehicleStep.h"
@@ -32,16 +32,30 @@ struct FSinkageCache
     void Fill(const FSoilState& S, const FTyreParams& T);
 };
 
-/// What FVehicleStepScratch's bytes hold.
+/// The fast step's caches of one vehicle (each wheel's flexible-mode sinkage and threshold load): never state (a save,
+/// a replay or a hash ignores them, and fresh ones give the same bits), owned by whoever steps the vehicle.
 struct FVehicleStepCaches
 {
     std::array<FSinkageCache, WheelCount> Sinkage;
 };
-/// The caches of a vehicle's scratch.
-inline FVehicleStepCaches& StepCaches(FVehicleStepScratch& Scratch)
+
+/// The fast step with the stepper's caches: the bits of StepWheelsReference (the public StepWheels is this with
+/// fresh caches).
+void StepWheels(const FVehicleParameters& Vehicle, FVehicleWheels& Wheels, const FWheelStepInput& In,
+                FWheelStepOutput& Out, FVehicleStepCaches& Caches);
+
+/// One vehicle of a batch.
+struct FWheelBatchItem
 {
-    return StoredAs<FVehicleStepCaches>(Scratch.Bytes);
-}
+    const FVehicleParameters* Vehicle;
+    FVehicleWheels* Wheels;
+    const FWheelStepInput* Input;
+    FWheelStepOutput* Output;
+    FVehicleStepCaches* Caches;
+};
+/// The fast step for many vehicles: the load bisections of all wheels interleaved (structure of arrays), then each
+/// wheel's contact, each vehicle's driveline and settling. The results are those of StepWheels, bit for bit.
+void StepWheelsBatch(std::span<const FWheelBatchItem> Items);
 
 /// The fast step's load bisection: the decisions of WheelLoadBisection, bit for bit, with trial loads above the
 /// cached N* answered by the constant flexible depth (the cache is filled for this soil and tyre first).

@@ -26,7 +26,7 @@ public:
     {
         Vehicles.push_back({&Runtime, OwnerBytes ? OwnerBytes : &Runtime,
                             OwnerBytes ? OwnerSize : sizeof(FAcresVehicleRuntime)});
-        Items.reserve(Vehicles.size());
+        Batch.reserve(Vehicles.size());
     }
     size_t Size() const { return Vehicles.size(); }
     FAcresVehicleRuntime& operator[](size_t I) { return *Vehicles[I].Runtime; }
@@ -55,14 +55,14 @@ public:
         for (size_t First = 0; First < Vehicles.size(); First += Block)
         {
             const size_t End = std::min(Vehicles.size(), First + Block);
-            Items.clear();
+            Batch.clear();
             for (size_t I = First; I < End; ++I)
             {
                 Prefetch(I);
                 BeginVehicle(I);
-                Items.push_back(Vehicles[I].Runtime->BatchItem());
+                Batch.push_back(Vehicles[I].Runtime);
             }
-            StepWheelsBatch(Items);
+            FAcresVehicleRuntime::StepWheelsBatch(Batch);
             for (size_t I = First; I < End; ++I)
                 FinishVehicle(I); // the block's owners and rut chunks are in the cache since Begin
         }
@@ -84,6 +84,6 @@ private:
             Vehicles[I + 1].Runtime->PrefetchGround();
     }
     std::vector<FVehicle> Vehicles;
-    std::vector<FWheelBatchItem> Items;
+    std::vector<FAcresVehicleRuntime*> Batch;
 };
 } // namespace Acres

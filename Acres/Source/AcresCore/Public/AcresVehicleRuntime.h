@@ -4,7 +4,7 @@
 //
 //   Begin    the body's pose and velocity (core units) -> each wheel's contact point, contact velocity, suspension
 //            compression and rate; the ground under each wheel (GroundUnderWheel, or the caller's ground source)
-//   Wheels   StepWheels (or StepWheelsBatch over many runtimes: BatchItem)
+//   Wheels   StepWheelsAlone: the fast step with the runtime's caches (or StepWheelsBatch over many runtimes)
 //   Finish   the standstill hold; each wheel's force (tyre, water drag, load) and its application point; the
 //            resultant on the body; the ruts into the farm or the vehicle's own rut map; the farm's water step when
 //            this vehicle owns the farm
@@ -24,6 +24,7 @@
 
 #include <array>
 #include <memory>
+#include <span>
 #include <string>
 
 namespace Acres
@@ -110,12 +111,15 @@ public:
     ~FAcresVehicleRuntime();
 
     // The step.
-    /// The whole step of one vehicle: Begin, StepWheels, Finish.
+    /// The whole step of one vehicle: Begin, StepWheelsAlone, Finish.
     void StepVehicle(const FVehicleBodyState& Body, const FVehicleStepCommand& Command);
     /// The step in three parts, so that a fleet can step the wheels of many vehicles in one StepWheelsBatch.
     void Begin(const FVehicleBodyState& Body, const FVehicleStepCommand& Command);
-    FWheelBatchItem BatchItem() { return {&SharedConfig.Vehicle, &VehicleWheels, &Input, &Output}; }
-    void StepWheelsAlone() { StepWheels(Path, SharedConfig.Vehicle, VehicleWheels, Input, Output); }
+    /// The wheels of this vehicle: the fast step with the caches of the runtime's scratch, or StepWheelsReference.
+    void StepWheelsAlone();
+    /// The wheels of many vehicles after their Begin, the fast step with their bisections interleaved: the bits of
+    /// StepWheelsAlone of each on the fast path (the batch ignores StepPath).
+    static void StepWheelsBatch(std::span<FAcresVehicleRuntime* const> Runtimes);
     void Finish();
     /// The fast step (StepWheels, the ground updated in place with each wheel's hints, the rut press memos), or the
     /// reference (StepWheelsReference, GroundUnderWheel afresh, plain presses): the same bits
@@ -139,8 +143,8 @@ public:
     void ResetOwnRuts() { VehicleRuts.Clear(); }
 
     // The ground.
-    /// Asks the cache for the ground the next Begin reads (the cells of each wheel's last look-ups): a hint, no result
-    /// changes.
+    /// Asks the cache for the ground the next Begin reads (the cells of each wheel's last look-ups) and for the fast
+    /// step's caches: a hint, no result changes.
     void PrefetchGround() const;
     /// The surface choice (keys 0 .. 6) of the map's ground context.
     void SetSurfaceChoice(const FSurfaceChoice& Choice) { Context.Choice = Choice; }
@@ -224,8 +228,8 @@ private:
     double FarmClock = 0.0;
     double ClockS = 0.0;
     uint64_t StepCount = 0;
-    // The ground look-ups' and rut presses' hints and the trig memos (AcresVehicleRuntime.cpp): no result depends on
-    // them, so they stay out of this header.
+    // The fast step's caches, the ground look-ups' and rut presses' hints and the trig memos (AcresVehicleRuntime.cpp):
+    // no result depends on them, so they stay out of this header.
     struct FRuntimeScratch;
     std::unique_ptr<FRuntimeScratch> Scratch;
 };

@@ -4,37 +4,29 @@
 // Two steps behind one interface, which give the same bits (test VehicleStep.ReferenceAndFastStepsAgree: a 64-bit
 // hash of the whole state after every step, F21, the drawbar sweep, the Polaris, rain, a second pass in the ruts):
 //   StepWheelsReference  the plain sequence of the spec's law calls: read it as the documentation of the step order;
-//   StepWheels           the fast step: the load bisection's flexible-mode shortcut (z_f and N* kept in the
-//                        stepper's FVehicleStepScratch), z_0 and p_gcr skipped above N*, the driveline solve's last
-//                        shear trials handed to SettleWheels; StepWheelsBatch interleaves many vehicles' bisections.
-// The game pawn, the headless host (terramechanics drive) and the test stand (VehicleBench.h) all call StepWheels.
+//   StepWheels           the fast step: the load bisection's flexible-mode shortcut (z_f and N* of each wheel's
+//                        soil and tyre), z_0 and p_gcr skipped above N*, the driveline solve's last shear trials
+//                        handed to SettleWheels.
+// The caches that carry z_f and N* from step to step are the stepper's own: the vehicle runtime keeps them in its
+// private scratch (FAcresVehicleRuntime::StepWheelsAlone, and StepWheelsBatch for many vehicles, with their
+// bisections interleaved); the core's private AcresVehicleStepFast.h defines them. The game pawn, the headless host
+// (terramechanics drive) and the test stand (VehicleBench.h) all step their wheels through the runtime.
 #pragma once
 
 #include "AcresConfig.h"
 #include "AcresVehicleModel.h"
 
 #include <array>
-#include <span>
 
 namespace Acres
 {
-/// The fast step's caches of one vehicle (each wheel's flexible-mode sinkage and threshold load): never state (a save,
-/// a replay or a hash ignores them, and a fresh scratch gives the same bits), owned by whoever steps the vehicle. Only
-/// their bytes are here; the core's private AcresVehicleStepFast.h defines what they hold.
-struct FVehicleStepScratch
-{
-    FVehicleStepScratch(); ///< empty caches
-    alignas(8) unsigned char Bytes[WheelCount * 64]; ///< opaque outside the core's fast step
-};
-
-/// The four wheels of one vehicle: parameters from FVehicleParameters (constant after MakeVehicleWheels), their
-/// state, and the stepper's scratch.
+/// The four wheels of one vehicle: parameters from FVehicleParameters (constant after MakeVehicleWheels) and their
+/// state. No cache: the fast step's are the stepper's (AcresVehicleStepFast.h).
 struct FVehicleWheels
 {
     std::array<FWheelParams, WheelCount> Params;
     std::array<FWheelState, WheelCount> States;
     FDrivelineState Driveline;
-    FVehicleStepScratch Scratch;    ///< not state: the caches of StepWheels
 };
 
 /// The wheel parameters of a vehicle: tyres, static loads, the series rate of suspension and tyre with its damping
@@ -62,33 +54,19 @@ struct FWheelStepOutput
 };
 
 /// One step of the four wheels, the reference: the spec's functions in the spec's order, no cache, no shortcut.
-/// Wheels.Scratch is neither read nor written.
 void StepWheelsReference(const FVehicleParameters& Vehicle, FVehicleWheels& Wheels, const FWheelStepInput& In,
                          FWheelStepOutput& Out);
 /// One step of the four wheels: prepare, solve the driveline (Maxxum or Polaris by the driveline kind), settle. The
-/// fast step: the bits of StepWheelsReference, with the caches of Wheels.Scratch.
+/// fast step, the bits of StepWheelsReference, with fresh (empty) caches: slower than the runtime's step, whose
+/// caches last from step to step (FAcresVehicleRuntime::StepWheelsAlone); for a caller that steps a bare
+/// FVehicleWheels.
 void StepWheels(const FVehicleParameters& Vehicle, FVehicleWheels& Wheels, const FWheelStepInput& In,
                 FWheelStepOutput& Out);
 
 /// Which of the two steps a caller runs (terramechanics drive --step reference|fast).
 enum class EStepPath
 {
-    Fast,       ///< StepWheels (and StepWheelsBatch)
+    Fast,       ///< the fast step (the runtime's, with its caches; its StepWheelsBatch)
     Reference,  ///< StepWheelsReference
 };
-/// StepWheels or StepWheelsReference.
-void StepWheels(EStepPath Path, const FVehicleParameters& Vehicle, FVehicleWheels& Wheels, const FWheelStepInput& In,
-                FWheelStepOutput& Out);
-
-/// One vehicle of a batch.
-struct FWheelBatchItem
-{
-    const FVehicleParameters* Vehicle;
-    FVehicleWheels* Wheels;
-    const FWheelStepInput* Input;
-    FWheelStepOutput* Output;
-};
-/// StepWheels for many vehicles: the load bisections of all wheels interleaved (structure of arrays), then each
-/// wheel's contact, each vehicle's driveline and settling. The results are those of StepWheels, bit for bit.
-void StepWheelsBatch(std::span<const FWheelBatchItem> Items);
 } // namespace Acres

@@ -30,8 +30,8 @@ struct FHostOptions
     double FarmStepS = 1.0;                 ///< the water model advances every second
     bool bAdvanceFarm = true;               ///< false when the farm is shared and advanced by its owner
     FFarmWeather Weather;
-    /// --step: the fast step (StepWheels, UpdateGroundUnderWheel with the wheel's scratch, the rut hints and press
-    /// memos), or the reference (StepWheelsReference, GroundUnderWheel afresh, plain presses). The same bits.
+    /// --step: the fast step (StepWheels, the ground updated in place with each wheel's hints, the rut press memos),
+    /// or the reference (StepWheelsReference, GroundUnderWheel afresh, plain presses). The same bits.
     EStepPath Step = EStepPath::Fast;
 };
 
@@ -55,8 +55,8 @@ public:
     /// of an implement at the hitch [N, backwards along the heading].
     void Step(const FDriveControls& Controls, double SteerRad, double DrawbarN = 0.0);
     /// The step in three parts, so that a fleet can step the wheels of all its vehicles in one batch:
-    /// BeginStep (the runtime's Begin), StepWheels or StepWheelsBatch on Runtime().BatchItem(), EndStep (the
-    /// runtime's Finish, then the rigid body).
+    /// BeginStep (the runtime's Begin), the runtime's StepWheelsAlone (or FAcresVehicleRuntime::StepWheelsBatch over
+    /// many hosts' Runtime()), EndStep (the runtime's Finish, then the rigid body).
     void BeginStep(const FDriveControls& Controls, double SteerRad, double DrawbarN = 0.0);
     void EndStep();
 

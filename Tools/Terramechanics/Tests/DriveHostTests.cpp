@@ -6,6 +6,7 @@
 #include "VehicleBench.h"
 #include "TestSupport.h"
 #include "AcresRutMapFast.h"     // the rut hints and memos, checked against the plain map
+#include "AcresWheelGroundFast.h" // the ground update with its scratch, checked against GroundUnderWheel
 #include "AcresVehicleStepFast.h" // the fast kernels, checked against the laws
 
 #include <bit>
@@ -229,18 +230,18 @@ TEST(Batch, StepWheelsBatchIsBitIdenticalToStepWheels)
     FDriveControls Controls;
     Controls.Gear = 3;
     Controls.Throttle = 0.8;
-    std::vector<FWheelBatchItem> Items;
+    std::vector<FAcresVehicleRuntime*> Batch;
     for (int Step = 0; Step < 300; ++Step)
     {
         for (auto& H : A)
             H->Step(Controls, 0.05, 3000.0);
-        Items.clear();
+        Batch.clear();
         for (auto& H : B)
         {
             H->BeginStep(Controls, 0.05, 3000.0);
-            Items.push_back(H->Runtime().BatchItem());
+            Batch.push_back(&H->Runtime());
         }
-        StepWheelsBatch(Items);
+        FAcresVehicleRuntime::StepWheelsBatch(Batch);
         for (auto& H : B)
             H->EndStep();
         C.Step(Controls, 0.05, 3000.0);
@@ -399,7 +400,7 @@ TEST(Optimisations, GroundUpdateIsAFreshLookUp)
         ASSERT_TRUE(Kept.Rule == ESoilRule::SoilUnit ? Inputs.UnitCell >= 0
                                                      : A.Model == EGroundModel::SoilLibrary || Inputs.UnitCell < 0)
             << Step;
-        const FRutMapFastAccess::FHint& Hint = FRutMapFastAccess::Hint(Inputs.ContactRuts);
+        const FRutMapFastAccess::FHint& Hint = Inputs.ContactRuts;
         if (A.Model == EGroundModel::SoilLibrary)
         {
             ASSERT_EQ(Hint.Read ? Hint.Read->IsTilled(Hint.ReadIndex) : false, Kept.bTilled) << Step;

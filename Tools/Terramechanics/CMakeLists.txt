@@ -75,6 +75,7 @@ if(ACRES_BUILD_TESTS)
     Tests/CliOptionCoverageTests.cpp
     Tests/DeterminismTests.cpp
     Tests/DriveCommandTests.cpp
+    Tests/LawCoverageTests.cpp
     Tests/LayoutTests.cpp
     Tests/DrawbarGroundTests.cpp
     Tests/DrawbarSettlingTests.cpp

@@ -282,3 +282,40 @@ TEST(LegacySoil, CompactionWorkIsTheSoilModelsBekkerWork)
         EXPECT_NEAR(C.RollingCoefficient, Spec, 1e-12) << Rut;
     }
 }
+
+// Issue 25: TyreForceAndSlope's slope against the central difference, soil and hard, and 0 where the clamp to +-F_lim
+// holds the force (the value is checked bit for bit in AndSlopeFormsAreTheLaws).
+TEST(VehicleModel, TyreForceAndSlopeHasTheFiniteDifferenceSlope)
+{
+    std::mt19937_64 Rng(17);
+    std::uniform_real_distribution<double> U(0.0, 1.0);
+    int Smooth = 0, Clamped = 0;
+    for (int I = 0; I < 4000; ++I)
+    {
+        const EContactLaw Law = U(Rng) < 0.5 ? EContactLaw::Soil : EContactLaw::Hard;
+        const double G = 2e4 * U(Rng), St = (U(Rng) - 0.5) * 2.0;
+        FTyreForceInput In{Law, G, St, 0.1 + 0.6 * U(Rng), 0.01 + 0.03 * U(Rng), 2.0 + 10.0 * U(Rng), G * 1.2 * U(Rng)};
+        const FValueSlope F = TyreForceAndSlope(In);
+        auto At = [&](double X) {
+            FTyreForceInput Q = In;
+            Q.SlipT = X;
+            return TyreForce(Q);
+        };
+        if (std::abs(F.Value) >= In.LimitN) // held at +-F_lim (equal to it, within rounding: the clamp)
+        {
+            if (std::abs(At(St + 1e-4)) >= In.LimitN && std::abs(At(St - 1e-4)) >= In.LimitN)
+            {
+                EXPECT_EQ(F.Slope, 0.0) << I;
+                ++Clamped;
+            }
+            continue;
+        }
+        // Away from the kinks: s_t = 0 (|s_t| of Janosi) and the clamp's edge.
+        if (std::abs(St) < 1e-3 || std::abs(At(St + 1e-4)) >= In.LimitN || std::abs(At(St - 1e-4)) >= In.LimitN)
+            continue;
+        ++Smooth;
+        ExpectSlope(At, St, 1e-7, F.Slope, "TyreForce", I);
+    }
+    EXPECT_GT(Smooth, 1000);
+    EXPECT_GT(Clamped, 200);
+}

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstring>
 #include <gtest/gtest.h>
 #include <random>
@@ -15,6 +16,44 @@ namespace
 {
 bool SameBits(double A, double B) { return std::memcmp(&A, &B, sizeof A) == 0; }
 } // namespace
+
+// Issue 25: ShearForceAndSlope's slope dF_s/dw against the central difference of ShearForceAtSpeed, away from the
+// kinks (w r = max(|v_x|, 0.2), j+ at +-h_r, s_t = 0, F_s at +-F_lim: where the slopes a step to either side differ).
+TEST(VehicleModel, ShearForceAndSlopeHasTheFiniteDifferenceSlope)
+{
+    std::mt19937_64 Rng(19);
+    std::uniform_real_distribution<double> U(0.0, 1.0);
+    int Smooth = 0;
+    for (int I = 0; I < 4000; ++I)
+    {
+        FPreparedWheel W;
+        W.bContact = true;
+        W.Law = U(Rng) < 0.5 ? EContactLaw::Soil : EContactLaw::Hard;
+        W.bSteadySlip = U(Rng) < 0.2;
+        W.GripForceN = 2e4 * U(Rng);
+        W.LimitN = W.GripForceN * (0.3 + U(Rng));
+        W.ContactLengthM = 0.1 + 0.6 * U(Rng);
+        W.RelaxationLengthM = std::max(0.05, W.ContactLengthM / 2.0);
+        W.ShearModulusM = 0.01 + 0.03 * U(Rng);
+        W.RadiusM = 0.5 + 0.5 * U(Rng);
+        W.VxMS = (U(Rng) - 0.3) * 6.0;
+        FWheelState S;
+        S.ShearDisplacementM = (U(Rng) - 0.5) * 0.1;
+        const double Speed = W.VxMS / W.RadiusM * (0.7 + 0.6 * U(Rng)), Dt = DefaultStepS;
+        const double H = 1e-6 * std::max(1.0, std::abs(Speed));
+        const FValueSlope F = ShearForceAndSlope(W, S, Speed, Dt);
+        const double Left = ShearForceAndSlope(W, S, Speed - 100.0 * H, Dt).Slope;
+        const double Right = ShearForceAndSlope(W, S, Speed + 100.0 * H, Dt).Slope;
+        if (std::abs(Left - Right) > 1e-3 * std::max({1.0, std::abs(Left), std::abs(Right)}))
+            continue; // a kink nearby
+        ++Smooth;
+        const double Fp = ShearForceAtSpeed(W, S, Speed + H, Dt), Fm = ShearForceAtSpeed(W, S, Speed - H, Dt);
+        const double Fd = (Fp - Fm) / (2.0 * H);
+        const double Rounding = 4.0 * 2.2e-16 * std::max(std::abs(Fp), std::abs(Fm)) / H;
+        EXPECT_NEAR(Fd, F.Slope, 1e-5 * std::max({1.0, std::abs(F.Slope), std::abs(Fd)}) + Rounding) << I;
+    }
+    EXPECT_GT(Smooth, 1000);
+}
 
 TEST(VehicleModel, ShearForceAndSlopeIsTheShearForceAtSpeed)
 {
@@ -107,4 +146,89 @@ TEST(Driveline, BrakesTakeOneAndAHalfTimesTheLoadTimesTheRadius)
     SolveDriveline(P, Controls, W, S, D, 0.01);
     for (int I = 0; I < WheelCount; ++I)
         EXPECT_NEAR(S[I].SpeedRadS, 10.0 - 1.35, 1e-3) << I;
+}
+
+// Issue 25: the implicit wheel-speed law. Backward Euler of I dw/dt = T - B - r F_s(w) - T_h tanh(w r / 0.1): off the
+// ground (no tyre force), I 10 kg m^2, dt 0.01 s, w 5 rad/s, T 200 N m, brake 50 N m: w+ = 5 + 0.01 x 150 / 10
+// = 5.15 rad/s. A brake that can hold the wheel at zero gives exactly zero. On asphalt the solved speed satisfies the
+// step's torque balance.
+TEST(Driveline, WheelSpeedForTorqueIsTheBackwardEulerStepAndTheBrakeHolds)
+{
+    FPreparedWheel Free;
+    Free.RadiusM = 0.9, Free.InertiaKgM2 = 10.0;
+    FWheelState S;
+    S.SpeedRadS = 5.0;
+    EXPECT_NEAR(WheelSpeedForTorque(Free, S, 200.0, 50.0, 0.01), 5.15, 1e-9);
+    EXPECT_NEAR(WheelSpeedForTorque(Free, S, -200.0, 0.0, 0.01), 4.8, 1e-9);
+    S.SpeedRadS = 0.01; // the torque at zero speed, 10 x 0.01 / 0.01 = 10 N m, is within a brake of 500 N m
+    EXPECT_EQ(WheelSpeedForTorque(Free, S, 0.0, 500.0, 0.01), 0.0);
+    // On asphalt: I (w+ - w) / dt + r F_s(w+) + T_h tanh(w+ r / 0.1) = T at the solved w+.
+    FPreparedWheel W;
+    W.bContact = true, W.Law = EContactLaw::Hard, W.LoadN = 10000.0, W.GripForceN = 9000.0, W.LimitN = 9000.0;
+    W.ContactLengthM = 0.3, W.RelaxationLengthM = 0.15, W.RadiusM = 0.9, W.InertiaKgM2 = 100.0, W.VxMS = 2.0;
+    W.RollingCoefficient = 0.015;
+    FWheelState Rolling;
+    Rolling.SpeedRadS = 2.0 / 0.9;
+    const double Dt = DefaultStepS, T = 3000.0;
+    const double Wp = WheelSpeedForTorque(W, Rolling, T, 0.0, Dt);
+    const double Balance = W.InertiaKgM2 * (Wp - Rolling.SpeedRadS) / Dt + W.RadiusM * ShearForceAtSpeed(W, Rolling, Wp, Dt) +
+                           W.RollingTorqueNm() * std::tanh(Wp * W.RadiusM / 0.1);
+    EXPECT_NEAR(Balance, T, 1e-6 * T);
+    EXPECT_GT(Wp, Rolling.SpeedRadS);
+}
+
+// The Polaris's CVT (this project's design, AcresVehicleModel.h, the page Polaris Ranger Dynamics being unavailable):
+// hydraulic brakes, line pressure x a torque gain per wheel. Half pedal: 0.5 x 7 MPa = 3.5 MPa; front 1.1e-4,
+// rear 0.9e-4 N m/Pa: 385 and 315 N m. Wheels off the ground, I 10 kg m^2, 0.01 s: the front loses 0.385 rad/s, the
+// rear 0.315 rad/s.
+TEST(Driveline, CvtBrakesAreLinePressureTimesTheGainPerWheel)
+{
+    FDrivelineParameters P;
+    P.Kind = EDrivelineKind::Cvt;
+    P.bFrontDriveEngaged = false;
+    std::array<FPreparedWheel, WheelCount> W{};
+    std::array<FWheelState, WheelCount> S{};
+    for (int I = 0; I < WheelCount; ++I)
+    {
+        W[I].RadiusM = 0.33, W[I].InertiaKgM2 = 10.0;
+        S[I].SpeedRadS = 10.0;
+    }
+    FDriveControls Controls;
+    Controls.Brake = 0.5;
+    FDrivelineState D;
+    SolveUtvDriveline(P, Controls, W, S, D, 0.01);
+    EXPECT_NEAR(S[FL].SpeedRadS, 10.0 - 0.385, 1e-6);
+    EXPECT_NEAR(S[FR].SpeedRadS, 10.0 - 0.385, 1e-6);
+    EXPECT_NEAR(S[RL].SpeedRadS, 10.0 - 0.315, 1e-6);
+    EXPECT_NEAR(S[RR].SpeedRadS, 10.0 - 0.315, 1e-6);
+}
+
+// The CVT's drive: constant power eta P / w at the rear carrier, limited by the lowest ratio's torque and faded
+// linearly to zero over the last 10 % below the top speed. eta 0.88, P 61 kW, limit 1800 N m, top 26.8 m/s, r 0.33 m;
+// heavy wheels off the ground (their speed stays): at 40 rad/s, 0.88 x 61000 / 40 = 1342 N m; at 5 rad/s the limit,
+// 1800 N m; at a tread speed of 0.95 x 26.8 m/s, half the power torque; at the top speed, none.
+TEST(Driveline, CvtDeliversConstantPowerUnderItsTorqueLimitAndFadesAtTheTopSpeed)
+{
+    FDrivelineParameters P;
+    P.Kind = EDrivelineKind::Cvt;
+    P.bFrontDriveEngaged = false;
+    auto AxleTorque = [&](double Speed) {
+        std::array<FPreparedWheel, WheelCount> W{};
+        std::array<FWheelState, WheelCount> S{};
+        for (int I = 0; I < WheelCount; ++I)
+        {
+            W[I].RadiusM = 0.33, W[I].InertiaKgM2 = 1e9;
+            S[I].SpeedRadS = Speed;
+        }
+        FDriveControls Controls;
+        Controls.Throttle = 1.0;
+        FDrivelineState D;
+        SolveUtvDriveline(P, Controls, W, S, D, 0.01);
+        return D.AxleTorqueNm;
+    };
+    EXPECT_NEAR(AxleTorque(40.0), 0.88 * 61000.0 / 40.0, 1e-3);
+    EXPECT_NEAR(AxleTorque(5.0), 1800.0, 1e-3);
+    const double Fading = 0.95 * 26.8 / 0.33;
+    EXPECT_NEAR(AxleTorque(Fading), 0.5 * 0.88 * 61000.0 / Fading, 1e-3);
+    EXPECT_NEAR(AxleTorque(26.8 / 0.33), 0.0, 1e-3);
 }

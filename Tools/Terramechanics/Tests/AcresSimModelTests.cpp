@@ -84,3 +84,18 @@ TEST(SlipLaws, SlipAndSlipAngleAtHandValues)
     EXPECT_NEAR(SlipAngle(0.1, 0.0), 0.46365, 5e-6);
     EXPECT_NEAR(SlipAngle(0.1, -0.5), 0.19740, 5e-6);
 }
+
+// Issue 25: the small laws of the shared math, at hand values.
+TEST(SimModel, SmoothstepAndTheAngleUnits)
+{
+    // smoothstep(t) = t^2 (3 - 2t) for t in 0..1 (spec, "Undrained Strength of Wet Fines"), clamped outside.
+    EXPECT_DOUBLE_EQ(Smoothstep(0.5), 0.5);
+    EXPECT_DOUBLE_EQ(Smoothstep(0.25), 0.15625); // 0.0625 x 2.5
+    EXPECT_DOUBLE_EQ(Smoothstep(0.75), 0.84375); // 0.5625 x 1.5
+    EXPECT_DOUBLE_EQ(Smoothstep(-0.3), 0.0);
+    EXPECT_DOUBLE_EQ(Smoothstep(1.7), 1.0);
+    // Clarification 5: every trigonometric function takes radians; 180 deg = pi rad.
+    EXPECT_DOUBLE_EQ(DegToRad(180.0), Pi);
+    EXPECT_DOUBLE_EQ(RadToDeg(Pi / 2.0), 90.0);
+    EXPECT_NEAR(RadToDeg(DegToRad(33.0)), 33.0, 1e-13);
+}

@@ -590,6 +590,8 @@ TEST(SlipSinkage, MoistureSiltLoam)
 
 TEST(SlipSinkage, LyaskoLimitsAndZMax)
 {
+    // z (1 + s~) / (1 - 0.5 s~): 0.04 x 1.4 / 0.8 = 0.07 m (spec, "Pressure and Sinkage"; the sand test's 1.75).
+    EXPECT_NEAR(LyaskoSlipSinkageM(0.04, 0.4), 0.07, 1e-15);
     EXPECT_DOUBLE_EQ(LyaskoSlipSinkageM(0.02, 0.0), 0.02);
     EXPECT_DOUBLE_EQ(LyaskoSlipSinkageM(0.02, 2.0), LyaskoSlipSinkageM(0.02, 0.9)); // s~ <= 0.9
     EXPECT_DOUBLE_EQ(LyaskoSlipSinkageM(0.02, -1.0), 0.02);
@@ -816,4 +818,258 @@ TEST(Sod, FieldVergeAndLaneSinkage)
     EXPECT_NEAR(Lane, 1.0, 0.25);   // 0.84
     EXPECT_NEAR(Verge, 1.2, 0.25);  // 1.00
     EXPECT_NEAR(Verge / Lane, 1.2 / 1.0, 0.05);
+}
+
+// ---- Issue 25: a direct test per law of TyreOnSoil. Each law is called by name, at the spec's Worked Example (the
+// printed value, at its printed digits) and at hand inputs where the equation gives a round number or a floor acts.
+
+TEST(TyreOnSoilLaws, BekkerSinkageAndPressureLaws)
+{
+    // k = k_c / b + k_phi (spec, "Pressure and Sinkage"). Worked Example: k_c 25.4, k_phi 5086 kN (printed), b 0.65 m:
+    // k = 25.4e3 / 0.65 + 5086e3 = 5125.1e3 Pa/m^n, within the printed digits (0.05e3 / 0.65 + 0.5e3).
+    const FSoilState S = F21Soil();
+    const FTyreParams T = FTyreParams::MaxxumRear();
+    const double K = BekkerModulusPaM(S.BekkerKc, S.BekkerKphi, T.WidthM);
+    EXPECT_NEAR(K, 25.4e3 / 0.65 + 5086e3, 0.05e3 / 0.65 + 0.5e3);
+    EXPECT_DOUBLE_EQ(BekkerModulusPaM(1000.0, 4000.0, 0.5), 6000.0); // 1000 / 0.5 + 4000
+    // z_0 = [3 N / ((3 - n)(k_c + b k_phi) sqrt(2 r))]^(2 / (2n + 1)); clarification 2: (k_c + b k_phi). With n = 0.5
+    // the exponent is 1: N 2500, k_c 1000, k_phi 4000, b 0.5, r 0.5: 7500 / (2.5 x 3000 x 1) = 1.0 m ((k_c / b + k_phi)
+    // would give 0.5 m).
+    EXPECT_NEAR(BekkerRigidSinkageM(2500.0, 1000.0, 4000.0, 0.5, 0.5, 0.5), 1.0, 1e-12);
+    // n = 1: exponent 2/3: N 1000, k_c 0, k_phi 1e6, b 0.5, r 0.5: (3000 / (2 x 0.5e6 x 1))^(2/3) = 0.003^(2/3).
+    EXPECT_NEAR(BekkerRigidSinkageM(1000.0, 0.0, 1e6, 1.0, 0.5, 0.5), std::pow(0.003, 2.0 / 3.0), 1e-15);
+    EXPECT_DOUBLE_EQ(BekkerRigidSinkageM(0.0, 1000.0, 4000.0, 0.5, 0.5, 0.5), 0.0);
+    // p = k z^n: 4e6 x 0.01^0.5 = 4e5 Pa. Worked Example: p_gcr = k z_0^n = 186 kPa, thus the flexible mode.
+    EXPECT_NEAR(BekkerPressurePa(4e6, 0.5, 0.01), 4e5, 1e-6);
+    const double Z0 = BekkerRigidSinkageM(RearStaticLoadN, S.BekkerKc, S.BekkerKphi, S.BekkerN, T.WidthM, T.RadiusM);
+    EXPECT_NEAR(BekkerPressurePa(K, S.BekkerN, Z0) / 1e3, 186, Printed(0));
+    // Flexible mode: z = (p_g / k)^(1/n): (4e5 / 4e6)^(1 / 0.5) = 0.01 m. Worked Example: p_g 100 kPa, z 1.08 cm.
+    EXPECT_NEAR(FlexibleSinkageM(4e5, 4e6, 0.5), 0.01, 1e-15);
+    const double Z = FlexibleSinkageM(T.GroundPressurePa(), K, S.BekkerN);
+    EXPECT_NEAR(Z * 100.0, 1.08, Printed(2));
+    // The threshold load is the inverse of z_0: N* = z^((2n+1)/2)(3 - n)(k_c + b k_phi) sqrt(2 r) / 3 = 2500 N at
+    // z = 1 m for the inputs above; and z_0(N*) = z at the Worked Example's soil.
+    EXPECT_NEAR(FlexibleThresholdLoadN(1.0, 1000.0, 4000.0, 0.5, 0.5, 0.5), 2500.0, 1e-9);
+    const double NStar = FlexibleThresholdLoadN(Z, S.BekkerKc, S.BekkerKphi, S.BekkerN, T.WidthM, T.RadiusM);
+    EXPECT_NEAR(BekkerRigidSinkageM(NStar, S.BekkerKc, S.BekkerKphi, S.BekkerN, T.WidthM, T.RadiusM), Z, 1e-12);
+    EXPECT_LT(NStar, RearStaticLoadN); // the Worked Example's load is above it: flexible
+}
+
+TEST(TyreOnSoilLaws, FlatLengthDeflectionAndContactGeometry)
+{
+    const FSoilState S = F21Soil();
+    const FTyreParams T = FTyreParams::MaxxumRear();
+    // l_f = min(N / (b p_g), 1.6 r): Worked Example 17120 / (0.65 x 100e3) = 0.263 m; the 1.6 r limit acting at 1 MN.
+    const double Lf = FlexibleFlatLengthM(RearStaticLoadN, T.WidthM, T.GroundPressurePa(), T.RadiusM);
+    EXPECT_NEAR(Lf, 0.263, Printed(3));
+    EXPECT_DOUBLE_EQ(FlexibleFlatLengthM(1e6, T.WidthM, T.GroundPressurePa(), T.RadiusM), 1.6 * T.RadiusM);
+    // delta = r - sqrt(r^2 - l_f^2 / 4): r 0.5, l_f 0.8: 0.5 - sqrt(0.25 - 0.16) = 0.2 m. Worked Example 0.96 cm.
+    EXPECT_NEAR(FlexibleDeflectionM(0.5, 0.8), 0.2, 1e-15);
+    const double Delta = FlexibleDeflectionM(T.RadiusM, Lf);
+    EXPECT_NEAR(Delta * 100.0, 0.96, Printed(2));
+    // l = max(0.05, l_f / 2 + sqrt(r^2 - (r - delta - z_j)^2)), A = b l, p = N / A, h_r = max(0.05, l / 2).
+    // Worked Example: l 0.323 m, A 0.210 m^2, p 81.5 kPa.
+    const double K = BekkerModulusPaM(S.BekkerKc, S.BekkerKphi, T.WidthM);
+    const double Zj = FlexibleSinkageM(T.GroundPressurePa(), K, S.BekkerN);
+    const FContactGeometry G = ContactGeometry(T.RadiusM, T.WidthM, RearStaticLoadN, Lf, Delta, Zj);
+    EXPECT_NEAR(G.ContactLengthM, 0.323, Printed(3));
+    EXPECT_NEAR(G.ContactAreaM2, 0.210, Printed(3));
+    EXPECT_NEAR(G.PressurePa / 1e3, 81.5, Printed(1));
+    EXPECT_DOUBLE_EQ(G.RelaxationLengthM, G.ContactLengthM / 2.0);
+    // Hand values: r 0.5, l_f 0.2, delta 0.05, z_j 0.15: 0.1 + sqrt(0.25 - 0.09) = 0.5 m, A 0.2 m^2, p 5 kPa.
+    const FContactGeometry H = ContactGeometry(0.5, 0.4, 1000.0, 0.2, 0.05, 0.15);
+    EXPECT_NEAR(H.ContactLengthM, 0.5, 1e-15);
+    EXPECT_NEAR(H.ContactAreaM2, 0.2, 1e-15);
+    EXPECT_NEAR(H.PressurePa, 5000.0, 1e-9);
+    // r - delta - z_j <= 0: the front arc term is r (0.1 + 0.5 = 0.6 m).
+    EXPECT_NEAR(ContactGeometry(0.5, 0.4, 1000.0, 0.2, 0.1, 0.5).ContactLengthM, 0.6, 1e-15);
+    // The floors acting: no flat part, no sinkage: l = 0.05 m, h_r = 0.05 m, p = 1000 / (0.4 x 0.05) = 50 kPa.
+    const FContactGeometry F = ContactGeometry(0.5, 0.4, 1000.0, 0.0, 0.0, 0.0);
+    EXPECT_DOUBLE_EQ(F.ContactLengthM, 0.05);
+    EXPECT_DOUBLE_EQ(F.RelaxationLengthM, 0.05);
+    EXPECT_NEAR(F.PressurePa, 50000.0, 1e-9);
+}
+
+TEST(TyreOnSoilLaws, CompactionAndBulldozingResistance)
+{
+    // R_c = b k (z_s^(n+1) - z_r^(n+1)) / (n + 1) sqrt(z_j / z_s), z_r = min(z_rut, z_s) (spec, "Motion Resistance").
+    // b 0.5, k 4e6, n 0.5, z_s 0.01, z_j 0.04: work 0.5 x 4e6 x 0.001 / 1.5 = 1333.33 N, x sqrt(4) = 2666.67 N.
+    EXPECT_NEAR(BekkerCompactionWorkN(0.5, 4e6, 0.5, 0.01, 0.0), 2000.0 / 1.5, 1e-9);
+    EXPECT_NEAR(CompactionResistanceN(0.5, 4e6, 0.5, 0.01, 0.04, 0.0), 2.0 * 2000.0 / 1.5, 1e-9);
+    // A rut of 2.5 mm: z_r^1.5 = 1.25e-4: work 2e6 x 8.75e-4 / 1.5 = 1166.67 N, x 2.
+    EXPECT_NEAR(CompactionResistanceN(0.5, 4e6, 0.5, 0.01, 0.04, 0.0025), 2.0 * 2e6 * 8.75e-4 / 1.5, 1e-9);
+    // z_r = min(z_rut, z_s) acting: a rut at or below the sinkage leaves no compaction work; z_s = 0 gives 0.
+    EXPECT_DOUBLE_EQ(CompactionResistanceN(0.5, 4e6, 0.5, 0.01, 0.04, 0.02), 0.0);
+    EXPECT_DOUBLE_EQ(CompactionResistanceN(0.5, 4e6, 0.5, 0.0, 0.0, 0.0), 0.0);
+    // Worked Example: R_c 377 N at z_s = z_j = 1.08 cm, no rut.
+    const FSoilState S = F21Soil();
+    const FTyreParams T = FTyreParams::MaxxumRear();
+    const double K = BekkerModulusPaM(S.BekkerKc, S.BekkerKphi, T.WidthM);
+    const double Z = FlexibleSinkageM(T.GroundPressurePa(), K, S.BekkerN);
+    EXPECT_NEAR(CompactionResistanceN(T.WidthM, K, S.BekkerN, Z, Z, 0.0), 377, Printed(0));
+    // R_b: beta = 0 at the firm density (Worked Example R_b 0 N, at any sinkage).
+    EXPECT_DOUBLE_EQ(S.BulldozingShare, 0.0);
+    EXPECT_DOUBLE_EQ(BulldozingResistanceN(S, T.WidthM, 0.05, 0.0), 0.0);
+    // Clarifications, second pass in the rut: silt loam 1.25 Mg/m^3, theta 0.3757, s~ 0.10: R_b 120 N; in the rut of
+    // 2.57 cm at 1.306 Mg/m^3, R_b 15 N (the sinkages z_j from TyreSinkage at those states).
+    const FSoilClass& C = Class("silt_loam");
+    const FSoilState S1 = SoilStateAt(C, 0.3757, 1250.0);
+    const double Zj1 = TyreSinkage(S1, T, RearStaticLoadN, 0.10, 0.35).SlipSinkageM;
+    EXPECT_NEAR(BulldozingResistanceN(S1, T.WidthM, Zj1, 0.0), 120, Printed(0));
+    const double Rut = std::min(0.35, 0.65 * Zj1);
+    const FSoilState S2 = SoilStateAt(C, 0.3757, CompactedDensity(C, 1250.0, Rut, 0.3));
+    const double Zj2 = TyreSinkage(S2, T, RearStaticLoadN, 0.10, 0.35).SlipSinkageM;
+    EXPECT_NEAR(BulldozingResistanceN(S2, T.WidthM, Zj2, Rut), 15, Printed(0));
+    // The equation written out at S1, z_j 3 cm in a rut of 1 cm (z_f = 2 cm): tan phi* = 2/3 tan phi, N_q, N_c of phi*,
+    // K_pc = (N_c - tan phi*) cos^2 phi*, K_pgamma = (4 (N_q + 1) + 1) cos^2 phi*,
+    // R_b = beta b (0.67 (2/3) c z_f K_pc + 1/2 z_f^2 gamma K_pgamma).
+    const double TanStar = 2.0 / 3.0 * std::tan(S1.FrictionDeg * Pi / 180.0), PhiStar = std::atan(TanStar);
+    const double Nq = std::exp(Pi * TanStar) * std::pow(std::tan(Pi / 4.0 + PhiStar / 2.0), 2.0);
+    const double Nc = (Nq - 1.0) / TanStar, Cos2 = std::cos(PhiStar) * std::cos(PhiStar);
+    const double Zf = 0.02;
+    const double Rb = S1.BulldozingShare * T.WidthM *
+                      (0.67 * (2.0 / 3.0) * S1.CohesionPa * Zf * (Nc - TanStar) * Cos2 +
+                       0.5 * Zf * Zf * S1.UnitWeightNM3 * (4.0 * (Nq + 1.0) + 1.0) * Cos2);
+    ASSERT_GT(S1.BulldozingShare, 0.0);
+    EXPECT_NEAR(BulldozingResistanceN(S1, T.WidthM, 0.03, 0.01), Rb, 1e-9 * Rb);
+    // z_f = max(0, z_j - z_rut) acting: a wheel that stays in its rut bulldozes nothing.
+    EXPECT_DOUBLE_EQ(BulldozingResistanceN(S1, T.WidthM, 0.01, 0.02), 0.0);
+}
+
+TEST(TyreOnSoilLaws, LugsGrousersInterfaceAndShearCapacity)
+{
+    const FSoilState S = F21Soil();
+    const FTyreParams T = FTyreParams::MaxxumRear();
+    // e = clamp((p / (a_l k))^(1/n) / h_l, 0, 1) (spec, "Shear Capacity", Lugs): a_l 0.25, h_l 0.04, k 4e6, n 0.5,
+    // p = 0.25 x 4e6 x 0.02^0.5 gives a lug sinkage of 2 cm: e = 0.5. A smooth tyre (h_l = 0): 0.
+    EXPECT_NEAR(LugEmbedding(0.25 * 4e6 * std::sqrt(0.02), T, 4e6, 0.5), 0.5, 1e-12);
+    FTyreParams Smooth = T;
+    Smooth.LugHeightM = 0.0;
+    EXPECT_DOUBLE_EQ(LugEmbedding(81.5e3, Smooth, 4e6, 0.5), 0.0);
+    // The clamp acting at the Worked Example: (81.5e3 / (0.25 x 5125e3))^(1/0.87) = 4.2 cm > h_l 4 cm: e = 1.
+    const double K = BekkerModulusPaM(S.BekkerKc, S.BekkerKphi, T.WidthM);
+    EXPECT_DOUBLE_EQ(LugEmbedding(81.5e3, T, K, S.BekkerN), 1.0);
+    EXPECT_DOUBLE_EQ(LugEmbedding(1e9, T, 4e6, 0.5), 1.0);
+    // H_soil = A [tau(0)(1 + 2 lambda) + (tau(p) - tau(0))(1 + 0.64 lambda (pi/2 - atan lambda))]: lambda = 0 gives
+    // A tau(p); lambda = 1 gives A [3 tau(0) + (tau(p) - tau(0))(1 + 0.16 pi)].
+    const double Tau0 = SoilShearStrengthPa(S, 0.0), TauP = SoilShearStrengthPa(S, 80e3);
+    EXPECT_NEAR(GrouserSoilCapacityN(S, 0.2, 80e3, 0.0), 0.2 * TauP, 1e-9);
+    EXPECT_NEAR(GrouserSoilCapacityN(S, 0.2, 80e3, 1.0), 0.2 * (3.0 * Tau0 + (TauP - Tau0) * (1.0 + 0.16 * Pi)), 1e-9);
+    // H_int = c_a A + mu_r N: silt loam c_a 1.5 kPa and mu_r dry 0.90 (spec, "Interfaces and cone index"; F21 is dry,
+    // S_e 0.433 < 0.7): 1500 x 0.2 + 0.9 x 17120 = 15708 N.
+    EXPECT_NEAR(InterfaceCapacityN(S, 0.2, RearStaticLoadN), 1500.0 * 0.2 + 0.9 * RearStaticLoadN, 1e-9);
+    // eta_i = 1 - (1 - a_l) e (1 - f_u): 0.25 at full embedding of dry soil; 1 for a smooth tyre; 0.8125 at e 0.5, f_u 0.5.
+    EXPECT_DOUBLE_EQ(InterfaceShare(0.25, 1.0, 0.0), 0.25);
+    EXPECT_DOUBLE_EQ(InterfaceShare(0.25, 0.0, 0.3), 1.0);
+    EXPECT_DOUBLE_EQ(InterfaceShare(0.25, 0.5, 0.5), 0.8125);
+    // H = H_soil - eta_i max(0, H_soil - H_int): 10 - 0.25 x 2 = 9.5; H_int above H_soil: H_soil; eta_i 1: the smaller.
+    EXPECT_DOUBLE_EQ(ShearCapacityN(10.0, 8.0, 0.25), 9.5);
+    EXPECT_DOUBLE_EQ(ShearCapacityN(10.0, 12.0, 0.25), 10.0);
+    EXPECT_DOUBLE_EQ(ShearCapacityN(10.0, 8.0, 1.0), 8.0);
+    // Worked Example, the laws in turn: H 15.6 kN, mu 0.91.
+    const double Lf = FlexibleFlatLengthM(RearStaticLoadN, T.WidthM, T.GroundPressurePa(), T.RadiusM);
+    const double Zj = FlexibleSinkageM(T.GroundPressurePa(), K, S.BekkerN);
+    const FContactGeometry G =
+        ContactGeometry(T.RadiusM, T.WidthM, RearStaticLoadN, Lf, FlexibleDeflectionM(T.RadiusM, Lf), Zj);
+    const double E = LugEmbedding(G.PressurePa, T, K, S.BekkerN);
+    const double Hsoil = GrouserSoilCapacityN(S, G.ContactAreaM2, G.PressurePa, E * T.LugHeightM / T.WidthM);
+    const double Hint = InterfaceCapacityN(S, G.ContactAreaM2, RearStaticLoadN);
+    const double H = ShearCapacityN(Hsoil, Hint, InterfaceShare(T.LugAreaRatio, E, S.UndrainedShare));
+    EXPECT_NEAR(H / 1e3, 15.6, Printed(1));
+    EXPECT_NEAR(H / RearStaticLoadN, 0.91, Printed(2));
+}
+
+TEST(TyreOnSoilLaws, TyreSinkageModesAndTheContactAtASinkage)
+{
+    const FSoilState S = F21Soil();
+    const FTyreParams T = FTyreParams::MaxxumRear();
+    // Worked Example through TyreSinkage and TyreContactAtSinkage (TyreOnSoil's two halves): flexible, z_s = z_j
+    // 1.08 cm, l_f 0.263 m, delta 0.96 cm; l 0.323 m, R_c 377 N, H 15.6 kN.
+    const FTyreSinkage Z = TyreSinkage(S, T, RearStaticLoadN, 0.0, 0.35);
+    EXPECT_EQ(Z.Mode, ETyreMode::Flexible);
+    EXPECT_NEAR(Z.SinkageNoSlipM * 100.0, 1.08, Printed(2));
+    EXPECT_DOUBLE_EQ(Z.SlipSinkageM, Z.SinkageNoSlipM);
+    EXPECT_NEAR(Z.FlatLengthM, 0.263, Printed(3));
+    EXPECT_NEAR(Z.DeflectionM * 100.0, 0.96, Printed(2));
+    FTyreContact C;
+    TyreContactAtSinkage(S, T, RearStaticLoadN, 0.0, Z, C);
+    EXPECT_NEAR(C.ContactLengthM, 0.323, Printed(3));
+    EXPECT_NEAR(C.CompactionResistanceN, 377, Printed(0));
+    EXPECT_NEAR(C.ShearCapacityN / 1e3, 15.6, Printed(1));
+    // Slip: z_j = z (1 + s~) / (1 - 0.5 s~): 1.2 / 0.9 at s~ 0.2; z_max acting on both z_s and z_j.
+    EXPECT_NEAR(TyreSinkage(S, T, RearStaticLoadN, 0.2, 0.35).SlipSinkageM, Z.SinkageM * 1.2 / 0.9, 1e-15);
+    const FTyreSinkage Capped = TyreSinkage(S, T, RearStaticLoadN, 0.2, 0.005);
+    EXPECT_DOUBLE_EQ(Capped.SinkageNoSlipM, 0.005);
+    EXPECT_DOUBLE_EQ(Capped.SlipSinkageM, 0.005);
+    // Clarification 12: inflation 0 is the rigid mode: z = z_0, l_f = 0, delta = 0.
+    FTyreParams Rigid = T;
+    Rigid.InflationPa = 0.0;
+    const FTyreSinkage R = TyreSinkage(S, Rigid, RearStaticLoadN, 0.0, 0.35);
+    EXPECT_EQ(R.Mode, ETyreMode::Rigid);
+    EXPECT_DOUBLE_EQ(R.SinkageM, BekkerRigidSinkageM(RearStaticLoadN, S.BekkerKc, S.BekkerKphi, S.BekkerN, T.WidthM,
+                                                     T.RadiusM));
+    EXPECT_DOUBLE_EQ(R.FlatLengthM, 0.0);
+    EXPECT_DOUBLE_EQ(R.DeflectionM, 0.0);
+    // p_g >= p_gcr: rigid as well (the mode condition of the spec's table); no load: no contact.
+    FTyreParams Hard = T;
+    Hard.InflationPa = 400e3; // p_g 420 kPa > p_gcr 186 kPa
+    EXPECT_EQ(TyreSinkage(S, Hard, RearStaticLoadN, 0.0, 0.35).Mode, ETyreMode::Rigid);
+    EXPECT_EQ(TyreSinkage(S, T, 0.0, 0.0, 0.35).Mode, ETyreMode::None);
+}
+
+TEST(SoilLaws, ShearStrengthIsTheRepresentativePairAtOneHundredKilopascals)
+{
+    // tau(sigma) = (1 - f_u) tau_d + f_u min(tau_d, c_u + sigma tan 4 deg) (spec, "Undrained Strength of Wet Fines"),
+    // and the representative pair (c, phi) is defined so that c + 100 kPa tan phi = tau(100 kPa).
+    // Worked Example (F21): c 16.2 kPa, phi 33.0 deg: tau(100 kPa) = 16.2 + 100 tan 33 = 81.14 kPa; the printed digits
+    // allow 0.05 kPa + 100 kPa x 0.05 deg / cos^2 33 = 0.16 kPa.
+    const double Tol33 = 0.05 + 100.0 * DegToRad(0.05) / std::pow(std::cos(DegToRad(33.0)), 2.0);
+    EXPECT_NEAR(SoilShearStrengthPa(F21Soil(), 100e3) / 1e3, 16.2 + 100.0 * std::tan(DegToRad(33.0)), Tol33);
+    // Example States, silt loam at S_e 1.0 (f_u > 0, the undrained part acts): c 7.6 kPa, phi 23.0 deg.
+    const FSoilState Wet = FirmAtSe("silt_loam", 1.0);
+    ASSERT_GT(Wet.UndrainedShare, 0.0);
+    const double Tol23 = 0.05 + 100.0 * DegToRad(0.05) / std::pow(std::cos(DegToRad(23.0)), 2.0);
+    EXPECT_NEAR(SoilShearStrengthPa(Wet, 100e3) / 1e3, 7.6 + 100.0 * std::tan(DegToRad(23.0)), Tol23);
+    // The equation written out at the wet state, at 300 kPa (where the undrained minimum acts).
+    const double TauD = Wet.CohesionWithSuctionPa + 300e3 * std::tan(DegToRad(Wet.DrainedFrictionDeg));
+    const double TauU = Wet.UndrainedStrengthPa + 300e3 * std::tan(DegToRad(4.0));
+    const double Fu = Wet.UndrainedShare;
+    EXPECT_NEAR(SoilShearStrengthPa(Wet, 300e3), (1.0 - Fu) * TauD + Fu * std::min(TauD, TauU), 1e-6);
+    // No plasticity (sand): f_u = 0, tau = c_d + sigma tan phi'.
+    const FSoilState Sand = FirmAtSe("sand", 1.0);
+    EXPECT_NEAR(SoilShearStrengthPa(Sand, 50e3),
+                Sand.CohesionWithSuctionPa + 50e3 * std::tan(DegToRad(Sand.DrainedFrictionDeg)), 1e-6);
+}
+
+TEST(SoilLaws, ThetaAtSaturationGivesTheExampleStatesWaterContents)
+{
+    // theta = theta_r + S_e (theta_s(rho) - theta_r), the inverse of S_e (spec, "Water Content and Suction"). Example
+    // States, silt loam at 1.45 Mg/m^3: 0.140, 0.249, 0.358, 0.430 at S_e 0.2, 0.5, 0.8, 1.0.
+    const FSoilClass& C = Class("silt_loam");
+    const double Se[] = {0.2, 0.5, 0.8, 1.0}, Theta[] = {0.140, 0.249, 0.358, 0.430};
+    for (int I = 0; I < 4; ++I)
+        EXPECT_NEAR(ThetaAtSaturation(C, Se[I], 1450.0), Theta[I], Printed(3)) << Se[I];
+    // theta_s(rho) acting: at 1.75 Mg/m^3, 0.95 (1 - 1.75 / 2.65) = 0.32264 < 0.45.
+    EXPECT_NEAR(ThetaAtSaturation(C, 1.0, 1750.0), 0.95 * (1.0 - 1.75 / 2.65), 1e-12);
+    EXPECT_NEAR(SoilStateAt(C, ThetaAtSaturation(C, 0.37, 1300.0), 1300.0).EffectiveSaturation, 0.37, 1e-12);
+}
+
+TEST(SoilLaws, ConeIndexWaterTermAndShapeExponent)
+{
+    // CI_d = CI_ref (rho / rho_f)^3 [(C_2 + (w_ref - C_3)^2) / (C_2 + (w - C_3)^2)]^q,
+    // w_ref = (theta_r + 0.6 (theta_s(rho_f) - theta_r)) / rho_f (spec, "Cone Index"), with the spec's table values.
+    auto Expected = [](double CiRef, double ThetaR, double ThetaS, double RhoF, double C2, double C3, double Q,
+                       double W) {
+        const double ThetaSF = std::max(ThetaR + 0.02, std::min(ThetaS, 0.95 * (1.0 - RhoF / 2.65)));
+        const double WRef = (ThetaR + 0.6 * (ThetaSF - ThetaR)) / RhoF;
+        return CiRef * std::pow((C2 + (WRef - C3) * (WRef - C3)) / (C2 + (W - C3) * (W - C3)), Q);
+    };
+    // Loam (q 1.5, C_3 0) at w 0.25: 0.641 MPa; sandy loam (q 1, C_3 0.03) at w 0.10: 2.30 MPa.
+    EXPECT_NEAR(AyersPerumpralConeIndexPa(Class("loam"), 1450.0, 0.25),
+                Expected(1.2e6, 0.078, 0.43, 1.45, 0.004, 0.0, 1.5, 0.25), 1e-6 * 1.2e6);
+    EXPECT_NEAR(AyersPerumpralConeIndexPa(Class("sandy_loam"), 1520.0, 0.10),
+                Expected(1.0e6, 0.065, 0.41, 1.52, 0.008, 0.03, 1.0, 0.10), 1e-6 * 1.0e6);
+    // The curve peaks at w = C_3 (0.03 for sandy loam).
+    EXPECT_GT(AyersPerumpralConeIndexPa(Class("sandy_loam"), 1520.0, 0.03),
+              AyersPerumpralConeIndexPa(Class("sandy_loam"), 1520.0, 0.01));
 }

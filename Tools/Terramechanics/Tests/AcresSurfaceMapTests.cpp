@@ -288,3 +288,30 @@ TEST(SoilTextureAt, IsTheTextureOfTheRuleThatChoseTheClass)
         }
     }
 }
+
+// Issue 25: the spec's class table row by row (spec, "Surface under a Wheel": map class, priority, template).
+TEST(SurfaceMap, ClassTableNamesPrioritiesAndTemplates)
+{
+    struct FRow
+    {
+        const char* Name;
+        ESurfaceClass Class;
+        int Priority;
+        const char* Template;
+    };
+    const FRow Rows[] = {{"field", ESurfaceClass::Field, 0, "dry_soil"},       {"asphalt", ESurfaceClass::Asphalt, 60, "asphalt"},
+                         {"concrete", ESurfaceClass::Concrete, 55, "concrete"}, {"gravel", ESurfaceClass::Gravel, 40, "gravel"},
+                         {"dirt", ESurfaceClass::Dirt, 30, "dirt_track"},       {"grass_lane", ESurfaceClass::GrassLane, 20, "sod_lane"},
+                         {"grass", ESurfaceClass::Grass, 10, "sod"}};
+    for (const FRow& R : Rows)
+    {
+        ASSERT_TRUE(ParseSurfaceClass(R.Name).has_value()) << R.Name;
+        EXPECT_EQ(*ParseSurfaceClass(R.Name), R.Class) << R.Name;
+        EXPECT_STREQ(SurfaceClassName(R.Class), R.Name);
+        EXPECT_EQ(SurfaceClassPriority(R.Class), R.Priority) << R.Name;
+        EXPECT_STREQ(TemplateForSurfaceClass(R.Class), R.Template) << R.Name;
+    }
+    EXPECT_FALSE(ParseSurfaceClass("mud").has_value());
+    EXPECT_FALSE(ParseSurfaceClass("Asphalt").has_value());
+    EXPECT_FALSE(ParseSurfaceClass("").has_value());
+}

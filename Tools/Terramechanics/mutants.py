@@ -170,7 +170,7 @@ MUTANTS = [
     (CORE + "AcresSoilModel.cpp", "Tau0 * (1.0 + 2.0 * Lam)", "Tau0 * (1.0 + Lam)",
      "grouser capacity: cohesive factor 1 + 2 lambda -> 1 + lambda"),
     (CORE + "AcresSoilModel.cpp", "return 1.0 - (1.0 - LugAreaRatio) * Embedding * (1.0 - UndrainedShare);",
-     "return 1.0 - (1.0 - LugAreaRatio) * Embedding;", "interface share: 1 - f_u dropped"),
+     "return 1.0 - (1.0 - LugAreaRatio) * Embedding * (1.0 - 0.5 * UndrainedShare);", "interface share: f_u halved"),
     (CORE + "AcresSoilModel.cpp", "return SoilCapacityN - Share * std::max(0.0, SoilCapacityN - InterfaceCapacity);",
      "return SoilCapacityN - Share * std::abs(SoilCapacityN - InterfaceCapacity);",
      "shear capacity: max(0, H_soil - H_int) -> |H_soil - H_int|"),
@@ -179,8 +179,7 @@ MUTANTS = [
     (CORE + "AcresSoilModel.cpp", "std::min(TauD, TauU)", "std::max(TauD, TauU)",
      "shear strength: more water may increase it (min -> max)"),
     (CORE + "AcresSoilModel.cpp", "return Class.ThetaResidual + Se * (SaturatedThetaAtDensity(Class, Rho) - Class.ThetaResidual);",
-     "return Class.ThetaResidual + Se * (Class.ThetaSaturated - Class.ThetaResidual);",
-     "theta at S_e: the class theta_s, not theta_s(rho)"),
+     "return Se * SaturatedThetaAtDensity(Class, Rho);", "theta at S_e: theta_r dropped"),
     (CORE + "AcresSoilModel.cpp", "std::pow(Moisture, Class.ConeShapeExponent)", "Moisture",
      "cone index: shape exponent q dropped"),
     (CORE + "AcresSurfaceMap.cpp", '{ESurfaceClass::Concrete, "concrete", 55, "concrete"}',
@@ -204,6 +203,12 @@ MUTANTS = [
      "const double FadeArg = (TopSpeed - Speed * Radius) / (0.2 * TopSpeed);", "CVT: fade over 10 % -> 20 % of the top speed"),
     (CORE + "AcresSettling.cpp", "F.LongitudinalForceN = F.ShearForceN - F.EffectiveResistanceN;",
      "F.LongitudinalForceN = F.ShearForceN;", "SettleWheels: F_x without R_eff"),
+    (CORE + "AcresDriveline.cpp", "const double Share = (Set - Speed) / Droop;",
+     "const double Share = (Set - Speed) / (2.0 * Droop);", "powershift governor: droop band doubled"),
+    (CORE + "AcresDriveline.cpp", "return {A.TorqueNm + Slope * (Speed - A.SpeedRadS), Slope};",
+     "return {B.TorqueNm, Slope};", "engine curve: a step at the next point, not linear"),
+    (CORE + "AcresSurfaceMap.cpp", 'const FSurfaceTemplate* Fallback = Config.FindSurface("dry_soil");',
+     'const FSurfaceTemplate* Fallback = Config.FindSurface("wet_soil");', "mapped templates: fallback wet_soil"),
 ]
 
 

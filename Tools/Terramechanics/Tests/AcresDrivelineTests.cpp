@@ -232,3 +232,57 @@ TEST(Driveline, CvtDeliversConstantPowerUnderItsTorqueLimitAndFadesAtTheTopSpeed
     EXPECT_NEAR(AxleTorque(Fading), 0.5 * 0.88 * 61000.0 / Fading, 1e-3);
     EXPECT_NEAR(AxleTorque(26.8 / 0.33), 0.0, 1e-3);
 }
+
+// Issue 25: the powershift's engine law (this project's design, AcresVehicleModel.h: the page Maxxum 150 Dynamics is
+// not available): the full-load curve, linear between its points, up to the set speed minus the droop band
+// (high idle - rated), then linear to zero at the set speed (high idle at full throttle). Clutch locked, heavy wheels
+// off the ground: the axle torque is eta G T(w_e). The curve is interpolated here by hand from the shipped points.
+TEST(Driveline, PowershiftTorqueIsTheInterpolatedCurveUnderTheDroopGovernor)
+{
+    FDrivelineParameters Shipped = Acres::Tests::ShippedTractor().Vehicle.Driveline;
+    Shipped.bFrontDriveEngaged = false; // the rear carrier alone: w_e = G w exactly (the front's 2 % lead aside)
+    ASSERT_GE(Shipped.TorqueCurve.size(), 2u);
+    const int Gear = 3;
+    const double G = Shipped.GearRatios[Gear];
+    auto Curve = [&](double W) { // linear between the points, flat outside them
+        const auto& C = Shipped.TorqueCurve;
+        if (W <= C.front().SpeedRadS)
+            return C.front().TorqueNm;
+        for (size_t I = 1; I < C.size(); ++I)
+            if (W <= C[I].SpeedRadS)
+                return C[I - 1].TorqueNm + (C[I].TorqueNm - C[I - 1].TorqueNm) * (W - C[I - 1].SpeedRadS) /
+                                               (C[I].SpeedRadS - C[I - 1].SpeedRadS);
+        return C.back().TorqueNm;
+    };
+    auto Run = [&](double EngineSpeed, double Throttle) {
+        std::array<FPreparedWheel, WheelCount> W{};
+        std::array<FWheelState, WheelCount> S{};
+        for (int I = 0; I < WheelCount; ++I)
+        {
+            W[I].RadiusM = 0.9;
+            W[I].InertiaKgM2 = 1e9;
+            S[I].SpeedRadS = EngineSpeed / G;
+        }
+        FDriveControls Controls;
+        Controls.Throttle = Throttle;
+        Controls.Gear = Gear;
+        FDrivelineState D;
+        D.EngineSpeedRadS = EngineSpeed;
+        D.bClutchLocked = true;
+        SolveDriveline(Shipped, Controls, W, S, D, 0.01);
+        EXPECT_TRUE(D.bClutchLocked) << EngineSpeed;
+        return D.AxleTorqueNm;
+    };
+    const double Eta = Shipped.Efficiency, Rated = Shipped.RatedSpeedRadS, High = Shipped.HighIdleSpeedRadS;
+    // Full load, between two curve points (the point speeds are not hit): eta G T(w).
+    for (double W : {0.75 * Rated, 0.9 * Rated})
+        EXPECT_NEAR(Run(W, 1.0), Eta * G * Curve(W), 1e-4 * Eta * G * Curve(W)) << W;
+    // Half way through the droop band at full throttle: half the curve.
+    const double Mid = 0.5 * (Rated + High);
+    EXPECT_NEAR(Run(Mid, 1.0), 0.5 * Eta * G * Curve(Mid), 1e-3 * Eta * G * Curve(Mid));
+    // Half throttle: the set speed is idle + 0.5 (high idle - idle); a quarter of the band below it, a quarter of the
+    // curve.
+    const double Set = Shipped.IdleSpeedRadS + 0.5 * (High - Shipped.IdleSpeedRadS);
+    const double Quarter = Set - 0.25 * (High - Rated);
+    EXPECT_NEAR(Run(Quarter, 0.5), 0.25 * Eta * G * Curve(Quarter), 1e-3 * Eta * G * Curve(Quarter));
+}

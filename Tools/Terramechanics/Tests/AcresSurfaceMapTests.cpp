@@ -315,3 +315,39 @@ TEST(SurfaceMap, ClassTableNamesPrioritiesAndTemplates)
     EXPECT_FALSE(ParseSurfaceClass("Asphalt").has_value());
     EXPECT_FALSE(ParseSurfaceClass("").has_value());
 }
+
+// Issue 25: MappedTemplates is the spec's class table over the shipped templates ("Surface under a Wheel": the map
+// class's template, and the two keys of the three soil templates: dirt_track t_c 0.7; sod_lane 0.6, 3 kPa; sod 0.2,
+// 6 kPa; the hard templates' friction and rolling of "Block surfaces"); a missing template falls back to dry_soil.
+TEST(SampleSurface, MappedTemplatesAreTheTemplatesOfTheClassTable)
+{
+    const FClassTemplates T = MappedTemplates(Tractor());
+    auto Of = [&](ESurfaceClass C) { return T[static_cast<int>(C)]; };
+    for (int K = 0; K < SurfaceClassCount; ++K)
+    {
+        ASSERT_NE(T[K], nullptr) << K;
+        EXPECT_EQ(T[K]->Name, TemplateForSurfaceClass(static_cast<ESurfaceClass>(K)));
+    }
+    EXPECT_TRUE(Of(ESurfaceClass::Field)->bDeformable);
+    EXPECT_DOUBLE_EQ(Of(ESurfaceClass::Dirt)->TrafficCompaction, 0.7);
+    EXPECT_DOUBLE_EQ(Of(ESurfaceClass::Dirt)->RootCohesionPa, 0.0);
+    EXPECT_DOUBLE_EQ(Of(ESurfaceClass::GrassLane)->TrafficCompaction, 0.6);
+    EXPECT_DOUBLE_EQ(Of(ESurfaceClass::GrassLane)->RootCohesionPa, 3000.0);
+    EXPECT_DOUBLE_EQ(Of(ESurfaceClass::Grass)->TrafficCompaction, 0.2);
+    EXPECT_DOUBLE_EQ(Of(ESurfaceClass::Grass)->RootCohesionPa, 6000.0);
+    const struct { ESurfaceClass Class; double Friction, Rolling; } Hard[] = {
+        {ESurfaceClass::Asphalt, 0.9, 0.015}, {ESurfaceClass::Concrete, 0.85, 0.012}, {ESurfaceClass::Gravel, 0.65, 0.035}};
+    for (const auto& H : Hard)
+    {
+        EXPECT_FALSE(Of(H.Class)->bDeformable) << SurfaceClassName(H.Class);
+        EXPECT_DOUBLE_EQ(Of(H.Class)->Friction, H.Friction) << SurfaceClassName(H.Class);
+        EXPECT_DOUBLE_EQ(Of(H.Class)->Rolling, H.Rolling) << SurfaceClassName(H.Class);
+    }
+    // Without sod and gravel, those classes take dry_soil.
+    FVehicleConfig Fewer = Tractor();
+    std::erase_if(Fewer.Surfaces, [](const FSurfaceTemplate& S) { return S.Name == "sod" || S.Name == "gravel"; });
+    const FClassTemplates F = MappedTemplates(Fewer);
+    EXPECT_EQ(F[static_cast<int>(ESurfaceClass::Grass)]->Name, "dry_soil");
+    EXPECT_EQ(F[static_cast<int>(ESurfaceClass::Gravel)]->Name, "dry_soil");
+    EXPECT_EQ(F[static_cast<int>(ESurfaceClass::GrassLane)]->Name, "sod_lane");
+}

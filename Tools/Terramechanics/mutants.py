@@ -209,6 +209,13 @@ MUTANTS = [
      "return {B.TorqueNm, Slope};", "engine curve: a step at the next point, not linear"),
     (CORE + "AcresSurfaceMap.cpp", 'const FSurfaceTemplate* Fallback = Config.FindSurface("dry_soil");',
      'const FSurfaceTemplate* Fallback = Config.FindSurface("wet_soil");', "mapped templates: fallback wet_soil"),
+    (CORE + "AcresFarmRuntime.cpp", "const double Drain = std::min(MualemK * Dt,", "const double Drain = std::min(0.5 * MualemK * Dt,",
+     "drainage at half Mualem's conductivity"),
+    (CORE + "AcresFarmRuntime.cpp", "std::clamp((Th - ThetaWp) / std::max(1e-6, ThetaFc - ThetaWp), 0.0, 1.0)",
+     "std::clamp(Th / std::max(1e-6, ThetaFc), 0.0, 1.0)", "evaporation: the wilting point dropped from its factor"),
+    (CORE + "AcresFarmRuntime.cpp", "Film[I] = static_cast<float>(Rain * RainFilmTimeS + (Film[I] - Rain * RainFilmTimeS) * FilmDecay);",
+     "Film[I] = static_cast<float>(Rain * 0.5 * RainFilmTimeS + (Film[I] - Rain * RainFilmTimeS) * FilmDecay);",
+     "rain film: its steady state halved"),
 ]
 
 

@@ -303,3 +303,38 @@ TEST(FarmLayout, BadLayoutsAndAFullSizeFarm)
     ASSERT_TRUE(F.Init(Big, Error));
     EXPECT_LT(F.MemoryBytes(), 10u << 20);
 }
+
+// Issue 25: the water laws of Advance at hand values (Docs/SoilWater.md, "Step": this project's design, the page Soil
+// Water being unavailable). Silt loam: theta_r 0.067, theta_s(rho_f) 0.430189, K_s 6.5 mm/h (spec table).
+TEST(SoilWater, DrainageEvaporationRainFilmAndRunoffAtHandValues)
+{
+    const double ThetaS = SaturatedThetaAtDensity(Silt(), Silt().FirmDensityKgM3), Ks = 6.5e-3 / 3600.0;
+    // 4. Drainage above field capacity at Mualem's K(S_e), unit gradient: dtheta = K dt / 0.3 m (60 s, no rain).
+    FAcresFarmRuntime Wet = SmallFarm(0.40);
+    const double Th0 = Wet.CellTheta(2, 2);
+    Wet.Advance(60.0, {0.0, 0.0});
+    const double Se = (Th0 - 0.067) / (ThetaS - 0.067);
+    EXPECT_NEAR(Wet.CellTheta(2, 2), Th0 - MualemConductivityMS(Se, Ks, 1.41) * 60.0 / 0.3, 1e-7);
+    // 5. Evaporation between the wilting point and field capacity: E dt (theta - theta_wp) / (theta_fc - theta_wp)
+    // from the 0.3 m layer: 3 mm/day for an hour is 0.125 mm at full rate. Below the wilting point: none.
+    FAcresFarmRuntime Dry = SmallFarm(0.15);
+    const double Th1 = Dry.CellTheta(2, 2);
+    Dry.Advance(3600.0, {0.0, 3.0});
+    const double Beta = (Th1 - WiltingTheta(Silt())) / (FieldCapacityTheta(Silt()) - WiltingTheta(Silt()));
+    EXPECT_NEAR(Dry.CellTheta(2, 2), Th1 - 0.125e-3 * Beta / 0.3, 1e-7);
+    FAcresFarmRuntime Wilted = SmallFarm(0.09);
+    const double Th2 = Wilted.CellTheta(2, 2);
+    Wilted.Advance(3600.0, {0.0, 3.0});
+    EXPECT_EQ(Wilted.CellTheta(2, 2), Th2);
+    // 1. Rain film, d(film)/dt = rain - film / 20 min, exactly integrated: 1 mm/h for 60 s from none gives
+    // rain tau (1 - e^-0.05) = 1.6257e-5 m, which the sample reads as a share of the 0.5 mm film of full wetness.
+    FAcresFarmRuntime Rained = SmallFarm(0.15);
+    Rained.Advance(60.0, {1.0, 0.0});
+    const double Film = 1e-3 / 3600.0 * 1200.0 * (1.0 - std::exp(-60.0 / 1200.0));
+    EXPECT_NEAR(Rained.Sample(10.0, 10.0, &Silt(), Silt().FirmDensityKgM3).RainFilm, Film / 0.5e-3, 1e-6);
+    // 6. A hard cell: ponded water runs off at 20 mm/h: 10 mm less 3.333 mm in 10 min, over 16 m^2.
+    FAcresFarmRuntime Hard = SmallFarm(0.15);
+    Hard.AddPondM(34.0, 10.0, 0.010);
+    Hard.Advance(600.0, {0.0, 0.0});
+    EXPECT_NEAR(Hard.CellPondM3(8, 2), (0.010 - 20e-3 / 3600.0 * 600.0) * 16.0, 1e-6);
+}

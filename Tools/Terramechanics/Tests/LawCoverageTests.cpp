@@ -152,6 +152,7 @@ const FLawTest LawTests[] = {
     {"Sample", "AcresFarmRuntimeTests.cpp", "FarmSample.WetnessOnSoilAndOnHardSurfaces"},
     {"Advance", "AcresFarmRuntimeTests.cpp", "SoilWater.RainInfiltrationPondingDrainageEvaporation"},
     {"Advance", "AcresFarmRuntimeTests.cpp", "SoilWater.InfiltrationAtItsCapacityAndTheCompactionFactor"},
+    {"Advance", "AcresFarmRuntimeTests.cpp", "SoilWater.DrainageEvaporationRainFilmAndRunoffAtHandValues"},
     // ---- Shared math (AcresSimModel.h) ----
     {"Smoothstep", "AcresSimModelTests.cpp", "SimModel.SmoothstepAndTheAngleUnits"},
     {"DegToRad", "AcresSimModelTests.cpp", "SimModel.SmoothstepAndTheAngleUnits"},

@@ -173,7 +173,7 @@ MUTANTS = [
      "return 1.0 - (1.0 - LugAreaRatio) * Embedding * (1.0 - 0.5 * UndrainedShare);", "interface share: f_u halved"),
     (CORE + "AcresSoilModel.cpp", "return SoilCapacityN - Share * std::max(0.0, SoilCapacityN - InterfaceCapacity);",
      "return SoilCapacityN - Share * std::abs(SoilCapacityN - InterfaceCapacity);",
-     "shear capacity: max(0, H_soil - H_int) -> |H_soil - H_int|"),
+     "shear capacity: max(0, H_soil - H_int) -> abs(H_soil - H_int)"),
     (CORE + "AcresSoilModel.cpp", "if (Tyre.InflationPa > 0.0 && Pg < Z.RigidPressurePa)",
      "if (Pg < Z.RigidPressurePa)", "tyre sinkage: inflation 0 no longer rigid"),
     (CORE + "AcresSoilModel.cpp", "std::min(TauD, TauU)", "std::max(TauD, TauU)",

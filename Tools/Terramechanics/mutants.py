@@ -217,6 +217,13 @@ MUTANTS = [
     (CORE + "AcresFarmRuntime.cpp", "Film[I] = static_cast<float>(Rain * RainFilmTimeS + (Film[I] - Rain * RainFilmTimeS) * FilmDecay);",
      "Film[I] = static_cast<float>(Rain * 0.5 * RainFilmTimeS + (Film[I] - Rain * RainFilmTimeS) * FilmDecay);",
      "rain film: its steady state halved"),
+    (CORE + "AcresSoilModel.cpp", "S.Psi = std::min(SuctionLimitPa, VanGenuchtenSuctionPa(",
+     "S.Psi = std::min(2.0 * SuctionLimitPa, VanGenuchtenSuctionPa(", "suction cap 1.5 MPa -> 3 MPa"),
+    (CORE + "AcresSoilModel.cpp", "ConeIndexMinPa, ConeIndexMaxPa);", "0.5 * ConeIndexMinPa, ConeIndexMaxPa);",
+     "cone index floor 20 kPa -> 10 kPa"),
+    (CORE + "AcresSoilModel.cpp", "Pl - 3.0, Pf + 4.0", "Pl - 5.0, Pf + 4.0", "friction clamp phi_l - 3 -> - 5 deg"),
+    (CORE + "AcresSoilModel.cpp", "S.CPrimePa = std::max(0.0, Class.LooseCohesionPa", "S.CPrimePa = std::max(-1e9, Class.LooseCohesionPa",
+     "drained cohesion: the floor 0 dropped"),
 ]
 
 

@@ -1073,3 +1073,34 @@ TEST(SoilLaws, ConeIndexWaterTermAndShapeExponent)
     EXPECT_GT(AyersPerumpralConeIndexPa(Class("sandy_loam"), 1520.0, 0.03),
               AyersPerumpralConeIndexPa(Class("sandy_loam"), 1520.0, 0.01));
 }
+
+TEST(SoilState, FloorsAndCapsWhereTheyAct)
+{
+    // Spec, "Water Content and Suction": psi = min(1.5 MPa, van Genuchten), sigma_s = min(150 kPa, S_e psi). Clay at
+    // S_e 0.2 (n_vg 1.09: the curve is far above 1.5 MPa): psi = 1.5 MPa, S_e psi = 300 kPa, so sigma_s = 150 kPa.
+    const FSoilState Clay = FirmAtSe("clay", 0.2);
+    ASSERT_GT(VanGenuchtenSuctionPa(Clay.EffectiveSaturation, 0.8, 1.09), 1.5e6);
+    EXPECT_DOUBLE_EQ(Clay.SuctionPa, 1.5e6);
+    EXPECT_DOUBLE_EQ(Clay.SuctionStressPa, 150e3);
+    // At S_e 0.001 (theta_r): psi capped, sigma_s = 0.001 x 1.5 MPa = 1.5 kPa (the cap of psi acting, not sigma_s's).
+    const FSoilState Driest = SoilStateAt(Class("clay"), 0.068, Class("clay").FirmDensityKgM3);
+    EXPECT_DOUBLE_EQ(Driest.EffectiveSaturation, 0.001);
+    EXPECT_NEAR(Driest.SuctionStressPa, 1.5e3, 1e-9);
+    // Spec, "Cone Index": CI = clamp((1 - f_u) CI_d + f_u min(CI_d, 15 c_u), 20 kPa, 6 MPa). Saturated clay at its
+    // loosest (0.7 rho_l): the blend written out is below 20 kPa, so CI is 20 kPa. (6 MPa acts in the Example States.)
+    const FSoilClass& C = Class("clay");
+    const FSoilState Mush = SoilStateAt(C, 0.38, 500.0);
+    const double CiD = AyersPerumpralConeIndexPa(C, Mush.DensityKgM3, Mush.GravimetricWater);
+    const double Blend = (1.0 - Mush.UndrainedShare) * CiD + Mush.UndrainedShare * std::min(CiD, 15.0 * Mush.UndrainedStrengthPa);
+    ASSERT_LT(Blend, 20e3);
+    EXPECT_DOUBLE_EQ(Mush.ConeIndexPa, 20e3);
+    // Spec, "Density Position": phi' >= phi_l - 3 deg and c' >= 0. A class of this test (silt loam with phi_f 41 deg
+    // and c'_f 8 kPa) at P = -0.5: phi' = 29 - 0.5 x 12 = 23 -> 26 deg; c' = 2500 - 0.5 x 5500 < 0 -> 0.
+    FSoilClass Steep = Class("silt_loam");
+    Steep.FirmFrictionDeg = 41.0;
+    Steep.FirmCohesionPa = 8000.0;
+    const FSoilState Loosest = SoilStateAt(Steep, 0.25, 0.7 * Steep.LooseDensityKgM3);
+    EXPECT_DOUBLE_EQ(Loosest.DensityPosition, -0.5);
+    EXPECT_NEAR(Loosest.DrainedFrictionDeg, 26.0, 1e-12);
+    EXPECT_DOUBLE_EQ(Loosest.DrainedCohesionPa, 0.0);
+}

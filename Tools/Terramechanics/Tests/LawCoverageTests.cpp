@@ -45,6 +45,7 @@ const FLawTest LawTests[] = {
     {"AyersPerumpralConeIndexPa", "AcresSoilModelTests.cpp", "SoilLaws.ConeIndexWaterTermAndShapeExponent"},
     {"SoilStateAt", "AcresSoilModelTests.cpp", "SoilState.WorkedExampleSoil"},
     {"SoilStateAt", "AcresSoilModelTests.cpp", "SoilState.DensityPositionAndClamps"},
+    {"SoilStateAt", "AcresSoilModelTests.cpp", "SoilState.FloorsAndCapsWhereTheyAct"},
     {"SoilShearStrengthPa", "AcresSoilModelTests.cpp", "SoilLaws.ShearStrengthIsTheRepresentativePairAtOneHundredKilopascals"},
     {"SoilThetaAtSuction", "AcresSoilModelTests.cpp", "SoilState.FieldCapacityAndWiltingPoint"},
     {"SaturatedThetaAtDensity", "AcresSoilModelTests.cpp", "SoilLaws.EffectiveSaturationAndRelaxationLengthWithTheirClamps"},

@@ -224,6 +224,8 @@ MUTANTS = [
     (CORE + "AcresSoilModel.cpp", "Pl - 3.0, Pf + 4.0", "Pl - 5.0, Pf + 4.0", "friction clamp phi_l - 3 -> - 5 deg"),
     (CORE + "AcresSoilModel.cpp", "S.CPrimePa = std::max(0.0, Class.LooseCohesionPa", "S.CPrimePa = std::max(-1e9, Class.LooseCohesionPa",
      "drained cohesion: the floor 0 dropped"),
+    (CORE + "AcresDriveline.cpp", "return (1.0 + Lead) * Wheels[RL].RadiusM / Wheels[FL].RadiusM;",
+     "return (1.0 + 2.0 * Lead) * Wheels[RL].RadiusM / Wheels[FL].RadiusM;", "front drive: twice the lead"),
 ]
 
 

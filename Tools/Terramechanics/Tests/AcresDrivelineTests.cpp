@@ -286,3 +286,34 @@ TEST(Driveline, PowershiftTorqueIsTheInterpolatedCurveUnderTheDroopGovernor)
     const double Quarter = Set - 0.25 * (High - Rated);
     EXPECT_NEAR(Run(Quarter, 0.5), 0.25 * Eta * G * Curve(Quarter), 1e-3 * Eta * G * Curve(Quarter));
 }
+
+// Issue 25: the front drive's lead (this project's design, FDrivelineParameters::FrontDriveLead): engaged, the front
+// carrier turns with w_f r_f = (1 + lead) w_r r_r; the Maxxum's 540/65R28 and 650/65R38 (0.7066 and 0.9051 m, spec
+// "Tyre Keys") with the shipped lead 0.02, wheels off the ground started without the lead, neutral: after the step
+// the front tread runs 2 % ahead of the rear. Disengaged, a free front wheel keeps its speed.
+TEST(Driveline, EngagedFrontDriveRunsItsLeadAheadOfTheRear)
+{
+    FDrivelineParameters P = Acres::Tests::ShippedTractor().Vehicle.Driveline;
+    ASSERT_DOUBLE_EQ(P.FrontDriveLead, 0.02);
+    auto Run = [&](bool bEngaged) {
+        P.bFrontDriveEngaged = bEngaged;
+        std::array<FPreparedWheel, WheelCount> W{};
+        std::array<FWheelState, WheelCount> S{};
+        for (int I = 0; I < WheelCount; ++I)
+        {
+            W[I].RadiusM = IsFrontWheel(I) ? 0.7066 : 0.9051;
+            W[I].InertiaKgM2 = 100.0;
+            S[I].SpeedRadS = 10.0 * 0.9051 / W[I].RadiusM; // the same tread speed, 9.051 m/s
+        }
+        FDriveControls Controls; // neutral, no throttle, no brake
+        FDrivelineState D;
+        SolveDriveline(P, Controls, W, S, D, 0.01);
+        return S;
+    };
+    const std::array<FWheelState, WheelCount> On = Run(true);
+    EXPECT_NEAR(On[FL].SpeedRadS * 0.7066, 1.02 * On[RL].SpeedRadS * 0.9051, 1e-9);
+    EXPECT_NEAR(On[FR].SpeedRadS * 0.7066, 1.02 * On[RR].SpeedRadS * 0.9051, 1e-9);
+    const std::array<FWheelState, WheelCount> Off = Run(false);
+    EXPECT_NEAR(Off[FL].SpeedRadS * 0.7066, 9.051, 1e-9);
+    EXPECT_NEAR(Off[RL].SpeedRadS * 0.9051, 9.051, 1e-9);
+}

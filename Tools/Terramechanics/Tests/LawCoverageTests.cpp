@@ -130,6 +130,7 @@ const FLawTest LawTests[] = {
     {"SolveDriveline", "AcresDrivelineTests.cpp", "Driveline.LockedClutchDeliversTheEfficiencyShareOfTheEngineTorque"},
     {"SolveDriveline", "AcresDrivelineTests.cpp", "Driveline.BrakesTakeOneAndAHalfTimesTheLoadTimesTheRadius"},
     {"SolveDriveline", "AcresDrivelineTests.cpp", "Driveline.PowershiftTorqueIsTheInterpolatedCurveUnderTheDroopGovernor"},
+    {"SolveDriveline", "AcresDrivelineTests.cpp", "Driveline.EngagedFrontDriveRunsItsLeadAheadOfTheRear"},
     {"SolveUtvDriveline", "AcresDrivelineTests.cpp", "Driveline.CvtBrakesAreLinePressureTimesTheGainPerWheel"},
     {"SolveUtvDriveline", "AcresDrivelineTests.cpp", "Driveline.CvtDeliversConstantPowerUnderItsTorqueLimitAndFadesAtTheTopSpeed"},
     {"SettleWheels", "AcresSettlingTests.cpp", "Settling.SettleWheelsAppliesTheShearStepTheForceTheResistanceAndTheSlipLag"},

@@ -11,8 +11,9 @@ and reports whether a test other than the goldens caught it, and which.
 
 It refuses to run on a tree with uncommitted changes (the restore puts back the committed text) and rebuilds the
 unmutated physics_tests at the end. A tool to run before a change lands, not a CI step (CI runs only --check:
-every old text still occurs once): the 40 mutants took 25 minutes on 2 shared cores with --fail-fast
-(Docs/Testing.md has the filter and the table). Usage, from the repository root after the build:
+every old text still occurs once): the first 40 mutants took 25 minutes on 2 shared cores with --fail-fast,
+mutants 49-86 5 to 16 s each (Docs/Testing.md has the filter and the tables of each run). Usage, from the
+repository root after the build:
 
     nice python3 Tools/Terramechanics/mutants.py [--build build] [--only 1,5,9] [--filter GTEST_FILTER]
                                                  [--report out/mutants.md] [--fail-fast] [--list] [--check]

@@ -288,3 +288,66 @@ TEST(SoilTextureAt, IsTheTextureOfTheRuleThatChoseTheClass)
         }
     }
 }
+
+// Issue 25: the spec's class table row by row (spec, "Surface under a Wheel": map class, priority, template).
+TEST(SurfaceMap, ClassTableNamesPrioritiesAndTemplates)
+{
+    struct FRow
+    {
+        const char* Name;
+        ESurfaceClass Class;
+        int Priority;
+        const char* Template;
+    };
+    const FRow Rows[] = {{"field", ESurfaceClass::Field, 0, "dry_soil"},       {"asphalt", ESurfaceClass::Asphalt, 60, "asphalt"},
+                         {"concrete", ESurfaceClass::Concrete, 55, "concrete"}, {"gravel", ESurfaceClass::Gravel, 40, "gravel"},
+                         {"dirt", ESurfaceClass::Dirt, 30, "dirt_track"},       {"grass_lane", ESurfaceClass::GrassLane, 20, "sod_lane"},
+                         {"grass", ESurfaceClass::Grass, 10, "sod"}};
+    for (const FRow& R : Rows)
+    {
+        ASSERT_TRUE(ParseSurfaceClass(R.Name).has_value()) << R.Name;
+        EXPECT_EQ(*ParseSurfaceClass(R.Name), R.Class) << R.Name;
+        EXPECT_STREQ(SurfaceClassName(R.Class), R.Name);
+        EXPECT_EQ(SurfaceClassPriority(R.Class), R.Priority) << R.Name;
+        EXPECT_STREQ(TemplateForSurfaceClass(R.Class), R.Template) << R.Name;
+    }
+    EXPECT_FALSE(ParseSurfaceClass("mud").has_value());
+    EXPECT_FALSE(ParseSurfaceClass("Asphalt").has_value());
+    EXPECT_FALSE(ParseSurfaceClass("").has_value());
+}
+
+// Issue 25: MappedTemplates is the spec's class table over the shipped templates ("Surface under a Wheel": the map
+// class's template, and the two keys of the three soil templates: dirt_track t_c 0.7; sod_lane 0.6, 3 kPa; sod 0.2,
+// 6 kPa; the hard templates' friction and rolling of "Block surfaces"); a missing template falls back to dry_soil.
+TEST(SampleSurface, MappedTemplatesAreTheTemplatesOfTheClassTable)
+{
+    const FClassTemplates T = MappedTemplates(Tractor());
+    auto Of = [&](ESurfaceClass C) { return T[static_cast<int>(C)]; };
+    for (int K = 0; K < SurfaceClassCount; ++K)
+    {
+        ASSERT_NE(T[K], nullptr) << K;
+        EXPECT_EQ(T[K]->Name, TemplateForSurfaceClass(static_cast<ESurfaceClass>(K)));
+    }
+    EXPECT_TRUE(Of(ESurfaceClass::Field)->bDeformable);
+    EXPECT_DOUBLE_EQ(Of(ESurfaceClass::Dirt)->TrafficCompaction, 0.7);
+    EXPECT_DOUBLE_EQ(Of(ESurfaceClass::Dirt)->RootCohesionPa, 0.0);
+    EXPECT_DOUBLE_EQ(Of(ESurfaceClass::GrassLane)->TrafficCompaction, 0.6);
+    EXPECT_DOUBLE_EQ(Of(ESurfaceClass::GrassLane)->RootCohesionPa, 3000.0);
+    EXPECT_DOUBLE_EQ(Of(ESurfaceClass::Grass)->TrafficCompaction, 0.2);
+    EXPECT_DOUBLE_EQ(Of(ESurfaceClass::Grass)->RootCohesionPa, 6000.0);
+    const struct { ESurfaceClass Class; double Friction, Rolling; } Hard[] = {
+        {ESurfaceClass::Asphalt, 0.9, 0.015}, {ESurfaceClass::Concrete, 0.85, 0.012}, {ESurfaceClass::Gravel, 0.65, 0.035}};
+    for (const auto& H : Hard)
+    {
+        EXPECT_FALSE(Of(H.Class)->bDeformable) << SurfaceClassName(H.Class);
+        EXPECT_DOUBLE_EQ(Of(H.Class)->Friction, H.Friction) << SurfaceClassName(H.Class);
+        EXPECT_DOUBLE_EQ(Of(H.Class)->Rolling, H.Rolling) << SurfaceClassName(H.Class);
+    }
+    // Without sod and gravel, those classes take dry_soil.
+    FVehicleConfig Fewer = Tractor();
+    std::erase_if(Fewer.Surfaces, [](const FSurfaceTemplate& S) { return S.Name == "sod" || S.Name == "gravel"; });
+    const FClassTemplates F = MappedTemplates(Fewer);
+    EXPECT_EQ(F[static_cast<int>(ESurfaceClass::Grass)]->Name, "dry_soil");
+    EXPECT_EQ(F[static_cast<int>(ESurfaceClass::Gravel)]->Name, "dry_soil");
+    EXPECT_EQ(F[static_cast<int>(ESurfaceClass::GrassLane)]->Name, "sod_lane");
+}

@@ -368,14 +368,25 @@ bool MakeFarmOfMap(const FVehicleConfig& Config, const FMapFiles& Map, const FSo
     L.MaxRutDepthM = std::max(DeepestRutM(std::max(Config.Vehicle.MaxSinkageM, Config.Soil.MaxSinkageM)), 1e-3);
     // The class templates once for the whole grid, not by name per cell sample (two thirds of a drive's start-up).
     const FClassTemplates Templates = MappedTemplates(Config);
+    // Init asks for a cell's class and then its compaction at the same centre: one surface sample serves both.
+    struct FLastSample
+    {
+        double X = NAN, Y = NAN;
+        FSurfaceSelection S;
+    } Last;
+    auto SurfaceAt = [&](double X, double Y) -> const FSurfaceSelection& {
+        if (X != Last.X || Y != Last.Y)
+            Last = {X, Y, SampleSurface(Config, Templates, FSurfaceChoice{}, Source, X, Y)};
+        return Last.S;
+    };
     L.ClassAt = [&](double X, double Y) -> const FSoilClass* {
-        const FSurfaceSelection S = SampleSurface(Config, Templates, FSurfaceChoice{}, Source, X, Y);
+        const FSurfaceSelection& S = SurfaceAt(X, Y);
         if (!S.Template || !S.Template->bDeformable)
             return nullptr;
         return SoilLibraryClassAt(Soil, X, Y).Class;
     };
     L.TrafficCompactionAt = [&](double X, double Y) {
-        const FSurfaceSelection S = SampleSurface(Config, Templates, FSurfaceChoice{}, Source, X, Y);
+        const FSurfaceSelection& S = SurfaceAt(X, Y);
         return S.Template ? S.Template->TrafficCompaction : 0.0;
     };
     return Farm.Init(L, Error);

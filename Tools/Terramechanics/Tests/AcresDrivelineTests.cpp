@@ -15,6 +15,34 @@ using namespace Acres;
 namespace
 {
 bool SameBits(double A, double B) { return std::memcmp(&A, &B, sizeof A) == 0; }
+
+// A random prepared wheel in contact for the shear-force checks (soil or hard, a fifth legacy steady-slip), its
+// shear state and a wheel speed of 0.7 to 1.3 times rolling; the limit is LimitLo + LimitSpan u of the grip.
+struct FRandomShearCase
+{
+    FPreparedWheel W;
+    FWheelState S;
+    double SpeedRadS = 0.0;
+};
+FRandomShearCase RandomShearCase(std::mt19937_64& Rng, double LimitLo, double LimitSpan)
+{
+    std::uniform_real_distribution<double> U(0.0, 1.0);
+    FRandomShearCase C;
+    FPreparedWheel& W = C.W;
+    W.bContact = true;
+    W.Law = U(Rng) < 0.5 ? EContactLaw::Soil : EContactLaw::Hard;
+    W.bSteadySlip = U(Rng) < 0.2;
+    W.GripForceN = 2e4 * U(Rng);
+    W.LimitN = W.GripForceN * (LimitLo + LimitSpan * U(Rng));
+    W.ContactLengthM = 0.1 + 0.6 * U(Rng);
+    W.RelaxationLengthM = std::max(0.05, W.ContactLengthM / 2.0);
+    W.ShearModulusM = 0.01 + 0.03 * U(Rng);
+    W.RadiusM = 0.5 + 0.5 * U(Rng);
+    W.VxMS = (U(Rng) - 0.3) * 6.0;
+    C.S.ShearDisplacementM = (U(Rng) - 0.5) * 0.1;
+    C.SpeedRadS = W.VxMS / W.RadiusM * (0.7 + 0.6 * U(Rng));
+    return C;
+}
 } // namespace
 
 // Issue 25: ShearForceAndSlope's slope dF_s/dw against the central difference of ShearForceAtSpeed, away from the
@@ -22,24 +50,11 @@ bool SameBits(double A, double B) { return std::memcmp(&A, &B, sizeof A) == 0; }
 TEST(VehicleModel, ShearForceAndSlopeHasTheFiniteDifferenceSlope)
 {
     std::mt19937_64 Rng(19);
-    std::uniform_real_distribution<double> U(0.0, 1.0);
     int Smooth = 0;
     for (int I = 0; I < 4000; ++I)
     {
-        FPreparedWheel W;
-        W.bContact = true;
-        W.Law = U(Rng) < 0.5 ? EContactLaw::Soil : EContactLaw::Hard;
-        W.bSteadySlip = U(Rng) < 0.2;
-        W.GripForceN = 2e4 * U(Rng);
-        W.LimitN = W.GripForceN * (0.3 + U(Rng));
-        W.ContactLengthM = 0.1 + 0.6 * U(Rng);
-        W.RelaxationLengthM = std::max(0.05, W.ContactLengthM / 2.0);
-        W.ShearModulusM = 0.01 + 0.03 * U(Rng);
-        W.RadiusM = 0.5 + 0.5 * U(Rng);
-        W.VxMS = (U(Rng) - 0.3) * 6.0;
-        FWheelState S;
-        S.ShearDisplacementM = (U(Rng) - 0.5) * 0.1;
-        const double Speed = W.VxMS / W.RadiusM * (0.7 + 0.6 * U(Rng)), Dt = DefaultStepS;
+        const auto [W, S, Speed] = RandomShearCase(Rng, 0.3, 1.0);
+        const double Dt = DefaultStepS;
         const double H = 1e-6 * std::max(1.0, std::abs(Speed));
         const FValueSlope F = ShearForceAndSlope(W, S, Speed, Dt);
         const double Left = ShearForceAndSlope(W, S, Speed - 100.0 * H, Dt).Slope;
@@ -60,23 +75,10 @@ TEST(VehicleModel, ShearForceAndSlopeIsTheShearForceAtSpeed)
     // ShearForceAndSlope (the driveline solve's evaluation) against ShearForceAtSpeed: the same F_s and j+, bit for
     // bit, on soil, hard and legacy (steady-slip) contacts; and its slope against the central difference.
     std::mt19937_64 Rng(13);
-    std::uniform_real_distribution<double> U(0.0, 1.0);
     for (int I = 0; I < 5000; ++I)
     {
-        FPreparedWheel W;
-        W.bContact = true;
-        W.Law = U(Rng) < 0.5 ? EContactLaw::Soil : EContactLaw::Hard;
-        W.bSteadySlip = U(Rng) < 0.2;
-        W.GripForceN = 2e4 * U(Rng);
-        W.LimitN = W.GripForceN * U(Rng) * 1.2;
-        W.ContactLengthM = 0.1 + 0.6 * U(Rng);
-        W.RelaxationLengthM = std::max(0.05, W.ContactLengthM / 2.0);
-        W.ShearModulusM = 0.01 + 0.03 * U(Rng);
-        W.RadiusM = 0.5 + 0.5 * U(Rng);
-        W.VxMS = (U(Rng) - 0.3) * 6.0;
-        FWheelState S;
-        S.ShearDisplacementM = (U(Rng) - 0.5) * 0.1;
-        const double Speed = W.VxMS / W.RadiusM * (0.7 + 0.6 * U(Rng)), Dt = DefaultStepS;
+        const auto [W, S, Speed] = RandomShearCase(Rng, 0.0, 1.2);
+        const double Dt = DefaultStepS;
         double Ja = 0.0, Jb = 0.0;
         const FValueSlope F = ShearForceAndSlope(W, S, Speed, Dt, &Ja);
         ASSERT_TRUE(SameBits(F.Value, ShearForceAtSpeed(W, S, Speed, Dt, &Jb))) << I;
